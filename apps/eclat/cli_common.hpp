@@ -1,0 +1,21 @@
+#pragma once
+// Pieces every eclat subcommand shares: size and view parsing, exit codes.
+#include <optional>
+#include <string>
+
+#include <glm/vec2.hpp>
+
+#include "scene/view_mode.hpp"
+
+namespace eclat::cli {
+
+// Exit codes: 0 success, 1 a test (snapshot) failed, 2 bad input or an error.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitTestFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+// "1280x720" → {1280, 720}; throws Error for anything else or sizes outside 1..16384.
+glm::ivec2 parse_size(const std::string& text);
+ViewMode parse_view(const std::string& text);
+
+}  // namespace eclat::cli

@@ -1,0 +1,44 @@
+// eclat: render, view and snapshot-test scenes. Errors print one line naming the file and the
+// place, and exit with code 2; a failed snapshot comparison exits with 1.
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+    using namespace eclat::cli;
+    CLI::App app{"Éclat — render, view and snapshot-test glTF and JSON scenes (OpenGL 4.5)"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "eclat 0.1.0");
+    std::vector<std::pair<CLI::App*, Action>> commands;
+    auto add = [&](Action (*factory)(CLI::App&)) {
+        std::size_t before = app.get_subcommands({}).size();
+        Action action = factory(app);
+        commands.emplace_back(app.get_subcommands({})[before], std::move(action));
+    };
+    add(add_render_command);
+    add(add_view_command);
+    add(add_snapshot_command);
+    add(add_graph_command);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return code == 0 ? kExitOk : kExitBadInput;
+    }
+    try {
+        for (auto& [sub, action] : commands)
+            if (sub->parsed()) return action();
+    } catch (const eclat::Error& e) {
+        std::fprintf(stderr, "eclat: error: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "eclat: error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    return kExitBadInput;
+}

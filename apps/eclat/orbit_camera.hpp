@@ -1,0 +1,25 @@
+#pragma once
+// Mouse orbit around the scene camera's target: left drag turns, right drag pans, wheel zooms.
+#include <glm/glm.hpp>
+
+#include "platform/window.hpp"
+#include "scene/scene.hpp"
+
+namespace eclat::cli {
+
+class OrbitCamera {
+public:
+    explicit OrbitCamera(const CameraSettings& start);
+    // Applies one frame of input and writes the resulting eye and target into `camera`.
+    void update(const InputState& input, glm::ivec2 window_size, CameraSettings& camera);
+
+private:
+    glm::vec3 target_;
+    float distance_;
+    float yaw_;    // radians around +Y
+    float pitch_;  // radians above the horizon
+    glm::dvec2 last_cursor_{0.0};
+    bool dragging_ = false;
+};
+
+}  // namespace eclat::cli

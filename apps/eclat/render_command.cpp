@@ -1,0 +1,82 @@
+#include <chrono>
+#include <cstdio>
+
+#include "assets/image.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace eclat::cli {
+
+namespace {
+struct RenderOptions {
+    std::string scene;
+    std::string output;
+    std::string size = "1280x720";
+    std::string view;
+    std::string pipeline;
+    bool timings = false;
+};
+
+std::string lower_extension(const std::filesystem::path& p) {
+    std::string ext = p.extension().string();
+    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+int run_render(const RenderOptions& o) {
+    using Clock = std::chrono::steady_clock;
+    auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    auto t0 = Clock::now();
+
+    std::filesystem::path out(o.output);
+    std::string ext = lower_extension(out);
+    if (ext != ".png" && ext != ".exr" && ext != ".jpg" && ext != ".tif")
+        throw Error({o.output}, "unsupported output type '" + ext + "' (use .png, or .exr for the linear HDR image)");
+    glm::ivec2 size = parse_size(o.size);
+    OffscreenRequest request;
+    request.size = size;
+    if (!o.pipeline.empty()) request.pipeline = std::filesystem::path(o.pipeline);
+    request.want_linear = ext == ".exr";
+
+    Scene scene = load_scene(o.scene);
+    request.frame.view = o.view.empty() ? scene.view : parse_view(o.view);
+    auto t_scene = Clock::now();
+
+    OffscreenRenderer renderer;
+    RenderedImage image = renderer.render(scene, request);
+    auto t_render = Clock::now();
+
+    if (request.want_linear) save_image_rgba_f32(out, size.x, size.y, image.linear_rgba);
+    else save_image_rgba8(out, size.x, size.y, image.rgba8);
+    auto t_end = Clock::now();
+
+    if (o.timings) {
+        const PhaseTimes& t = image.times;
+        std::fprintf(stderr,
+                     "eclat: timings (ms): scene load + image decode %.1f | context %.1f | pipeline %.1f | shaders %.1f | "
+                     "upload %.1f | draw %.1f | readback %.1f | encode %.1f | total %.1f\n",
+                     ms(t0, t_scene), t.context_ms, t.pipeline_ms, t.shaders_ms, t.upload_ms, t.draw_ms, t.readback_ms,
+                     ms(t_render, t_end), ms(t0, t_end));
+        std::fprintf(stderr, "eclat: %s\n", renderer.description().c_str());
+    }
+    std::printf("%s\n", out.string().c_str());
+    return kExitOk;
+}
+}  // namespace
+
+Action add_render_command(CLI::App& app) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene headless (EGL, no window or X server) to an image");
+    cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
+    cmd->add_option("-o,--output", o->output, "Output image: .png (sRGB) or .exr (linear HDR)")->required();
+    cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--view", o->view, "Show one component: lit, ambient, diffuse, specular, normal, uv, base-color");
+    cmd->add_option("--pipeline", o->pipeline, "Pass graph file overriding the scene's pipeline");
+    cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
+    return [o] { return run_render(*o); };
+}
+
+}  // namespace eclat::cli

@@ -1,0 +1,74 @@
+#include <cstdio>
+
+#include "assets/image.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "orbit_camera.hpp"
+#include "platform/window.hpp"
+#include "render/graph/pipeline_parse.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace eclat::cli {
+
+namespace {
+struct ViewOptions {
+    std::string scene;
+    std::string size = "1280x720";
+    std::string view;
+    std::string pipeline;
+    int frames = 0;
+    std::string screenshot;
+};
+
+int run_view(const ViewOptions& o) {
+    glm::ivec2 size = parse_size(o.size);
+    Scene scene = load_scene(o.scene);
+    ViewMode view = o.view.empty() ? scene.view : parse_view(o.view);
+    PipelineDesc pipeline = load_pipeline(o.pipeline.empty() ? scene.pipeline : std::filesystem::path(o.pipeline));
+
+    WindowOptions wo;
+    wo.size = size;
+    wo.title = "Éclat — " + o.scene;
+    auto window = create_window(wo);
+    Renderer renderer(*window, std::move(pipeline));
+    renderer.upload(scene);
+
+    // With --frames or --screenshot the camera stays as the scene says, so the image is
+    // reproducible; otherwise the mouse drives it.
+    bool scripted = o.frames > 0 || !o.screenshot.empty();
+    OrbitCamera orbit(scene.camera);
+    int frame = 0;
+    int last_frame = o.frames > 0 ? o.frames : 1;
+    while (!window->should_close()) {
+        InputState input = window->poll();
+        if (!scripted) orbit.update(input, window->output().size, scene.camera);
+        renderer.render(scene, {view});
+        ++frame;
+        if (scripted && frame >= last_frame) {
+            if (!o.screenshot.empty()) {
+                glm::ivec2 s = renderer.output_size();
+                save_image_rgba8(o.screenshot, s.x, s.y, renderer.read_output());
+            }
+            window->present();
+            break;
+        }
+        window->present();
+    }
+    return kExitOk;
+}
+}  // namespace
+
+Action add_view_command(CLI::App& app) {
+    auto o = std::make_shared<ViewOptions>();
+    CLI::App* cmd = app.add_subcommand("view", "Open a scene in a window (left drag orbits, right drag pans, wheel zooms, Esc quits)");
+    cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
+    cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--view", o->view, "Show one component: lit, ambient, diffuse, specular, normal, uv, base-color");
+    cmd->add_option("--pipeline", o->pipeline, "Pass graph file overriding the scene's pipeline");
+    cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")->check(CLI::Range(1, 1000000));
+    cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");
+    return [o] { return run_view(*o); };
+}
+
+}  // namespace eclat::cli

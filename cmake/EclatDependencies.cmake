@@ -1,0 +1,24 @@
+# All dependencies are Debian 12 packages (scripts/install-deps.sh installs them).
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(draco REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(Threads REQUIRED)
+
+# OpenImageIO's CMake target drags in /usr/include/opencv4 (absent without libopencv-dev);
+# its pkg-config module does not, so we use that.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+
+# tiny_gltf.h is header-only in use: we compile it ourselves (with Draco, without stb).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+
+if(ECLAT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(ECLAT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,25 @@
+# One static library per layer; each links only the layers below it.
+function(eclat_layer name)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  string(REPLACE "/" "_" target "${name}")  # render/graph -> eclat_render_graph
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  if(sources)
+    add_library(eclat_${target} STATIC ${sources})
+    target_include_directories(eclat_${target} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(eclat_${target} PUBLIC ${L_DEPS})
+    eclat_warnings(eclat_${target})
+  else()  # header-only so far
+    add_library(eclat_${target} INTERFACE)
+    target_include_directories(eclat_${target} INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(eclat_${target} INTERFACE ${L_DEPS})
+  endif()
+endfunction()
+
+eclat_layer(core DEPS glm::glm nlohmann_json::nlohmann_json Threads::Threads)
+eclat_layer(assets DEPS eclat_core PkgConfig::OIIO)
+eclat_layer(scene DEPS eclat_assets)
+eclat_layer(platform DEPS eclat_core PkgConfig::EPOXY OpenGL::EGL glfw)
+# The pass-graph compiler is pure C++ (no GL), so it is unit-tested on JSON alone.
+eclat_layer(render/graph DEPS eclat_core)
+eclat_layer(render DEPS eclat_scene eclat_platform eclat_render_graph PkgConfig::EPOXY)
+target_compile_definitions(eclat_core PRIVATE ECLAT_DATA_DIR="${PROJECT_SOURCE_DIR}")

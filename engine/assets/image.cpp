@@ -1,0 +1,90 @@
+#include "assets/image.hpp"
+
+#include <cstring>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/error.hpp"
+#include "core/file_io.hpp"
+
+namespace eclat {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+ImageData load_image(const std::filesystem::path& path) {
+    std::string name = path.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
+    auto in = OIIO::ImageInput::open(name);
+    if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
+        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                                " is outside 1.." + std::to_string(kMaxImageDimension));
+    if (spec.nchannels < 1) throw Error({name}, "image has no channels");
+
+    ImageData image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.source_channels = spec.nchannels;
+    OIIO::TypeDesc read_type = OIIO::TypeDesc::UINT8;
+    if (spec.format == OIIO::TypeDesc::UINT16) {
+        image.type = PixelType::u16;
+        read_type = OIIO::TypeDesc::UINT16;
+    } else if (spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+               spec.format.basetype == OIIO::TypeDesc::DOUBLE) {
+        image.type = PixelType::f32;
+        read_type = OIIO::TypeDesc::FLOAT;
+    }
+    const std::size_t bytes = image.component_bytes();
+    const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;
+    std::vector<std::uint8_t> file_pixels(count * spec.nchannels * bytes);
+    if (!in->read_image(0, 0, 0, spec.nchannels, read_type, file_pixels.data()))
+        throw Error({name}, "cannot decode image: " + in->geterror());
+    in->close();
+
+    // Expand to RGBA: grey → rgb, grey+alpha → rgb+a, rgb → rgb+1.
+    image.pixels.resize(count * 4 * bytes);
+    const int c = spec.nchannels;
+    std::vector<std::uint8_t> one(bytes, 0xff);
+    if (image.type == PixelType::f32) {
+        float f = 1.0f;
+        std::memcpy(one.data(), &f, 4);
+    }
+    for (std::size_t p = 0; p < count; ++p) {
+        const std::uint8_t* src = file_pixels.data() + p * c * bytes;
+        std::uint8_t* dst = image.pixels.data() + p * 4 * bytes;
+        for (int k = 0; k < 4; ++k) {
+            const std::uint8_t* from;
+            if (c >= 3) from = k < 3 ? src + k * bytes : (c >= 4 ? src + 3 * bytes : one.data());
+            else from = k < 3 ? src : (c == 2 ? src + bytes : one.data());
+            std::memcpy(dst + k * bytes, from, bytes);
+        }
+    }
+    return image;
+}
+
+namespace {
+void save_image(const std::filesystem::path& path, int width, int height, OIIO::TypeDesc type, const void* data) {
+    std::string ext = path.extension().string();
+    for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+        auto out = OIIO::ImageOutput::create(ext.empty() ? std::string("png") : ext.substr(1));
+        if (!out) throw Error({path.string()}, "cannot write images of type '" + ext + "': " + OIIO::geterror());
+        OIIO::ImageSpec spec(width, height, 4, type);
+        if (!out->open(tmp.string(), spec)) throw Error({path.string()}, "cannot open for writing: " + out->geterror());
+        if (!out->write_image(type, data)) throw Error({path.string()}, "write failed: " + out->geterror());
+        if (!out->close()) throw Error({path.string()}, "write failed: " + out->geterror());
+    });
+}
+}  // namespace
+
+void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
+    save_image(path, width, height, OIIO::TypeDesc::UINT8, rgba.data());
+}
+
+void save_image_rgba_f32(const std::filesystem::path& path, int width, int height, const std::vector<float>& rgba) {
+    save_image(path, width, height, OIIO::TypeDesc::FLOAT, rgba.data());
+}
+
+}  // namespace eclat

@@ -1,0 +1,34 @@
+#pragma once
+// Images decoded by OpenImageIO into tightly packed RGBA rows, top row first (glTF's UV (0,0) is
+// the image's top-left, so nothing is flipped on upload).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace eclat {
+
+enum class PixelType { u8, u16, f32 };
+
+struct ImageData {
+    int width = 0;
+    int height = 0;
+    int source_channels = 0;  // channels in the file (RGBA expansion below is ours)
+    PixelType type = PixelType::u8;
+    std::vector<std::uint8_t> pixels;  // width*height*4 components of `type`, RGBA
+
+    std::size_t component_bytes() const { return type == PixelType::u8 ? 1 : type == PixelType::u16 ? 2 : 4; }
+};
+
+// Largest width or height we accept; bigger files are refused before any pixel is decoded.
+inline constexpr int kMaxImageDimension = 16384;
+
+// Decodes `path` to RGBA (grey → RGB replicated, missing alpha = 1). 8-bit files stay u8,
+// 16-bit stay u16, float/half become f32. Throws Error naming the file on any failure.
+ImageData load_image(const std::filesystem::path& path);
+
+// Writes RGBA8 (`.png`, `.jpg`) or float RGBA (`.exr`) atomically: a failed write leaves no file.
+void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba);
+void save_image_rgba_f32(const std::filesystem::path& path, int width, int height, const std::vector<float>& rgba);
+
+}  // namespace eclat

@@ -1,0 +1,39 @@
+#pragma once
+// CPU-side triangle mesh as the asset loaders and procedural shapes produce it. Conventions
+// follow glTF 2.0: UV (0,0) is the image's top-left and v grows downward; tangent.xyz points
+// along +u and the bitangent is cross(normal, tangent.xyz) * tangent.w, pointing toward the
+// image's up (-v); triangles are counter-clockwise seen from the front.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace eclat {
+
+struct MeshData {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec4> tangents;  // xyz + w handedness (+1 or -1)
+    std::vector<glm::vec2> uv0;
+    std::vector<glm::vec2> uv1;
+    std::vector<glm::vec4> colors;
+    std::vector<std::uint32_t> indices;  // triangle list, CCW front faces
+    glm::vec3 bounds_min{0.0f};
+    glm::vec3 bounds_max{0.0f};
+
+    std::size_t vertex_count() const { return positions.size(); }
+    std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+// Sets bounds_min/bounds_max from the positions (both zero for an empty mesh).
+void compute_bounds(MeshData& mesh);
+
+// Throws eclat::Error naming the problem if a vertex stream's size differs from the position
+// count (empty optional streams are allowed), the index count is not a multiple of three, or
+// an index is out of range.
+void validate(const MeshData& mesh);
+
+}  // namespace eclat

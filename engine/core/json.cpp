@@ -1,0 +1,321 @@
+#include "core/json.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/file_io.hpp"
+#include "core/suggest.hpp"
+
+namespace eclat {
+
+namespace {
+
+struct LineCol {
+    int line = 0;
+    int column = 0;
+};
+
+LineCol line_col_at(const std::string& text, std::size_t offset) {
+    LineCol lc{1, 1};
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++lc.line;
+            lc.column = 1;
+        } else {
+            ++lc.column;
+        }
+    }
+    return lc;
+}
+
+// A minimal scanner over already-validated JSON text, used only to find where a value starts.
+class Scanner {
+public:
+    explicit Scanner(const std::string& text) : t_(text) {}
+
+    void ws() {
+        while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r')) ++i_;
+    }
+    std::string string_token() {
+        std::string out;
+        ++i_;  // opening quote
+        while (i_ < t_.size() && t_[i_] != '"') {
+            if (t_[i_] == '\\' && i_ + 1 < t_.size()) {
+                // Keys with escapes are rare; keep the escaped char verbatim (good enough to match).
+                ++i_;
+            }
+            out += t_[i_++];
+        }
+        ++i_;  // closing quote
+        return out;
+    }
+    void skip_value() {
+        ws();
+        if (i_ >= t_.size()) return;
+        char c = t_[i_];
+        if (c == '"') {
+            string_token();
+        } else if (c == '{' || c == '[') {
+            int depth = 0;
+            while (i_ < t_.size()) {
+                char d = t_[i_];
+                if (d == '"') {
+                    string_token();
+                    continue;
+                }
+                if (d == '{' || d == '[') ++depth;
+                if (d == '}' || d == ']') {
+                    if (--depth == 0) {
+                        ++i_;
+                        return;
+                    }
+                }
+                ++i_;
+            }
+        } else {
+            while (i_ < t_.size() && t_[i_] != ',' && t_[i_] != '}' && t_[i_] != ']' && t_[i_] != ' ' &&
+                   t_[i_] != '\n' && t_[i_] != '\r' && t_[i_] != '\t')
+                ++i_;
+        }
+    }
+    // Moves to the start of the child named `token`; false if absent.
+    bool enter(const std::string& token) {
+        ws();
+        if (i_ >= t_.size()) return false;
+        if (t_[i_] == '{') {
+            ++i_;
+            while (true) {
+                ws();
+                if (i_ >= t_.size() || t_[i_] != '"') return false;
+                std::string key = string_token();
+                ws();
+                ++i_;  // colon
+                ws();
+                if (key == token) return true;
+                skip_value();
+                ws();
+                if (i_ < t_.size() && t_[i_] == ',') {
+                    ++i_;
+                    continue;
+                }
+                return false;
+            }
+        }
+        if (t_[i_] == '[') {
+            char* end = nullptr;
+            long index = std::strtol(token.c_str(), &end, 10);
+            if (token.empty() || *end != '\0' || index < 0) return false;
+            ++i_;
+            for (long k = 0; k < index; ++k) {
+                skip_value();
+                ws();
+                if (i_ >= t_.size() || t_[i_] != ',') return false;
+                ++i_;
+            }
+            ws();
+            return i_ < t_.size() && t_[i_] != ']';
+        }
+        return false;
+    }
+    std::size_t offset() const { return i_; }
+
+private:
+    const std::string& t_;
+    std::size_t i_ = 0;
+};
+
+std::vector<std::string> split_pointer(const std::string& pointer) {
+    std::vector<std::string> tokens;
+    if (pointer.empty()) return tokens;
+    std::size_t start = 1;
+    while (start <= pointer.size()) {
+        std::size_t slash = pointer.find('/', start);
+        std::string raw = pointer.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        std::string token;
+        for (std::size_t k = 0; k < raw.size(); ++k) {
+            if (raw[k] == '~' && k + 1 < raw.size()) {
+                token += raw[k + 1] == '1' ? '/' : '~';
+                ++k;
+            } else {
+                token += raw[k];
+            }
+        }
+        tokens.push_back(token);
+        if (slash == std::string::npos) break;
+        start = slash + 1;
+    }
+    return tokens;
+}
+
+}  // namespace
+
+std::string pointer_token(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+std::string json_type_name(const Json& value) {
+    if (value.is_number()) return "number";
+    return value.type_name();
+}
+
+JsonDocument JsonDocument::load(const std::filesystem::path& path) {
+    return parse(read_text_file(path), path.string());
+}
+
+JsonDocument JsonDocument::parse(std::string text, std::string file_name) {
+    JsonDocument doc;
+    doc.file_ = std::move(file_name);
+    doc.text_ = std::move(text);
+    try {
+        doc.root_ = Json::parse(doc.text_);
+    } catch (const Json::parse_error& e) {
+        // nlohmann reports the byte just past the offending token; point at that token.
+        std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+        LineCol lc = line_col_at(doc.text_, at);
+        std::string what = e.what();
+        // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
+        auto colon = what.find(": ", what.find("parse error"));
+        std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+        throw Error({doc.file_, lc.line, lc.column, ""}, "JSON syntax error: " + reason);
+    }
+    return doc;
+}
+
+SourceLocation JsonDocument::locate(const std::string& pointer) const {
+    SourceLocation where{file_, 0, 0, pointer};
+    Scanner scan(text_);
+    for (const auto& token : split_pointer(pointer)) {
+        if (!scan.enter(token)) return where;
+    }
+    scan.ws();
+    LineCol lc = line_col_at(text_, scan.offset());
+    where.line = lc.line;
+    where.column = lc.column;
+    return where;
+}
+
+void JsonDocument::fail(const std::string& pointer, const std::string& message) const {
+    throw Error(locate(pointer), message);
+}
+
+JsonObject::JsonObject(const JsonDocument& doc, const Json& value, std::string pointer)
+    : doc_(&doc), value_(&value), pointer_(std::move(pointer)) {
+    if (!value.is_object())
+        doc.fail(pointer_, "expected an object, found " + json_type_name(value));
+}
+
+bool JsonObject::has(const std::string& key) const { return value_->contains(key); }
+
+const Json& JsonObject::at(const std::string& key) {
+    known_.insert(key);
+    auto it = value_->find(key);
+    if (it == value_->end()) doc_->fail(pointer_, "missing required key '" + key + "'");
+    return *it;
+}
+
+void JsonObject::fail(const std::string& key, const std::string& message) const {
+    doc_->fail(pointer_of(key), message);
+}
+
+JsonObject JsonObject::object(const std::string& key) { return JsonObject(*doc_, at(key), pointer_of(key)); }
+
+std::string JsonObject::string(const std::string& key) {
+    const Json& v = at(key);
+    if (!v.is_string()) fail(key, "expected a string, found " + json_type_name(v));
+    return v.get<std::string>();
+}
+
+std::string JsonObject::string(const std::string& key, const std::string& fallback) {
+    known_.insert(key);
+    return has(key) ? string(key) : fallback;
+}
+
+double JsonObject::number(const std::string& key, double min, double max) {
+    const Json& v = at(key);
+    if (!v.is_number()) fail(key, "expected a number, found " + json_type_name(v));
+    double d = v.get<double>();
+    if (!std::isfinite(d) || d < min || d > max)
+        fail(key, "value " + v.dump() + " is out of range [" + Json(min).dump() + ", " + Json(max).dump() + "]");
+    return d;
+}
+
+double JsonObject::number(const std::string& key, double fallback, double min, double max) {
+    known_.insert(key);
+    return has(key) ? number(key, min, max) : fallback;
+}
+
+int JsonObject::integer(const std::string& key, int fallback, int min, int max) {
+    known_.insert(key);
+    if (!has(key)) return fallback;
+    const Json& v = at(key);
+    if (!v.is_number_integer()) fail(key, "expected an integer, found " + (v.is_number() ? v.dump() : json_type_name(v)));
+    auto i = v.get<long long>();
+    if (i < min || i > max)
+        fail(key, "value " + v.dump() + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    return static_cast<int>(i);
+}
+
+bool JsonObject::boolean(const std::string& key, bool fallback) {
+    known_.insert(key);
+    if (!has(key)) return fallback;
+    const Json& v = at(key);
+    if (!v.is_boolean()) fail(key, "expected true or false, found " + json_type_name(v));
+    return v.get<bool>();
+}
+
+template <int N>
+void JsonObject::read_floats(const std::string& key, float* out) {
+    const Json& v = at(key);
+    if (!v.is_array() || v.size() != N)
+        fail(key, "expected an array of " + std::to_string(N) + " numbers, found " +
+                      (v.is_array() ? "an array of " + std::to_string(v.size()) : json_type_name(v)));
+    for (int k = 0; k < N; ++k) {
+        if (!v[k].is_number() || !std::isfinite(v[k].get<double>()))
+            doc_->fail(pointer_of(key) + "/" + std::to_string(k), "expected a number, found " + json_type_name(v[k]));
+        out[k] = v[k].get<float>();
+    }
+}
+
+glm::vec2 JsonObject::vec2(const std::string& key, glm::vec2 fallback) {
+    known_.insert(key);
+    if (has(key)) read_floats<2>(key, &fallback.x);
+    return fallback;
+}
+
+glm::vec3 JsonObject::vec3(const std::string& key, glm::vec3 fallback) {
+    known_.insert(key);
+    if (has(key)) read_floats<3>(key, &fallback.x);
+    return fallback;
+}
+
+glm::vec4 JsonObject::vec4(const std::string& key, glm::vec4 fallback) {
+    known_.insert(key);
+    if (has(key)) read_floats<4>(key, &fallback.x);
+    return fallback;
+}
+
+std::string JsonObject::choice(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& choices) {
+    std::string value = string(key, fallback);
+    for (const auto& c : choices)
+        if (c == value) return value;
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    fail(key, "unknown value '" + value + "'" + did_you_mean(value, choices) + "; expected one of: " + list);
+}
+
+void JsonObject::finish() const {
+    std::vector<std::string> known(known_.begin(), known_.end());
+    for (auto it = value_->begin(); it != value_->end(); ++it) {
+        if (known_.count(it.key()) == 0)
+            fail(it.key(), "unknown key '" + it.key() + "'" + did_you_mean(it.key(), known));
+    }
+}
+
+}  // namespace eclat

@@ -1,0 +1,63 @@
+#include "render/gpu_mesh.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace eclat {
+
+namespace {
+// Missing optional streams get neutral values, so one vertex layout serves every mesh.
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec4 tangent;
+    glm::vec2 uv0;
+    glm::vec2 uv1;
+    glm::vec4 color;
+};
+}  // namespace
+
+GpuMesh upload_mesh(const MeshData& mesh) {
+    validate(mesh);
+    const std::size_t n = mesh.vertex_count();
+    std::vector<Vertex> vertices(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Vertex& v = vertices[i];
+        v.position = mesh.positions[i];
+        v.normal = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
+        v.tangent = mesh.tangents.empty() ? glm::vec4(1, 0, 0, 1) : mesh.tangents[i];
+        v.uv0 = mesh.uv0.empty() ? glm::vec2(0) : mesh.uv0[i];
+        v.uv1 = mesh.uv1.empty() ? v.uv0 : mesh.uv1[i];
+        v.color = mesh.colors.empty() ? glm::vec4(1) : mesh.colors[i];
+    }
+
+    GpuMesh gpu;
+    GLuint name = 0;
+    glCreateBuffers(1, &name);
+    gpu.vertices = GlBuffer(name);
+    glNamedBufferStorage(name, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(), 0);
+    glCreateBuffers(1, &name);
+    gpu.indices = GlBuffer(name);
+    glNamedBufferStorage(name, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                         mesh.indices.data(), 0);
+    gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+
+    glCreateVertexArrays(1, &name);
+    gpu.vao = GlVertexArray(name);
+    glVertexArrayVertexBuffer(name, 0, gpu.vertices.get(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(name, gpu.indices.get());
+    auto attrib = [&](GLuint location, GLint components, std::size_t offset) {
+        glEnableVertexArrayAttrib(name, location);
+        glVertexArrayAttribFormat(name, location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+        glVertexArrayAttribBinding(name, location, 0);
+    };
+    attrib(attribute::position, 3, offsetof(Vertex, position));
+    attrib(attribute::normal, 3, offsetof(Vertex, normal));
+    attrib(attribute::tangent, 4, offsetof(Vertex, tangent));
+    attrib(attribute::uv0, 2, offsetof(Vertex, uv0));
+    attrib(attribute::uv1, 2, offsetof(Vertex, uv1));
+    attrib(attribute::color, 4, offsetof(Vertex, color));
+    return gpu;
+}
+
+}  // namespace eclat

@@ -1,0 +1,201 @@
+// Phases 1 and 2: names, then bindings. They look at disabled passes too, so a pass that is
+// switched off today is still valid when someone switches it on.
+#include "core/json.hpp"
+#include "core/suggest.hpp"
+#include "render/graph/graph_phases.hpp"
+#include "render/graph/pass_types.hpp"
+
+namespace eclat::graph_detail {
+
+namespace {
+
+[[noreturn]] void fail(const SourceLocation& where, const std::string& message) { throw Error(where, message); }
+
+std::string short_location(const SourceLocation& where) {
+    return format_location({where.file, where.line, where.column, ""});
+}
+
+std::string quoted(const std::string& name) { return "'" + name + "'"; }
+
+std::vector<std::string> declared_names(const PipelineDesc& desc, bool with_output) {
+    std::vector<std::string> names;
+    for (const auto& r : desc.resources) names.push_back(r.name);
+    if (with_output) names.emplace_back(kOutputResource);
+    return names;
+}
+
+// Code-built descriptions may leave locations out; errors then just lack a place.
+SourceLocation location(const std::vector<SourceLocation>& where, std::size_t k) {
+    return k < where.size() ? where[k] : SourceLocation{};
+}
+
+// One bound resource of a pass, for the checks that treat all slots alike.
+struct Slot {
+    std::string resource;
+    std::string label;  // "color[0]", "depth", "read[1]"
+    SourceLocation where;
+    bool is_write;
+    FormatClass accepted;
+    std::string rule;   // what the slot accepts, for messages
+};
+
+std::vector<Slot> slots_of(const PassDesc& pass, const PassType& type) {
+    std::string of_type = " of a '" + pass.type + "' pass ";
+    auto rule = [&](const std::string& slot, const char* verb, FormatClass accepted) {
+        return slot + of_type + verb + " " + std::string(format_class_name(accepted));
+    };
+    std::vector<Slot> slots;
+    for (std::size_t k = 0; k < pass.read.size(); ++k)
+        slots.push_back({pass.read[k], "read[" + std::to_string(k) + "]", location(pass.where.read, k), false,
+                         type.read_formats, rule("reads", "take", type.read_formats)});
+    for (std::size_t k = 0; k < pass.color.size(); ++k)
+        slots.push_back({pass.color[k], "color[" + std::to_string(k) + "]", location(pass.where.color, k), true,
+                         type.color_formats, rule("color slots", "take", type.color_formats)});
+    if (!pass.depth.empty())
+        slots.push_back({pass.depth, "depth", pass.where.depth, true, type.depth_formats,
+                         rule("the depth slot", "takes", type.depth_formats)});
+    return slots;
+}
+
+Format format_of(const PipelineDesc& desc, int resource) {
+    return resource == output_index(desc) ? kOutputFormat : desc.resources[resource].format;
+}
+
+// Attachments of one framebuffer must agree on size; output-relative sizes only agree with the
+// same scale, since the output size is not known until run time.
+std::string size_of(const PipelineDesc& desc, int resource) {
+    if (resource == output_index(desc)) return "scale 1";
+    const ResourceDesc& r = desc.resources[resource];
+    if (r.is_absolute()) return std::to_string(r.size.x) + "x" + std::to_string(r.size.y);
+    return "scale " + Json(r.scale).dump();
+}
+
+void check_program(const PipelineDesc& desc, const PassDesc& pass, const PassType& type) {
+    if (type.needs_program && pass.program.empty())
+        fail(pass.where.pass, "pass " + quoted(pass.name) + " (type '" + pass.type + "') needs a 'program'");
+    if (!type.needs_program && !pass.program.empty())
+        fail(pass.where.program, "a '" + pass.type + "' pass takes no 'program'");
+    if (!pass.program.empty() && !desc.find_program(pass.program)) {
+        std::vector<std::string> names;
+        for (const auto& p : desc.programs) names.push_back(p.name);
+        fail(pass.where.program, "pass " + quoted(pass.name) + " uses unknown program " + quoted(pass.program) +
+                                     did_you_mean(pass.program, names));
+    }
+}
+
+void check_slot_names(const PipelineDesc& desc, const PassDesc& pass, const PassType& type) {
+    for (const Slot& slot : slots_of(pass, type)) {
+        if (!slot.is_write && slot.resource == kOutputResource)
+            fail(slot.where, "pass " + quoted(pass.name) + " reads '$output', the final image, which passes can only write");
+        if (resource_index(desc, slot.resource) >= 0) continue;
+        std::string verb = slot.is_write ? "writes" : "reads";
+        fail(slot.where, "pass " + quoted(pass.name) + " " + verb + " unknown resource " + quoted(slot.resource) +
+                             did_you_mean(slot.resource, declared_names(desc, slot.is_write)));
+    }
+}
+
+void check_slot_counts(const PassDesc& pass, const PassType& type) {
+    std::string kind = "a '" + pass.type + "' pass";
+    if (!pass.read.empty() && !type.takes_reads) fail(location(pass.where.read, 0), kind + " takes no 'read'");
+    if (pass.color.size() > static_cast<std::size_t>(type.max_color))
+        fail(location(pass.where.color, type.max_color),
+             kind + " takes at most " + std::to_string(type.max_color) + " color attachments");
+    if (!pass.depth.empty() && !type.has_depth_slot) fail(pass.where.depth, kind + " has no depth slot");
+    if (pass.color.empty() && pass.depth.empty())
+        fail(pass.where.pass, "pass " + quoted(pass.name) + " writes nothing: give it 'color' or 'depth'");
+    if (pass.clear_color && pass.color.empty())
+        fail(pass.where.clear_color, "pass " + quoted(pass.name) + " clears color but has no color attachment");
+    if (pass.clear_depth && pass.depth.empty())
+        fail(pass.where.clear_depth, "pass " + quoted(pass.name) + " clears depth but has no depth attachment");
+}
+
+// Sampling a texture while rendering into it is undefined in GL, and binding one twice is a
+// typo; both are refused rather than guessed at.
+void check_slot_overlap(const PassDesc& pass, const std::vector<Slot>& slots) {
+    for (std::size_t j = 0; j < slots.size(); ++j) {
+        for (std::size_t i = 0; i < j; ++i) {
+            if (slots[i].resource != slots[j].resource) continue;
+            const Slot& read = slots[i].is_write ? slots[j] : slots[i];
+            const Slot& write = slots[i].is_write ? slots[i] : slots[j];
+            if (slots[i].is_write != slots[j].is_write)
+                fail(read.where, "pass " + quoted(pass.name) + " reads " + quoted(read.resource) + " while writing it (" +
+                                     write.label + "); render into another resource instead");
+            fail(slots[j].where, "pass " + quoted(pass.name) + " binds " + quoted(slots[j].resource) + " twice (" +
+                                     slots[i].label + " and " + slots[j].label + ")");
+        }
+    }
+}
+
+void check_slot_formats(const PipelineDesc& desc, const PassDesc& pass, const std::vector<Slot>& slots) {
+    int first_attachment = -1;
+    for (const Slot& slot : slots) {
+        int resource = resource_index(desc, slot.resource);
+        Format format = format_of(desc, resource);
+        if (!accepts(slot.accepted, format))
+            fail(slot.where, "format mismatch: pass " + quoted(pass.name) + " binds " + quoted(slot.resource) + " (" +
+                                 std::string(format_name(format)) + ") as " + slot.label + ", but " + slot.rule);
+        if (!slot.is_write) continue;
+        if (first_attachment < 0) {
+            first_attachment = resource;
+        } else if (size_of(desc, resource) != size_of(desc, first_attachment)) {
+            fail(slot.where, "pass " + quoted(pass.name) + " attaches " + quoted(slot.resource) + " (" +
+                                 size_of(desc, resource) + ") with " + quoted(resource_name(desc, first_attachment)) +
+                                 " (" + size_of(desc, first_attachment) + "); attachments of a pass must be the same size");
+        }
+    }
+}
+
+}  // namespace
+
+int output_index(const PipelineDesc& desc) { return static_cast<int>(desc.resources.size()); }
+
+int resource_index(const PipelineDesc& desc, std::string_view name) {
+    if (name == kOutputResource) return output_index(desc);
+    for (std::size_t i = 0; i < desc.resources.size(); ++i)
+        if (desc.resources[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+const std::string& resource_name(const PipelineDesc& desc, int resource) {
+    static const std::string output(kOutputResource);
+    return resource == output_index(desc) ? output : desc.resources[resource].name;
+}
+
+bool is_imported(const PipelineDesc& desc, int resource) {
+    return resource != output_index(desc) && desc.resources[resource].imported;
+}
+
+void check_names(const PipelineDesc& desc) {
+    for (std::size_t i = 0; i < desc.passes.size(); ++i) {
+        const PassDesc& pass = desc.passes[i];
+        if (pass.name.empty()) fail(pass.where.pass, "a pass needs a non-empty 'name'");
+        for (std::size_t j = 0; j < i; ++j)
+            if (desc.passes[j].name == pass.name)
+                fail(pass.where.name, "duplicate pass name " + quoted(pass.name) + " (first declared at " +
+                                          short_location(desc.passes[j].where.name) + ")");
+        const PassType* type = find_pass_type(pass.type);
+        if (!type)
+            fail(pass.where.type, "pass " + quoted(pass.name) + " has unknown type " + quoted(pass.type) +
+                                      did_you_mean(pass.type, pass_type_names()));
+        check_program(desc, pass, *type);
+        check_slot_names(desc, pass, *type);
+    }
+    if (!desc.linear_output.empty() && (desc.linear_output == kOutputResource || !desc.find_resource(desc.linear_output)))
+        fail(desc.linear_output_where, "linearOutput names unknown resource " + quoted(desc.linear_output) +
+                                           did_you_mean(desc.linear_output, declared_names(desc, false)));
+}
+
+void check_bindings(const PipelineDesc& desc) {
+    for (const PassDesc& pass : desc.passes) {
+        const PassType& type = *find_pass_type(pass.type);
+        std::vector<Slot> slots = slots_of(pass, type);
+        check_slot_counts(pass, type);
+        check_slot_overlap(pass, slots);
+        check_slot_formats(desc, pass, slots);
+    }
+    if (const ResourceDesc* linear = desc.find_resource(desc.linear_output); linear && is_depth(linear->format))
+        fail(desc.linear_output_where, "linearOutput " + quoted(linear->name) + " has depth format " +
+                                           std::string(format_name(linear->format)) + "; it must hold a color image");
+}
+
+}  // namespace eclat::graph_detail

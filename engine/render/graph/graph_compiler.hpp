@@ -1,0 +1,55 @@
+#pragma once
+// PipelineDesc → CompiledGraph: the passes to run, in order, and how long each transient
+// resource must live. Pure C++ so every rule is unit-tested on JSON alone.
+//
+// Rules:
+// - Each write to a resource makes a new version; a read sees the latest version written by an
+//   enabled pass declared before it. A write that does not clear its attachment draws on top of
+//   the previous version, so it depends on that version like a read.
+// - Reading a resource no earlier enabled pass writes is an error unless it is "imported".
+// - Passes with "enabled": false are dropped before versioning: a read then sees the latest
+//   enabled writer before it (a disabled pass that drew on top of a resource passes it through);
+//   if there is none, it is a read-before-write error that names the disabled pass.
+// - Culling counts references backwards from the outputs (Filament's DependencyGraph::cull): the
+//   final versions of $output, of linearOutput and of imported resources are kept, then every
+//   pass whose versions nobody uses is culled and reported.
+// - Order: stable topological order (ties keep declaration order).
+#include <string>
+#include <vector>
+
+#include "render/graph/pipeline_desc.hpp"
+
+namespace eclat {
+
+// The positions in CompiledGraph::order of the first and last live pass using a transient (not
+// imported) resource. linearOutput lives to the end, since it is read back after the frame.
+struct ResourceLifetime {
+    int resource = -1;  // index into PipelineDesc::resources
+    std::string name;
+    int first = 0;
+    int last = 0;
+};
+
+// `to` uses what `from` wrote to `resource` (indices into PipelineDesc::passes).
+struct GraphEdge {
+    int from = -1;
+    int to = -1;
+    std::string resource;
+};
+
+struct CompiledGraph {
+    std::vector<int> order;                  // live passes in execution order (indices into PipelineDesc::passes)
+    std::vector<std::string> culled;         // enabled passes whose results never reach an output, declaration order
+    std::vector<std::string> disabled;       // passes with "enabled": false, declaration order
+    std::vector<ResourceLifetime> lifetimes; // transients used by live passes, by first use
+    std::vector<GraphEdge> edges;            // data dependencies between live passes, in order of `to`
+    std::vector<std::string> pass_names;     // PipelineDesc::passes[i].name, so describe() needs no desc
+
+    // The plan for people: order with each pass's inputs, culled and disabled passes, lifetimes.
+    std::string describe() const;
+};
+
+// Throws Error naming file:line:col, the JSON pointer and (where relevant) the pass and slot.
+CompiledGraph compile(const PipelineDesc& desc);
+
+}  // namespace eclat

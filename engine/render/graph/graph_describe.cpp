@@ -1,0 +1,43 @@
+// CompiledGraph::describe: the plan as `eclat graph` prints it.
+#include <algorithm>
+#include <sstream>
+
+#include "render/graph/graph_compiler.hpp"
+
+namespace eclat {
+
+namespace {
+
+std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+    return out;
+}
+
+}  // namespace
+
+std::string CompiledGraph::describe() const {
+    std::ostringstream out;
+    out << "order (" << order.size() << " pass" << (order.size() == 1 ? "" : "es") << "):\n";
+    for (std::size_t step = 0; step < order.size(); ++step) {
+        out << "  " << step << ". " << pass_names[order[step]];
+        std::vector<std::string> inputs;
+        for (const auto& edge : edges)
+            if (edge.to == order[step]) inputs.push_back(edge.resource + " from " + pass_names[edge.from]);
+        if (!inputs.empty()) out << "  <- " << join(inputs);
+        out << "\n";
+    }
+    if (!culled.empty()) out << "culled (no output uses them): " << join(culled) << "\n";
+    if (!disabled.empty()) out << "disabled: " << join(disabled) << "\n";
+    if (!lifetimes.empty()) {
+        std::size_t width = 0;
+        for (const auto& span : lifetimes) width = std::max(width, span.name.size());
+        out << "transient lifetimes (steps):\n";
+        for (const auto& span : lifetimes)
+            out << "  " << span.name << std::string(width - span.name.size(), ' ') << "  " << span.first << ".."
+                << span.last << "\n";
+    }
+    return out.str();
+}
+
+}  // namespace eclat

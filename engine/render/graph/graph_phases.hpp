@@ -1,0 +1,45 @@
+#pragma once
+// The compiler's phases, in the order compile() runs them. Internal to engine/render/graph.
+// Each phase may assume the earlier ones passed, so an error is reported once, by the phase
+// that owns it (an unknown resource is never also a format mismatch or a read-before-write).
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "render/graph/pipeline_desc.hpp"
+
+namespace eclat::graph_detail {
+
+// Resources are numbered as in PipelineDesc::resources, with $output last.
+int output_index(const PipelineDesc& desc);
+int resource_index(const PipelineDesc& desc, std::string_view name);  // -1 if unknown
+const std::string& resource_name(const PipelineDesc& desc, int resource);
+bool is_imported(const PipelineDesc& desc, int resource);
+
+// Phase 1: pass names unique, pass types and programs known, every slot names a resource.
+void check_names(const PipelineDesc& desc);
+// Phase 2: slots the pass type has, formats each slot accepts, one size per pass, clears.
+void check_bindings(const PipelineDesc& desc);
+
+// Phase 3: versions. Every write makes a version; a pass consumes the versions it reads and,
+// when it draws on top without clearing, the version it overwrites.
+struct ResourceVersion {
+    int resource = -1;
+    int writer = -1;             // pass index
+    std::vector<int> consumers;  // passes that use these contents
+    bool is_root = false;        // the final version of an output: never culled
+};
+
+struct VersionedGraph {
+    std::vector<ResourceVersion> versions;
+    std::vector<std::vector<int>> produces;      // per pass: versions it writes
+    std::vector<std::vector<int>> consumes;      // per pass: versions it uses
+    std::vector<std::pair<int, int>> hazards;    // (before, after) passes: read/write ordering
+};
+
+VersionedGraph build_versions(const PipelineDesc& desc);
+
+// Phase 4: which enabled passes contribute to an output.
+std::vector<bool> live_passes(const PipelineDesc& desc, const VersionedGraph& graph);
+
+}  // namespace eclat::graph_detail

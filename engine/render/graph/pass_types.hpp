@@ -1,0 +1,36 @@
+#pragma once
+// The kinds of pass a pipeline may declare, as one table: each entry says which slots the type
+// has and which formats each slot accepts, so the compiler checks bindings without knowing the
+// types, and adding a type (blit, debug, ...) is one row in pass_types.cpp plus its executor.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/graph/formats.hpp"
+#include "render/graph/pipeline_desc.hpp"
+
+namespace eclat {
+
+enum class FormatClass { color, depth, any };
+
+bool accepts(FormatClass accepted, Format format);
+// "color formats", "depth formats", "any format" — for messages.
+std::string_view format_class_name(FormatClass accepted);
+
+struct PassType {
+    std::string_view name;
+    bool needs_program = false;  // draws with a program from "programs"
+    bool uses_view = false;      // renders the scene from a camera or a light ("view")
+    int max_color = 0;           // colour attachments allowed
+    bool has_depth_slot = false;
+    bool takes_reads = false;
+    FormatClass color_formats = FormatClass::color;
+    FormatClass depth_formats = FormatClass::depth;
+    FormatClass read_formats = FormatClass::any;
+    RasterState default_state;   // what "state" starts from for this type
+};
+
+const PassType* find_pass_type(std::string_view name);
+std::vector<std::string> pass_type_names();
+
+}  // namespace eclat

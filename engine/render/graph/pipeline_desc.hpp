@@ -1,0 +1,101 @@
+#pragma once
+// A render pipeline as declared in scenes/pipelines/*.json: resources, programs and passes in
+// declaration order. Plain data that the JSON parser fills (or code builds directly); the graph
+// compiler derives the execution order from it. Every value keeps where it came from so that
+// errors found later, in compile(), still name file:line:col and the JSON pointer.
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/error.hpp"
+#include "render/graph/formats.hpp"
+
+namespace eclat {
+
+// The final image (window back buffer or headless target). Passes may write it, never read it.
+inline constexpr std::string_view kOutputResource = "$output";
+// $output counts as this format when checking slots.
+inline constexpr Format kOutputFormat = Format::rgba8;
+inline constexpr int kMaxColorAttachments = 8;
+
+struct ResourceDesc {
+    std::string name;
+    Format format = Format::rgba8;
+    float scale = 1.0f;      // multiple of the output size; used when `size` is {0, 0}
+    glm::ivec2 size{0, 0};   // absolute size in pixels, or {0, 0} for output-relative
+    int mips = 1;
+    int layers = 1;
+    bool imported = false;   // contents come from outside the graph (read before any write is fine)
+    SourceLocation where;
+
+    bool is_absolute() const { return size.x > 0; }
+};
+
+struct ProgramDesc {
+    std::string name;
+    std::string vertex;
+    std::string fragment;
+    std::string tess_control;  // empty = stage absent (tessControl and tessEval come together)
+    std::string tess_eval;
+    std::string geometry;
+    // Values as GLSL text: numbers as written, booleans as 1/0 so `#if NAME` works.
+    std::map<std::string, std::string> defines;
+    SourceLocation where;
+};
+
+enum class Cull { back, front, none };
+enum class Blend { none, alpha, additive };
+
+struct RasterState {
+    bool depth_test = true;
+    bool depth_write = true;
+    Cull cull = Cull::back;
+    Blend blend = Blend::none;
+};
+
+// "camera" or "light:N".
+struct ViewRef {
+    enum class Kind { camera, light };
+    Kind kind = Kind::camera;
+    int light = 0;  // index into the scene's lights when kind == light
+};
+
+struct PassLocations {
+    SourceLocation pass, name, type, program, depth, clear_color, clear_depth;
+    std::vector<SourceLocation> read, color;  // one per entry of PassDesc::read / color
+};
+
+struct PassDesc {
+    std::string name;
+    std::string type;                // a pass type name (see pass_types.hpp)
+    std::string program;             // empty = none
+    std::vector<std::string> read;   // sampled resources
+    std::vector<std::string> color;  // colour attachments, in attachment order
+    std::string depth;               // depth attachment; empty = none
+    std::optional<glm::vec4> clear_color;  // clears every colour attachment
+    std::optional<float> clear_depth;
+    RasterState state;
+    bool enabled = true;
+    ViewRef view;
+    PassLocations where;
+};
+
+struct PipelineDesc {
+    std::string file;                     // the file that was loaded (includes are merged in)
+    std::vector<ResourceDesc> resources;  // included files first; within a file sorted by name
+    std::vector<ProgramDesc> programs;    // likewise
+    std::vector<PassDesc> passes;         // declaration order, included files first
+    std::string linear_output;            // resource holding the linear HDR image; empty = none
+    SourceLocation linear_output_where;
+    SourceLocation passes_where;          // the loaded file's "passes", for whole-graph errors
+
+    const ResourceDesc* find_resource(std::string_view name) const;
+    const ProgramDesc* find_program(std::string_view name) const;
+};
+
+}  // namespace eclat

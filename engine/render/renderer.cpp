@@ -1,0 +1,315 @@
+#include "render/renderer.hpp"
+
+#include <cstring>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.hpp"
+#include "core/transform.hpp"
+#include "render/gpu_texture.hpp"
+#include "render/program.hpp"
+#include "render/shader_interface.hpp"
+
+namespace eclat {
+
+struct Renderer::Target {
+    const ResourceDesc* desc = nullptr;
+    GlTexture texture;
+    glm::ivec2 size{0};
+};
+
+struct Renderer::PassRuntime {
+    const PassDesc* desc = nullptr;
+    GLuint program = 0;
+    GlFramebuffer framebuffer;  // empty when the pass draws to $output
+    bool to_output = false;
+    glm::ivec2 size{0};
+};
+
+namespace {
+
+struct GlFormat {
+    GLenum internal;
+    bool depth;
+};
+
+GlFormat gl_format(Format f) {
+    switch (f) {
+        case Format::rgba8: return {GL_RGBA8, false};
+        case Format::srgba8: return {GL_SRGB8_ALPHA8, false};
+        case Format::rgba16f: return {GL_RGBA16F, false};
+        case Format::rgba32f: return {GL_RGBA32F, false};
+        case Format::r8: return {GL_R8, false};
+        case Format::r16f: return {GL_R16F, false};
+        case Format::rg16f: return {GL_RG16F, false};
+        case Format::depth24: return {GL_DEPTH_COMPONENT24, true};
+        case Format::depth32f: return {GL_DEPTH_COMPONENT32F, true};
+        case Format::depth24_stencil8: return {GL_DEPTH24_STENCIL8, true};
+    }
+    return {GL_RGBA8, false};
+}
+
+GlBuffer make_uniform_buffer(std::size_t bytes) {
+    GLuint name = 0;
+    glCreateBuffers(1, &name);
+    glNamedBufferStorage(name, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    return GlBuffer(name);
+}
+
+GLenum gl_wrap(TextureWrap w) {
+    return w == TextureWrap::clamp ? GL_CLAMP_TO_EDGE : w == TextureWrap::mirror ? GL_MIRRORED_REPEAT : GL_REPEAT;
+}
+
+SamplerSettings sampler_for(const TextureSlot& slot) {
+    SamplerSettings s;
+    s.wrap_s = s.wrap_t = gl_wrap(slot.wrap);
+    s.mipmaps = slot.mipmaps;
+    bool nearest = slot.filter == TextureFilter::nearest;
+    s.mag_filter = nearest ? GL_NEAREST : GL_LINEAR;
+    s.min_filter = slot.mipmaps ? (nearest ? GL_NEAREST_MIPMAP_NEAREST : GL_LINEAR_MIPMAP_LINEAR)
+                                : (nearest ? GL_NEAREST : GL_LINEAR);
+    return s;
+}
+
+std::vector<std::uint8_t> flip_rows(std::vector<std::uint8_t> pixels, std::size_t row_bytes) {
+    std::size_t rows = pixels.size() / row_bytes;
+    for (std::size_t y = 0; y < rows / 2; ++y)
+        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row_bytes),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row_bytes),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((rows - 1 - y) * row_bytes));
+    return pixels;
+}
+
+}  // namespace
+
+Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
+    : context_(context), pipeline_(std::move(pipeline)), graph_(compile(pipeline_)) {
+    for (int index : graph_.order) {
+        const PassDesc& pass = pipeline_.passes[static_cast<std::size_t>(index)];
+        if (pass.program.empty() || programs_.count(pass.program)) continue;
+        const ProgramDesc* p = pipeline_.find_program(pass.program);
+        ProgramFiles files{p->name, p->vertex, p->tess_control, p->tess_eval, p->geometry, p->fragment, p->defines};
+        try {
+            programs_.emplace(pass.program, build_program(files));
+        } catch (const Error& e) {
+            throw Error(p->where, e.what());
+        }
+    }
+    for (int index : graph_.order) {
+        const PassDesc& pass = pipeline_.passes[static_cast<std::size_t>(index)];
+        for (const auto& c : pass.color) {
+            if (c == kOutputResource && !pass.depth.empty())
+                throw Error(pass.where.depth, "pass '" + pass.name +
+                                                  "' writes $output, which has no depth buffer; draw into a resource "
+                                                  "and copy it to $output in a fullscreen pass");
+        }
+        auto runtime = std::make_unique<PassRuntime>();
+        runtime->desc = &pass;
+        runtime->program = pass.program.empty() ? 0 : programs_.at(pass.program).get();
+        passes_.push_back(std::move(runtime));
+    }
+    frame_ubo_ = make_uniform_buffer(sizeof(FrameBlock));
+    object_ubo_ = make_uniform_buffer(sizeof(ObjectBlock));
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    empty_vao_ = GlVertexArray(vao);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::allocate_targets(glm::ivec2 output_size) {
+    if (output_size == allocated_size_) return;
+    check_output_size(output_size);
+    targets_.clear();
+    for (const auto& r : pipeline_.resources) {
+        auto target = std::make_unique<Target>();
+        target->desc = &r;
+        target->size = r.is_absolute() ? r.size
+                                       : glm::max(glm::ivec2(1), glm::ivec2(glm::vec2(output_size) * r.scale + 0.5f));
+        check_output_size(target->size);
+        GLuint name = 0;
+        glCreateTextures(GL_TEXTURE_2D, 1, &name);
+        target->texture = GlTexture(name);
+        glTextureStorage2D(name, std::max(1, r.mips), gl_format(r.format).internal, target->size.x, target->size.y);
+        // Pass inputs are read texel for texel; filtering would blur the analytic results.
+        glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTextureParameteri(name, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(name, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        targets_.emplace(r.name, std::move(target));
+    }
+    for (auto& runtime : passes_) {
+        const PassDesc& pass = *runtime->desc;
+        runtime->framebuffer.reset();
+        runtime->to_output = false;
+        runtime->size = output_size;
+        if (pass.color.size() == 1 && pass.color[0] == kOutputResource) {
+            runtime->to_output = true;
+            continue;
+        }
+        GLuint fbo = 0;
+        glCreateFramebuffers(1, &fbo);
+        runtime->framebuffer = GlFramebuffer(fbo);
+        std::vector<GLenum> draw_buffers;
+        for (std::size_t i = 0; i < pass.color.size(); ++i) {
+            const Target& t = *targets_.at(pass.color[i]);
+            glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), t.texture.get(), 0);
+            draw_buffers.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
+            runtime->size = t.size;
+        }
+        if (!pass.depth.empty()) {
+            const Target& t = *targets_.at(pass.depth);
+            GLenum attachment = t.desc->format == Format::depth24_stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+            glNamedFramebufferTexture(fbo, attachment, t.texture.get(), 0);
+            if (pass.color.empty()) runtime->size = t.size;
+        }
+        if (draw_buffers.empty()) glNamedFramebufferDrawBuffer(fbo, GL_NONE);
+        else glNamedFramebufferDrawBuffers(fbo, static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
+        if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw Error(pass.where.pass, "pass '" + pass.name + "': its attachments do not form a complete framebuffer "
+                                         "(sizes or formats disagree, or out of memory)");
+    }
+    allocated_size_ = output_size;
+}
+
+void Renderer::upload(const Scene& scene) {
+    meshes_.clear();
+    for (const auto& mesh : scene.meshes) meshes_.push_back(upload_mesh(mesh));
+    textures_.clear();
+    textures_.resize(scene.images.size());
+    for (const auto& material : scene.materials) {
+        const TextureSlot& slot = material.base_color_texture;
+        if (slot.image < 0 || textures_[static_cast<std::size_t>(slot.image)]) continue;
+        textures_[static_cast<std::size_t>(slot.image)] =
+            upload_texture(scene.images[static_cast<std::size_t>(slot.image)], ColorSpace::srgb, sampler_for(slot));
+    }
+}
+
+void Renderer::render(const Scene& scene, const FrameSettings& settings) {
+    OutputTarget output = context_.output();
+    allocate_targets(output.size);
+
+    const CameraSettings& cam = scene.camera;
+    FrameBlock frame{};
+    frame.view = glm::lookAt(cam.position, cam.target, cam.up);
+    float aspect = static_cast<float>(output.size.x) / static_cast<float>(output.size.y);
+    frame.projection = glm::perspective(glm::radians(cam.fov_y_degrees), aspect, cam.near_plane, cam.far_plane);
+    frame.ambient = glm::vec4(scene.ambient.color * scene.ambient.intensity, 1.0f);
+    int light_count = 0;
+    scene.world.view<Light, WorldTransform>().each([&](Entity, const Light& light, const WorldTransform& world) {
+        if (light_count >= kMaxLights) return;
+        LightBlock& block = frame.lights[light_count++];
+        block.color = glm::vec4(light.color * light.intensity, 1.0f);
+        if (light.type == LightType::directional) {
+            glm::vec3 dir = glm::mat3(world.matrix) * light.direction;
+            block.position = glm::vec4(-glm::normalize(glm::mat3(frame.view) * dir), 0.0f);
+        } else {
+            block.position = glm::vec4(glm::vec3(frame.view * world.matrix[3]), 1.0f);
+        }
+    });
+    frame.params = glm::ivec4(static_cast<int>(settings.view), light_count, 0, 0);
+    glNamedBufferSubData(frame_ubo_.get(), 0, sizeof(FrameBlock), &frame);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo_.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, object_ubo_.get());
+    last_view_ = frame.view;
+
+    for (auto& runtime : passes_) {
+        const PassDesc& pass = *runtime->desc;
+        glBindFramebuffer(GL_FRAMEBUFFER, runtime->to_output ? output.framebuffer : runtime->framebuffer.get());
+        glm::ivec2 size = runtime->to_output ? output.size : runtime->size;
+        glViewport(0, 0, size.x, size.y);
+
+        const RasterState& st = pass.state;
+        if (st.depth_test) glEnable(GL_DEPTH_TEST);
+        else glDisable(GL_DEPTH_TEST);
+        glDepthMask(st.depth_write ? GL_TRUE : GL_FALSE);
+        if (st.cull == Cull::none) {
+            glDisable(GL_CULL_FACE);
+        } else {
+            glEnable(GL_CULL_FACE);
+            glCullFace(st.cull == Cull::back ? GL_BACK : GL_FRONT);
+        }
+        if (st.blend == Blend::none) {
+            glDisable(GL_BLEND);
+        } else {
+            glEnable(GL_BLEND);
+            if (st.blend == Blend::alpha) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            else glBlendFunc(GL_ONE, GL_ONE);
+        }
+        if (pass.clear_color) {
+            glm::vec4 c = *pass.clear_color;
+            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+            glClearColor(c.r, c.g, c.b, c.a);
+            glClear(GL_COLOR_BUFFER_BIT);
+        }
+        if (pass.clear_depth) {
+            glDepthMask(GL_TRUE);
+            glClearDepth(*pass.clear_depth);
+            glClear(GL_DEPTH_BUFFER_BIT);
+            glDepthMask(st.depth_write ? GL_TRUE : GL_FALSE);
+        }
+        for (std::size_t i = 0; i < pass.read.size(); ++i)
+            glBindTextureUnit(kUnitPassInput0 + static_cast<GLuint>(i), targets_.at(pass.read[i])->texture.get());
+
+        glUseProgram(runtime->program);
+        if (pass.type == "scene") {
+            draw_scene(scene, pass);
+        } else if (pass.type == "fullscreen") {
+            glBindVertexArray(empty_vao_.get());
+            glDisable(GL_CULL_FACE);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::draw_scene(const Scene& scene, const PassDesc&) {
+    scene.world.view<MeshRenderer, WorldTransform>().each(
+        [&](Entity, const MeshRenderer& renderer, const WorldTransform& world) {
+            if (renderer.mesh >= meshes_.size() || renderer.material >= scene.materials.size()) return;
+            const Material& material = scene.materials[renderer.material];
+            ObjectBlock object{};
+            object.model_view = last_view_ * world.matrix;
+            object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
+            object.base_color_factor = material.base_color;
+            object.phong = {material.phong.ka, material.phong.kd, material.phong.ks, material.phong.shininess};
+            int base_image = material.base_color_texture.image;
+            object.maps = glm::ivec4(base_image >= 0 ? 1 : 0, 0, 0, 0);
+            if (base_image >= 0) glBindTextureUnit(kUnitBaseColor, textures_[static_cast<std::size_t>(base_image)].get());
+            glNamedBufferSubData(object_ubo_.get(), 0, sizeof(ObjectBlock), &object);
+            const GpuMesh& mesh = meshes_[renderer.mesh];
+            glBindVertexArray(mesh.vao.get());
+            glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+        });
+}
+
+std::vector<std::uint8_t> Renderer::read_output() const {
+    OutputTarget output = context_.output();
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(output.size.x) * output.size.y * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, output.framebuffer);
+    if (output.framebuffer == 0) glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, output.size.x, output.size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    return flip_rows(std::move(pixels), static_cast<std::size_t>(output.size.x) * 4);
+}
+
+std::vector<float> Renderer::read_linear_output() const {
+    if (pipeline_.linear_output.empty())
+        throw Error(SourceLocation(pipeline_.file), "this pipeline declares no \"linearOutput\" resource, so there is "
+                                                    "no linear HDR image to save");
+    const Target& t = *targets_.at(pipeline_.linear_output);
+    std::vector<float> pixels(static_cast<std::size_t>(t.size.x) * t.size.y * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(t.texture.get(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)),
+                      pixels.data());
+    std::vector<std::uint8_t> bytes(pixels.size() * sizeof(float));
+    std::memcpy(bytes.data(), pixels.data(), bytes.size());
+    bytes = flip_rows(std::move(bytes), static_cast<std::size_t>(t.size.x) * 4 * sizeof(float));
+    std::memcpy(pixels.data(), bytes.data(), bytes.size());
+    return pixels;
+}
+
+}  // namespace eclat

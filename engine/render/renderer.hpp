@@ -1,0 +1,70 @@
+#pragma once
+// Executes a compiled pass graph against a scene: allocates the graph's textures for the
+// output size, builds its programs, uploads the scene's meshes and textures once, and draws.
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "platform/graphics_context.hpp"
+#include "render/gl_object.hpp"
+#include "render/gpu_mesh.hpp"
+#include "render/graph/graph_compiler.hpp"
+#include "render/graph/pipeline_desc.hpp"
+#include "scene/scene.hpp"
+
+namespace eclat {
+
+struct FrameSettings {
+    ViewMode view = ViewMode::lit;
+};
+
+class Renderer {
+public:
+    // Builds every program of the live passes; a shader error throws with file:line.
+    Renderer(GraphicsContext& context, PipelineDesc pipeline);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Uploads meshes and textures (call again after the scene's assets change).
+    void upload(const Scene& scene);
+    // Draws one frame into the context's output.
+    void render(const Scene& scene, const FrameSettings& settings);
+
+    // The output image as RGBA8, top row first. Waits for the GPU.
+    std::vector<std::uint8_t> read_output() const;
+    // The pipeline's linearOutput resource as RGBA float, top row first.
+    std::vector<float> read_linear_output() const;
+    glm::ivec2 output_size() const { return context_.output().size; }
+
+    const PipelineDesc& pipeline() const { return pipeline_; }
+    const CompiledGraph& graph() const { return graph_; }
+
+private:
+    struct Target;
+    struct PassRuntime;
+    void allocate_targets(glm::ivec2 output_size);
+    void draw_scene(const Scene& scene, const PassDesc& pass);
+
+    GraphicsContext& context_;
+    PipelineDesc pipeline_;
+    CompiledGraph graph_;
+    std::map<std::string, GlProgram> programs_;
+    std::map<std::string, std::unique_ptr<Target>> targets_;
+    std::vector<std::unique_ptr<PassRuntime>> passes_;  // same order as graph_.order
+    glm::ivec2 allocated_size_{0};
+    glm::mat4 last_view_{1.0f};
+
+    std::vector<GpuMesh> meshes_;
+    std::vector<GlTexture> textures_;  // per Scene::images index, colour space per first use
+    GlBuffer frame_ubo_;
+    GlBuffer object_ubo_;
+    GlVertexArray empty_vao_;
+};
+
+}  // namespace eclat

@@ -1,0 +1,39 @@
+#pragma once
+// C++ mirror of the std140 uniform blocks in shaders/include/interface.glsl.
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+namespace eclat {
+
+inline constexpr int kMaxLights = 8;
+inline constexpr unsigned kFrameBlockBinding = 0;
+inline constexpr unsigned kObjectBlockBinding = 1;
+inline constexpr unsigned kUnitBaseColor = 0;
+inline constexpr unsigned kUnitPassInput0 = 4;
+inline constexpr unsigned kMaxTextureUnits = 16;
+
+struct LightBlock {
+    glm::vec4 position;  // view space; w = 0: directional (xyz towards the light)
+    glm::vec4 color;     // rgb = colour × intensity
+};
+
+struct FrameBlock {
+    glm::mat4 view;
+    glm::mat4 projection;
+    glm::vec4 ambient;
+    glm::ivec4 params;  // x = view mode, y = light count
+    LightBlock lights[kMaxLights];
+};
+
+struct ObjectBlock {
+    glm::mat4 model_view;
+    glm::mat4 normal_matrix;
+    glm::vec4 base_color_factor;
+    glm::vec4 phong;  // k_a, k_d, k_s, shininess
+    glm::ivec4 maps;  // x = base colour texture bound
+};
+
+static_assert(sizeof(FrameBlock) == 2 * 64 + 16 + 16 + kMaxLights * 32, "std140 layout of Frame");
+static_assert(sizeof(ObjectBlock) == 2 * 64 + 16 + 16 + 16, "std140 layout of Object");
+
+}  // namespace eclat

@@ -1,0 +1,70 @@
+#pragma once
+// A loaded scene: the ECS world plus the assets its components refer to by index.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "assets/image.hpp"
+#include "assets/mesh.hpp"
+#include "core/ecs.hpp"
+#include "scene/components.hpp"
+#include "scene/view_mode.hpp"
+
+namespace eclat {
+
+struct CameraSettings {
+    glm::vec3 position{0.0f, 0.0f, 3.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_y_degrees = 45.0f;
+    float near_plane = 0.05f;
+    float far_plane = 100.0f;
+};
+
+struct AmbientLight {
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+};
+
+enum class TextureWrap { repeat, clamp, mirror };
+enum class TextureFilter { nearest, linear };
+
+struct TextureSlot {
+    int image = -1;  // index into Scene::images; -1 = none
+    TextureWrap wrap = TextureWrap::repeat;
+    TextureFilter filter = TextureFilter::linear;
+    bool mipmaps = true;
+};
+
+struct PhongParameters {
+    float ka = 0.1f;
+    float kd = 0.9f;
+    float ks = 0.5f;
+    float shininess = 32.0f;
+};
+
+struct Material {
+    std::string name;
+    glm::vec4 base_color{1.0f};  // linear RGBA factor
+    TextureSlot base_color_texture;  // sRGB
+    PhongParameters phong;
+};
+
+struct Scene {
+    std::filesystem::path file;
+    std::filesystem::path pipeline;  // resolved path of the pass graph
+    World world;
+    std::vector<MeshData> meshes;
+    std::vector<Material> materials;
+    std::vector<ImageData> images;
+    std::vector<std::string> image_files;  // same index as images
+    CameraSettings camera;
+    AmbientLight ambient;
+    ViewMode view = ViewMode::lit;
+};
+
+}  // namespace eclat

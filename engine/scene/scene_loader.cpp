@@ -1,0 +1,275 @@
+#include "scene/scene_loader.hpp"
+
+#include <future>
+#include <map>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "assets/shapes.hpp"
+#include "core/json.hpp"
+#include "core/paths.hpp"
+#include "core/suggest.hpp"
+#include "core/transform.hpp"
+
+namespace eclat {
+
+std::filesystem::path default_pipeline_path() { return data_directory() / "scenes" / "pipelines" / "forward.json"; }
+
+namespace {
+
+struct PendingImage {
+    std::filesystem::path path;
+    std::string pointer;  // where the scene first named it, for errors
+};
+
+class SceneReader {
+public:
+    SceneReader(const JsonDocument& doc, Scene& scene)
+        : doc_(doc), scene_(scene), base_(std::filesystem::path(doc.file()).parent_path()) {}
+
+    void read() {
+        JsonObject root(doc_, doc_.root(), "");
+        root.allow("$schema");
+        root.string("description", "");
+        scene_.pipeline = root.has("pipeline") ? resolve(root.string("pipeline")) : default_pipeline_path();
+        if (root.has("camera")) read_camera(root.object("camera"));
+        if (root.has("ambient")) read_ambient(root.object("ambient"));
+        if (root.has("view")) {
+            std::string name = root.choice("view", "lit", view_mode_names());
+            scene_.view = *parse_view_mode(name);
+        }
+        if (root.has("materials")) read_materials(root.object("materials"));
+        if (root.has("entities")) {
+            const Json& list = root.at("entities");
+            if (!list.is_array()) root.fail("entities", "expected an array of entities, found " + json_type_name(list));
+            for (std::size_t i = 0; i < list.size(); ++i)
+                read_entity(list[i], "/entities/" + std::to_string(i), Entity::null());
+        }
+        root.finish();
+        decode_images();
+        update_world_transforms(scene_.world);
+    }
+
+private:
+    std::filesystem::path resolve(const std::string& relative) const {
+        std::filesystem::path p(relative);
+        return (p.is_absolute() ? p : base_ / p).lexically_normal();
+    }
+
+    void read_camera(JsonObject camera) {
+        CameraSettings& c = scene_.camera;
+        c.position = camera.vec3("position", c.position);
+        c.target = camera.vec3("target", c.target);
+        c.up = camera.vec3("up", c.up);
+        c.fov_y_degrees = static_cast<float>(camera.number("fovY", c.fov_y_degrees, 1.0, 179.0));
+        c.near_plane = static_cast<float>(camera.number("near", c.near_plane, 1e-6, 1e6));
+        c.far_plane = static_cast<float>(camera.number("far", c.far_plane, 1e-6, 1e9));
+        if (c.far_plane <= c.near_plane) camera.fail("far", "far plane must be beyond the near plane");
+        if (glm::length(c.position - c.target) < 1e-6f) camera.fail("target", "camera target equals its position");
+        camera.finish();
+    }
+
+    void read_ambient(JsonObject ambient) {
+        scene_.ambient.color = ambient.vec3("color", scene_.ambient.color);
+        scene_.ambient.intensity = static_cast<float>(ambient.number("intensity", scene_.ambient.intensity, 0.0, 1e6));
+        ambient.finish();
+    }
+
+    void read_materials(JsonObject materials) {
+        for (const auto& [name, value] : materials.json().items()) {
+            JsonObject m(doc_, value, materials.pointer_of(name));
+            materials.allow(name);
+            Material mat;
+            mat.name = name;
+            mat.base_color = m.vec4("baseColor", mat.base_color);
+            if (m.has("baseColorTexture")) mat.base_color_texture = read_texture(m, "baseColorTexture");
+            if (m.has("phong")) {
+                JsonObject p = m.object("phong");
+                mat.phong.ka = static_cast<float>(p.number("ka", mat.phong.ka, 0.0, 1e3));
+                mat.phong.kd = static_cast<float>(p.number("kd", mat.phong.kd, 0.0, 1e3));
+                mat.phong.ks = static_cast<float>(p.number("ks", mat.phong.ks, 0.0, 1e3));
+                mat.phong.shininess = static_cast<float>(p.number("shininess", mat.phong.shininess, 0.0, 1e4));
+                p.finish();
+            }
+            m.finish();
+            material_index_[name] = static_cast<std::uint32_t>(scene_.materials.size());
+            scene_.materials.push_back(std::move(mat));
+        }
+        materials.finish();
+    }
+
+    // A texture is a path string or {"file": path, "wrap": ..., "filter": ..., "mipmaps": ...}.
+    TextureSlot read_texture(JsonObject& owner, const std::string& key) {
+        TextureSlot slot;
+        const Json& v = owner.at(key);
+        std::string file;
+        std::string pointer = owner.pointer_of(key);
+        if (v.is_string()) {
+            file = v.get<std::string>();
+        } else if (v.is_object()) {
+            JsonObject t(doc_, v, pointer);
+            file = t.string("file");
+            pointer = t.pointer_of("file");
+            std::string wrap = t.choice("wrap", "repeat", {"repeat", "clamp", "mirror"});
+            slot.wrap = wrap == "clamp" ? TextureWrap::clamp : wrap == "mirror" ? TextureWrap::mirror : TextureWrap::repeat;
+            slot.filter = t.choice("filter", "linear", {"linear", "nearest"}) == "nearest" ? TextureFilter::nearest
+                                                                                           : TextureFilter::linear;
+            slot.mipmaps = t.boolean("mipmaps", true);
+            t.finish();
+        } else {
+            owner.fail(key, "expected a texture path or object, found " + json_type_name(v));
+        }
+        std::filesystem::path path = resolve(file);
+        auto found = image_index_.find(path.string());
+        if (found != image_index_.end()) {
+            slot.image = found->second;
+        } else {
+            slot.image = static_cast<int>(pending_.size());
+            image_index_[path.string()] = slot.image;
+            pending_.push_back({path, pointer});
+        }
+        return slot;
+    }
+
+    // Decodes every referenced image in parallel; the first failure is reported with the JSON
+    // pointer of the key that named the file.
+    void decode_images() {
+        std::vector<std::future<ImageData>> jobs;
+        for (const auto& p : pending_) jobs.push_back(std::async(std::launch::async, [path = p.path] { return load_image(path); }));
+        for (std::size_t i = 0; i < jobs.size(); ++i) {
+            try {
+                scene_.images.push_back(jobs[i].get());
+                scene_.image_files.push_back(pending_[i].path.string());
+            } catch (const Error& e) {
+                for (std::size_t k = i + 1; k < jobs.size(); ++k) jobs[k].wait();
+                doc_.fail(pending_[i].pointer, e.what());
+            }
+        }
+    }
+
+    void read_entity(const Json& value, const std::string& pointer, Entity parent) {
+        JsonObject o(doc_, value, pointer);
+        World& world = scene_.world;
+        Entity e = world.create();
+        world.emplace<SourceRef>(e, SourceRef{doc_.file(), pointer});
+        if (o.has("name")) world.emplace<Name>(e, Name{o.string("name")});
+        Transform& t = world.emplace<Transform>(e);
+        if (o.has("transform")) read_transform(o.object("transform"), t);
+        world.emplace<WorldTransform>(e);
+        if (parent) set_parent(world, e, parent);
+
+        if (o.has("mesh")) {
+            MeshRenderer r;
+            r.mesh = read_mesh(o.object("mesh"));
+            if (o.has("material")) {
+                std::string name = o.string("material");
+                auto it = material_index_.find(name);
+                if (it == material_index_.end()) {
+                    std::vector<std::string> names;
+                    for (const auto& [n, _] : material_index_) names.push_back(n);
+                    o.fail("material", "unknown material '" + name + "'" + did_you_mean(name, names));
+                }
+                r.material = it->second;
+            } else {
+                r.material = default_material();
+            }
+            world.emplace<MeshRenderer>(e, r);
+        } else if (o.has("material")) {
+            o.fail("material", "a material needs a mesh on the same entity");
+        }
+        if (o.has("light")) world.emplace<Light>(e, read_light(o.object("light")));
+        if (o.has("children")) {
+            const Json& children = o.at("children");
+            if (!children.is_array()) o.fail("children", "expected an array of entities, found " + json_type_name(children));
+            for (std::size_t i = 0; i < children.size(); ++i)
+                read_entity(children[i], o.pointer_of("children") + "/" + std::to_string(i), e);
+        }
+        o.finish();
+    }
+
+    void read_transform(JsonObject t, Transform& out) {
+        out.translation = t.vec3("translation", out.translation);
+        if (t.has("rotation") && t.has("rotationEuler"))
+            t.fail("rotationEuler", "give either 'rotation' (quaternion) or 'rotationEuler' (degrees), not both");
+        if (t.has("rotation")) {
+            glm::vec4 q = t.vec4("rotation", {0, 0, 0, 1});
+            if (glm::length(q) < 1e-6f) t.fail("rotation", "quaternion [x, y, z, w] has zero length");
+            out.rotation = glm::normalize(glm::quat(q.w, q.x, q.y, q.z));
+        }
+        if (t.has("rotationEuler")) {
+            glm::vec3 deg = t.vec3("rotationEuler", glm::vec3(0));
+            out.rotation = glm::quat(glm::radians(deg));
+        }
+        if (t.has("scale") && t.at("scale").is_number()) {
+            float s = static_cast<float>(t.number("scale", 1.0, -1e6, 1e6));
+            out.scale = glm::vec3(s);
+        } else {
+            out.scale = t.vec3("scale", out.scale);
+        }
+        t.finish();
+    }
+
+    std::uint32_t read_mesh(JsonObject m) {
+        std::string shape = m.choice("shape", "", {"uvsphere", "plane", "cube", "mirrored-plane"});
+        MeshData mesh;
+        if (shape == "uvsphere") {
+            int segments = m.integer("segments", 64, 3, 4096);
+            int rings = m.integer("rings", 32, 2, 4096);
+            mesh = make_uv_sphere(segments, rings, static_cast<float>(m.number("radius", 1.0, 1e-6, 1e6)));
+        } else if (shape == "plane" || shape == "mirrored-plane") {
+            glm::vec2 size = m.vec2("size", {2.0f, 2.0f});
+            if (size.x <= 0 || size.y <= 0) m.fail("size", "plane size must be positive");
+            int sub = m.integer("subdivisions", shape == "plane" ? 1 : 2, 1, 4096);
+            mesh = shape == "plane" ? make_plane(size.x, size.y, sub) : make_mirrored_uv_plane(size.x, size.y, sub);
+        } else {
+            mesh = make_cube(static_cast<float>(m.number("size", 1.0, 1e-6, 1e6)));
+        }
+        m.finish();
+        scene_.meshes.push_back(std::move(mesh));
+        return static_cast<std::uint32_t>(scene_.meshes.size() - 1);
+    }
+
+    Light read_light(JsonObject l) {
+        Light light;
+        light.type = l.choice("type", "", {"directional", "point"}) == "point" ? LightType::point : LightType::directional;
+        light.color = l.vec3("color", light.color);
+        light.intensity = static_cast<float>(l.number("intensity", light.intensity, 0.0, 1e9));
+        if (light.type == LightType::directional) {
+            light.direction = l.vec3("direction", light.direction);
+            if (glm::length(light.direction) < 1e-6f) l.fail("direction", "direction has zero length");
+            light.direction = glm::normalize(light.direction);
+        }
+        l.finish();
+        return light;
+    }
+
+    std::uint32_t default_material() {
+        if (!default_material_) {
+            Material m;
+            m.name = "(default)";
+            default_material_ = static_cast<std::uint32_t>(scene_.materials.size());
+            scene_.materials.push_back(m);
+        }
+        return *default_material_;
+    }
+
+    const JsonDocument& doc_;
+    Scene& scene_;
+    std::filesystem::path base_;
+    std::map<std::string, std::uint32_t> material_index_;
+    std::map<std::string, int> image_index_;
+    std::vector<PendingImage> pending_;
+    std::optional<std::uint32_t> default_material_;
+};
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& file) {
+    JsonDocument doc = JsonDocument::load(file);
+    Scene scene;
+    scene.file = file;
+    SceneReader(doc, scene).read();
+    return scene;
+}
+
+}  // namespace eclat
