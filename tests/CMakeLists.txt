@@ -1,5 +1,8 @@
 include(GoogleTest)
 
+# Every test that renders forces llvmpipe so results never depend on the machine's GPU.
+set(ECLAT_TEST_ENV "GALLIUM_DRIVER=llvmpipe;LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache")
+
 # Unit tests: no GL context needed.
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(eclat_unit_tests ${unit_sources})
@@ -10,4 +13,22 @@ gtest_discover_tests(eclat_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt")
   add_subdirectory(render)
+endif()
+
+# Snapshot tests: every scene under scenes/ against its reviewed golden (eclat snapshot is the
+# same command users run on their own scenes).
+add_test(NAME snapshot.scenes
+         COMMAND eclat snapshot "${PROJECT_SOURCE_DIR}/scenes" --goldens "${CMAKE_CURRENT_SOURCE_DIR}/snapshots"
+                 --out "${CMAKE_BINARY_DIR}/snapshot-out")
+set_tests_properties(snapshot.scenes PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600)
+
+# Windowed mode under Xvfb: `eclat view` read back after one frame equals the headless render.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME window.view_matches_headless
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/window/view_matches_headless.sh" $<TARGET_FILE:eclat>
+                   "${PROJECT_SOURCE_DIR}/scenes/lab/phong.json" "${CMAKE_BINARY_DIR}/window-test")
+  set_tests_properties(window.view_matches_headless PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 120)
+else()
+  message(WARNING "xvfb-run not found: the windowed test is not registered (scripts/install-deps.sh installs it)")
 endif()

@@ -10,6 +10,7 @@
 #include "core/transform.hpp"
 #include "render/gpu_texture.hpp"
 #include "render/program.hpp"
+#include "render/shader_source.hpp"
 #include "render/shader_interface.hpp"
 
 namespace eclat {
@@ -84,13 +85,23 @@ std::vector<std::uint8_t> flip_rows(std::vector<std::uint8_t> pixels, std::size_
 
 }  // namespace
 
+std::string resolve_shader_path(const std::string& name, const std::filesystem::path& pipeline_file) {
+    if (name.empty()) return name;
+    std::filesystem::path p(name);
+    bool file_relative = name.rfind("./", 0) == 0 || name.rfind("../", 0) == 0;
+    if (p.is_absolute() || !file_relative) return p.is_absolute() ? name : (shader_directory() / p).string();
+    return (pipeline_file.parent_path() / p).lexically_normal().string();
+}
+
 Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
     : context_(context), pipeline_(std::move(pipeline)), graph_(compile(pipeline_)) {
     for (int index : graph_.order) {
         const PassDesc& pass = pipeline_.passes[static_cast<std::size_t>(index)];
         if (pass.program.empty() || programs_.count(pass.program)) continue;
         const ProgramDesc* p = pipeline_.find_program(pass.program);
-        ProgramFiles files{p->name, p->vertex, p->tess_control, p->tess_eval, p->geometry, p->fragment, p->defines};
+        auto locate = [&](const std::string& f) { return resolve_shader_path(f, pipeline_.file); };
+        ProgramFiles files{p->name,          locate(p->vertex),   locate(p->tess_control), locate(p->tess_eval),
+                           locate(p->geometry), locate(p->fragment), p->defines};
         try {
             programs_.emplace(pass.program, build_program(files));
         } catch (const Error& e) {

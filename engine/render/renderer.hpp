@@ -2,6 +2,7 @@
 // Executes a compiled pass graph against a scene: allocates the graph's textures for the
 // output size, builds its programs, uploads the scene's meshes and textures once, and draws.
 #include <chrono>
+#include <filesystem>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -18,6 +19,10 @@
 #include "scene/scene.hpp"
 
 namespace eclat {
+
+// Shader names in a pipeline: plain names ("phong.frag") come from the shader library
+// (shaders/); names starting with ./ or ../ (or absolute) are relative to the pipeline file.
+std::string resolve_shader_path(const std::string& name, const std::filesystem::path& pipeline_file);
 
 struct FrameSettings {
     ViewMode view = ViewMode::lit;

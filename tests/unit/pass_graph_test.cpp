@@ -199,9 +199,11 @@ TEST(PassGraphCompile, LifetimesSpanFirstToLastUse) {
         R"({"name": "light", "type": "fullscreen", "program": "p", "read": ["ao"], "color": ["lit"]})";
     std::string tonemap =
         R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr", "lit"], "color": ["$output"]})";
-    CompiledGraph graph = compile_text(pipeline(
-        {kForwardPass, ssao, light, tonemap},
-        R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"}, "ao": {"format": "r8"}, "lit": {"format": "rgba16f"})"));
+    PipelineDesc desc = parse_pipeline(
+        pipeline({kForwardPass, ssao, light, tonemap},
+                 R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"}, "ao": {"format": "r8"}, "lit": {"format": "rgba16f"})"),
+        "test.json");
+    CompiledGraph graph = compile(desc);
     ASSERT_THAT(names_in_order(graph), ElementsAre("forward", "ssao", "light", "tonemap"));
     ASSERT_EQ(graph.lifetimes.size(), 4u);
     auto span = [&](const std::string& name) {
@@ -217,8 +219,7 @@ TEST(PassGraphCompile, LifetimesSpanFirstToLastUse) {
     // Sorted by first use; the index refers back to the description.
     EXPECT_EQ(graph.lifetimes[0].first, 0);
     EXPECT_EQ(graph.lifetimes[3].name, "lit");
-    EXPECT_EQ(parse_pipeline(pipeline({kForwardPass}), "t.json").resources[graph.lifetimes[0].resource].name,
-              graph.lifetimes[0].name);
+    for (const auto& l : graph.lifetimes) EXPECT_EQ(desc.resources[l.resource].name, l.name);
 }
 
 TEST(PassGraphCompile, LinearOutputIsKeptAndLivesToTheEnd) {
@@ -306,8 +307,8 @@ TEST(PassGraphError, UnknownKeySuggestsTheNearestKey) {
 
 TEST(PassGraphError, UnknownKeyInResource) {
     EXPECT_THAT(error_of(pipeline({kForwardPass, kTonemapPass},
-                                  R"("hdr": {"format": "rgba16f", "scael": 2}, "depth": {"format": "depth24"})")),
-                HasSubstr("test.json:2:55: /resources/hdr/scael: unknown key 'scael' (did you mean 'scale'?)"));
+                                  R"("hdr": {"format": "rgba16f", "scal": 2}, "depth": {"format": "depth24"})")),
+                HasSubstr("test.json:2:54: /resources/hdr/scal: unknown key 'scal' (did you mean 'scale'?)"));
 }
 
 TEST(PassGraphError, WrongTypeNamesExpectedAndFound) {
@@ -352,7 +353,7 @@ TEST(PassGraphError, ColorFormatBoundAsDepth) {
 TEST(PassGraphError, MissingOutputWriter) {
     std::string tonemap = R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["hdr2"]})";
     EXPECT_THAT(error_of(pipeline({kForwardPass, tonemap}, R"("hdr": {"format": "rgba16f"}, "hdr2": {"format": "rgba8"}, "depth": {"format": "depth24"})")),
-                HasSubstr("test.json:5:13: /passes: no enabled pass writes '$output', the final image"));
+                HasSubstr("test.json:4:13: /passes: no enabled pass writes '$output', the final image"));
 }
 
 TEST(PassGraphError, UnknownPassType) {
@@ -385,7 +386,7 @@ TEST(PassGraphError, ScaleOutOfRange) {
 TEST(PassGraphError, UnknownFormat) {
     EXPECT_THAT(error_of(pipeline({kForwardPass, kTonemapPass},
                                   R"("hdr": {"format": "rgba16"}, "depth": {"format": "depth24"})")),
-                HasSubstr("test.json:2:35: /resources/hdr/format: unknown format 'rgba16' (did you mean 'rgba8'?)"));
+                HasSubstr("test.json:2:35: /resources/hdr/format: unknown format 'rgba16' (did you mean 'rgba16f'?); expected one of: rgba8, srgba8,"));
 }
 
 TEST(PassGraphError, OutputCannotBeDeclaredOrRead) {
@@ -416,7 +417,7 @@ TEST(PassGraphError, AttachmentsMustBeTheSameSize) {
         R"({"name": "forward", "type": "scene", "program": "p", "color": ["$output"], "depth": "shadow"})";
     EXPECT_THAT(error_of(pipeline({forward}, R"("shadow": {"format": "depth32f", "size": [2048, 2048]})")),
                 HasSubstr("test.json:5:89: /passes/0/depth: pass 'forward' attaches 'shadow' (2048x2048) with "
-                          "'$output' (scale 1); attachments of a pass must be the same size"));
+                          "'$output' (scale 1.0); attachments of a pass must be the same size"));
 }
 
 TEST(PassGraphError, ScenePassNeedsAProgram) {
@@ -475,6 +476,16 @@ TEST(PassGraphInclude, IncludeCycleIsAnError) {
     } catch (const Error& e) {
         EXPECT_THAT(e.what(), HasSubstr("cycle_b.json:2:15: /include/0: include cycle: "));
         EXPECT_THAT(e.what(), HasSubstr("cycle_a.json -> "));
+    }
+}
+
+TEST(PassGraphInclude, RedefiningAnIncludedResourceIsAnError) {
+    try {
+        load_pipeline(kDataDir / "redefines.json");
+        ADD_FAILURE() << "expected a duplicate definition error";
+    } catch (const Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("redefines.json:3:24: /resources/hdr: resource 'hdr' is already defined at "));
+        EXPECT_THAT(e.what(), HasSubstr("common.json:3:12"));
     }
 }
 

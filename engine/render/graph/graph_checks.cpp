@@ -3,6 +3,7 @@
 #include "core/json.hpp"
 #include "core/suggest.hpp"
 #include "render/graph/graph_phases.hpp"
+#include "render/graph/graph_text.hpp"
 #include "render/graph/pass_types.hpp"
 
 namespace eclat::graph_detail {
@@ -10,12 +11,6 @@ namespace eclat::graph_detail {
 namespace {
 
 [[noreturn]] void fail(const SourceLocation& where, const std::string& message) { throw Error(where, message); }
-
-std::string short_location(const SourceLocation& where) {
-    return format_location({where.file, where.line, where.column, ""});
-}
-
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
 
 std::vector<std::string> declared_names(const PipelineDesc& desc, bool with_output) {
     std::vector<std::string> names;
@@ -62,9 +57,11 @@ Format format_of(const PipelineDesc& desc, int resource) {
 }
 
 // Attachments of one framebuffer must agree on size; output-relative sizes only agree with the
-// same scale, since the output size is not known until run time.
+// same scale, since the output size is not known until run time. The text is exact (a float's
+// JSON text round-trips), so equal text means equal size.
 std::string size_of(const PipelineDesc& desc, int resource) {
-    if (resource == output_index(desc)) return "scale 1";
+    const float output_scale = 1.0f;
+    if (resource == output_index(desc)) return "scale " + Json(output_scale).dump();
     const ResourceDesc& r = desc.resources[resource];
     if (r.is_absolute()) return std::to_string(r.size.x) + "x" + std::to_string(r.size.y);
     return "scale " + Json(r.scale).dump();

@@ -3,18 +3,11 @@
 #include <sstream>
 
 #include "render/graph/graph_compiler.hpp"
+#include "render/graph/graph_text.hpp"
 
 namespace eclat {
 
-namespace {
-
-std::string join(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
-    return out;
-}
-
-}  // namespace
+using graph_detail::join;
 
 std::string CompiledGraph::describe() const {
     std::ostringstream out;

@@ -1,13 +1,12 @@
 // Phases 3 and 4: resource versions (who uses whose contents) and culling.
 #include "render/graph/graph_phases.hpp"
+#include "render/graph/graph_text.hpp"
 
 namespace eclat::graph_detail {
 
 namespace {
 
 [[noreturn]] void fail(const SourceLocation& where, const std::string& message) { throw Error(where, message); }
-
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
 
 bool writes(const PassDesc& pass, const std::string& resource) {
     if (pass.depth == resource) return true;

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# `eclat view` in a real (Xvfb) window, read back after one frame, must equal `eclat render`
+# of the same scene and size: the window path and the headless path share everything above
+# the platform layer.
+set -euo pipefail
+eclat=$1 scene=$2 out=$3
+mkdir -p "$out"
+size=320x180
+xvfb-run -a -s "-screen 0 1024x768x24" "$eclat" view "$scene" --size "$size" --frames 1 --screenshot "$out/window.png"
+"$eclat" render "$scene" --size "$size" -o "$out/headless.png" >/dev/null
+# idiff (OpenImageIO): -fail 0 means any differing channel value fails.
+idiff -fail 0 -failpercent 0 "$out/window.png" "$out/headless.png"
