@@ -32,3 +32,9 @@ if(XVFB_RUN)
 else()
   message(WARNING "xvfb-run not found: the windowed test is not registered (scripts/install-deps.sh installs it)")
 endif()
+
+# Bad input through the CLI: exit code 2, file and place in a one-line error, no output file.
+add_test(NAME cli.bad_input
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh" $<TARGET_FILE:eclat>
+                 "${CMAKE_CURRENT_SOURCE_DIR}/data/bad-scenes" "${CMAKE_BINARY_DIR}/bad-input-out")
+set_tests_properties(cli.bad_input PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)

@@ -90,7 +90,7 @@ std::string resolve_shader_path(const std::string& name, const std::filesystem::
     std::filesystem::path p(name);
     bool file_relative = name.rfind("./", 0) == 0 || name.rfind("../", 0) == 0;
     if (p.is_absolute() || !file_relative) return p.is_absolute() ? name : (shader_directory() / p).string();
-    return (pipeline_file.parent_path() / p).lexically_normal().string();
+    return std::filesystem::absolute(pipeline_file.parent_path() / p).lexically_normal().string();
 }
 
 Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)

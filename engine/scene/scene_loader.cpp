@@ -32,6 +32,9 @@ public:
         root.allow("$schema");
         root.string("description", "");
         scene_.pipeline = root.has("pipeline") ? resolve(root.string("pipeline")) : default_pipeline_path();
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(scene_.pipeline, ec))
+            root.fail("pipeline", "pipeline file not found: " + scene_.pipeline.string());
         if (root.has("camera")) read_camera(root.object("camera"));
         if (root.has("ambient")) read_ambient(root.object("ambient"));
         if (root.has("view")) {

@@ -132,9 +132,10 @@ TEST(TransformHierarchy, CycleIsRefusedAndChangesNothing) {
     const Entity a = world.create(), b = world.create(), c = world.create();
     eclat::set_parent(world, b, a);
     eclat::set_parent(world, c, b);
-    EXPECT_THROW(eclat::set_parent(world, a, a), eclat::Error);
-    EXPECT_THROW(eclat::set_parent(world, a, b), eclat::Error);
-    EXPECT_THROW(eclat::set_parent(world, a, c), eclat::Error);
+    // ASSERT: after a missed refusal the hierarchy has a loop and walking it would never end.
+    ASSERT_THROW(eclat::set_parent(world, a, a), eclat::Error);
+    ASSERT_THROW(eclat::set_parent(world, a, b), eclat::Error);
+    ASSERT_THROW(eclat::set_parent(world, a, c), eclat::Error);
     EXPECT_FALSE(eclat::parent_of(world, a));
     EXPECT_EQ(eclat::parent_of(world, b), a);
     EXPECT_EQ(eclat::parent_of(world, c), b);

@@ -1,0 +1,3 @@
+#version 450 core
+#include "no-such-include.glsl"
+void main() {}
