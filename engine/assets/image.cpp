@@ -72,6 +72,9 @@ void save_image(const std::filesystem::path& path, int width, int height, OIIO::
         auto out = OIIO::ImageOutput::create(ext.empty() ? std::string("png") : ext.substr(1));
         if (!out) throw Error({path.string()}, "cannot write images of type '" + ext + "': " + OIIO::geterror());
         OIIO::ImageSpec spec(width, height, 4, type);
+        // zlib level 6 (the default) costs ~0.25 s for a 1280x720 frame; level 1 is 5x faster
+        // and files are only ~10 % larger. Output stays deterministic either way.
+        spec.attribute("png:compressionLevel", 1);
         if (!out->open(tmp.string(), spec)) throw Error({path.string()}, "cannot open for writing: " + out->geterror());
         if (!out->write_image(type, data)) throw Error({path.string()}, "write failed: " + out->geterror());
         if (!out->close()) throw Error({path.string()}, "write failed: " + out->geterror());
