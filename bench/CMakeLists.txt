@@ -1,0 +1,18 @@
+# Benchmarks (Google Benchmark). Both executables force llvmpipe themselves (setenv with
+# overwrite = 0 in main), so a caller's explicit GALLIUM_DRIVER still wins.
+
+# Whole-process cold renders: spawns the real `eclat render`, so it must be built first.
+add_executable(eclat_bench_cold cold_render_bench.cpp)
+target_link_libraries(eclat_bench_cold PRIVATE eclat_render benchmark::benchmark)
+target_compile_definitions(eclat_bench_cold PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    ECLAT_BINARY="$<TARGET_FILE:eclat>")
+add_dependencies(eclat_bench_cold eclat)
+eclat_warnings(eclat_bench_cold)
+
+# Steady-state frames in one process: the engine's Renderer and a plain-GL baseline drawing
+# the same image with the same shaders, so their ratio is the engine's per-frame overhead.
+add_executable(eclat_bench_frame frame_bench.cpp baseline_gl.cpp)
+target_link_libraries(eclat_bench_frame PRIVATE eclat_render benchmark::benchmark)
+target_compile_definitions(eclat_bench_frame PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     ECLAT_BINARY="$<TARGET_FILE:eclat>")
+eclat_warnings(eclat_bench_frame)

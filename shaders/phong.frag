@@ -1,30 +1,80 @@
 #version 450 core
 #include "include/interface.glsl"
+#include "include/material.glsl"
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
-layout(location = 2) in vec2 v_uv0;
-
-layout(binding = UNIT_BASE_COLOR) uniform sampler2D u_base_color_texture;
+layout(location = 2) in vec4 v_tangent;
+layout(location = 3) in vec2 v_uv0;
+layout(location = 4) in vec2 v_uv1;
 
 layout(location = 0) out vec4 o_color;
 
+struct Frame3 {
+    vec3 T, B, N;  // view space, orthonormal (Gram–Schmidt), B = cross(N, T) · w
+};
+
+Frame3 tangent_frame(vec3 geometric_n) {
+    Frame3 f;
+    f.N = normalize(v_normal);
+    if (!gl_FrontFacing) f.N = -f.N;
+    if (dot(f.N, f.N) < 0.5) f.N = geometric_n;
+    vec3 t = v_tangent.xyz - f.N * dot(f.N, v_tangent.xyz);
+    f.T = dot(t, t) > 1e-12 ? normalize(t) : normalize(cross(f.N, abs(f.N.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0)));
+    f.B = cross(f.N, f.T) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+    return f;
+}
+
+// Normal of the displaced surface P + N·s·h from the height field's surface gradient
+// (Mikkelsen 2020): ∇h = h_u·∇u + h_v·∇v, with ∇u, ∇v from the screen-space derivatives of
+// position and UV; n' = normalize(N − s·∇h). Exact for the displacement the vertex stage applied
+// (up to the curvature term), whatever the UV layout's handedness.
+vec3 height_gradient_normal(vec3 N, vec2 uv) {
+    vec3 dp_dx = dFdx(v_position), dp_dy = dFdy(v_position);
+    vec2 duv_dx = dFdx(uv), duv_dy = dFdy(uv);
+    vec3 r1 = cross(dp_dy, N), r2 = cross(N, dp_dx);
+    float det = dot(dp_dx, r1);
+    if (abs(det) < 1e-20) return N;
+    vec3 grad_u = (r1 * duv_dx.x + r2 * duv_dy.x) / det;  // ∇u on the surface
+    vec3 grad_v = (r1 * duv_dx.y + r2 * duv_dy.y) / det;  // ∇v
+    vec2 texel = 1.0 / vec2(textureSize(u_height_texture, 0));
+    float h_u = (height_at(uv + vec2(texel.x, 0)) - height_at(uv - vec2(texel.x, 0))) / (2.0 * texel.x);
+    float h_v = (height_at(uv + vec2(0, texel.y)) - height_at(uv - vec2(0, texel.y))) / (2.0 * texel.y);
+    vec3 surface_gradient = u_map_params.z * (h_u * grad_u + h_v * grad_v);
+    return normalize(N - surface_gradient);
+}
+
 // Phong in view space, linear light, as the seed states it:
-//   ambient  = k_a · C_mat · C_ambient
+//   ambient  = k_a · C_mat · C_ambient · mix(1, ao, occlusionStrength)
 //   diffuse  = k_d · max(N·L, 0) · C_mat · C_light
 //   specular = k_s · max(R·V, 0)^shininess · C_light      (R = reflect(−L, N))
 // Specular is dropped where N·L ≤ 0, so a light behind the surface adds nothing.
 void main() {
-    vec4 base = u_base_color_factor;
-    if (u_maps.x != 0) base *= texture(u_base_color_texture, v_uv0);
-    vec3 c_mat = base.rgb;
+    vec2 uv_base = pick_uv(u_uv_sets.x, v_uv0, v_uv1);
+    vec2 uv_ao = pick_uv(u_uv_sets.y, v_uv0, v_uv1);
+    vec2 uv_normal = pick_uv(u_uv_sets.z, v_uv0, v_uv1);
+    vec2 uv_height = pick_uv(u_uv_sets.w, v_uv0, v_uv1);
 
-    vec3 N = normalize(v_normal);
-    if (!gl_FrontFacing) N = -N;
+    vec4 base = u_base_color_factor;
+    if (u_maps.x != 0) base *= texture(u_base_color_texture, uv_base);
+    vec3 c_mat = base.rgb;
+    float ao = u_maps.y != 0 ? texture(u_occlusion_texture, uv_ao).r : 1.0;
+    float height = u_maps.w != 0 ? height_at(uv_height) : 0.0;
+
+    vec3 geometric_n = normalize(cross(dFdx(v_position), dFdy(v_position)));
+    Frame3 f = tangent_frame(geometric_n);
+    vec3 N = f.N;
+    if (u_maps.z != 0) {
+        vec3 n_ts = texture(u_normal_texture, uv_normal).xyz * 2.0 - 1.0;  // OpenGL convention: +Y up
+        n_ts.xy *= u_map_params.y;
+        N = normalize(mat3(f.T, f.B, f.N) * n_ts);
+    } else if (displacement_on()) {
+        N = height_gradient_normal(f.N, uv_height);
+    }
     vec3 V = normalize(-v_position);
 
     float k_a = u_phong.x, k_d = u_phong.y, k_s = u_phong.z, shininess = u_phong.w;
-    vec3 ambient = k_a * c_mat * u_ambient.rgb;
+    vec3 ambient = k_a * c_mat * u_ambient.rgb * mix(1.0, ao, u_map_params.x);
     vec3 diffuse = vec3(0.0);
     vec3 specular = vec3(0.0);
     for (int i = 0; i < u_frame_params.y; ++i) {
@@ -44,7 +94,12 @@ void main() {
         case VIEW_DIFFUSE: color = diffuse; break;
         case VIEW_SPECULAR: color = specular; break;
         case VIEW_NORMAL: color = N * 0.5 + 0.5; break;
+        case VIEW_GEOMETRIC_NORMAL: color = geometric_n * 0.5 + 0.5; break;
+        case VIEW_TANGENT: color = f.T * 0.5 + 0.5; break;
+        case VIEW_BITANGENT: color = f.B * 0.5 + 0.5; break;
         case VIEW_UV: color = vec3(fract(v_uv0), 0.0); break;
+        case VIEW_AO: color = vec3(ao); break;
+        case VIEW_HEIGHT: color = vec3(height); break;
         case VIEW_BASE_COLOR: color = c_mat; break;
         default: color = ambient + diffuse + specular; break;
     }

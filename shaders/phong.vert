@@ -1,19 +1,34 @@
 #version 450 core
 #include "include/interface.glsl"
+#include "include/material.glsl"
 
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 a_tangent;
-layout(location = 3) in vec2 a_uv0;
+layout(location = ATTR_POSITION) in vec3 a_position;
+layout(location = ATTR_NORMAL) in vec3 a_normal;
+layout(location = ATTR_TANGENT) in vec4 a_tangent;
+layout(location = ATTR_UV0) in vec2 a_uv0;
+layout(location = ATTR_UV1) in vec2 a_uv1;
 
 layout(location = 0) out vec3 v_position;  // view space
 layout(location = 1) out vec3 v_normal;    // view space
-layout(location = 2) out vec2 v_uv0;
+layout(location = 2) out vec4 v_tangent;   // view space xyz, w = handedness
+layout(location = 3) out vec2 v_uv0;
+layout(location = 4) out vec2 v_uv1;
 
 void main() {
-    vec4 p = u_model_view * vec4(a_position, 1.0);
-    v_position = p.xyz;
-    v_normal = mat3(u_normal_matrix) * a_normal;
+    vec3 n = normalize(mat3(u_normal_matrix) * a_normal);
+    // A mirroring model matrix flips the UV frame's handedness.
+    float mirror = determinant(mat3(u_model_view)) < 0.0 ? -1.0 : 1.0;
+    v_tangent = vec4(mat3(u_model_view) * a_tangent.xyz, a_tangent.w * mirror);
+    v_normal = n;
     v_uv0 = a_uv0;
-    gl_Position = u_projection * p;
+    v_uv1 = a_uv1;
+    vec3 p = (u_model_view * vec4(a_position, 1.0)).xyz;
+#ifdef ECLAT_TESSELLATION
+    // The evaluation stage displaces and projects the refined vertices.
+    v_position = p;
+#else
+    if (displacement_on()) p += n * displacement_at(pick_uv(u_uv_sets.w, a_uv0, a_uv1));
+    v_position = p;
+    gl_Position = u_projection * vec4(p, 1.0);
+#endif
 }

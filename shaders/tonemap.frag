@@ -3,7 +3,8 @@
 #include "include/color.glsl"
 
 // The output pass: linear HDR → display. EXPOSURE scales, values above 1 clip (no curve), so a
-// pixel equals the Phong formula sRGB-encoded — what the analytic tests check.
+// pixel equals the Phong formula sRGB-encoded — what the analytic tests check. Data views
+// (normals, UVs, map values) are written unencoded, so their values read back as they are.
 #ifndef EXPOSURE
 #define EXPOSURE 1.0
 #endif
@@ -13,5 +14,6 @@ layout(location = 0) out vec4 o_color;
 
 void main() {
     vec3 hdr = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0).rgb;
-    o_color = vec4(linear_to_srgb(hdr * EXPOSURE), 1.0);
+    vec3 display = u_frame_params.z != 0 ? clamp(hdr, 0.0, 1.0) : linear_to_srgb(hdr * EXPOSURE);
+    o_color = vec4(display, 1.0);
 }

@@ -28,4 +28,27 @@ ViewMode parse_view(const std::string& text) {
     throw Error("--view: unknown view '" + text + "'" + did_you_mean(text, view_mode_names()) + "; expected one of: " + list);
 }
 
+void add_frame_options(CLI::App& cmd, FrameOptions& o) {
+    std::string views;
+    for (const auto& n : view_mode_names()) views += (views.empty() ? "" : ", ") + n;
+    cmd.add_option("--view", o.view, "Show one component or input alone: " + views);
+    cmd.add_flag("--no-ao", o.no_ao, "Switch ambient-occlusion maps off for every material");
+    cmd.add_flag("--no-normal", o.no_normal, "Switch normal maps off for every material");
+    cmd.add_flag("--no-height", o.no_height, "Switch height maps (and displacement) off for every material");
+    cmd.add_option("--displacement", o.displacement, "Override every material's displacement: vertex, tessellated, off")
+        ->check(CLI::IsMember({"vertex", "tessellated", "off"}));
+}
+
+FrameSettings frame_settings(const FrameOptions& o, const Scene& scene) {
+    FrameSettings s;
+    s.view = o.view.empty() ? scene.view : parse_view(o.view);
+    s.maps.occlusion = !o.no_ao;
+    s.maps.normal = !o.no_normal;
+    s.maps.height = !o.no_height;
+    if (o.displacement == "vertex") s.displacement = Displacement::vertex;
+    if (o.displacement == "tessellated") s.displacement = Displacement::tessellated;
+    if (o.displacement == "off") s.displacement = Displacement::off;
+    return s;
+}
+
 }  // namespace eclat::cli

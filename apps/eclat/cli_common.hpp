@@ -5,6 +5,9 @@
 
 #include <glm/vec2.hpp>
 
+#include <CLI/CLI.hpp>
+
+#include "render/renderer.hpp"
 #include "scene/view_mode.hpp"
 
 namespace eclat::cli {
@@ -17,5 +20,15 @@ inline constexpr int kExitBadInput = 2;
 // "1280x720" → {1280, 720}; throws Error for anything else or sizes outside 1..16384.
 glm::ivec2 parse_size(const std::string& text);
 ViewMode parse_view(const std::string& text);
+
+// What every drawing command accepts: which view, which maps, which displacement.
+struct FrameOptions {
+    std::string view;
+    bool no_ao = false, no_normal = false, no_height = false;
+    std::string displacement;
+};
+void add_frame_options(CLI::App& cmd, FrameOptions& options);
+// The frame settings for `scene`: the scene's own view unless --view is given.
+FrameSettings frame_settings(const FrameOptions& options, const Scene& scene);
 
 }  // namespace eclat::cli

@@ -15,7 +15,7 @@ struct RenderOptions {
     std::string scene;
     std::string output;
     std::string size = "1280x720";
-    std::string view;
+    FrameOptions frame;
     std::string pipeline;
     bool timings = false;
 };
@@ -42,7 +42,7 @@ int run_render(const RenderOptions& o) {
     request.want_linear = ext == ".exr";
 
     Scene scene = load_scene(o.scene);
-    request.frame.view = o.view.empty() ? scene.view : parse_view(o.view);
+    request.frame = frame_settings(o.frame, scene);
     auto t_scene = Clock::now();
 
     OffscreenRenderer renderer;
@@ -73,7 +73,7 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
     cmd->add_option("-o,--output", o->output, "Output image: .png (sRGB) or .exr (linear HDR)")->required();
     cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-    cmd->add_option("--view", o->view, "Show one component: lit, ambient, diffuse, specular, normal, uv, base-color");
+    add_frame_options(*cmd, o->frame);
     cmd->add_option("--pipeline", o->pipeline, "Pass graph file overriding the scene's pipeline");
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
     return [o] { return run_render(*o); };

@@ -119,7 +119,7 @@ int run_snapshot(const SnapshotOptions& o) {
             Scene scene = load_scene(entry.file);
             OffscreenRequest request;
             request.size = size;
-            request.frame.view = scene.view;
+            request.frame.view = scene.view;  // scenes carry their own view and map switches
             RenderedImage image = renderer.render(scene, request);
             std::filesystem::path target = o.update ? golden : actual;
             std::filesystem::create_directories(target.parent_path());

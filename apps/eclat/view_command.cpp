@@ -15,7 +15,7 @@ namespace {
 struct ViewOptions {
     std::string scene;
     std::string size = "1280x720";
-    std::string view;
+    FrameOptions frame;
     std::string pipeline;
     int frames = 0;
     std::string screenshot;
@@ -24,7 +24,7 @@ struct ViewOptions {
 int run_view(const ViewOptions& o) {
     glm::ivec2 size = parse_size(o.size);
     Scene scene = load_scene(o.scene);
-    ViewMode view = o.view.empty() ? scene.view : parse_view(o.view);
+    FrameSettings settings = frame_settings(o.frame, scene);
     PipelineDesc pipeline = load_pipeline(o.pipeline.empty() ? scene.pipeline : std::filesystem::path(o.pipeline));
 
     WindowOptions wo;
@@ -43,7 +43,7 @@ int run_view(const ViewOptions& o) {
     while (!window->should_close()) {
         InputState input = window->poll();
         if (!scripted) orbit.update(input, window->output().size, scene.camera);
-        renderer.render(scene, {view});
+        renderer.render(scene, settings);
         ++frame;
         if (scripted && frame >= last_frame) {
             if (!o.screenshot.empty()) {
@@ -64,7 +64,7 @@ Action add_view_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("view", "Open a scene in a window (left drag orbits, right drag pans, wheel zooms, Esc quits)");
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
     cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
-    cmd->add_option("--view", o->view, "Show one component: lit, ambient, diffuse, specular, normal, uv, base-color");
+    add_frame_options(*cmd, o->frame);
     cmd->add_option("--pipeline", o->pipeline, "Pass graph file overriding the scene's pipeline");
     cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");

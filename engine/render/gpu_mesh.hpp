@@ -17,6 +17,7 @@ struct GpuMesh {
     GlBuffer vertices;
     GlBuffer indices;
     GLsizei index_count = 0;
+    GLsizei vertex_count = 0;
 };
 
 GpuMesh upload_mesh(const MeshData& mesh);

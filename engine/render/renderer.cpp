@@ -6,7 +6,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+
 #include "core/error.hpp"
+#include "core/suggest.hpp"
 #include "core/transform.hpp"
 #include "render/gpu_texture.hpp"
 #include "render/program.hpp"
@@ -24,6 +27,8 @@ struct Renderer::Target {
 struct Renderer::PassRuntime {
     const PassDesc* desc = nullptr;
     GLuint program = 0;
+    GLuint tessellated_program = 0;  // 0 = the program has no tessellation stages
+    std::vector<ViewMode> only_in_views;
     GlFramebuffer framebuffer;  // empty when the pass draws to $output
     bool to_output = false;
     glm::ivec2 size{0};
@@ -100,10 +105,17 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
         if (pass.program.empty() || programs_.count(pass.program)) continue;
         const ProgramDesc* p = pipeline_.find_program(pass.program);
         auto locate = [&](const std::string& f) { return resolve_shader_path(f, pipeline_.file); };
-        ProgramFiles files{p->name,          locate(p->vertex),   locate(p->tess_control), locate(p->tess_eval),
-                           locate(p->geometry), locate(p->fragment), p->defines};
+        ProgramFiles files{p->name, locate(p->vertex), "", "", locate(p->geometry), locate(p->fragment), p->defines};
         try {
-            programs_.emplace(pass.program, build_program(files));
+            ProgramVariants variants;
+            variants.plain = build_program(files);
+            if (!p->tess_control.empty()) {
+                files.tess_control = locate(p->tess_control);
+                files.tess_eval = locate(p->tess_eval);
+                files.defines["ECLAT_TESSELLATION"] = "1";
+                variants.tessellated = build_program(files);
+            }
+            programs_.emplace(pass.program, std::move(variants));
         } catch (const Error& e) {
             throw Error(p->where, e.what());
         }
@@ -118,7 +130,18 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
         }
         auto runtime = std::make_unique<PassRuntime>();
         runtime->desc = &pass;
-        runtime->program = pass.program.empty() ? 0 : programs_.at(pass.program).get();
+        if (!pass.program.empty()) {
+            const ProgramVariants& v = programs_.at(pass.program);
+            runtime->program = v.plain.get();
+            runtime->tessellated_program = v.tessellated.get();
+        }
+        for (std::size_t i = 0; i < pass.only_in_views.size(); ++i) {
+            auto mode = parse_view_mode(pass.only_in_views[i]);
+            if (!mode)
+                throw Error(pass.where.views[i], "pass '" + pass.name + "': unknown view '" + pass.only_in_views[i] + "'" +
+                                                     did_you_mean(pass.only_in_views[i], view_mode_names()));
+            runtime->only_in_views.push_back(*mode);
+        }
         passes_.push_back(std::move(runtime));
     }
     frame_ubo_ = make_uniform_buffer(sizeof(FrameBlock));
@@ -189,13 +212,19 @@ void Renderer::upload(const Scene& scene) {
     meshes_.clear();
     for (const auto& mesh : scene.meshes) meshes_.push_back(upload_mesh(mesh));
     textures_.clear();
-    textures_.resize(scene.images.size());
-    for (const auto& material : scene.materials) {
-        const TextureSlot& slot = material.base_color_texture;
-        if (slot.image < 0 || textures_[static_cast<std::size_t>(slot.image)]) continue;
-        textures_[static_cast<std::size_t>(slot.image)] =
-            upload_texture(scene.images[static_cast<std::size_t>(slot.image)], ColorSpace::srgb, sampler_for(slot));
+    for (const auto& material : scene.materials)
+        for (int k = 0; k < kMapCount; ++k)
+            if (material.maps[k].image >= 0) texture_for(scene, material.maps[k], k == static_cast<int>(MapKind::base_color));
+}
+
+GLuint Renderer::texture_for(const Scene& scene, const TextureSlot& slot, bool srgb) {
+    auto key = std::make_pair(slot.image, srgb);
+    auto it = textures_.find(key);
+    if (it == textures_.end()) {
+        const ImageData& image = scene.images.at(static_cast<std::size_t>(slot.image));
+        it = textures_.emplace(key, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, sampler_for(slot))).first;
     }
+    return it->second.get();
 }
 
 void Renderer::render(const Scene& scene, const FrameSettings& settings) {
@@ -220,7 +249,8 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
             block.position = glm::vec4(glm::vec3(frame.view * world.matrix[3]), 1.0f);
         }
     });
-    frame.params = glm::ivec4(static_cast<int>(settings.view), light_count, 0, 0);
+    frame.params = glm::ivec4(static_cast<int>(settings.view), light_count, is_data_view(settings.view) ? 1 : 0, 0);
+    frame.viewport = glm::vec4(output.size.x, output.size.y, settings.tessellation_edge_pixels, settings.tbn_line_length);
     glNamedBufferSubData(frame_ubo_.get(), 0, sizeof(FrameBlock), &frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo_.get());
     glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, object_ubo_.get());
@@ -228,6 +258,10 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
 
     for (auto& runtime : passes_) {
         const PassDesc& pass = *runtime->desc;
+        if (!runtime->only_in_views.empty() &&
+            std::find(runtime->only_in_views.begin(), runtime->only_in_views.end(), settings.view) ==
+                runtime->only_in_views.end())
+            continue;
         glBindFramebuffer(GL_FRAMEBUFFER, runtime->to_output ? output.framebuffer : runtime->framebuffer.get());
         glm::ivec2 size = runtime->to_output ? output.size : runtime->size;
         glViewport(0, 0, size.x, size.y);
@@ -266,7 +300,7 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
 
         glUseProgram(runtime->program);
         if (pass.type == "scene") {
-            draw_scene(scene, pass);
+            draw_scene(scene, *runtime, settings);
         } else if (pass.type == "fullscreen") {
             glBindVertexArray(empty_vao_.get());
             glDisable(GL_CULL_FACE);
@@ -276,24 +310,47 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void Renderer::draw_scene(const Scene& scene, const PassDesc&) {
-    scene.world.view<MeshRenderer, WorldTransform>().each(
-        [&](Entity, const MeshRenderer& renderer, const WorldTransform& world) {
-            if (renderer.mesh >= meshes_.size() || renderer.material >= scene.materials.size()) return;
-            const Material& material = scene.materials[renderer.material];
-            ObjectBlock object{};
-            object.model_view = last_view_ * world.matrix;
-            object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
-            object.base_color_factor = material.base_color;
-            object.phong = {material.phong.ka, material.phong.kd, material.phong.ks, material.phong.shininess};
-            int base_image = material.base_color_texture.image;
-            object.maps = glm::ivec4(base_image >= 0 ? 1 : 0, 0, 0, 0);
-            if (base_image >= 0) glBindTextureUnit(kUnitBaseColor, textures_[static_cast<std::size_t>(base_image)].get());
-            glNamedBufferSubData(object_ubo_.get(), 0, sizeof(ObjectBlock), &object);
-            const GpuMesh& mesh = meshes_[renderer.mesh];
-            glBindVertexArray(mesh.vao.get());
+void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings) {
+    const bool points = pass.desc->draw == DrawMode::points;
+    const bool toggles[kMapCount] = {true, scene.maps.occlusion && settings.maps.occlusion,
+                                     scene.maps.normal && settings.maps.normal, scene.maps.height && settings.maps.height};
+    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity, const MeshRenderer& renderer,
+                                                               const WorldTransform& world) {
+        if (renderer.mesh >= meshes_.size() || renderer.material >= scene.materials.size()) return;
+        const Material& material = scene.materials[renderer.material];
+        ObjectBlock object{};
+        object.model_view = last_view_ * world.matrix;
+        object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
+        object.base_color_factor = material.base_color;
+        object.phong = {material.phong.ka, material.phong.kd, material.phong.ks, material.phong.shininess};
+        object.map_params = {material.occlusion_strength, material.normal_scale, material.height_scale,
+                             material.height_offset};
+        for (int k = 0; k < kMapCount; ++k) {
+            const TextureSlot& slot = material.maps[k];
+            bool on = material.uses(static_cast<MapKind>(k)) && toggles[k];
+            object.maps[k] = on ? 1 : 0;
+            object.uv_sets[k] = slot.uv_set;
+            if (on) glBindTextureUnit(kUnitBaseColor + static_cast<GLuint>(k), texture_for(scene, slot, k == 0));
+        }
+        Displacement mode = settings.displacement.value_or(scene.displacement.value_or(material.displacement));
+        if (object.maps[static_cast<int>(MapKind::height)] == 0) mode = Displacement::off;
+        object.mode.x = static_cast<int>(mode);
+        glNamedBufferSubData(object_ubo_.get(), 0, sizeof(ObjectBlock), &object);
+
+        const GpuMesh& mesh = meshes_[renderer.mesh];
+        glBindVertexArray(mesh.vao.get());
+        if (points) {
+            glUseProgram(pass.program);
+            glDrawArrays(GL_POINTS, 0, mesh.vertex_count);
+        } else if (mode == Displacement::tessellated && pass.tessellated_program) {
+            glUseProgram(pass.tessellated_program);
+            glPatchParameteri(GL_PATCH_VERTICES, 3);
+            glDrawElements(GL_PATCHES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+        } else {
+            glUseProgram(pass.program);
             glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
-        });
+        }
+    });
 }
 
 std::vector<std::uint8_t> Renderer::read_output() const {

@@ -26,6 +26,10 @@ std::string resolve_shader_path(const std::string& name, const std::filesystem::
 
 struct FrameSettings {
     ViewMode view = ViewMode::lit;
+    MapToggles maps;                            // ANDed with the scene's toggles
+    std::optional<Displacement> displacement;   // overrides scene and materials when set
+    float tessellation_edge_pixels = 8.0f;      // target on-screen edge length when tessellating
+    float tbn_line_length = 0.06f;              // view-space length of the TBN debug lines
 };
 
 class Renderer {
@@ -54,19 +58,24 @@ private:
     struct Target;
     struct PassRuntime;
     void allocate_targets(glm::ivec2 output_size);
-    void draw_scene(const Scene& scene, const PassDesc& pass);
+    void draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings);
+    GLuint texture_for(const Scene& scene, const TextureSlot& slot, bool srgb);
 
     GraphicsContext& context_;
     PipelineDesc pipeline_;
     CompiledGraph graph_;
-    std::map<std::string, GlProgram> programs_;
+    struct ProgramVariants {
+        GlProgram plain;        // stages as listed, tessellation stages left out
+        GlProgram tessellated;  // with the tessellation stages (empty if the program has none)
+    };
+    std::map<std::string, ProgramVariants> programs_;
     std::map<std::string, std::unique_ptr<Target>> targets_;
     std::vector<std::unique_ptr<PassRuntime>> passes_;  // same order as graph_.order
     glm::ivec2 allocated_size_{0};
     glm::mat4 last_view_{1.0f};
 
     std::vector<GpuMesh> meshes_;
-    std::vector<GlTexture> textures_;  // per Scene::images index, colour space per first use
+    std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture
     GlBuffer frame_ubo_;
     GlBuffer object_ubo_;
     GlVertexArray empty_vao_;

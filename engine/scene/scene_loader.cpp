@@ -17,9 +17,15 @@ std::filesystem::path default_pipeline_path() { return data_directory() / "scene
 
 namespace {
 
+struct ImageUse {
+    MapKind kind;
+    std::string pointer;
+};
+
 struct PendingImage {
     std::filesystem::path path;
     std::string pointer;  // where the scene first named it, for errors
+    std::vector<ImageUse> uses;
 };
 
 class SceneReader {
@@ -41,6 +47,8 @@ public:
             std::string name = root.choice("view", "lit", view_mode_names());
             scene_.view = *parse_view_mode(name);
         }
+        if (root.has("maps")) read_map_toggles(root.object("maps"));
+        if (root.has("displacement")) scene_.displacement = read_displacement(root, "displacement");
         if (root.has("materials")) read_materials(root.object("materials"));
         if (root.has("entities")) {
             const Json& list = root.at("entities");
@@ -85,7 +93,14 @@ private:
             Material mat;
             mat.name = name;
             mat.base_color = m.vec4("baseColor", mat.base_color);
-            if (m.has("baseColorTexture")) mat.base_color_texture = read_texture(m, "baseColorTexture");
+            static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture"};
+            for (int k = 0; k < kMapCount; ++k)
+                if (m.has(keys[k])) mat.maps[k] = read_texture(m, keys[k], static_cast<MapKind>(k));
+            mat.occlusion_strength = static_cast<float>(m.number("occlusionStrength", mat.occlusion_strength, 0.0, 1.0));
+            mat.normal_scale = static_cast<float>(m.number("normalScale", mat.normal_scale, -100.0, 100.0));
+            mat.height_scale = static_cast<float>(m.number("heightScale", mat.height_scale, -1e3, 1e3));
+            mat.height_offset = static_cast<float>(m.number("heightOffset", mat.height_offset, -1e3, 1e3));
+            if (m.has("displacement")) mat.displacement = read_displacement(m, "displacement");
             if (m.has("phong")) {
                 JsonObject p = m.object("phong");
                 mat.phong.ka = static_cast<float>(p.number("ka", mat.phong.ka, 0.0, 1e3));
@@ -96,13 +111,27 @@ private:
             }
             m.finish();
             material_index_[name] = static_cast<std::uint32_t>(scene_.materials.size());
+            material_pointer_.push_back(m.pointer());
             scene_.materials.push_back(std::move(mat));
         }
         materials.finish();
     }
 
-    // A texture is a path string or {"file": path, "wrap": ..., "filter": ..., "mipmaps": ...}.
-    TextureSlot read_texture(JsonObject& owner, const std::string& key) {
+    static Displacement read_displacement(JsonObject& o, const std::string& key) {
+        std::string mode = o.choice(key, "vertex", {"vertex", "tessellated", "off"});
+        return mode == "off" ? Displacement::off : mode == "tessellated" ? Displacement::tessellated : Displacement::vertex;
+    }
+
+    void read_map_toggles(JsonObject maps) {
+        scene_.maps.occlusion = maps.boolean("occlusion", true);
+        scene_.maps.normal = maps.boolean("normal", true);
+        scene_.maps.height = maps.boolean("height", true);
+        maps.finish();
+    }
+
+    // A texture is a path string or {"file": path, "uvSet": 0|1, "enabled": bool,
+    // "wrap": ..., "filter": ..., "mipmaps": ...}.
+    TextureSlot read_texture(JsonObject& owner, const std::string& key, MapKind kind) {
         TextureSlot slot;
         const Json& v = owner.at(key);
         std::string file;
@@ -113,6 +142,8 @@ private:
             JsonObject t(doc_, v, pointer);
             file = t.string("file");
             pointer = t.pointer_of("file");
+            slot.uv_set = t.integer("uvSet", 0, 0, 1);
+            slot.enabled = t.boolean("enabled", true);
             std::string wrap = t.choice("wrap", "repeat", {"repeat", "clamp", "mirror"});
             slot.wrap = wrap == "clamp" ? TextureWrap::clamp : wrap == "mirror" ? TextureWrap::mirror : TextureWrap::repeat;
             slot.filter = t.choice("filter", "linear", {"linear", "nearest"}) == "nearest" ? TextureFilter::nearest
@@ -129,9 +160,22 @@ private:
         } else {
             slot.image = static_cast<int>(pending_.size());
             image_index_[path.string()] = slot.image;
-            pending_.push_back({path, pointer});
+            pending_.push_back({path, pointer, {}});
         }
+        pending_[static_cast<std::size_t>(slot.image)].uses.push_back({kind, pointer});
         return slot;
+    }
+
+    // What each map needs from its file, checked once the image is decoded.
+    void check_image_use(const ImageData& image, const PendingImage& pending) const {
+        for (const auto& use : pending.uses) {
+            if (use.kind == MapKind::base_color && image.type != PixelType::u8)
+                doc_.fail(use.pointer, pending.path.string() + ": a base colour texture must be 8-bit sRGB, this one has " +
+                                           (image.type == PixelType::u16 ? "16-bit" : "floating-point") + " pixels");
+            if (use.kind == MapKind::normal && image.source_channels < 3)
+                doc_.fail(use.pointer, pending.path.string() + ": a normal map needs RGB (tangent-space xyz), this image has " +
+                                           std::to_string(image.source_channels) + " channel(s)");
+        }
     }
 
     // Decodes every referenced image in parallel; the first failure is reported with the JSON
@@ -143,7 +187,12 @@ private:
             try {
                 scene_.images.push_back(jobs[i].get());
                 scene_.image_files.push_back(pending_[i].path.string());
+                check_image_use(scene_.images.back(), pending_[i]);
             } catch (const Error& e) {
+                if (!e.where().pointer.empty()) {
+                    for (std::size_t k = i + 1; k < jobs.size(); ++k) jobs[k].wait();
+                    throw;
+                }
                 for (std::size_t k = i + 1; k < jobs.size(); ++k) jobs[k].wait();
                 doc_.fail(pending_[i].pointer, e.what());
             }
@@ -173,6 +222,7 @@ private:
                     o.fail("material", "unknown material '" + name + "'" + did_you_mean(name, names));
                 }
                 r.material = it->second;
+                check_uv_sets(o, r);
             } else {
                 r.material = default_material();
             }
@@ -188,6 +238,19 @@ private:
                 read_entity(children[i], o.pointer_of("children") + "/" + std::to_string(i), e);
         }
         o.finish();
+    }
+
+    // A map sampled with UV set 1 needs a mesh that has one.
+    void check_uv_sets(JsonObject& entity, const MeshRenderer& r) const {
+        const Material& mat = scene_.materials[r.material];
+        const MeshData& mesh = scene_.meshes[r.mesh];
+        static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture"};
+        for (int k = 0; k < kMapCount; ++k) {
+            if (mat.maps[k].image >= 0 && mat.maps[k].uv_set == 1 && mesh.uv1.empty())
+                entity.fail("material", "material '" + mat.name + "' samples its " + keys[k] +
+                                            " with uvSet 1, but this mesh has only one UV set (see " +
+                                            material_pointer_[r.material] + ")");
+        }
     }
 
     void read_transform(JsonObject t, Transform& out) {
@@ -252,6 +315,7 @@ private:
             m.name = "(default)";
             default_material_ = static_cast<std::uint32_t>(scene_.materials.size());
             scene_.materials.push_back(m);
+            material_pointer_.push_back("(default material)");
         }
         return *default_material_;
     }
@@ -263,6 +327,7 @@ private:
     std::map<std::string, int> image_index_;
     std::vector<PendingImage> pending_;
     std::optional<std::uint32_t> default_material_;
+    std::vector<std::string> material_pointer_;  // JSON pointer of each material, by index
 };
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #define MAX_LIGHTS 8
 
-// View modes (--view): one Phong component or one input shown alone.
+// View modes (--view), the values of eclat::ViewMode.
 #define VIEW_LIT 0
 #define VIEW_AMBIENT 1
 #define VIEW_DIFFUSE 2
@@ -13,6 +13,16 @@
 #define VIEW_NORMAL 4
 #define VIEW_UV 5
 #define VIEW_BASE_COLOR 6
+#define VIEW_GEOMETRIC_NORMAL 7
+#define VIEW_TANGENT 8
+#define VIEW_BITANGENT 9
+#define VIEW_AO 10
+#define VIEW_HEIGHT 11
+#define VIEW_TBN 12
+
+#define DISPLACEMENT_OFF 0
+#define DISPLACEMENT_VERTEX 1
+#define DISPLACEMENT_TESSELLATED 2
 
 struct Light {
     vec4 position;  // view space; w = 0: directional, xyz = unit direction towards the light
@@ -23,7 +33,8 @@ layout(std140, binding = 0) uniform Frame {
     mat4 u_view;
     mat4 u_projection;
     vec4 u_ambient;       // rgb = ambient colour × intensity
-    ivec4 u_frame_params; // x = view mode, y = light count
+    ivec4 u_frame_params; // x = view mode, y = light count, z = 1 if the view shows data
+    vec4 u_viewport;      // xy = output size (px), z = tessellated edge target (px), w = TBN line length
     Light u_lights[MAX_LIGHTS];
 };
 
@@ -32,11 +43,25 @@ layout(std140, binding = 1) uniform Object {
     mat4 u_normal_matrix;     // inverse-transpose of model-view (upper 3×3 used)
     vec4 u_base_color_factor; // linear RGBA
     vec4 u_phong;             // x = k_a, y = k_d, z = k_s, w = shininess
-    ivec4 u_maps;             // x = base colour texture bound
+    ivec4 u_maps;             // 1 where bound and on: x base colour, y occlusion, z normal, w height
+    ivec4 u_uv_sets;          // UV set (0 or 1) of each map, same order
+    vec4 u_map_params;        // x occlusionStrength, y normalScale, z heightScale, w heightOffset
+    ivec4 u_mode;             // x displacement mode
 };
 
-// Fixed texture units: 0 base colour, 1 occlusion, 2 normal, 3 height; pass inputs from 4.
+// Fixed texture units: 0 base colour (sRGB), 1 occlusion, 2 normal, 3 height (linear); pass
+// inputs from 4 on.
 #define UNIT_BASE_COLOR 0
+#define UNIT_OCCLUSION 1
+#define UNIT_NORMAL 2
+#define UNIT_HEIGHT 3
 #define UNIT_PASS_INPUT0 4
+
+// Vertex inputs.
+#define ATTR_POSITION 0
+#define ATTR_NORMAL 1
+#define ATTR_TANGENT 2
+#define ATTR_UV0 3
+#define ATTR_UV1 4
 
 #endif

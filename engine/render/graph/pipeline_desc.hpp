@@ -67,8 +67,12 @@ struct ViewRef {
 
 struct PassLocations {
     SourceLocation pass, name, type, program, depth, clear_color, clear_depth;
-    std::vector<SourceLocation> read, color;  // one per entry of PassDesc::read / color
+    std::vector<SourceLocation> read, color, views;  // one per entry of PassDesc::read / color
 };
+
+// How a scene pass submits meshes: as triangles, or as their vertices alone (for debug passes
+// whose geometry shader expands each vertex, such as the TBN lines).
+enum class DrawMode { triangles, points };
 
 struct PassDesc {
     std::string name;
@@ -81,6 +85,10 @@ struct PassDesc {
     std::optional<float> clear_depth;
     RasterState state;
     bool enabled = true;
+    DrawMode draw = DrawMode::triangles;
+    // Run only when the frame shows one of these view modes (empty = always). A skipped pass
+    // draws nothing, so it must draw on top of its targets rather than clear them.
+    std::vector<std::string> only_in_views;
     ViewRef view;
     PassLocations where;
 };

@@ -170,7 +170,8 @@ ProgramDesc parse_program(const JsonDocument& doc, const std::string& name, cons
 
 PassDesc parse_pass(const JsonDocument& doc, const Json& value, const std::string& pointer) {
     JsonObject obj(doc, value, pointer);
-    expect_keys(obj, {"name", "type", "program", "read", "color", "depth", "clear", "state", "enabled", "view"});
+    expect_keys(obj, {"name", "type", "program", "read", "color", "depth", "clear", "state", "enabled", "view", "draw",
+                      "views"});
     PassDesc p;
     p.where.pass = doc.locate(pointer);
     auto where_of = [&](const char* key) { return doc.locate(obj.pointer_of(key)); };
@@ -212,6 +213,17 @@ PassDesc parse_pass(const JsonDocument& doc, const Json& value, const std::strin
     }
     p.state = parse_state(obj, type->default_state);
     p.enabled = obj.boolean("enabled", true);
+    if (obj.has("draw")) {
+        if (p.type != "scene") obj.fail("draw", "only 'scene' passes draw meshes, so only they take 'draw'");
+        p.draw = obj.choice("draw", "triangles", {"triangles", "points"}) == "points" ? DrawMode::points
+                                                                                    : DrawMode::triangles;
+    }
+    // View modes are a scene-layer notion: the names are kept here and checked by the renderer.
+    p.only_in_views = name_list(obj, "views", p.where.views);
+    if (obj.has("views") && p.only_in_views.empty()) obj.fail("views", "list at least one view, or leave 'views' out");
+    if (!p.only_in_views.empty() && (p.clear_color || p.clear_depth))
+        obj.fail("views", "a pass that runs only in some views must not clear: when skipped, its targets must still "
+                          "hold what earlier passes drew");
     if (obj.has("view")) {
         if (!type->uses_view)
             obj.fail("view", "a '" + p.type + "' pass draws no scene, so it takes no 'view'");

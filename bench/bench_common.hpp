@@ -1,0 +1,50 @@
+#pragma once
+// Shared by the frame benchmarks: the environment every run needs, one headless context per
+// process (creating a context per benchmark would only add untimed noise), and the engine's
+// cached setup per scene so repetitions reuse uploaded meshes and built programs.
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "platform/graphics_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene.hpp"
+
+namespace eclat::bench {
+
+inline constexpr glm::ivec2 kFrameSize{1280, 720};
+
+// Results must not depend on the machine's GPU; overwrite = 0 so a caller can still choose.
+inline void force_llvmpipe() {
+    setenv("GALLIUM_DRIVER", "llvmpipe", 0);
+    setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);
+}
+
+inline std::filesystem::path source_path(const std::string& relative) {
+    return std::filesystem::path(ECLAT_SOURCE_DIR) / relative;
+}
+
+// The process's one context, current on the main thread (benchmarks run single-threaded).
+HeadlessContext& context();
+
+// A loaded scene with its Renderer: pipeline built, assets uploaded, targets allocated.
+struct EngineScene {
+    Scene scene;
+    std::unique_ptr<Renderer> renderer;
+};
+EngineScene& engine_scene(const std::string& relative_scene_path);
+
+// What `eclat render` uses: the scene's own view, every other setting at its default.
+inline FrameSettings frame_settings(const Scene& scene) {
+    FrameSettings settings;
+    settings.view = scene.view;
+    return settings;
+}
+
+// Frees the cached scenes, then the context, while GL is still usable (called from main, so
+// static destruction order never decides it).
+void release_gl();
+
+}  // namespace eclat::bench
