@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "assets/image.hpp"
 #include "assets/shapes.hpp"
 #include "core/transform.hpp"
 #include "render/offscreen_renderer.hpp"
