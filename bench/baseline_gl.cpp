@@ -4,6 +4,7 @@
 // into the context's RGBA8 output), same sphere and texture. Setup reuses engine helpers
 // (make_uv_sphere, load_image, build_program); only the per-frame path is raw GL, and that is
 // what engine / baseline compares. The first run checks the image equals the engine's.
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -39,15 +40,26 @@ struct MinimalGl {
     GLsizei index_count = 0;
 
     MinimalGl() {
-        const glm::ivec2 size = kFrameSize;
+        auto texture = [](GLenum format, glm::ivec2 size, int levels) {
+            GLuint n = 0;
+            glCreateTextures(GL_TEXTURE_2D, 1, &n);
+            glTextureStorage2D(n, levels, format, size.x, size.y);
+            return GlTexture(n);
+        };
+        auto buffer = [](std::size_t bytes, const void* data, GLbitfield flags) {
+            GLuint n = 0;
+            glCreateBuffers(1, &n);
+            glNamedBufferStorage(n, static_cast<GLsizeiptr>(bytes), data, flags);
+            return GlBuffer(n);
+        };
         GLuint n = 0;
-        glCreateTextures(GL_TEXTURE_2D, 1, &n), hdr = GlTexture(n);
-        glTextureStorage2D(n, 1, GL_RGBA16F, size.x, size.y);
-        glTextureParameteri(n, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(n, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glCreateTextures(GL_TEXTURE_2D, 1, &n), depth = GlTexture(n);
-        glTextureStorage2D(n, 1, GL_DEPTH_COMPONENT24, size.x, size.y);
-        glCreateFramebuffers(1, &n), hdr_fbo = GlFramebuffer(n);
+
+        hdr = texture(GL_RGBA16F, kFrameSize, 1);
+        glTextureParameteri(hdr.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(hdr.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        depth = texture(GL_DEPTH_COMPONENT24, kFrameSize, 1);
+        glCreateFramebuffers(1, &n);
+        hdr_fbo = GlFramebuffer(n);
         glNamedFramebufferTexture(n, GL_COLOR_ATTACHMENT0, hdr.get(), 0);
         glNamedFramebufferTexture(n, GL_DEPTH_ATTACHMENT, depth.get(), 0);
 
@@ -55,12 +67,11 @@ struct MinimalGl {
         std::vector<Vertex> v(sphere.vertex_count());
         for (std::size_t i = 0; i < v.size(); ++i)
             v[i] = {sphere.positions[i], sphere.normals[i], sphere.tangents[i], sphere.uv0[i], sphere.uv0[i]};
-        glCreateBuffers(1, &n), vertices = GlBuffer(n);
-        glNamedBufferStorage(n, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), 0);
-        glCreateBuffers(1, &n), indices = GlBuffer(n);
-        glNamedBufferStorage(n, static_cast<GLsizeiptr>(sphere.indices.size() * 4), sphere.indices.data(), 0);
+        vertices = buffer(v.size() * sizeof(Vertex), v.data(), 0);
+        indices = buffer(sphere.indices.size() * sizeof(std::uint32_t), sphere.indices.data(), 0);
         index_count = static_cast<GLsizei>(sphere.indices.size());
-        glCreateVertexArrays(1, &n), mesh_vao = GlVertexArray(n);
+        glCreateVertexArrays(1, &n);
+        mesh_vao = GlVertexArray(n);
         glVertexArrayVertexBuffer(n, 0, vertices.get(), 0, sizeof(Vertex));
         glVertexArrayElementBuffer(n, indices.get());
         const GLint components[] = {3, 3, 4, 2, 2};
@@ -71,23 +82,21 @@ struct MinimalGl {
             glVertexArrayAttribFormat(n, a, components[a], GL_FLOAT, GL_FALSE, offsets[a]);
             glVertexArrayAttribBinding(n, a, 0);
         }
-        glCreateVertexArrays(1, &n), empty_vao = GlVertexArray(n);
+        glCreateVertexArrays(1, &n);
+        empty_vao = GlVertexArray(n);
 
         ImageData image = load_image(source_path("assets/textures/rock/basecolor.png"));
         const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
-        glCreateTextures(GL_TEXTURE_2D, 1, &n), base_color = GlTexture(n);
-        glTextureStorage2D(n, levels, GL_SRGB8_ALPHA8, image.width, image.height);
+        base_color = texture(GL_SRGB8_ALPHA8, {image.width, image.height}, levels);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureSubImage2D(n, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
-        glGenerateTextureMipmap(n);
-        glTextureParameteri(n, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        glTextureParameteri(n, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureSubImage2D(base_color.get(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                            image.pixels.data());
+        glGenerateTextureMipmap(base_color.get());
+        glTextureParameteri(base_color.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTextureParameteri(base_color.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 
-        for (GlBuffer* b : {&frame_ubo, &object_ubo}) {
-            glCreateBuffers(1, &n), *b = GlBuffer(n);
-            glNamedBufferStorage(n, b == &frame_ubo ? sizeof(FrameBlock) : sizeof(ObjectBlock), nullptr,
-                                 GL_DYNAMIC_STORAGE_BIT);
-        }
+        frame_ubo = buffer(sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
+        object_ubo = buffer(sizeof(ObjectBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
         phong = build_program({"phong", "phong.vert", "", "", "", "phong.frag", {}});
         tonemap = build_program({"tonemap", "fullscreen.vert", "", "", "", "tonemap.frag", {}});
     }
@@ -157,8 +166,7 @@ std::size_t bytes_differing_from_engine(MinimalGl& gl, const OutputTarget& outpu
 }
 
 void BM_SteadyFrameMinimalGL(benchmark::State& state) {
-    HeadlessContext& ctx = context();
-    const OutputTarget output = ctx.output();
+    const OutputTarget output = context().output();
     MinimalGl gl;
     static const std::size_t differ = bytes_differing_from_engine(gl, output);
     // llvmpipe JIT-compiles shader variants at the first draw of a state; keep that untimed.
@@ -168,10 +176,40 @@ void BM_SteadyFrameMinimalGL(benchmark::State& state) {
         gl.draw(output);
         glFinish();
     }
-    state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["bytes_differing_from_engine"] = static_cast<double>(differ);
 }
 BENCHMARK(BM_SteadyFrameMinimalGL)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+// The ratio itself, measured paired: engine frame and baseline frame alternate, so a neighbour
+// stealing CPU (2 cores, shared with llvmpipe's threads) slows both sides alike instead of
+// whichever benchmark happened to run at the time. Target: ratio <= 1.05.
+void BM_EngineOverMinimalGL(benchmark::State& state) {
+    using Clock = std::chrono::steady_clock;
+    const OutputTarget output = context().output();
+    EngineScene& s = engine_scene("scenes/lab/phong.json");
+    const FrameSettings settings = frame_settings(s.scene);
+    MinimalGl gl;
+    gl.draw(output);
+    glFinish();
+    double engine_s = 0, baseline_s = 0;
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        s.renderer->render(s.scene, settings);
+        glFinish();
+        auto t1 = Clock::now();
+        gl.draw(output);
+        glFinish();
+        auto t2 = Clock::now();
+        engine_s += std::chrono::duration<double>(t1 - t0).count();
+        baseline_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["engine_ms"] = engine_s * 1e3 / n;
+    state.counters["baseline_ms"] = baseline_s * 1e3 / n;
+    state.counters["ratio"] = engine_s / baseline_s;
+}
+BENCHMARK(BM_EngineOverMinimalGL)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -91,11 +91,23 @@ std::vector<std::string> cache_env(bool cache_disabled) {
     return {};
 }
 
+// One untimed run per cache state and process: fills Mesa's cache and the page cache (eclat,
+// its ~260 shared libraries, the scene's files), so "warm" means warm from the first repetition.
+std::string warm_up_once(bool no_cache) {
+    static std::string error[2];
+    static bool done[2] = {false, false};
+    if (!done[no_cache]) {
+        error[no_cache] = run_eclat(cache_env(no_cache), false).error;
+        done[no_cache] = true;
+    }
+    return error[no_cache];
+}
+
 void BM_ColdRenderPhong(benchmark::State& state) {
     const bool no_cache = state.range(0) != 0;
     state.SetLabel(no_cache ? "shader cache disabled" : "shader cache warm");
-    if (RunResult warm = run_eclat(cache_env(no_cache), false); !warm.error.empty()) {
-        state.SkipWithError(warm.error.c_str());
+    if (std::string error = warm_up_once(no_cache); !error.empty()) {
+        state.SkipWithError(error.c_str());
         return;
     }
     for (auto _ : state) {
@@ -106,8 +118,9 @@ void BM_ColdRenderPhong(benchmark::State& state) {
         }
     }
 }
+// One render per repetition, 7 repetitions: the median is the number to quote.
 BENCHMARK(BM_ColdRenderPhong)->ArgName("no_cache")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
+    ->UseRealTime()->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true);
 
 // "eclat: timings (ms): scene load + image decode 12.3 | context 4.5 | ... | total 99.9"
 // → {"scene_load_image_decode_ms": 12.3, "context_ms": 4.5, ..., "total_ms": 99.9}
@@ -138,7 +151,7 @@ std::map<std::string, double> parse_timings(const std::string& text) {
 void BM_ColdRenderPhases(benchmark::State& state) {
     const bool no_cache = state.range(0) != 0;
     state.SetLabel(no_cache ? "shader cache disabled" : "shader cache warm");
-    run_eclat(cache_env(no_cache), false);
+    warm_up_once(no_cache);
     std::map<std::string, double> sum;
     for (auto _ : state) {
         RunResult r = run_eclat(cache_env(no_cache), true);
@@ -153,7 +166,7 @@ void BM_ColdRenderPhases(benchmark::State& state) {
     for (const auto& [k, v] : sum) state.counters[k] = benchmark::Counter(v, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ColdRenderPhases)->ArgName("no_cache")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(5);
+    ->UseRealTime()->Iterations(3);
 
 }  // namespace
 

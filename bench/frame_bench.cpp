@@ -55,7 +55,6 @@ void run_frames(benchmark::State& state, const std::string& scene_path, bool rea
             glFinish();
         }
     }
-    state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_SteadyFramePhong(benchmark::State& state) { run_frames(state, "scenes/lab/phong.json", false); }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "assets/mipmaps.hpp"
 
 namespace eclat {
 
@@ -13,9 +16,10 @@ GlTexture upload_texture(const ImageData& image, ColorSpace space, const Sampler
         case PixelType::u16: internal = GL_RGBA16; type = GL_UNSIGNED_SHORT; break;
         case PixelType::f32: internal = GL_RGBA32F; type = GL_FLOAT; break;
     }
-    GLsizei levels = 1;
-    if (sampler.mipmaps)
-        levels = 1 + static_cast<GLsizei>(std::floor(std::log2(std::max(image.width, image.height))));
+    const bool srgb = internal == GL_SRGB8_ALPHA8;
+    std::vector<ImageData> mips;
+    if (sampler.mipmaps) mips = build_mip_chain(image, srgb);
+    const GLsizei levels = 1 + static_cast<GLsizei>(mips.size());
 
     GLuint name = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &name);
@@ -23,7 +27,9 @@ GlTexture upload_texture(const ImageData& image, ColorSpace space, const Sampler
     glTextureStorage2D(name, levels, internal, image.width, image.height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage2D(name, 0, 0, 0, image.width, image.height, GL_RGBA, type, image.pixels.data());
-    if (levels > 1) glGenerateTextureMipmap(name);
+    for (std::size_t i = 0; i < mips.size(); ++i)
+        glTextureSubImage2D(name, static_cast<GLint>(i + 1), 0, 0, mips[i].width, mips[i].height, GL_RGBA, type,
+                            mips[i].pixels.data());
     glTextureParameteri(name, GL_TEXTURE_WRAP_S, static_cast<GLint>(sampler.wrap_s));
     glTextureParameteri(name, GL_TEXTURE_WRAP_T, static_cast<GLint>(sampler.wrap_t));
     GLenum min_filter = sampler.min_filter;

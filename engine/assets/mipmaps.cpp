@@ -1,0 +1,102 @@
+#include "assets/mipmaps.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace eclat {
+
+namespace {
+
+float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+float linear_to_srgb(float c) { return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; }
+
+const std::array<float, 256>& srgb_decode_table() {
+    static const std::array<float, 256> table = [] {
+        std::array<float, 256> t{};
+        for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = srgb_to_linear(i / 255.0f);
+        return t;
+    }();
+    return table;
+}
+
+// Reads component `k` of texel (x, y) as a float in the space it is averaged in.
+struct Reader {
+    const ImageData& img;
+    bool srgb;
+    float operator()(int x, int y, int k) const {
+        std::size_t i = (static_cast<std::size_t>(y) * img.width + x) * 4 + k;
+        switch (img.type) {
+            case PixelType::u8: {
+                std::uint8_t v = img.pixels[i];
+                return (srgb && k < 3) ? srgb_decode_table()[v] : v / 255.0f;
+            }
+            case PixelType::u16: {
+                std::uint16_t v;
+                std::memcpy(&v, img.pixels.data() + i * 2, 2);
+                return v / 65535.0f;
+            }
+            case PixelType::f32: {
+                float v;
+                std::memcpy(&v, img.pixels.data() + i * 4, 4);
+                return v;
+            }
+        }
+        return 0.0f;
+    }
+};
+
+void write(ImageData& img, int x, int y, int k, float v, bool srgb) {
+    std::size_t i = (static_cast<std::size_t>(y) * img.width + x) * 4 + k;
+    switch (img.type) {
+        case PixelType::u8:
+            img.pixels[i] = static_cast<std::uint8_t>(std::lround(std::clamp((srgb && k < 3) ? linear_to_srgb(v) : v, 0.0f, 1.0f) * 255.0f));
+            break;
+        case PixelType::u16: {
+            auto u = static_cast<std::uint16_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 65535.0f));
+            std::memcpy(img.pixels.data() + i * 2, &u, 2);
+            break;
+        }
+        case PixelType::f32: std::memcpy(img.pixels.data() + i * 4, &v, 4); break;
+    }
+}
+
+ImageData half(const ImageData& src, bool srgb) {
+    ImageData dst;
+    dst.width = std::max(1, src.width / 2);
+    dst.height = std::max(1, src.height / 2);
+    dst.source_channels = src.source_channels;
+    dst.type = src.type;
+    dst.pixels.resize(static_cast<std::size_t>(dst.width) * dst.height * 4 * src.component_bytes());
+    Reader read{src, srgb};
+    for (int y = 0; y < dst.height; ++y) {
+        int y0 = std::min(2 * y, src.height - 1), y1 = std::min(2 * y + 1, src.height - 1);
+        for (int x = 0; x < dst.width; ++x) {
+            int x0 = std::min(2 * x, src.width - 1), x1 = std::min(2 * x + 1, src.width - 1);
+            for (int k = 0; k < 4; ++k) {
+                float v = 0.25f * (read(x0, y0, k) + read(x1, y0, k) + read(x0, y1, k) + read(x1, y1, k));
+                write(dst, x, y, k, v, srgb);
+            }
+        }
+    }
+    return dst;
+}
+
+}  // namespace
+
+int mip_level_count(int width, int height) {
+    return 1 + static_cast<int>(std::floor(std::log2(std::max(1, std::max(width, height)))));
+}
+
+std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb) {
+    std::vector<ImageData> levels;
+    const ImageData* previous = &base;
+    for (int level = 1; level < mip_level_count(base.width, base.height); ++level) {
+        levels.push_back(half(*previous, srgb));
+        previous = &levels.back();
+    }
+    return levels;
+}
+
+}  // namespace eclat

@@ -1,0 +1,18 @@
+#pragma once
+// Mip chains built on the CPU. llvmpipe's glGenerateMipmap costs ~190 ms for one 512² texture
+// (it renders each level through its blit path); a box filter here takes a few milliseconds.
+// sRGB images are averaged in linear light, as the GPU would for an sRGB format.
+#include <vector>
+
+#include "assets/image.hpp"
+
+namespace eclat {
+
+// Levels 1..n (level 0 is `base` itself), each half the size of the one before (rounded down,
+// at least 1), down to 1×1. Each texel is the mean of the 2×2 (or 2×1, 1×2) block below it;
+// odd sizes clamp at the edge.
+std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb);
+
+int mip_level_count(int width, int height);
+
+}  // namespace eclat
