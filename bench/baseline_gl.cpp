@@ -2,10 +2,10 @@
 // graph, no ECS, no scene file. Same shaders (built with build_program), same std140 blocks
 // refilled every frame, same targets (rgba16f + depth24, then the sRGB-encoding fullscreen pass
 // into the context's RGBA8 output), same sphere and texture. Setup reuses engine helpers
-// (make_uv_sphere, load_image, build_program); only the per-frame path is raw GL, and that is
-// what engine / baseline compares. The first run checks the image equals the engine's.
+// (make_uv_sphere, load_image, build_mip_chain, build_program); only the per-frame path is raw
+// GL, and that is what engine / baseline compares. The first run checks the image equals the
+// engine's (counter bytes_differing_from_engine, 0 = the same frame).
 #include <chrono>
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "assets/image.hpp"
+#include "assets/mipmaps.hpp"
 #include "assets/shapes.hpp"
 #include "bench_common.hpp"
 #include "render/gl_object.hpp"
@@ -85,13 +86,16 @@ struct MinimalGl {
         glCreateVertexArrays(1, &n);
         empty_vao = GlVertexArray(n);
 
+        // Mips built on the CPU as the engine does (llvmpipe's glGenerateMipmap is slow and
+        // rounds differently, which would make the two images differ).
         ImageData image = load_image(source_path("assets/textures/rock/basecolor.png"));
-        const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
-        base_color = texture(GL_SRGB8_ALPHA8, {image.width, image.height}, levels);
+        std::vector<ImageData> mips = build_mip_chain(image, true);
+        mips.insert(mips.begin(), std::move(image));
+        base_color = texture(GL_SRGB8_ALPHA8, {mips[0].width, mips[0].height}, static_cast<int>(mips.size()));
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureSubImage2D(base_color.get(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                            image.pixels.data());
-        glGenerateTextureMipmap(base_color.get());
+        for (std::size_t i = 0; i < mips.size(); ++i)
+            glTextureSubImage2D(base_color.get(), static_cast<GLint>(i), 0, 0, mips[i].width, mips[i].height, GL_RGBA,
+                                GL_UNSIGNED_BYTE, mips[i].pixels.data());
         glTextureParameteri(base_color.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
         glTextureParameteri(base_color.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 

@@ -20,17 +20,23 @@ struct LightCase {
 
 void PrintTo(const LightCase& c, std::ostream* os) { *os << c.name << " (" << c.degrees << " deg)"; }
 
+// The lit plane facing the camera, without a light yet.
+Scene plane_scene() {
+    Scene scene = empty_scene();
+    scene.camera.position = {0, 0, 2};
+    scene.camera.target = {0, 0, 0};
+    scene.ambient = {kAmbient, 1.0f};
+    Material m;
+    m.base_color = glm::vec4(kMaterial, 1.0f);
+    m.phong = kPhong;
+    add_mesh(scene, make_plane(4.0f, 4.0f), m);
+    return scene;
+}
+
 class PhongPlane : public ::testing::TestWithParam<LightCase> {
 protected:
     Scene make_scene(glm::vec3 towards_light) const {
-        Scene scene = empty_scene();
-        scene.camera.position = {0, 0, 2};
-        scene.camera.target = {0, 0, 0};
-        scene.ambient = {kAmbient, 1.0f};
-        Material m;
-        m.base_color = glm::vec4(kMaterial, 1.0f);
-        m.phong = kPhong;
-        add_mesh(scene, make_plane(4.0f, 4.0f), m);
+        Scene scene = plane_scene();
         Light light;
         light.type = LightType::directional;
         light.direction = -towards_light;
@@ -72,13 +78,7 @@ INSTANTIATE_TEST_SUITE_P(Angles, PhongPlane,
 // A back-facing light must leave exactly the ambient term: the specular lobe must not leak
 // through the surface (R·V can be positive there).
 TEST(PhongPlaneProperties, BackFacingLightLeavesOnlyAmbient) {
-    Scene scene = empty_scene();
-    scene.camera.position = {0, 0, 2};
-    scene.ambient = {kAmbient, 1.0f};
-    Material m;
-    m.base_color = glm::vec4(kMaterial, 1.0f);
-    m.phong = kPhong;
-    add_mesh(scene, make_plane(4.0f, 4.0f), m);
+    Scene scene = plane_scene();
     Light light;
     light.direction = glm::normalize(glm::vec3(-0.2f, 0.0f, 1.0f));  // light behind the plane
     add_light(scene, light);
@@ -89,13 +89,7 @@ TEST(PhongPlaneProperties, BackFacingLightLeavesOnlyAmbient) {
 
 // A point light straight in front of the centre: L = V = N there, so diffuse and specular peak.
 TEST(PhongPlaneProperties, PointLightOnAxis) {
-    Scene scene = empty_scene();
-    scene.camera.position = {0, 0, 2};
-    scene.ambient = {kAmbient, 1.0f};
-    Material m;
-    m.base_color = glm::vec4(kMaterial, 1.0f);
-    m.phong = kPhong;
-    add_mesh(scene, make_plane(4.0f, 4.0f), m);
+    Scene scene = plane_scene();
     Light light;
     light.type = LightType::point;
     light.color = kLightColor;
