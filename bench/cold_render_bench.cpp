@@ -145,8 +145,8 @@ std::map<std::string, double> parse_timings(const std::string& text) {
     return phases;
 }
 
-// Where the time of one cold render goes, from eclat's own --timings line (averaged over the
-// iterations). process_overhead_ms = our wall time minus eclat's "total": exec, dynamic
+// Where the time of one cold render goes, from eclat's own --timings line; the median over 5
+// renders of each counter is the number to quote. process_overhead_ms = our wall time minus eclat's "total": exec, dynamic
 // loading, static init, CLI parsing, EGL teardown and exit, which eclat cannot time itself.
 void BM_ColdRenderPhases(benchmark::State& state) {
     const bool no_cache = state.range(0) != 0;
@@ -166,7 +166,7 @@ void BM_ColdRenderPhases(benchmark::State& state) {
     for (const auto& [k, v] : sum) state.counters[k] = benchmark::Counter(v, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ColdRenderPhases)->ArgName("no_cache")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(3);
+    ->UseRealTime()->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

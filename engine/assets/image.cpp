@@ -15,7 +15,11 @@ ImageData load_image(const std::filesystem::path& path) {
     std::string name = path.string();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
-    auto in = OIIO::ImageInput::open(name);
+    // Straight (unassociated) alpha as stored, as glTF and our blending expect; by default OIIO
+    // would premultiply PNG/TIFF colour by alpha on read.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(name, &config);
     if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
@@ -75,6 +79,8 @@ void save_image(const std::filesystem::path& path, int width, int height, OIIO::
         // zlib level 6 (the default) costs ~0.25 s for a 1280x720 frame; level 1 is 5x faster
         // and files are only ~10 % larger. Output stays deterministic either way.
         spec.attribute("png:compressionLevel", 1);
+        // The pixels are straight alpha: store them as given (OIIO would otherwise divide by alpha).
+        spec.attribute("oiio:UnassociatedAlpha", 1);
         if (!out->open(tmp.string(), spec)) throw Error({path.string()}, "cannot open for writing: " + out->geterror());
         if (!out->write_image(type, data)) throw Error({path.string()}, "write failed: " + out->geterror());
         if (!out->close()) throw Error({path.string()}, "write failed: " + out->geterror());

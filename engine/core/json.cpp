@@ -1,5 +1,6 @@
 #include "core/json.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -124,6 +125,27 @@ private:
     std::size_t i_ = 0;
 };
 
+// nlohmann's error position is the last character it read. For an unexpected string, number or
+// literal that is the token's last character; step back to where the token starts.
+std::size_t token_start(const std::string& text, std::size_t at) {
+    if (at >= text.size()) return at;
+    if (text[at] == '"') {
+        // The closing quote: the opening one is the nearest earlier quote not escaped by an odd
+        // number of backslashes (inside a string a quote only appears escaped).
+        for (std::size_t i = at; i-- > 0;) {
+            if (text[i] != '"') continue;
+            std::size_t slashes = 0;
+            while (slashes < i && text[i - 1 - slashes] == '\\') ++slashes;
+            if (slashes % 2 == 0) return i;
+        }
+        return at;
+    }
+    auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.'; };
+    if (!word(text[at])) return at;
+    while (at > 0 && word(text[at - 1])) --at;
+    return at;
+}
+
 std::vector<std::string> split_pointer(const std::string& pointer) {
     std::vector<std::string> tokens;
     if (pointer.empty()) return tokens;
@@ -175,13 +197,15 @@ JsonDocument JsonDocument::parse(std::string text, std::string file_name) {
     try {
         doc.root_ = Json::parse(doc.text_);
     } catch (const Json::parse_error& e) {
-        // nlohmann reports the byte just past the offending token; point at that token.
+        // nlohmann reports the byte just past the last character it read; point at that character,
+        // or at the start of the token when the complaint is an unexpected (complete) token.
         std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
-        LineCol lc = line_col_at(doc.text_, at);
         std::string what = e.what();
         // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: " prefix.
         auto colon = what.find(": ", what.find("parse error"));
         std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+        if (reason.find("- unexpected ") != std::string::npos) at = token_start(doc.text_, at);
+        LineCol lc = line_col_at(doc.text_, at);
         throw Error({doc.file_, lc.line, lc.column, ""}, "JSON syntax error: " + reason);
     }
     return doc;
@@ -210,7 +234,10 @@ JsonObject::JsonObject(const JsonDocument& doc, const Json& value, std::string p
         doc.fail(pointer_, "expected an object, found " + json_type_name(value));
 }
 
-bool JsonObject::has(const std::string& key) const { return value_->contains(key); }
+bool JsonObject::has(const std::string& key) const {
+    asked_.insert(key);
+    return value_->contains(key);
+}
 
 const Json& JsonObject::at(const std::string& key) {
     known_.insert(key);
@@ -311,7 +338,10 @@ std::string JsonObject::choice(const std::string& key, const std::string& fallba
 }
 
 void JsonObject::finish() const {
-    std::vector<std::string> known(known_.begin(), known_.end());
+    // Suggest from every key the reader knows of, including optional ones it only asked about.
+    std::set<std::string> candidates = known_;
+    candidates.insert(asked_.begin(), asked_.end());
+    std::vector<std::string> known(candidates.begin(), candidates.end());
     for (auto it = value_->begin(); it != value_->end(); ++it) {
         if (known_.count(it.key()) == 0)
             fail(it.key(), "unknown key '" + it.key() + "'" + did_you_mean(it.key(), known));

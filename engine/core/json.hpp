@@ -84,6 +84,7 @@ private:
     const Json* value_;
     std::string pointer_;
     std::set<std::string> known_;
+    mutable std::set<std::string> asked_;  // keys has() was asked about: "did you mean" candidates
 };
 
 // A JSON type name for messages ("number", "string", "array", ...).

@@ -26,8 +26,7 @@ struct Renderer::Target {
 
 struct Renderer::PassRuntime {
     const PassDesc* desc = nullptr;
-    GLuint program = 0;
-    GLuint tessellated_program = 0;  // 0 = the program has no tessellation stages
+    std::string program;  // empty = none
     std::vector<ViewMode> only_in_views;
     GlFramebuffer framebuffer;  // empty when the pass draws to $output
     bool to_output = false;
@@ -100,26 +99,7 @@ std::string resolve_shader_path(const std::string& name, const std::filesystem::
 
 Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
     : context_(context), pipeline_(std::move(pipeline)), graph_(compile(pipeline_)) {
-    for (int index : graph_.order) {
-        const PassDesc& pass = pipeline_.passes[static_cast<std::size_t>(index)];
-        if (pass.program.empty() || programs_.count(pass.program)) continue;
-        const ProgramDesc* p = pipeline_.find_program(pass.program);
-        auto locate = [&](const std::string& f) { return resolve_shader_path(f, pipeline_.file); };
-        ProgramFiles files{p->name, locate(p->vertex), "", "", locate(p->geometry), locate(p->fragment), p->defines};
-        try {
-            ProgramVariants variants;
-            variants.plain = build_program(files);
-            if (!p->tess_control.empty()) {
-                files.tess_control = locate(p->tess_control);
-                files.tess_eval = locate(p->tess_eval);
-                files.defines["ECLAT_TESSELLATION"] = "1";
-                variants.tessellated = build_program(files);
-            }
-            programs_.emplace(pass.program, std::move(variants));
-        } catch (const Error& e) {
-            throw Error(p->where, e.what());
-        }
-    }
+    for (const auto& p : pipeline_.programs) programs_[p.name].desc = &p;
     for (int index : graph_.order) {
         const PassDesc& pass = pipeline_.passes[static_cast<std::size_t>(index)];
         for (const auto& c : pass.color) {
@@ -130,11 +110,8 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
         }
         auto runtime = std::make_unique<PassRuntime>();
         runtime->desc = &pass;
-        if (!pass.program.empty()) {
-            const ProgramVariants& v = programs_.at(pass.program);
-            runtime->program = v.plain.get();
-            runtime->tessellated_program = v.tessellated.get();
-        }
+        runtime->program = pass.program;
+        if (!pass.program.empty() && pass.only_in_views.empty()) program_variant(pass.program, false);
         for (std::size_t i = 0; i < pass.only_in_views.size(); ++i) {
             auto mode = parse_view_mode(pass.only_in_views[i]);
             if (!mode)
@@ -152,6 +129,27 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
 }
 
 Renderer::~Renderer() = default;
+
+GLuint Renderer::program_variant(const std::string& name, bool tessellated) {
+    ProgramVariants& v = programs_.at(name);
+    GlProgram& slot = tessellated ? v.tessellated : v.plain;
+    if (slot) return slot.get();
+    const ProgramDesc* p = v.desc;
+    if (tessellated && p->tess_control.empty()) return program_variant(name, false);
+    auto locate = [&](const std::string& f) { return resolve_shader_path(f, pipeline_.file); };
+    ProgramFiles files{p->name, locate(p->vertex), "", "", locate(p->geometry), locate(p->fragment), p->defines};
+    if (tessellated) {
+        files.tess_control = locate(p->tess_control);
+        files.tess_eval = locate(p->tess_eval);
+        files.defines["ECLAT_TESSELLATION"] = "1";
+    }
+    try {
+        slot = build_program(files);
+    } catch (const Error& e) {
+        throw Error(p->where, e.what());
+    }
+    return slot.get();
+}
 
 void Renderer::allocate_targets(glm::ivec2 output_size) {
     if (output_size == allocated_size_) return;
@@ -298,7 +296,7 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
         for (std::size_t i = 0; i < pass.read.size(); ++i)
             glBindTextureUnit(kUnitPassInput0 + static_cast<GLuint>(i), targets_.at(pass.read[i])->texture.get());
 
-        glUseProgram(runtime->program);
+        if (!runtime->program.empty()) glUseProgram(program_variant(runtime->program, false));
         if (pass.type == "scene") {
             draw_scene(scene, *runtime, settings);
         } else if (pass.type == "fullscreen") {
@@ -339,15 +337,15 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
 
         const GpuMesh& mesh = meshes_[renderer.mesh];
         glBindVertexArray(mesh.vao.get());
+        const bool tessellate = !points && mode == Displacement::tessellated &&
+                                !programs_.at(pass.program).desc->tess_control.empty();
+        glUseProgram(program_variant(pass.program, tessellate));
         if (points) {
-            glUseProgram(pass.program);
             glDrawArrays(GL_POINTS, 0, mesh.vertex_count);
-        } else if (mode == Displacement::tessellated && pass.tessellated_program) {
-            glUseProgram(pass.tessellated_program);
+        } else if (tessellate) {
             glPatchParameteri(GL_PATCH_VERTICES, 3);
             glDrawElements(GL_PATCHES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
         } else {
-            glUseProgram(pass.program);
             glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
         }
     });

@@ -64,10 +64,16 @@ private:
     GraphicsContext& context_;
     PipelineDesc pipeline_;
     CompiledGraph graph_;
+    // Variants are built on first use: a tessellated variant only when a material asks for
+    // tessellation, a view-only pass's program only when that view is shown (each costs
+    // 8-65 ms of compile time on llvmpipe). Passes that always run are built up front, so their
+    // shader errors surface before the first frame.
     struct ProgramVariants {
+        const ProgramDesc* desc = nullptr;
         GlProgram plain;        // stages as listed, tessellation stages left out
-        GlProgram tessellated;  // with the tessellation stages (empty if the program has none)
+        GlProgram tessellated;  // with the tessellation stages
     };
+    GLuint program_variant(const std::string& name, bool tessellated);
     std::map<std::string, ProgramVariants> programs_;
     std::map<std::string, std::unique_ptr<Target>> targets_;
     std::vector<std::unique_ptr<PassRuntime>> passes_;  // same order as graph_.order

@@ -276,6 +276,7 @@ private:
     }
 
     std::uint32_t read_mesh(JsonObject m) {
+        m.at("shape");  // required: a missing shape is reported as such, at the mesh
         std::string shape = m.choice("shape", "", {"uvsphere", "plane", "cube", "mirrored-plane"});
         MeshData mesh;
         if (shape == "uvsphere") {
@@ -286,6 +287,8 @@ private:
             glm::vec2 size = m.vec2("size", {2.0f, 2.0f});
             if (size.x <= 0 || size.y <= 0) m.fail("size", "plane size must be positive");
             int sub = m.integer("subdivisions", shape == "plane" ? 1 : 2, 1, 4096);
+            if (shape == "mirrored-plane" && sub % 2 != 0)
+                m.fail("subdivisions", "a mirrored plane needs an even number of subdivisions (the mirror line is a grid line)");
             mesh = shape == "plane" ? make_plane(size.x, size.y, sub) : make_mirrored_uv_plane(size.x, size.y, sub);
         } else {
             mesh = make_cube(static_cast<float>(m.number("size", 1.0, 1e-6, 1e6)));
@@ -297,6 +300,7 @@ private:
 
     Light read_light(JsonObject l) {
         Light light;
+        l.at("type");  // required: a missing type is reported as such, at the light
         light.type = l.choice("type", "", {"directional", "point"}) == "point" ? LightType::point : LightType::directional;
         light.color = l.vec3("color", light.color);
         light.intensity = static_cast<float>(l.number("intensity", light.intensity, 0.0, 1e9));

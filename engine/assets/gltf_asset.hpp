@@ -1,0 +1,85 @@
+#pragma once
+// A glTF 2.0 file as Éclat uses it: meshes split into one MeshData per primitive, materials
+// already mapped to Phong, decoded images, and the node tree with local transforms. Nothing in
+// here points into tinygltf: the file is fully checked and converted when it loads.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "assets/image.hpp"
+#include "assets/material.hpp"
+#include "assets/mesh.hpp"
+#include "core/transform.hpp"
+
+namespace eclat {
+
+struct GltfPrimitive {
+    std::uint32_t mesh_data = 0;  // index into GltfAsset::mesh_data
+    int material = -1;            // index into GltfAsset::materials; -1 = the default material
+};
+
+struct GltfMesh {
+    std::string name;
+    std::vector<GltfPrimitive> primitives;
+};
+
+struct GltfCamera {
+    std::string name;
+    bool orthographic = false;
+    float yfov = 0.8f;        // radians (perspective)
+    float aspect = 0.0f;      // 0 = use the viewport's
+    float znear = 0.05f;
+    float zfar = 0.0f;        // 0 = infinite
+    float xmag = 1.0f, ymag = 1.0f;  // orthographic half extents
+};
+
+// KHR_lights_punctual, in the file's photometric units (candela for point/spot, lux for
+// directional); the scene layer converts to Phong intensity.
+struct GltfLight {
+    enum class Type { directional, point, spot };
+    std::string name;
+    Type type = Type::point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;  // 0 = infinite
+    float inner_cone = 0.0f, outer_cone = 0.7853982f;
+};
+
+struct GltfNode {
+    std::string name;
+    Transform local;
+    int parent = -1;
+    std::vector<int> children;
+    int mesh = -1, camera = -1, light = -1;
+    std::vector<glm::mat4> instances;  // EXT_mesh_gpu_instancing: one local matrix per instance
+};
+
+struct GltfAsset {
+    std::filesystem::path file;
+    std::vector<MeshData> mesh_data;
+    std::vector<GltfMesh> meshes;
+    std::vector<Material> materials;
+    std::vector<ImageData> images;
+    std::vector<std::string> image_names;  // uri or "image N (embedded)"
+    std::vector<GltfNode> nodes;
+    std::vector<int> roots;  // nodes of the chosen scene, in file order
+    std::vector<GltfCamera> cameras;
+    std::vector<GltfLight> lights;
+    std::vector<std::string> extensions_used;
+    std::vector<std::string> warnings;  // "/pointer: what was skipped or assumed"
+    std::size_t triangle_count = 0;
+};
+
+struct GltfLoadOptions {
+    // Largest accessor element count / image edge accepted before anything is allocated.
+    std::size_t max_elements = std::size_t{1} << 27;
+};
+
+// Loads .gltf (external files and data: URIs) or .glb. Throws Error naming the file and the
+// JSON pointer (and line:col for .gltf) of the first problem found.
+GltfAsset load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options = {});
+
+}  // namespace eclat
