@@ -16,7 +16,7 @@ function(eclat_layer name)
 endfunction()
 
 eclat_layer(core DEPS glm::glm nlohmann_json::nlohmann_json Threads::Threads)
-eclat_layer(assets DEPS eclat_core PkgConfig::OIIO)
+eclat_layer(assets DEPS eclat_core PkgConfig::OIIO draco::draco)
 eclat_layer(scene DEPS eclat_assets)
 eclat_layer(platform DEPS eclat_core PkgConfig::EPOXY OpenGL::EGL glfw)
 # The pass-graph compiler is pure C++ (no GL), so it is unit-tested on JSON alone.

@@ -7,6 +7,7 @@ layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec4 v_tangent;
 layout(location = 3) in vec2 v_uv0;
 layout(location = 4) in vec2 v_uv1;
+layout(location = 5) in vec4 v_color;
 
 layout(location = 0) out vec4 o_color;
 
@@ -50,16 +51,18 @@ vec3 height_gradient_normal(vec3 N, vec2 uv) {
 //   specular = k_s · max(R·V, 0)^shininess · C_light      (R = reflect(−L, N))
 // Specular is dropped where N·L ≤ 0, so a light behind the surface adds nothing.
 void main() {
-    vec2 uv_base = pick_uv(u_uv_sets.x, v_uv0, v_uv1);
-    vec2 uv_ao = pick_uv(u_uv_sets.y, v_uv0, v_uv1);
-    vec2 uv_normal = pick_uv(u_uv_sets.z, v_uv0, v_uv1);
-    vec2 uv_height = pick_uv(u_uv_sets.w, v_uv0, v_uv1);
+    vec2 uv_base = map_uv(MAP_BASE_COLOR, v_uv0, v_uv1);
+    vec2 uv_ao = map_uv(MAP_OCCLUSION, v_uv0, v_uv1);
+    vec2 uv_normal = map_uv(MAP_NORMAL, v_uv0, v_uv1);
+    vec2 uv_height = map_uv(MAP_HEIGHT, v_uv0, v_uv1);
 
-    vec4 base = u_base_color_factor;
+    vec4 base = u_base_color_factor * v_color;  // vertex colour is white unless the mesh has COLOR_0
     if (u_maps.x != 0) base *= texture(u_base_color_texture, uv_base);
+    if (u_mode.y == ALPHA_MASK && base.a < u_emissive.a) discard;
+    if (u_mode.y == ALPHA_OPAQUE) base.a = 1.0;
     vec3 c_mat = base.rgb;
     float ao = u_maps.y != 0 ? texture(u_occlusion_texture, uv_ao).r : 1.0;
-    float height = u_maps.w != 0 ? height_at(uv_height) : 0.0;
+    float height = u_maps.w != 0 ? height_at(uv_height) : 0.0;  // data for the height view
 
     vec3 geometric_n = normalize(cross(dFdx(v_position), dFdy(v_position)));
     Frame3 f = tangent_frame(geometric_n);
@@ -79,12 +82,15 @@ void main() {
     vec3 specular = vec3(0.0);
     for (int i = 0; i < u_frame_params.y; ++i) {
         Light light = u_lights[i];
-        vec3 L = light.position.w == 0.0 ? light.position.xyz : normalize(light.position.xyz - v_position);
+        vec3 to_light = light.position.xyz - v_position;
+        vec3 L = light.position.w == 0.0 ? light.position.xyz : normalize(to_light);
+        vec3 c_light = light.color.rgb;
+        if (light.position.w != 0.0 && light.color.w != 0.0) c_light /= max(dot(to_light, to_light), 1e-8);
         float n_dot_l = dot(N, L);
-        diffuse += k_d * max(n_dot_l, 0.0) * c_mat * light.color.rgb;
+        diffuse += k_d * max(n_dot_l, 0.0) * c_mat * c_light;
         if (n_dot_l > 0.0) {
             vec3 R = reflect(-L, N);
-            specular += k_s * pow(max(dot(R, V), 0.0), shininess) * light.color.rgb;
+            specular += k_s * pow(max(dot(R, V), 0.0), shininess) * c_light;
         }
     }
 
@@ -101,7 +107,7 @@ void main() {
         case VIEW_AO: color = vec3(ao); break;
         case VIEW_HEIGHT: color = vec3(height); break;
         case VIEW_BASE_COLOR: color = c_mat; break;
-        default: color = ambient + diffuse + specular; break;
+        default: color = ambient + diffuse + specular + u_emissive.rgb; break;
     }
     o_color = vec4(color, base.a);
 }

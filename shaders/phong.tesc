@@ -11,12 +11,14 @@ layout(location = 1) in vec3 v_normal[];
 layout(location = 2) in vec4 v_tangent[];
 layout(location = 3) in vec2 v_uv0[];
 layout(location = 4) in vec2 v_uv1[];
+layout(location = 5) in vec4 v_color[];
 
 layout(location = 0) out vec3 c_position[];
 layout(location = 1) out vec3 c_normal[];
 layout(location = 2) out vec4 c_tangent[];
 layout(location = 3) out vec2 c_uv0[];
 layout(location = 4) out vec2 c_uv1[];
+layout(location = 5) out vec4 c_color[];
 
 const float MAX_LEVEL = 64.0;
 
@@ -38,6 +40,7 @@ void main() {
     c_tangent[gl_InvocationID] = v_tangent[gl_InvocationID];
     c_uv0[gl_InvocationID] = v_uv0[gl_InvocationID];
     c_uv1[gl_InvocationID] = v_uv1[gl_InvocationID];
+    c_color[gl_InvocationID] = v_color[gl_InvocationID];
     if (gl_InvocationID == 0) {
         bool refine = u_maps.w != 0 && u_mode.x == DISPLACEMENT_TESSELLATED;
         float e0 = refine ? edge_level(v_position[1], v_position[2]) : 1.0;

@@ -12,12 +12,14 @@ layout(location = 1) in vec3 c_normal[];
 layout(location = 2) in vec4 c_tangent[];
 layout(location = 3) in vec2 c_uv0[];
 layout(location = 4) in vec2 c_uv1[];
+layout(location = 5) in vec4 c_color[];
 
 layout(location = 0) out vec3 v_position;
 layout(location = 1) out vec3 v_normal;
 layout(location = 2) out vec4 v_tangent;
 layout(location = 3) out vec2 v_uv0;
 layout(location = 4) out vec2 v_uv1;
+layout(location = 5) out vec4 v_color;
 
 const float SHAPE_FACTOR = 0.75;  // the paper's recommended alpha
 
@@ -34,7 +36,8 @@ void main() {
     vec4 t = w.x * c_tangent[0] + w.y * c_tangent[1] + w.z * c_tangent[2];
     v_uv0 = w.x * c_uv0[0] + w.y * c_uv0[1] + w.z * c_uv0[2];
     v_uv1 = w.x * c_uv1[0] + w.y * c_uv1[1] + w.z * c_uv1[2];
-    if (displacement_on()) p += n * displacement_at(pick_uv(u_uv_sets.w, v_uv0, v_uv1));
+    v_color = w.x * c_color[0] + w.y * c_color[1] + w.z * c_color[2];
+    if (displacement_on()) p += n * displacement_at(map_uv(MAP_HEIGHT, v_uv0, v_uv1));
     v_position = p;
     v_normal = n;
     v_tangent = vec4(t.xyz, c_tangent[0].w);

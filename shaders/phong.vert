@@ -7,12 +7,14 @@ layout(location = ATTR_NORMAL) in vec3 a_normal;
 layout(location = ATTR_TANGENT) in vec4 a_tangent;
 layout(location = ATTR_UV0) in vec2 a_uv0;
 layout(location = ATTR_UV1) in vec2 a_uv1;
+layout(location = ATTR_COLOR) in vec4 a_color;
 
 layout(location = 0) out vec3 v_position;  // view space
 layout(location = 1) out vec3 v_normal;    // view space
 layout(location = 2) out vec4 v_tangent;   // view space xyz, w = handedness
 layout(location = 3) out vec2 v_uv0;
 layout(location = 4) out vec2 v_uv1;
+layout(location = 5) out vec4 v_color;
 
 void main() {
     vec3 n = normalize(mat3(u_normal_matrix) * a_normal);
@@ -22,12 +24,13 @@ void main() {
     v_normal = n;
     v_uv0 = a_uv0;
     v_uv1 = a_uv1;
+    v_color = a_color;
     vec3 p = (u_model_view * vec4(a_position, 1.0)).xyz;
 #ifdef ECLAT_TESSELLATION
     // The evaluation stage displaces and projects the refined vertices.
     v_position = p;
 #else
-    if (displacement_on()) p += n * displacement_at(pick_uv(u_uv_sets.w, a_uv0, a_uv1));
+    if (displacement_on()) p += n * displacement_at(map_uv(MAP_HEIGHT, a_uv0, a_uv1));
     v_position = p;
     gl_Position = u_projection * vec4(p, 1.0);
 #endif

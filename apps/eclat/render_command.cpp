@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "render/offscreen_renderer.hpp"
-#include "scene/scene_loader.hpp"
+#include "scene/gltf_scene.hpp"
 
 namespace eclat::cli {
 
@@ -41,7 +41,7 @@ int run_render(const RenderOptions& o) {
     if (!o.pipeline.empty()) request.pipeline = std::filesystem::path(o.pipeline);
     request.want_linear = ext == ".exr";
 
-    Scene scene = load_scene(o.scene);
+    Scene scene = load_any_scene(o.scene);
     request.frame = frame_settings(o.frame, scene);
     auto t_scene = Clock::now();
 

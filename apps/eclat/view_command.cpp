@@ -7,7 +7,7 @@
 #include "platform/window.hpp"
 #include "render/graph/pipeline_parse.hpp"
 #include "render/renderer.hpp"
-#include "scene/scene_loader.hpp"
+#include "scene/gltf_scene.hpp"
 
 namespace eclat::cli {
 
@@ -23,7 +23,7 @@ struct ViewOptions {
 
 int run_view(const ViewOptions& o) {
     glm::ivec2 size = parse_size(o.size);
-    Scene scene = load_scene(o.scene);
+    Scene scene = load_any_scene(o.scene);
     FrameSettings settings = frame_settings(o.frame, scene);
     PipelineDesc pipeline = load_pipeline(o.pipeline.empty() ? scene.pipeline : std::filesystem::path(o.pipeline));
 

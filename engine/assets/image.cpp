@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "core/error.hpp"
@@ -11,15 +12,41 @@ namespace eclat {
 
 namespace OIIO = OIIO_NAMESPACE;
 
+namespace {
+ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy);
+}  // namespace
+
 ImageData load_image(const std::filesystem::path& path) {
     std::string name = path.string();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
+    return decode(name, nullptr);
+}
+
+ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    if (bytes.empty()) throw Error({name}, "image data is empty");
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    return decode(name, &reader);
+}
+
+namespace {
+ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     // Straight (unassociated) alpha as stored, as glTF and our blending expect; by default OIIO
     // would premultiply PNG/TIFF colour by alpha on read.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(name, &config);
+    std::unique_ptr<OIIO::ImageInput> in;
+    if (proxy) {
+        // From memory: pick the decoder by the name's extension, then hand it the bytes. The
+        // plugins take the proxy from the open() configuration, so it goes there too.
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        in = OIIO::ImageInput::create(name, false, &config, proxy);
+        if (in && !in->supports("ioproxy")) in.reset();
+        OIIO::ImageSpec opened;
+        if (in && !in->open(name, opened, config)) throw Error({name}, "cannot read image: " + in->geterror());
+    } else {
+        in = OIIO::ImageInput::open(name, &config);
+    }
     if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
@@ -68,7 +95,6 @@ ImageData load_image(const std::filesystem::path& path) {
     return image;
 }
 
-namespace {
 void save_image(const std::filesystem::path& path, int width, int height, OIIO::TypeDesc type, const void* data) {
     std::string ext = path.extension().string();
     for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));

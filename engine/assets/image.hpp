@@ -26,6 +26,9 @@ inline constexpr int kMaxImageDimension = 16384;
 // Decodes `path` to RGBA (grey → RGB replicated, missing alpha = 1). 8-bit files stay u8,
 // 16-bit stay u16, float/half become f32. Throws Error naming the file on any failure.
 ImageData load_image(const std::filesystem::path& path);
+// The same from encoded bytes (a glTF data: URI or bufferView); `name` picks the decoder by
+// its extension (".png", ".jpg") and names the image in errors.
+ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
 // Writes RGBA8 (`.png`, `.jpg`) or float RGBA (`.exr`) atomically: a failed write leaves no file.
 void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba);

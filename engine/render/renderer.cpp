@@ -233,13 +233,16 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     FrameBlock frame{};
     frame.view = glm::lookAt(cam.position, cam.target, cam.up);
     float aspect = static_cast<float>(output.size.x) / static_cast<float>(output.size.y);
-    frame.projection = glm::perspective(glm::radians(cam.fov_y_degrees), aspect, cam.near_plane, cam.far_plane);
+    frame.projection = cam.orthographic
+                           ? glm::ortho(-cam.ortho_half_height * aspect, cam.ortho_half_height * aspect,
+                                        -cam.ortho_half_height, cam.ortho_half_height, cam.near_plane, cam.far_plane)
+                           : glm::perspective(glm::radians(cam.fov_y_degrees), aspect, cam.near_plane, cam.far_plane);
     frame.ambient = glm::vec4(scene.ambient.color * scene.ambient.intensity, 1.0f);
     int light_count = 0;
     scene.world.view<Light, WorldTransform>().each([&](Entity, const Light& light, const WorldTransform& world) {
         if (light_count >= kMaxLights) return;
         LightBlock& block = frame.lights[light_count++];
-        block.color = glm::vec4(light.color * light.intensity, 1.0f);
+        block.color = glm::vec4(light.color * light.intensity, light.inverse_square ? 1.0f : 0.0f);
         if (light.type == LightType::directional) {
             glm::vec3 dir = glm::mat3(world.matrix) * light.direction;
             block.position = glm::vec4(-glm::normalize(glm::mat3(frame.view) * dir), 0.0f);
@@ -312,12 +315,29 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
     const bool points = pass.desc->draw == DrawMode::points;
     const bool toggles[kMapCount] = {true, scene.maps.occlusion && settings.maps.occlusion,
                                      scene.maps.normal && settings.maps.normal, scene.maps.height && settings.maps.height};
-    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity, const MeshRenderer& renderer,
-                                                               const WorldTransform& world) {
-        if (renderer.mesh >= meshes_.size() || renderer.material >= scene.materials.size()) return;
+    // Opaque and masked meshes first, in world order; blended ones after, farthest first.
+    struct Draw {
+        const MeshRenderer* renderer;
+        glm::mat4 model_view;
+        float depth;
+    };
+    std::vector<Draw> opaque, blended;
+    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity, const MeshRenderer& r, const WorldTransform& world) {
+        if (r.mesh >= meshes_.size() || r.material >= scene.materials.size()) return;
+        glm::mat4 mv = last_view_ * world.matrix;
+        const MeshData& m = scene.meshes[r.mesh];
+        float depth = (mv * glm::vec4(0.5f * (m.bounds_min + m.bounds_max), 1.0f)).z;
+        (scene.materials[r.material].alpha_mode == AlphaMode::blend ? blended : opaque).push_back({&r, mv, depth});
+    });
+    std::stable_sort(blended.begin(), blended.end(), [](const Draw& a, const Draw& b) { return a.depth < b.depth; });
+    opaque.insert(opaque.end(), blended.begin(), blended.end());
+
+    const RasterState& st = pass.desc->state;
+    for (const Draw& d : opaque) {
+        const MeshRenderer& renderer = *d.renderer;
         const Material& material = scene.materials[renderer.material];
         ObjectBlock object{};
-        object.model_view = last_view_ * world.matrix;
+        object.model_view = d.model_view;
         object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
         object.base_color_factor = material.base_color;
         object.phong = {material.phong.ka, material.phong.kd, material.phong.ks, material.phong.shininess};
@@ -328,12 +348,26 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
             bool on = material.uses(static_cast<MapKind>(k)) && toggles[k];
             object.maps[k] = on ? 1 : 0;
             object.uv_sets[k] = slot.uv_set;
+            object.uv_transform[2 * k] = glm::vec4(slot.uv_transform[0], 0.0f);
+            object.uv_transform[2 * k + 1] = glm::vec4(slot.uv_transform[1], 0.0f);
             if (on) glBindTextureUnit(kUnitBaseColor + static_cast<GLuint>(k), texture_for(scene, slot, k == 0));
         }
         Displacement mode = settings.displacement.value_or(scene.displacement.value_or(material.displacement));
         if (object.maps[static_cast<int>(MapKind::height)] == 0) mode = Displacement::off;
-        object.mode.x = static_cast<int>(mode);
+        object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), 0, 0);
+        object.emissive = glm::vec4(material.emissive, material.alpha_cutoff);
         glNamedBufferSubData(object_ubo_.get(), 0, sizeof(ObjectBlock), &object);
+
+        // Per-material state on top of the pass's: double-sided meshes are never culled,
+        // blended ones blend and leave depth alone.
+        if (material.double_sided || st.cull == Cull::none) glDisable(GL_CULL_FACE);
+        else glEnable(GL_CULL_FACE);
+        bool blend = material.alpha_mode == AlphaMode::blend && !points;
+        if (blend) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+        }
 
         const GpuMesh& mesh = meshes_[renderer.mesh];
         glBindVertexArray(mesh.vao.get());
@@ -348,7 +382,11 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
         } else {
             glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
         }
-    });
+        if (blend) {
+            if (st.blend == Blend::none) glDisable(GL_BLEND);
+            glDepthMask(st.depth_write ? GL_TRUE : GL_FALSE);
+        }
+    }
 }
 
 std::vector<std::uint8_t> Renderer::read_output() const {

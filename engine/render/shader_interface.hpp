@@ -14,7 +14,7 @@ inline constexpr unsigned kMaxTextureUnits = 16;
 
 struct LightBlock {
     glm::vec4 position;  // view space; w = 0: directional (xyz towards the light)
-    glm::vec4 color;     // rgb = colour × intensity
+    glm::vec4 color;     // rgb = colour × intensity; w = 1: falls off with 1/d²
 };
 
 struct FrameBlock {
@@ -34,10 +34,12 @@ struct ObjectBlock {
     glm::ivec4 maps;       // 1 where the map is bound and on: x base colour, y occlusion, z normal, w height
     glm::ivec4 uv_sets;    // UV set of each map, same order
     glm::vec4 map_params;  // x occlusionStrength, y normalScale, z heightScale, w heightOffset
-    glm::ivec4 mode;       // x displacement: 0 off, 1 vertex, 2 tessellated
+    glm::ivec4 mode;       // x displacement: 0 off, 1 vertex, 2 tessellated; y alpha: 0 opaque, 1 mask, 2 blend
+    glm::vec4 emissive;    // rgb linear emission, a = alpha cutoff
+    glm::vec4 uv_transform[8];  // per map (same order as maps), two rows of an affine UV transform
 };
 
 static_assert(sizeof(FrameBlock) == 2 * 64 + 3 * 16 + kMaxLights * 32, "std140 layout of Frame");
-static_assert(sizeof(ObjectBlock) == 2 * 64 + 6 * 16, "std140 layout of Object");
+static_assert(sizeof(ObjectBlock) == 2 * 64 + 15 * 16, "std140 layout of Object");
 
 }  // namespace eclat

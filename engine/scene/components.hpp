@@ -25,14 +25,16 @@ struct MeshRenderer {
 
 enum class LightType { directional, point };
 
-// Directional lights shine along `direction` (world space, from the light into the scene);
-// point lights sit at their entity's world position and do not fall off with distance (the
-// seed's Phong model has no attenuation term).
+// Directional lights shine along `direction` (in their entity's frame; world space for scene
+// files, −Z of the node for glTF); point lights sit at their entity's world position. Scene-file
+// point lights do not fall off (the seed's Phong model has no attenuation term); glTF point
+// lights are physical and fall off with the inverse square of distance.
 struct Light {
     LightType type = LightType::directional;
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
     glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    bool inverse_square = false;
 };
 
 }  // namespace eclat

@@ -24,6 +24,8 @@ struct CameraSettings {
     float fov_y_degrees = 45.0f;
     float near_plane = 0.05f;
     float far_plane = 100.0f;
+    bool orthographic = false;
+    float ortho_half_height = 1.0f;  // orthographic: half the view's height in world units
 };
 
 struct AmbientLight {

@@ -26,7 +26,7 @@
 
 struct Light {
     vec4 position;  // view space; w = 0: directional, xyz = unit direction towards the light
-    vec4 color;     // rgb = colour × intensity
+    vec4 color;     // rgb = colour × intensity; w = 1: falls off with 1/d²
 };
 
 layout(std140, binding = 0) uniform Frame {
@@ -46,8 +46,14 @@ layout(std140, binding = 1) uniform Object {
     ivec4 u_maps;             // 1 where bound and on: x base colour, y occlusion, z normal, w height
     ivec4 u_uv_sets;          // UV set (0 or 1) of each map, same order
     vec4 u_map_params;        // x occlusionStrength, y normalScale, z heightScale, w heightOffset
-    ivec4 u_mode;             // x displacement mode
+    ivec4 u_mode;             // x displacement mode, y alpha mode
+    vec4 u_emissive;          // rgb linear emission, a = alpha cutoff
+    vec4 u_uv_transform[8];   // per map, two rows of an affine UV transform (KHR_texture_transform)
 };
+
+#define ALPHA_OPAQUE 0
+#define ALPHA_MASK 1
+#define ALPHA_BLEND 2
 
 // Fixed texture units: 0 base colour (sRGB), 1 occlusion, 2 normal, 3 height (linear); pass
 // inputs from 4 on.
@@ -63,5 +69,6 @@ layout(std140, binding = 1) uniform Object {
 #define ATTR_TANGENT 2
 #define ATTR_UV0 3
 #define ATTR_UV1 4
+#define ATTR_COLOR 5
 
 #endif

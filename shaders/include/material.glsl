@@ -9,7 +9,16 @@ layout(binding = UNIT_HEIGHT) uniform sampler2D u_height_texture;
 
 bool displacement_on() { return u_maps.w != 0 && u_mode.x != DISPLACEMENT_OFF; }
 
-vec2 pick_uv(int set, vec2 uv0, vec2 uv1) { return set == 1 ? uv1 : uv0; }
+// The UV set a map samples, through its texture transform (identity unless the glTF says so).
+vec2 map_uv(int map, vec2 uv0, vec2 uv1) {
+    vec3 uv = vec3(u_uv_sets[map] == 1 ? uv1 : uv0, 1.0);
+    return vec2(dot(u_uv_transform[2 * map].xyz, uv), dot(u_uv_transform[2 * map + 1].xyz, uv));
+}
+
+#define MAP_BASE_COLOR 0
+#define MAP_OCCLUSION 1
+#define MAP_NORMAL 2
+#define MAP_HEIGHT 3
 
 // Raw height (red channel) at `uv`, from the top mip level: geometry must not change with the
 // distance to the camera.

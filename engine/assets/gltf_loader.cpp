@@ -1,0 +1,626 @@
+// glTF 2.0 → GltfAsset. tinygltf parses (and decodes Draco); everything it hands over is checked
+// here before it is trusted, and every error names the file, the JSON pointer and, where the
+// JSON text is at hand, line:col.
+#include <cmath>
+#include <cstring>
+#include <future>
+#include <map>
+#include <set>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "assets/gltf_accessors.hpp"
+#include "assets/gltf_asset.hpp"
+#include "assets/gltf_materials.hpp"
+#include "assets/tangents.hpp"
+#include "core/error.hpp"
+#include "core/file_io.hpp"
+#include "core/json.hpp"
+
+namespace eclat {
+
+using namespace gltf_detail;
+
+namespace {
+
+const std::set<std::string>& supported_extensions() {
+    static const std::set<std::string> s = {"KHR_draco_mesh_compression", "KHR_lights_punctual", "KHR_texture_transform",
+                                            "KHR_mesh_quantization",      "KHR_materials_emissive_strength",
+                                            "EXT_mesh_gpu_instancing",    "ECLAT_materials_height"};
+    return s;
+}
+
+// Keeps encoded image bytes for our own (parallel, OpenImageIO) decoding.
+bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                      int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    return true;
+}
+
+// The JSON chunk of a .glb (for line:col in errors); empty if the header is malformed
+// (tinygltf then reports the problem itself).
+std::string glb_json_chunk(const std::string& bytes) {
+    if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return {};
+    std::uint32_t length = 0, type = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    std::memcpy(&type, bytes.data() + 16, 4);
+    if (type != 0x4E4F534Au || 20 + static_cast<std::size_t>(length) > bytes.size()) return {};
+    return bytes.substr(20, length);
+}
+
+std::string lower(std::string s) {
+    for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string url_decode(const std::string& s) {
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
+            out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            out += s[i];
+        }
+    }
+    return out;
+}
+
+class Converter {
+public:
+    Converter(const std::filesystem::path& file, const GltfLoadOptions& options) : file_(file), options_(options) {}
+
+    GltfAsset run() {
+        parse();
+        asset_.file = file_;
+        check_extensions();
+        validate_buffers(model_, options_.max_elements, fail_);
+        convert_images();
+        convert_materials();
+        convert_meshes();
+        convert_cameras_and_lights();
+        convert_nodes();
+        note_skipped_features();
+        return std::move(asset_);
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+        if (json_) throw Error(json_->locate(pointer), message);
+        throw Error({file_.string(), 0, 0, pointer}, message);
+    }
+    void warn(const std::string& pointer, const std::string& message) { asset_.warnings.push_back(pointer + ": " + message); }
+
+    void parse() {
+        std::string ext = lower(file_.extension().string());
+        if (ext != ".gltf" && ext != ".glb") throw Error({file_.string()}, "not a glTF file (expected .gltf or .glb)");
+        std::string bytes = read_text_file(file_);
+        std::string json_text = ext == ".glb" ? glb_json_chunk(bytes) : bytes;
+        if (!json_text.empty()) {
+            try {
+                json_ = std::make_unique<JsonDocument>(JsonDocument::parse(json_text, file_.string()));
+            } catch (const Error& e) {
+                if (ext == ".gltf") throw;  // a syntax error in the JSON: line:col says it all
+            }
+        }
+        tinygltf::TinyGLTF loader;
+        loader.SetImageLoader(keep_image_bytes, nullptr);
+        std::string err, warn_text;
+        std::string base = file_.parent_path().string();
+        bool ok = ext == ".glb"
+                      ? loader.LoadBinaryFromMemory(&model_, &err, &warn_text, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                    static_cast<unsigned>(bytes.size()), base)
+                      : loader.LoadASCIIFromString(&model_, &err, &warn_text, bytes.data(),
+                                                   static_cast<unsigned>(bytes.size()), base);
+        if (!ok) {
+            while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+            for (auto& c : err)
+                if (c == '\n') c = ';';
+            throw Error({file_.string()}, "invalid glTF: " + (err.empty() ? std::string("tinygltf could not parse it") : err));
+        }
+        if (!warn_text.empty()) warn("", warn_text.substr(0, warn_text.find_last_not_of('\n') + 1));
+        fail_ = [this](const std::string& pointer, const std::string& message) { fail(pointer, message); };
+    }
+
+    void check_extensions() {
+        asset_.extensions_used = model_.extensionsUsed;
+        for (std::size_t i = 0; i < model_.extensionsRequired.size(); ++i) {
+            const std::string& e = model_.extensionsRequired[i];
+            if (!supported_extensions().count(e))
+                fail("/extensionsRequired/" + std::to_string(i), "required extension '" + e + "' is not supported");
+        }
+        for (const auto& e : model_.extensionsUsed)
+            if (!supported_extensions().count(e)) warn("/extensionsUsed", "extension '" + e + "' is not supported; ignored");
+    }
+
+    // --- images and textures ------------------------------------------------------------
+
+    void convert_images() {
+        std::vector<std::future<ImageData>> jobs;
+        for (std::size_t i = 0; i < model_.images.size(); ++i) {
+            const tinygltf::Image& img = model_.images[i];
+            std::string pointer = "/images/" + std::to_string(i);
+            if (!img.image.empty()) {
+                std::string hint = img.mimeType == "image/jpeg" ? ".jpg" : img.mimeType == "image/png" ? ".png" : "";
+                if (hint.empty() && !img.uri.empty()) hint = std::filesystem::path(img.uri).extension().string();
+                if (hint.empty()) hint = ".png";
+                std::string name = file_.string() + " image " + std::to_string(i) + hint;
+                asset_.image_names.push_back(img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "image " + std::to_string(i) + " (embedded)" : img.uri);
+                jobs.push_back(std::async(std::launch::async, [bytes = img.image, name] {
+                    return load_image_from_memory(bytes, name);
+                }));
+            } else if (!img.uri.empty()) {
+                std::filesystem::path path = file_.parent_path() / url_decode(img.uri);
+                asset_.image_names.push_back(img.uri);
+                jobs.push_back(std::async(std::launch::async, [path] { return load_image(path); }));
+            } else {
+                fail(pointer, "image has neither a uri nor a bufferView");
+            }
+        }
+        for (std::size_t i = 0; i < jobs.size(); ++i) {
+            try {
+                asset_.images.push_back(jobs[i].get());
+            } catch (const Error& e) {
+                for (std::size_t k = i + 1; k < jobs.size(); ++k) jobs[k].wait();
+                fail("/images/" + std::to_string(i), e.what());
+            }
+        }
+    }
+
+    TextureSlot texture_slot(int texture, int tex_coord, const tinygltf::ExtensionMap& extensions, const std::string& pointer) {
+        TextureSlot slot;
+        if (texture < 0 || static_cast<std::size_t>(texture) >= model_.textures.size())
+            fail(pointer + "/index", "texture " + std::to_string(texture) + " does not exist");
+        const tinygltf::Texture& t = model_.textures[static_cast<std::size_t>(texture)];
+        std::string tp = "/textures/" + std::to_string(texture);
+        if (t.source < 0 || static_cast<std::size_t>(t.source) >= model_.images.size())
+            fail(tp + "/source", "image " + std::to_string(t.source) + " does not exist");
+        slot.image = t.source;
+        if (t.sampler >= 0) {
+            if (static_cast<std::size_t>(t.sampler) >= model_.samplers.size())
+                fail(tp + "/sampler", "sampler " + std::to_string(t.sampler) + " does not exist");
+            const tinygltf::Sampler& s = model_.samplers[static_cast<std::size_t>(t.sampler)];
+            auto wrap = [](int w) {
+                return w == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE ? TextureWrap::clamp
+                       : w == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? TextureWrap::mirror
+                                                                    : TextureWrap::repeat;
+            };
+            slot.wrap = wrap(s.wrapS);  // one wrap mode per texture in our sampler model: S decides
+            if (s.wrapT != s.wrapS) warn(tp, "different wrapS and wrapT; using wrapS for both");
+            slot.filter = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? TextureFilter::nearest : TextureFilter::linear;
+            slot.mipmaps = s.minFilter == -1 || s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
+                           s.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST ||
+                           s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR ||
+                           s.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+        }
+        slot.uv_set = tex_coord;
+        auto tt = extensions.find("KHR_texture_transform");
+        if (tt != extensions.end()) apply_texture_transform(slot, tt->second, pointer + "/extensions/KHR_texture_transform");
+        if (slot.uv_set < 0 || slot.uv_set > 1) {
+            warn(pointer, "texCoord " + std::to_string(slot.uv_set) + " is not supported (only 0 and 1); using 0");
+            slot.uv_set = 0;
+        }
+        return slot;
+    }
+
+    // KHR_texture_transform: uv' = T · R · S · uv (the spec's order), texCoord may be overridden.
+    void apply_texture_transform(TextureSlot& slot, const tinygltf::Value& ext, const std::string& pointer) {
+        auto number = [](const tinygltf::Value& v) { return static_cast<float>(v.IsNumber() ? v.GetNumberAsDouble() : 0.0); };
+        glm::vec2 offset(0), scale(1);
+        float rotation = 0;
+        if (ext.Has("offset") && ext.Get("offset").IsArray() && ext.Get("offset").ArrayLen() == 2)
+            offset = {number(ext.Get("offset").Get(0)), number(ext.Get("offset").Get(1))};
+        if (ext.Has("scale") && ext.Get("scale").IsArray() && ext.Get("scale").ArrayLen() == 2)
+            scale = {number(ext.Get("scale").Get(0)), number(ext.Get("scale").Get(1))};
+        if (ext.Has("rotation")) rotation = number(ext.Get("rotation"));
+        if (ext.Has("texCoord") && ext.Get("texCoord").IsInt()) slot.uv_set = ext.Get("texCoord").GetNumberAsInt();
+        if (!std::isfinite(offset.x + offset.y + scale.x + scale.y + rotation)) fail(pointer, "non-finite texture transform");
+        float c = std::cos(rotation), s = std::sin(rotation);
+        // Rows of T·R·S with R = [c s; −s c].
+        slot.uv_transform[0] = {c * scale.x, s * scale.y, offset.x};
+        slot.uv_transform[1] = {-s * scale.x, c * scale.y, offset.y};
+    }
+
+    // --- materials ----------------------------------------------------------------------
+
+    void convert_materials() {
+        for (std::size_t i = 0; i < model_.materials.size(); ++i) {
+            const tinygltf::Material& m = model_.materials[i];
+            std::string p = "/materials/" + std::to_string(i);
+            Material out;
+            out.name = m.name.empty() ? "material " + std::to_string(i) : m.name;
+            const auto& pbr = m.pbrMetallicRoughness;
+            if (pbr.baseColorFactor.size() == 4)
+                out.base_color = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
+            if (pbr.baseColorTexture.index >= 0)
+                out.map(MapKind::base_color) = texture_slot(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                                            pbr.baseColorTexture.extensions, p + "/pbrMetallicRoughness/baseColorTexture");
+            if (m.occlusionTexture.index >= 0) {
+                out.map(MapKind::occlusion) = texture_slot(m.occlusionTexture.index, m.occlusionTexture.texCoord,
+                                                           m.occlusionTexture.extensions, p + "/occlusionTexture");
+                out.occlusion_strength = static_cast<float>(std::clamp(m.occlusionTexture.strength, 0.0, 1.0));
+            }
+            if (m.normalTexture.index >= 0) {
+                out.map(MapKind::normal) = texture_slot(m.normalTexture.index, m.normalTexture.texCoord,
+                                                        m.normalTexture.extensions, p + "/normalTexture");
+                out.normal_scale = static_cast<float>(m.normalTexture.scale);
+            }
+            float metallic = static_cast<float>(pbr.metallicFactor), roughness = static_cast<float>(pbr.roughnessFactor);
+            if (pbr.metallicRoughnessTexture.index >= 0) {
+                // Phong has one k_s and shininess per material: the texture's mean stands for it
+                // (glTF: green = roughness, blue = metallic, both scaled by the factors).
+                TextureSlot mr = texture_slot(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                              pbr.metallicRoughnessTexture.extensions, p + "/pbrMetallicRoughness/metallicRoughnessTexture");
+                glm::vec4 mean = mean_texel(asset_.images[static_cast<std::size_t>(mr.image)]);
+                roughness *= mean.g;
+                metallic *= mean.b;
+            }
+            out.phong = phong_from_metallic_roughness(metallic, roughness);
+            if (m.emissiveFactor.size() == 3) out.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
+            auto strength = m.extensions.find("KHR_materials_emissive_strength");
+            if (strength != m.extensions.end() && strength->second.Has("emissiveStrength"))
+                out.emissive *= static_cast<float>(strength->second.Get("emissiveStrength").GetNumberAsDouble());
+            if (m.emissiveTexture.index >= 0) {
+                // The factor scales the texture; without drawing the texture, the factor alone
+                // would make the whole surface glow.
+                warn(p + "/emissiveTexture", "emissive textures are not drawn yet; emission left out");
+                out.emissive = glm::vec3(0.0f);
+            }
+            out.alpha_mode = m.alphaMode == "MASK" ? AlphaMode::mask : m.alphaMode == "BLEND" ? AlphaMode::blend : AlphaMode::opaque;
+            out.alpha_cutoff = static_cast<float>(m.alphaCutoff);
+            out.double_sided = m.doubleSided;
+            read_height(m, out, p);
+            read_phong_extras(m.extras, out, p + "/extras");
+            out.displacement = Displacement::vertex;
+            asset_.materials.push_back(std::move(out));
+        }
+    }
+
+    static glm::vec4 mean_texel(const ImageData& img) {
+        glm::dvec4 sum(0.0);
+        const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
+        const std::size_t step = std::max<std::size_t>(1, n / 65536);  // a sample is plenty for a mean
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < n; i += step, ++count) {
+            for (int k = 0; k < 4; ++k) {
+                std::size_t at = i * 4 + static_cast<std::size_t>(k);
+                double v = 0;
+                if (img.type == PixelType::u8) v = img.pixels[at] / 255.0;
+                else if (img.type == PixelType::u16) {
+                    std::uint16_t u;
+                    std::memcpy(&u, img.pixels.data() + at * 2, 2);
+                    v = u / 65535.0;
+                } else {
+                    float f;
+                    std::memcpy(&f, img.pixels.data() + at * 4, 4);
+                    v = f;
+                }
+                sum[k] += v;
+            }
+        }
+        return glm::vec4(sum / double(std::max<std::size_t>(count, 1)));
+    }
+
+    // Our height texture: ECLAT_materials_height, or Blender custom properties in extras.
+    void read_height(const tinygltf::Material& m, Material& out, const std::string& p) {
+        auto ext = m.extensions.find("ECLAT_materials_height");
+        if (ext != m.extensions.end()) {
+            const tinygltf::Value& e = ext->second;
+            std::string ep = p + "/extensions/ECLAT_materials_height";
+            if (!e.Has("heightTexture") || !e.Get("heightTexture").Has("index"))
+                fail(ep, "needs heightTexture.index");
+            const tinygltf::Value& t = e.Get("heightTexture");
+            int tex_coord = t.Has("texCoord") ? t.Get("texCoord").GetNumberAsInt() : 0;
+            out.map(MapKind::height) = texture_slot(t.Get("index").GetNumberAsInt(), tex_coord, {}, ep + "/heightTexture");
+            if (e.Has("scale")) out.height_scale = static_cast<float>(e.Get("scale").GetNumberAsDouble());
+            if (e.Has("offset")) out.height_offset = static_cast<float>(e.Get("offset").GetNumberAsDouble());
+            return;
+        }
+        const tinygltf::Value& x = m.extras;
+        if (x.IsObject() && x.Has("height_texture")) {
+            const tinygltf::Value& v = x.Get("height_texture");
+            if (!v.IsString()) fail(p + "/extras/height_texture", "expected a path relative to the glTF file");
+            std::filesystem::path path = file_.parent_path() / v.Get<std::string>();
+            try {
+                asset_.images.push_back(load_image(path));
+            } catch (const Error& e) {
+                fail(p + "/extras/height_texture", e.what());
+            }
+            asset_.image_names.push_back(v.Get<std::string>());
+            out.map(MapKind::height).image = static_cast<int>(asset_.images.size() - 1);
+            if (x.Has("height_scale") && x.Get("height_scale").IsNumber())
+                out.height_scale = static_cast<float>(x.Get("height_scale").GetNumberAsDouble());
+            if (x.Has("height_offset") && x.Get("height_offset").IsNumber())
+                out.height_offset = static_cast<float>(x.Get("height_offset").GetNumberAsDouble());
+        }
+    }
+
+    // Explicit Phong parameters in extras override the metallic/roughness mapping.
+    void read_phong_extras(const tinygltf::Value& x, Material& out, const std::string& p) {
+        if (!x.IsObject()) return;
+        auto read = [&](const char* key, float& target) {
+            if (!x.Has(key)) return;
+            if (!x.Get(key).IsNumber()) fail(p + "/" + key, std::string("expected a number for '") + key + "'");
+            target = static_cast<float>(x.Get(key).GetNumberAsDouble());
+        };
+        read("ka", out.phong.ka);
+        read("kd", out.phong.kd);
+        read("ks", out.phong.ks);
+        read("shininess", out.phong.shininess);
+    }
+
+    // --- meshes -------------------------------------------------------------------------
+
+    void convert_meshes() {
+        for (std::size_t mi = 0; mi < model_.meshes.size(); ++mi) {
+            const tinygltf::Mesh& mesh = model_.meshes[mi];
+            GltfMesh out;
+            out.name = mesh.name.empty() ? "mesh " + std::to_string(mi) : mesh.name;
+            for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+                std::string p = "/meshes/" + std::to_string(mi) + "/primitives/" + std::to_string(pi);
+                const tinygltf::Primitive& prim = mesh.primitives[pi];
+                if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= model_.materials.size())
+                    fail(p + "/material", "material " + std::to_string(prim.material) + " does not exist");
+                std::optional<MeshData> data = convert_primitive(prim, p);
+                if (!data) continue;
+                asset_.triangle_count += data->triangle_count();
+                asset_.mesh_data.push_back(std::move(*data));
+                out.primitives.push_back({static_cast<std::uint32_t>(asset_.mesh_data.size() - 1), prim.material});
+                if (!prim.targets.empty()) warn(p + "/targets", "morph targets are not played; drawing the rest pose");
+            }
+            asset_.meshes.push_back(std::move(out));
+        }
+    }
+
+    std::vector<glm::vec4> attribute(const tinygltf::Primitive& prim, const std::string& name, const std::string& p,
+                                     std::size_t expected_count) {
+        auto it = prim.attributes.find(name);
+        if (it == prim.attributes.end()) return {};
+        std::string ap = p + "/attributes/" + name;
+        if (it->second < 0 || static_cast<std::size_t>(it->second) >= model_.accessors.size())
+            fail(ap, "accessor " + std::to_string(it->second) + " does not exist");
+        auto values = read_floats(model_, it->second, [&](const std::string&, const std::string& m) { fail(ap, m); });
+        if (expected_count && values.size() != expected_count)
+            fail(ap, name + " has " + std::to_string(values.size()) + " elements but POSITION has " + std::to_string(expected_count));
+        return values;
+    }
+
+    std::optional<MeshData> convert_primitive(const tinygltf::Primitive& prim, const std::string& p) {
+        int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            static const char* names[] = {"points", "lines", "line loop", "line strip"};
+            warn(p + "/mode", std::string("mode ") + (mode >= 0 && mode < 4 ? names[mode] : std::to_string(mode).c_str()) +
+                                  " is not drawn; primitive skipped");
+            return std::nullopt;
+        }
+        if (!prim.attributes.count("POSITION")) fail(p + "/attributes", "primitive has no POSITION");
+        std::vector<glm::vec4> pos = attribute(prim, "POSITION", p, 0);
+        MeshData m;
+        m.positions.reserve(pos.size());
+        for (const auto& v : pos) {
+            if (!std::isfinite(v.x + v.y + v.z)) fail(p + "/attributes/POSITION", "contains a non-finite value");
+            m.positions.emplace_back(v);
+        }
+        for (const auto& v : attribute(prim, "NORMAL", p, pos.size())) m.normals.emplace_back(v);
+        for (const auto& v : attribute(prim, "TANGENT", p, pos.size())) m.tangents.emplace_back(glm::vec3(v), v.w < 0 ? -1.0f : 1.0f);
+        for (const auto& v : attribute(prim, "TEXCOORD_0", p, pos.size())) m.uv0.emplace_back(v);
+        for (const auto& v : attribute(prim, "TEXCOORD_1", p, pos.size())) m.uv1.emplace_back(v);
+        auto colors = attribute(prim, "COLOR_0", p, pos.size());
+        if (!colors.empty()) {
+            int comps = component_count(model_.accessors[static_cast<std::size_t>(prim.attributes.at("COLOR_0"))].type);
+            for (auto c : colors) m.colors.push_back(comps == 3 ? glm::vec4(glm::vec3(c), 1.0f) : c);
+        }
+        for (const auto& [name, _] : prim.attributes)
+            if (name.rfind("TEXCOORD_", 0) == 0 && name != "TEXCOORD_0" && name != "TEXCOORD_1")
+                warn(p + "/attributes/" + name, "only two UV sets are used");
+
+        std::vector<std::uint32_t> indices;
+        if (prim.indices >= 0) {
+            std::string ip = p + "/indices";
+            indices = read_indices(model_, prim.indices, [&](const std::string&, const std::string& msg) { fail(ip, msg); });
+            for (std::uint32_t i : indices)
+                if (i >= pos.size())
+                    fail(ip, "index " + std::to_string(i) + " is out of range for " + std::to_string(pos.size()) + " vertices");
+        } else {
+            indices.resize(pos.size());
+            for (std::size_t i = 0; i < pos.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
+        }
+        m.indices = triangle_list(indices, mode);
+        if (m.indices.size() % 3 != 0) m.indices.resize(m.indices.size() - m.indices.size() % 3);
+        if (m.indices.empty()) {
+            warn(p, "no complete triangle; primitive skipped");
+            return std::nullopt;
+        }
+        if (m.normals.empty()) {
+            generate_flat_normals(m);
+            warn(p + "/attributes", "no NORMAL: flat normals generated");
+        }
+        const Material* material = prim.material >= 0 ? &asset_.materials[static_cast<std::size_t>(prim.material)] : nullptr;
+        if (material) check_uv_sets(*material, m, p);
+        if (m.tangents.empty() && material && material->map(MapKind::normal).image >= 0)
+            generate_tangents(m, material->map(MapKind::normal).uv_set);
+        compute_bounds(m);
+        validate(m);
+        return m;
+    }
+
+    void check_uv_sets(const Material& material, const MeshData& m, const std::string& p) {
+        for (int k = 0; k < kMapCount; ++k) {
+            const TextureSlot& s = material.maps[k];
+            if (s.image < 0) continue;
+            bool has = s.uv_set == 0 ? !m.uv0.empty() : !m.uv1.empty();
+            if (!has)
+                fail(p + "/attributes", "material '" + material.name + "' samples a texture with TEXCOORD_" +
+                                            std::to_string(s.uv_set) + ", which this primitive lacks");
+        }
+    }
+
+    static std::vector<std::uint32_t> triangle_list(const std::vector<std::uint32_t>& in, int mode) {
+        if (mode == TINYGLTF_MODE_TRIANGLES) return in;
+        std::vector<std::uint32_t> out;
+        for (std::size_t i = 2; i < in.size(); ++i) {
+            if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+                out.insert(out.end(), {in[0], in[i - 1], in[i]});
+            } else if (i % 2 == 0) {
+                out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
+            } else {
+                out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});  // keep CCW on odd strip triangles
+            }
+        }
+        return out;
+    }
+
+    // --- cameras, lights, nodes ---------------------------------------------------------
+
+    void convert_cameras_and_lights() {
+        for (const auto& c : model_.cameras) {
+            GltfCamera out;
+            out.name = c.name;
+            out.orthographic = c.type == "orthographic";
+            if (out.orthographic) {
+                out.xmag = static_cast<float>(c.orthographic.xmag);
+                out.ymag = static_cast<float>(c.orthographic.ymag);
+                out.znear = static_cast<float>(c.orthographic.znear);
+                out.zfar = static_cast<float>(c.orthographic.zfar);
+            } else {
+                out.yfov = static_cast<float>(c.perspective.yfov);
+                out.aspect = static_cast<float>(c.perspective.aspectRatio);
+                out.znear = static_cast<float>(c.perspective.znear);
+                out.zfar = static_cast<float>(c.perspective.zfar);
+            }
+            asset_.cameras.push_back(out);
+        }
+        for (std::size_t i = 0; i < model_.lights.size(); ++i) {
+            const auto& l = model_.lights[i];
+            GltfLight out;
+            out.name = l.name;
+            out.type = l.type == "directional" ? GltfLight::Type::directional
+                       : l.type == "spot"      ? GltfLight::Type::spot
+                                               : GltfLight::Type::point;
+            if (l.color.size() == 3) out.color = glm::vec3(l.color[0], l.color[1], l.color[2]);
+            out.intensity = static_cast<float>(l.intensity);
+            out.range = static_cast<float>(l.range);
+            out.inner_cone = static_cast<float>(l.spot.innerConeAngle);
+            out.outer_cone = static_cast<float>(l.spot.outerConeAngle);
+            asset_.lights.push_back(out);
+        }
+    }
+
+    void convert_nodes() {
+        const std::size_t n = model_.nodes.size();
+        asset_.nodes.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const tinygltf::Node& node = model_.nodes[i];
+            std::string p = "/nodes/" + std::to_string(i);
+            GltfNode& out = asset_.nodes[i];
+            out.name = node.name.empty() ? "node " + std::to_string(i) : node.name;
+            if (node.matrix.size() == 16) {
+                glm::mat4 m;
+                for (int k = 0; k < 16; ++k) glm::value_ptr(m)[k] = static_cast<float>(node.matrix[static_cast<std::size_t>(k)]);
+                out.local.matrix = m;
+            } else {
+                if (node.translation.size() == 3)
+                    out.local.translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
+                if (node.rotation.size() == 4)
+                    out.local.rotation = glm::normalize(glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                                                                  static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
+                if (node.scale.size() == 3) out.local.scale = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
+            }
+            if (node.mesh >= 0) {
+                if (static_cast<std::size_t>(node.mesh) >= model_.meshes.size()) fail(p + "/mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
+                out.mesh = node.mesh;
+            }
+            if (node.camera >= 0) {
+                if (static_cast<std::size_t>(node.camera) >= model_.cameras.size()) fail(p + "/camera", "camera " + std::to_string(node.camera) + " does not exist");
+                out.camera = node.camera;
+            }
+            auto light = node.extensions.find("KHR_lights_punctual");
+            if (light != node.extensions.end() && light->second.Has("light")) {
+                int li = light->second.Get("light").GetNumberAsInt();
+                if (li < 0 || static_cast<std::size_t>(li) >= model_.lights.size())
+                    fail(p + "/extensions/KHR_lights_punctual/light", "light " + std::to_string(li) + " does not exist");
+                out.light = li;
+            }
+            auto inst = node.extensions.find("EXT_mesh_gpu_instancing");
+            if (inst != node.extensions.end()) read_instances(inst->second, out, p + "/extensions/EXT_mesh_gpu_instancing");
+            if (node.skin >= 0) warn(p + "/skin", "skins are not played; drawing the rest pose");
+            for (std::size_t c = 0; c < node.children.size(); ++c) {
+                int child = node.children[c];
+                std::string cp = p + "/children/" + std::to_string(c);
+                if (child < 0 || static_cast<std::size_t>(child) >= n) fail(cp, "node " + std::to_string(child) + " does not exist");
+                if (static_cast<std::size_t>(child) == i) fail(cp, "a node cannot be its own child");
+                if (asset_.nodes[static_cast<std::size_t>(child)].parent >= 0)
+                    fail(cp, "node " + std::to_string(child) + " already has parent " +
+                                 std::to_string(asset_.nodes[static_cast<std::size_t>(child)].parent) + " (the node graph must be a tree)");
+                asset_.nodes[static_cast<std::size_t>(child)].parent = static_cast<int>(i);
+                out.children.push_back(child);
+            }
+        }
+        // Cycles: walking up from any node must reach a root within n steps.
+        for (std::size_t i = 0; i < n; ++i) {
+            int at = static_cast<int>(i);
+            for (std::size_t steps = 0; at >= 0; ++steps, at = asset_.nodes[static_cast<std::size_t>(at)].parent)
+                if (steps > n) fail("/nodes/" + std::to_string(i), "node hierarchy has a cycle");
+        }
+        int scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+        if (!model_.scenes.empty()) {
+            if (static_cast<std::size_t>(scene) >= model_.scenes.size()) fail("/scene", "scene " + std::to_string(scene) + " does not exist");
+            const auto& roots = model_.scenes[static_cast<std::size_t>(scene)].nodes;
+            for (std::size_t r = 0; r < roots.size(); ++r) {
+                if (roots[r] < 0 || static_cast<std::size_t>(roots[r]) >= n)
+                    fail("/scenes/" + std::to_string(scene) + "/nodes/" + std::to_string(r), "node " + std::to_string(roots[r]) + " does not exist");
+                if (asset_.nodes[static_cast<std::size_t>(roots[r])].parent >= 0)
+                    fail("/scenes/" + std::to_string(scene) + "/nodes/" + std::to_string(r), "a scene root must not have a parent");
+                asset_.roots.push_back(roots[r]);
+            }
+        } else {
+            for (std::size_t i = 0; i < n; ++i)
+                if (asset_.nodes[i].parent < 0) asset_.roots.push_back(static_cast<int>(i));
+        }
+    }
+
+    void read_instances(const tinygltf::Value& ext, GltfNode& out, const std::string& p) {
+        if (!ext.Has("attributes")) return;
+        const tinygltf::Value& attrs = ext.Get("attributes");
+        auto read = [&](const char* name) -> std::vector<glm::vec4> {
+            if (!attrs.Has(name)) return {};
+            std::string ap = p + "/attributes/" + name;
+            return read_floats(model_, attrs.Get(name).GetNumberAsInt(), [&](const std::string&, const std::string& m) { fail(ap, m); });
+        };
+        auto t = read("TRANSLATION"), r = read("ROTATION"), s = read("SCALE");
+        std::size_t count = std::max({t.size(), r.size(), s.size()});
+        if ((!t.empty() && t.size() != count) || (!r.empty() && r.size() != count) || (!s.empty() && s.size() != count))
+            fail(p + "/attributes", "instance attributes have different counts");
+        for (std::size_t i = 0; i < count; ++i) {
+            Transform tr;
+            if (!t.empty()) tr.translation = glm::vec3(t[i]);
+            if (!r.empty()) tr.rotation = glm::normalize(glm::quat(r[i].w, r[i].x, r[i].y, r[i].z));
+            if (!s.empty()) tr.scale = glm::vec3(s[i]);
+            out.instances.push_back(local_matrix(tr));
+        }
+    }
+
+    void note_skipped_features() {
+        if (!model_.animations.empty())
+            warn("/animations", std::to_string(model_.animations.size()) + " animation(s) not played; drawing the rest pose");
+        if (!model_.skins.empty()) warn("/skins", std::to_string(model_.skins.size()) + " skin(s) not applied");
+    }
+
+    std::filesystem::path file_;
+    GltfLoadOptions options_;
+    tinygltf::Model model_;
+    std::unique_ptr<JsonDocument> json_;
+    Fail fail_;
+    GltfAsset asset_;
+};
+
+}  // namespace
+
+GltfAsset load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
+    return Converter(file, options).run();
+}
+
+}  // namespace eclat

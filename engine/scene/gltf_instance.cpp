@@ -1,0 +1,140 @@
+#include "scene/gltf_instance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/transform.hpp"
+
+namespace eclat {
+
+GltfResources append_gltf_resources(Scene& scene, const GltfAsset& asset) {
+    GltfResources r;
+    r.first_mesh = static_cast<std::uint32_t>(scene.meshes.size());
+    r.first_material = static_cast<std::uint32_t>(scene.materials.size());
+    r.first_image = static_cast<int>(scene.images.size());
+    scene.meshes.insert(scene.meshes.end(), asset.mesh_data.begin(), asset.mesh_data.end());
+    for (std::size_t i = 0; i < asset.images.size(); ++i) {
+        scene.images.push_back(asset.images[i]);
+        scene.image_files.push_back(asset.file.string() + ": " + asset.image_names[i]);
+    }
+    for (Material m : asset.materials) {
+        for (auto& slot : m.maps)
+            if (slot.image >= 0) slot.image += r.first_image;
+        scene.materials.push_back(std::move(m));
+    }
+    Material fallback;  // glTF's default material: white, metallic 1, roughness 1
+    fallback.name = asset.file.filename().string() + " (default material)";
+    fallback.phong = PhongParameters{0.25f, 1.0f, 0.0f, 2.0f};
+    r.default_material = static_cast<std::uint32_t>(scene.materials.size());
+    scene.materials.push_back(fallback);
+    return r;
+}
+
+float phong_intensity_from_gltf(const GltfLight& light) { return light.intensity / 683.0f; }
+
+namespace {
+
+struct Instancer {
+    Scene& scene;
+    const GltfAsset& asset;
+    const GltfResources& r;
+    GltfCameraPlacement* camera;
+
+    Entity make(Entity parent, const std::string& name, const Transform& local) {
+        World& w = scene.world;
+        Entity e = w.create();
+        w.emplace<Name>(e, Name{name});
+        w.emplace<Transform>(e, local);
+        w.emplace<WorldTransform>(e);
+        w.emplace<SourceRef>(e, SourceRef{asset.file.string(), ""});
+        if (parent) set_parent(w, e, parent);
+        return e;
+    }
+
+    void add_mesh(Entity e, const GltfPrimitive& p) {
+        std::uint32_t material = p.material >= 0 ? r.first_material + static_cast<std::uint32_t>(p.material) : r.default_material;
+        scene.world.emplace<MeshRenderer>(e, MeshRenderer{r.first_mesh + p.mesh_data, material});
+    }
+
+    void node(int index, Entity parent) {
+        const GltfNode& n = asset.nodes[static_cast<std::size_t>(index)];
+        Entity e = make(parent, n.name, n.local);
+        scene.world.get<SourceRef>(e).pointer = "/nodes/" + std::to_string(index);
+        if (n.mesh >= 0) {
+            const GltfMesh& mesh = asset.meshes[static_cast<std::size_t>(n.mesh)];
+            // One entity per primitive and per instance; the node's own entity takes the first
+            // primitive of a plain (uninstanced) node.
+            std::vector<glm::mat4> instances = n.instances.empty() ? std::vector<glm::mat4>{glm::mat4(1.0f)} : n.instances;
+            for (std::size_t i = 0; i < instances.size(); ++i) {
+                for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
+                    bool own = n.instances.empty() && k == 0;
+                    Entity target = e;
+                    if (!own) {
+                        Transform t;
+                        t.matrix = instances[i];
+                        target = make(e, mesh.name + " #" + std::to_string(k) + (n.instances.empty() ? "" : " instance " + std::to_string(i)), t);
+                    }
+                    add_mesh(target, mesh.primitives[k]);
+                }
+            }
+        }
+        if (n.light >= 0) {
+            const GltfLight& gl = asset.lights[static_cast<std::size_t>(n.light)];
+            Light light;
+            light.type = gl.type == GltfLight::Type::directional ? LightType::directional : LightType::point;
+            light.color = gl.color;
+            light.intensity = phong_intensity_from_gltf(gl);
+            light.direction = {0, 0, -1};  // glTF lights point down their node's −Z
+            light.inverse_square = gl.type != GltfLight::Type::directional;
+            scene.world.emplace<Light>(e, light);
+        }
+        if (n.camera >= 0 && camera && !camera->found) {
+            camera->found = true;
+            camera->node = e;
+            camera->camera = asset.cameras[static_cast<std::size_t>(n.camera)];
+        }
+        for (int child : n.children) node(child, e);
+    }
+};
+
+}  // namespace
+
+Entity instantiate_gltf(Scene& scene, const GltfAsset& asset, const GltfResources& resources, const Transform& root_transform,
+                        Entity parent, GltfCameraPlacement* camera) {
+    Instancer inst{scene, asset, resources, camera};
+    Entity root = inst.make(parent, asset.file.filename().string(), root_transform);
+    for (int r : asset.roots) inst.node(r, root);
+    return root;
+}
+
+CameraSettings frame_bounds(const Scene& scene) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity, const MeshRenderer& r, const WorldTransform& w) {
+        const MeshData& m = scene.meshes[r.mesh];
+        for (int c = 0; c < 8; ++c) {
+            glm::vec3 corner((c & 1) ? m.bounds_max.x : m.bounds_min.x, (c & 2) ? m.bounds_max.y : m.bounds_min.y,
+                             (c & 4) ? m.bounds_max.z : m.bounds_min.z);
+            glm::vec3 p = glm::vec3(w.matrix * glm::vec4(corner, 1.0f));
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    });
+    CameraSettings cam;
+    if (lo.x > hi.x) return cam;  // nothing to frame
+    glm::vec3 centre = 0.5f * (lo + hi);
+    float radius = std::max(0.5f * glm::length(hi - lo), 1e-4f);
+    float half_fov = glm::radians(cam.fov_y_degrees) * 0.5f;
+    // Distance at which the bounding sphere fits the vertical field of view, with a margin.
+    float distance = radius / std::sin(half_fov) * 1.05f;
+    glm::vec3 dir = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));  // glTF is +Y up, looking down −Z
+    cam.target = centre;
+    cam.position = centre + dir * distance;
+    cam.near_plane = std::max(distance - radius * 1.5f, distance * 1e-3f);
+    cam.far_plane = distance + radius * 1.5f;
+    return cam;
+}
+
+}  // namespace eclat

@@ -1,0 +1,19 @@
+#pragma once
+// A bare glTF file as a scene: the file's first camera (or one that frames its bounds), its own
+// lights (or a default key light), the shipped forward pipeline.
+#include <filesystem>
+
+#include "assets/gltf_asset.hpp"
+#include "scene/scene.hpp"
+
+namespace eclat {
+
+Scene scene_from_gltf(const std::filesystem::path& file);
+
+// .json → load_scene, .gltf / .glb → scene_from_gltf.
+Scene load_any_scene(const std::filesystem::path& file);
+
+// Sets the scene camera from a glTF camera node's world transform (−Z forward, +Y up).
+void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera);
+
+}  // namespace eclat
