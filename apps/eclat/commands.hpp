@@ -13,5 +13,6 @@ Action add_render_command(CLI::App& app);
 Action add_view_command(CLI::App& app);
 Action add_snapshot_command(CLI::App& app);
 Action add_graph_command(CLI::App& app);
+Action add_info_command(CLI::App& app);
 
 }  // namespace eclat::cli

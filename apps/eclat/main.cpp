@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     add(add_view_command);
     add(add_snapshot_command);
     add(add_graph_command);
+    add(add_info_command);
 
     try {
         app.parse(argc, argv);

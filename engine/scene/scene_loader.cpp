@@ -5,11 +5,16 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
+
+#include "assets/gltf_asset.hpp"
 #include "assets/shapes.hpp"
 #include "core/json.hpp"
 #include "core/paths.hpp"
 #include "core/suggest.hpp"
 #include "core/transform.hpp"
+#include "scene/gltf_instance.hpp"
+#include "scene/gltf_scene.hpp"
 
 namespace eclat {
 
@@ -26,6 +31,7 @@ struct PendingImage {
     std::filesystem::path path;
     std::string pointer;  // where the scene first named it, for errors
     std::vector<ImageUse> uses;
+    std::size_t index = 0;  // its slot in Scene::images, reserved when first named
 };
 
 class SceneReader {
@@ -41,6 +47,7 @@ public:
         std::error_code ec;
         if (!std::filesystem::is_regular_file(scene_.pipeline, ec))
             root.fail("pipeline", "pipeline file not found: " + scene_.pipeline.string());
+        scene_camera_given_ = root.has("camera");
         if (root.has("camera")) read_camera(root.object("camera"));
         if (root.has("ambient")) read_ambient(root.object("ambient"));
         if (root.has("view")) {
@@ -59,6 +66,7 @@ public:
         root.finish();
         decode_images();
         update_world_transforms(scene_.world);
+        if (gltf_camera_.found) use_gltf_camera(scene_, gltf_camera_.node, gltf_camera_.camera);
     }
 
 private:
@@ -155,14 +163,19 @@ private:
         }
         std::filesystem::path path = resolve(file);
         auto found = image_index_.find(path.string());
+        std::size_t pending;
         if (found != image_index_.end()) {
-            slot.image = found->second;
+            pending = found->second;
         } else {
-            slot.image = static_cast<int>(pending_.size());
-            image_index_[path.string()] = slot.image;
-            pending_.push_back({path, pointer, {}});
+            // Reserve the image's slot now; glTF assets placed later append after it.
+            pending = pending_.size();
+            image_index_[path.string()] = pending;
+            pending_.push_back({path, pointer, {}, scene_.images.size()});
+            scene_.images.emplace_back();
+            scene_.image_files.push_back(path.string());
         }
-        pending_[static_cast<std::size_t>(slot.image)].uses.push_back({kind, pointer});
+        pending_[pending].uses.push_back({kind, pointer});
+        slot.image = static_cast<int>(pending_[pending].index);
         return slot;
     }
 
@@ -185,9 +198,9 @@ private:
         for (const auto& p : pending_) jobs.push_back(std::async(std::launch::async, [path = p.path] { return load_image(path); }));
         for (std::size_t i = 0; i < jobs.size(); ++i) {
             try {
-                scene_.images.push_back(jobs[i].get());
-                scene_.image_files.push_back(pending_[i].path.string());
-                check_image_use(scene_.images.back(), pending_[i]);
+                ImageData& image = scene_.images[pending_[i].index];
+                image = jobs[i].get();
+                check_image_use(image, pending_[i]);
             } catch (const Error& e) {
                 if (!e.where().pointer.empty()) {
                     for (std::size_t k = i + 1; k < jobs.size(); ++k) jobs[k].wait();
@@ -231,6 +244,12 @@ private:
             o.fail("material", "a material needs a mesh on the same entity");
         }
         if (o.has("light")) world.emplace<Light>(e, read_light(o.object("light")));
+        if (o.has("gltf")) {
+            if (o.has("mesh")) o.fail("gltf", "an entity places either a 'mesh' or a 'gltf', not both");
+            place_gltf(o, e);
+        } else if (o.has("overrides")) {
+            o.fail("overrides", "'overrides' apply to a placed glTF: add a 'gltf' key");
+        }
         if (o.has("children")) {
             const Json& children = o.at("children");
             if (!children.is_array()) o.fail("children", "expected an array of entities, found " + json_type_name(children));
@@ -238,6 +257,74 @@ private:
                 read_entity(children[i], o.pointer_of("children") + "/" + std::to_string(i), e);
         }
         o.finish();
+    }
+
+    // A glTF file under this entity. The file is read once however often it is placed; its
+    // meshes, images and materials are shared by every placement without overrides.
+    void place_gltf(JsonObject& o, Entity e) {
+        std::filesystem::path path = resolve(o.string("gltf"));
+        auto it = gltf_cache_.find(path.string());
+        if (it == gltf_cache_.end()) {
+            LoadedGltf loaded;
+            try {
+                loaded.asset = std::make_unique<GltfAsset>(load_gltf(path));
+            } catch (const Error& err) {
+                o.fail("gltf", err.what());
+            }
+            loaded.resources = append_gltf_resources(scene_, *loaded.asset);
+            it = gltf_cache_.emplace(path.string(), std::move(loaded)).first;
+        }
+        const GltfAsset& asset = *it->second.asset;
+        GltfResources resources = it->second.resources;
+        if (o.has("overrides")) resources = apply_overrides(o.object("overrides"), asset, resources);
+        GltfCameraPlacement* camera = scene_camera_given_ || gltf_camera_.found ? nullptr : &gltf_camera_;
+        instantiate_gltf(scene_, asset, resources, Transform{}, e, camera);
+    }
+
+    // Per-placement material changes, by material name (names survive a re-export; indices do
+    // not): {"materials": {"Rock": {"phong": {...}, "normalScale": 0.5, "maps": {"occlusion": false}}}}.
+    GltfResources apply_overrides(JsonObject overrides, const GltfAsset& asset, GltfResources resources) {
+        JsonObject by_name = overrides.object("materials");
+        overrides.finish();
+        // This placement gets its own copies of the asset's materials.
+        std::uint32_t copies = static_cast<std::uint32_t>(scene_.materials.size());
+        for (std::uint32_t i = 0; i < asset.materials.size(); ++i)
+            scene_.materials.push_back(scene_.materials[resources.first_material + i]);
+        resources.first_material = copies;
+        std::vector<std::string> names;
+        for (const auto& m : asset.materials) names.push_back(m.name);
+        for (const auto& [name, value] : by_name.json().items()) {
+            auto found = std::find(names.begin(), names.end(), name);
+            if (found == names.end())
+                by_name.fail(name, "the glTF has no material '" + name + "'" + did_you_mean(name, names));
+            by_name.allow(name);
+            Material& m = scene_.materials[copies + static_cast<std::uint32_t>(found - names.begin())];
+            JsonObject mo(doc_, value, by_name.pointer_of(name));
+            if (mo.has("phong")) {
+                JsonObject p = mo.object("phong");
+                m.phong.ka = static_cast<float>(p.number("ka", m.phong.ka, 0.0, 1e3));
+                m.phong.kd = static_cast<float>(p.number("kd", m.phong.kd, 0.0, 1e3));
+                m.phong.ks = static_cast<float>(p.number("ks", m.phong.ks, 0.0, 1e3));
+                m.phong.shininess = static_cast<float>(p.number("shininess", m.phong.shininess, 0.0, 1e4));
+                p.finish();
+            }
+            m.occlusion_strength = static_cast<float>(mo.number("occlusionStrength", m.occlusion_strength, 0.0, 1.0));
+            m.normal_scale = static_cast<float>(mo.number("normalScale", m.normal_scale, -100.0, 100.0));
+            m.height_scale = static_cast<float>(mo.number("heightScale", m.height_scale, -1e3, 1e3));
+            m.height_offset = static_cast<float>(mo.number("heightOffset", m.height_offset, -1e3, 1e3));
+            if (mo.has("displacement")) m.displacement = read_displacement(mo, "displacement");
+            if (mo.has("maps")) {
+                JsonObject maps = mo.object("maps");
+                m.map(MapKind::base_color).enabled = maps.boolean("baseColor", m.map(MapKind::base_color).enabled);
+                m.map(MapKind::occlusion).enabled = maps.boolean("occlusion", m.map(MapKind::occlusion).enabled);
+                m.map(MapKind::normal).enabled = maps.boolean("normal", m.map(MapKind::normal).enabled);
+                m.map(MapKind::height).enabled = maps.boolean("height", m.map(MapKind::height).enabled);
+                maps.finish();
+            }
+            mo.finish();
+        }
+        by_name.finish();
+        return resources;
     }
 
     // A map sampled with UV set 1 needs a mesh that has one.
@@ -328,10 +415,17 @@ private:
     Scene& scene_;
     std::filesystem::path base_;
     std::map<std::string, std::uint32_t> material_index_;
-    std::map<std::string, int> image_index_;
+    std::map<std::string, std::size_t> image_index_;  // resolved path → index into pending_
     std::vector<PendingImage> pending_;
     std::optional<std::uint32_t> default_material_;
     std::vector<std::string> material_pointer_;  // JSON pointer of each material, by index
+    struct LoadedGltf {
+        std::unique_ptr<GltfAsset> asset;
+        GltfResources resources;
+    };
+    std::map<std::string, LoadedGltf> gltf_cache_;
+    bool scene_camera_given_ = false;
+    GltfCameraPlacement gltf_camera_;  // the first glTF camera, used when the scene sets none
 };
 
 }  // namespace
