@@ -88,6 +88,8 @@ struct MinimalGl {
 
         // Mips built on the CPU as the engine does (llvmpipe's glGenerateMipmap is slow and
         // rounds differently, which would make the two images differ).
+        // No vertex colour stream: the generic value of attribute 5 stands in, white.
+        glVertexAttrib4f(5, 1.0f, 1.0f, 1.0f, 1.0f);
         ImageData image = load_image(source_path("assets/textures/rock/basecolor.png"));
         std::vector<ImageData> mips = build_mip_chain(image, true);
         mips.insert(mips.begin(), std::move(image));
@@ -120,6 +122,10 @@ struct MinimalGl {
         object.base_color_factor = glm::vec4(1.0f);
         object.phong = {0.08f, 0.9f, 0.4f, 32.0f};
         object.maps = glm::ivec4(1, 0, 0, 0);  // base colour only; uv sets 0, displacement off
+        for (int k = 0; k < 4; ++k) {  // identity UV transforms (no KHR_texture_transform)
+            object.uv_transform[2 * k] = glm::vec4(1, 0, 0, 0);
+            object.uv_transform[2 * k + 1] = glm::vec4(0, 1, 0, 0);
+        }
         glNamedBufferSubData(frame_ubo.get(), 0, sizeof frame, &frame);
         glNamedBufferSubData(object_ubo.get(), 0, sizeof object, &object);
         glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo.get());

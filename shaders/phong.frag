@@ -49,6 +49,7 @@ vec3 height_gradient_normal(vec3 N, vec2 uv) {
 //   ambient  = k_a · C_mat · C_ambient · mix(1, ao, occlusionStrength)
 //   diffuse  = k_d · max(N·L, 0) · C_mat · C_light
 //   specular = k_s · max(R·V, 0)^shininess · C_light      (R = reflect(−L, N))
+//              (· C_spec for glTF metals; C_spec is white for scene-file materials)
 // Specular is dropped where N·L ≤ 0, so a light behind the surface adds nothing.
 void main() {
     vec2 uv_base = map_uv(MAP_BASE_COLOR, v_uv0, v_uv1);
@@ -77,6 +78,7 @@ void main() {
     vec3 V = normalize(-v_position);
 
     float k_a = u_phong.x, k_d = u_phong.y, k_s = u_phong.z, shininess = u_phong.w;
+    vec3 c_spec = mix(vec3(1.0), c_mat, u_specular.x);  // white unless a glTF metal tints it
     vec3 ambient = k_a * c_mat * u_ambient.rgb * mix(1.0, ao, u_map_params.x);
     vec3 diffuse = vec3(0.0);
     vec3 specular = vec3(0.0);
@@ -90,7 +92,7 @@ void main() {
         diffuse += k_d * max(n_dot_l, 0.0) * c_mat * c_light;
         if (n_dot_l > 0.0) {
             vec3 R = reflect(-L, N);
-            specular += k_s * pow(max(dot(R, V), 0.0), shininess) * c_light;
+            specular += k_s * pow(max(dot(R, V), 0.0), shininess) * c_light * c_spec;
         }
     }
 

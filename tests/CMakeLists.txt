@@ -38,3 +38,9 @@ add_test(NAME cli.bad_input
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh" $<TARGET_FILE:eclat>
                  "${CMAKE_CURRENT_SOURCE_DIR}/data/bad-scenes" "${CMAKE_BINARY_DIR}/bad-input-out")
 set_tests_properties(cli.bad_input PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
+
+# Reviewed goldens of real glTF samples (skipped when ../shared/gltf-samples is absent).
+add_test(NAME snapshot.gltf_samples
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/snapshot_gltf_samples.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-out/gltf-samples")
+set_tests_properties(snapshot.gltf_samples PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)

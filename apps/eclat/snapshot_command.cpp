@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/json.hpp"
 #include "render/offscreen_renderer.hpp"
-#include "scene/scene_loader.hpp"
+#include "scene/gltf_scene.hpp"
 
 namespace eclat::cli {
 
@@ -116,7 +116,7 @@ int run_snapshot(const SnapshotOptions& o) {
         std::string verdict;
         bool ok = false;
         try {
-            Scene scene = load_scene(entry.file);
+            Scene scene = load_any_scene(entry.file);
             OffscreenRequest request;
             request.size = size;
             request.frame.view = scene.view;  // scenes carry their own view and map switches

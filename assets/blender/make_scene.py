@@ -21,7 +21,7 @@ REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 ROCK = os.path.join(REPO, "assets", "textures", "rock")
 
 # Size of the embedded images. The rock maps are 512², which keeps the .glb under 2 MB, so they
-# go in at full size (re-saved losslessly by Blender); set e.g. 256 to embed downscaled copies.
+# go in at full size, byte for byte; set e.g. 256 to embed downscaled copies instead.
 # The height map is not embedded: the extras point at the full-size file.
 EMBED_SIZE = 512
 
@@ -57,19 +57,20 @@ def clear_everything():
 # --- textures -----------------------------------------------------------------------------
 
 def load_embedded_images(tmp):
-    """Downscaled copies of the rock maps, written as PNG to tmp and loaded from there."""
+    """The rock maps to embed. At EMBED_SIZE (their own size, 512) they are the repository's
+    files as they are: the exporter copies an unmodified PNG's bytes into the .glb. At any other
+    size, downscaled copies are written to tmp and loaded from there."""
     images = {}
     for key, colorspace in (("basecolor", 'sRGB'), ("normal", 'Non-Color'), ("ao", 'Non-Color')):
-        src = bpy.data.images.load(os.path.join(ROCK, key + ".png"), check_existing=False)
-        src.colorspace_settings.name = colorspace
-        if src.size[0] != EMBED_SIZE or src.size[1] != EMBED_SIZE:
-            src.scale(EMBED_SIZE, EMBED_SIZE)  # Blender's scaler: deterministic for a given build
-        path = os.path.join(tmp, "rock_" + key + ".png")
-        src.filepath_raw = path
-        src.file_format = 'PNG'
-        src.save()
-        bpy.data.images.remove(src)
-        img = bpy.data.images.load(path, check_existing=False)
+        img = bpy.data.images.load(os.path.join(ROCK, key + ".png"), check_existing=False)
+        if tuple(img.size) != (EMBED_SIZE, EMBED_SIZE):
+            img.scale(EMBED_SIZE, EMBED_SIZE)  # Blender's scaler: deterministic for a given build
+            path = os.path.join(tmp, "rock_" + key + ".png")
+            img.filepath_raw = path
+            img.file_format = 'PNG'
+            img.save()
+            bpy.data.images.remove(img)
+            img = bpy.data.images.load(path, check_existing=False)
         img.name = "rock_" + key
         img.colorspace_settings.name = colorspace
         img.alpha_mode = 'NONE'
@@ -272,7 +273,7 @@ def build_lights_and_camera():
     point_data.color = (1.0, 0.85, 0.7)
     point_data.shadow_soft_size = 0.1
     point = bpy.data.objects.new("Bulb", point_data)
-    point.location = (3.0, 2.0, 3.0)
+    point.location = (3.5, 4.0, 5.0)
     bpy.context.scene.collection.objects.link(point)
 
     sun_data = bpy.data.lights.new("Sun", type='SUN')
@@ -281,7 +282,7 @@ def build_lights_and_camera():
     sun = bpy.data.objects.new("Sun", sun_data)
     # A sun shines down its local -Z: this tilts it to come from the upper left behind the camera.
     sun.location = (0.0, 0.0, 6.0)
-    sun.rotation_euler = (math.radians(45.0), 0.0, math.radians(-35.0))
+    sun.rotation_euler = (math.radians(58.0), 0.0, math.radians(-40.0))
     bpy.context.scene.collection.objects.link(sun)
 
     cam_data = bpy.data.cameras.new("Camera")

@@ -135,8 +135,11 @@ void validate_buffers(const tinygltf::Model& model, std::size_t max_elements, co
             fail(p + "/count", "count " + std::to_string(a.count) + " exceeds the limit of " + std::to_string(max_elements));
         std::size_t elem = static_cast<std::size_t>(comps) * static_cast<std::size_t>(csize);
         if (a.bufferView >= 0) {
+            if (static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size())
+                fail(p + "/bufferView", "bufferView " + std::to_string(a.bufferView) + " does not exist (the file has " +
+                                            std::to_string(model.bufferViews.size()) + ")");
             std::size_t stride = view_stride(model, a.bufferView, elem);
-            if (static_cast<std::size_t>(a.bufferView) < model.bufferViews.size() && stride < elem)
+            if (stride < elem)
                 fail(p, "bufferView " + std::to_string(a.bufferView) + " byteStride " + std::to_string(stride) +
                             " is smaller than one element (" + std::to_string(elem) + " bytes)");
             if (a.byteOffset % static_cast<std::size_t>(csize) != 0)

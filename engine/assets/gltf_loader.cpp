@@ -5,6 +5,7 @@
 #include <cstring>
 #include <future>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <glm/gtc/quaternion.hpp>
@@ -39,15 +40,76 @@ bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::stri
     return true;
 }
 
-// The JSON chunk of a .glb (for line:col in errors); empty if the header is malformed
-// (tinygltf then reports the problem itself).
-std::string glb_json_chunk(const std::string& bytes) {
-    if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return {};
-    std::uint32_t length = 0, type = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    std::memcpy(&type, bytes.data() + 16, 4);
-    if (type != 0x4E4F534Au || 20 + static_cast<std::size_t>(length) > bytes.size()) return {};
-    return bytes.substr(20, length);
+struct GlbLayout {
+    std::size_t json_length = 0;
+    bool has_bin = false;
+    std::size_t bin_length = 0;  // as the BIN chunk header says (tinygltf checks it against the file)
+};
+
+// The .glb header and chunk table, checked as tinygltf checks them but with messages that say
+// what is wrong (tinygltf's are "Invalid glTF binary.").
+GlbLayout read_glb_layout(const std::string& bytes, const std::string& file) {
+    auto u32 = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        std::memcpy(&v, bytes.data() + at, 4);
+        return static_cast<std::size_t>(v);
+    };
+    auto refuse = [&](const std::string& message) { throw Error({file}, message); };
+    if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) refuse("not a binary glTF (the file does not start with 'glTF')");
+    if (bytes.size() < 20) refuse("truncated: " + std::to_string(bytes.size()) + " bytes cannot hold the GLB and JSON chunk headers");
+    if (u32(4) != 2) refuse("GLB version " + std::to_string(u32(4)) + " is not supported (only 2)");
+    const std::size_t length = u32(8);
+    if (length > bytes.size())
+        refuse("truncated: the header says " + std::to_string(length) + " bytes but the file has " + std::to_string(bytes.size()));
+    if (u32(16) != 0x4E4F534Au) refuse("the first chunk is not the JSON chunk");
+    GlbLayout out;
+    out.json_length = u32(12);
+    if (out.json_length == 0 || 20 + out.json_length > length)
+        refuse("the JSON chunk (" + std::to_string(out.json_length) + " bytes) does not fit in the " + std::to_string(length) +
+               " bytes the header gives");
+    if (20 + out.json_length + 8 <= length) {
+        out.has_bin = true;
+        out.bin_length = u32(20 + out.json_length);
+    }
+    return out;
+}
+
+// tinygltf converts extras and extensions recursively, so a deep enough nest (a megabyte of
+// '[') overflows the stack; glTF itself needs a handful of levels.
+constexpr int kMaxJsonDepth = 256;
+
+// Where the first value nested deeper than kMaxJsonDepth starts; nullopt if none is.
+std::optional<std::size_t> too_deep(const std::string& text) {
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) return i;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::nullopt;
+}
+
+const Json* member_array(const Json& object, const char* key) {
+    if (!object.is_object()) return nullptr;
+    auto it = object.find(key);
+    return it != object.end() && it->is_array() ? &*it : nullptr;
+}
+
+// A non-negative integer member, or nullopt (tinygltf then complains about it itself).
+std::optional<std::uint64_t> member_unsigned(const Json& object, const char* key) {
+    if (!object.is_object()) return std::nullopt;
+    auto it = object.find(key);
+    if (it == object.end() || !it->is_number_unsigned()) return std::nullopt;
+    return it->get<std::uint64_t>();
 }
 
 std::string lower(std::string s) {
@@ -98,14 +160,27 @@ private:
         std::string ext = lower(file_.extension().string());
         if (ext != ".gltf" && ext != ".glb") throw Error({file_.string()}, "not a glTF file (expected .gltf or .glb)");
         std::string bytes = read_text_file(file_);
-        std::string json_text = ext == ".glb" ? glb_json_chunk(bytes) : bytes;
-        if (!json_text.empty()) {
-            try {
-                json_ = std::make_unique<JsonDocument>(JsonDocument::parse(json_text, file_.string()));
-            } catch (const Error& e) {
-                if (ext == ".gltf") throw;  // a syntax error in the JSON: line:col says it all
-            }
+        if (ext == ".glb") glb_ = read_glb_layout(bytes, file_.string());
+        std::string json_text = glb_ ? bytes.substr(20, glb_->json_length) : bytes;
+        try {
+            json_ = std::make_unique<JsonDocument>(JsonDocument::parse(json_text, file_.string()));
+        } catch (const Error& e) {
+            if (!glb_) throw;  // a syntax error in the JSON: line:col says it all
+            throw Error(e.where(), e.message() + " (line:col in the JSON chunk)");
         }
+        if (auto at = too_deep(json_text)) {
+            SourceLocation where{file_.string(), 1, 1, ""};
+            for (std::size_t i = 0; i < *at; ++i) {
+                if (json_text[i] == '\n') {
+                    ++where.line;
+                    where.column = 1;
+                } else {
+                    ++where.column;
+                }
+            }
+            throw Error(where, "JSON nested too deeply (more than " + std::to_string(kMaxJsonDepth) + " levels)");
+        }
+        check_image_views();
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(keep_image_bytes, nullptr);
         std::string err, warn_text;
@@ -116,13 +191,124 @@ private:
                       : loader.LoadASCIIFromString(&model_, &err, &warn_text, bytes.data(),
                                                    static_cast<unsigned>(bytes.size()), base);
         if (!ok) {
+            explain_refusal();
             while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+            if (err.size() > 300) err = err.substr(0, 300) + "...";  // it can quote a whole data: URI
             for (auto& c : err)
                 if (c == '\n') c = ';';
             throw Error({file_.string()}, "invalid glTF: " + (err.empty() ? std::string("tinygltf could not parse it") : err));
         }
         if (!warn_text.empty()) warn("", warn_text.substr(0, warn_text.find_last_not_of('\n') + 1));
         fail_ = [this](const std::string& pointer, const std::string& message) { fail(pointer, message); };
+    }
+
+    // tinygltf copies an image's bufferView out of its buffer without a range check, so that is
+    // checked first, in the JSON (a buffer tinygltf accepts holds exactly byteLength bytes).
+    void check_image_views() const {
+        const Json& root = json_->root();
+        const Json* images = member_array(root, "images");
+        if (!images) return;
+        const Json* views = member_array(root, "bufferViews");
+        const Json* buffers = member_array(root, "buffers");
+        for (std::size_t i = 0; i < images->size(); ++i) {
+            auto view = member_unsigned((*images)[i], "bufferView");
+            if (!view) continue;
+            if (!views || *view >= views->size())
+                fail("/images/" + std::to_string(i) + "/bufferView", "bufferView " + std::to_string(*view) + " does not exist");
+            const Json& bv = (*views)[*view];
+            const std::string vp = "/bufferViews/" + std::to_string(*view);
+            auto buffer = member_unsigned(bv, "buffer");
+            if (!buffer) continue;
+            if (!buffers || *buffer >= buffers->size())
+                fail(vp + "/buffer", "buffer " + std::to_string(*buffer) + " does not exist");
+            auto size = member_unsigned((*buffers)[*buffer], "byteLength");
+            auto length = member_unsigned(bv, "byteLength");
+            std::uint64_t offset = member_unsigned(bv, "byteOffset").value_or(0);
+            if (size && length && (offset + *length > *size || offset + *length < offset))
+                fail(vp, "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(*length) +
+                             " runs past buffer " + std::to_string(*buffer) + " (" + std::to_string(*size) + " bytes)");
+        }
+    }
+
+    // tinygltf refused the file: look for the causes it reports without a place (buffers that
+    // cannot be read or have the wrong size, bad byteStride, index accessors without a usable
+    // bufferView) and name the JSON pointer. Returns if the cause is none of these.
+    void explain_refusal() const {
+        const Json& root = json_->root();
+        const Json* accessors = member_array(root, "accessors");
+        const Json* views = member_array(root, "bufferViews");
+        if (const Json* buffers = member_array(root, "buffers")) {
+            for (std::size_t i = 0; i < buffers->size(); ++i) {
+                const Json& b = (*buffers)[i];
+                const std::string p = "/buffers/" + std::to_string(i);
+                auto want = member_unsigned(b, "byteLength");
+                if (!want) {
+                    if (b.is_object() && !b.contains("byteLength")) fail(p, "has no byteLength");
+                    continue;
+                }
+                const std::string w = std::to_string(*want);
+                auto u = b.is_object() ? b.find("uri") : b.end();
+                const std::string uri = b.is_object() && u != b.end() && u->is_string() ? u->get<std::string>() : "";
+                if (uri.empty()) {
+                    if (!glb_) fail(p, "has no uri (only a .glb's buffer may leave it out)");
+                    if (!glb_->has_bin) fail(p, "has no uri and the .glb has no BIN chunk");
+                    if (*want > glb_->bin_length)
+                        fail(p + "/byteLength", "byteLength " + w + " is larger than the BIN chunk (" +
+                                                    std::to_string(glb_->bin_length) + " bytes)");
+                } else if (uri.rfind("data:", 0) == 0) {
+                    const std::size_t comma = uri.find(',');
+                    const std::string head = uri.substr(5, comma == std::string::npos ? std::string::npos : comma - 5);
+                    if (comma == std::string::npos || head.size() < 7 || head.compare(head.size() - 7, 7, ";base64") != 0)
+                        fail(p + "/uri", "data: URI is not base64");
+                    // The media types tinygltf decodes.
+                    static const std::set<std::string> readable = {"application/octet-stream", "application/gltf-buffer",
+                                                                   "image/jpeg", "image/png", "image/bmp", "image/gif",
+                                                                   "text/plain"};
+                    const std::string mime = head.substr(0, head.size() - 7);
+                    if (!readable.count(mime))
+                        fail(p + "/uri", "data: URI media type '" + mime + "' is not application/octet-stream");
+                    const std::size_t chars = uri.size() - comma - 1;
+                    std::size_t pad = 0;
+                    while (pad < 2 && pad < chars && uri[uri.size() - 1 - pad] == '=') ++pad;
+                    const std::size_t have = (chars - pad) * 3 / 4;
+                    if (have != *want)
+                        fail(p + "/byteLength", "its data: URI holds " + std::to_string(have) + " bytes but byteLength is " + w);
+                } else {
+                    const std::filesystem::path path = file_.parent_path() / url_decode(uri);
+                    std::error_code ec;
+                    if (!std::filesystem::is_regular_file(path, ec)) fail(p + "/uri", "buffer file '" + uri + "' not found");
+                    const auto size = std::filesystem::file_size(path, ec);
+                    if (!ec && size != *want)
+                        fail(p + "/byteLength", uri + " has " + std::to_string(size) + " bytes but byteLength is " + w);
+                }
+            }
+        }
+        if (views) {
+            for (std::size_t i = 0; i < views->size(); ++i) {
+                auto stride = member_unsigned((*views)[i], "byteStride");
+                if (stride && (*stride > 252 || *stride % 4 != 0))
+                    fail("/bufferViews/" + std::to_string(i) + "/byteStride",
+                         "byteStride " + std::to_string(*stride) + " must be a multiple of 4 in 4..252");
+            }
+        }
+        const Json* meshes = member_array(root, "meshes");
+        for (std::size_t m = 0; meshes && m < meshes->size(); ++m) {
+            const Json* prims = member_array((*meshes)[m], "primitives");
+            for (std::size_t k = 0; prims && k < prims->size(); ++k) {
+                auto index = member_unsigned((*prims)[k], "indices");
+                if (!index) continue;
+                if (!accessors || *index >= accessors->size())
+                    fail("/meshes/" + std::to_string(m) + "/primitives/" + std::to_string(k) + "/indices",
+                         "accessor " + std::to_string(*index) + " does not exist");
+                const std::string ap = "/accessors/" + std::to_string(*index);
+                auto view = member_unsigned((*accessors)[*index], "bufferView");
+                if (!view) fail(ap, "an index accessor needs a bufferView");
+                const std::size_t view_count = views ? views->size() : 0;
+                if (*view >= view_count)
+                    fail(ap + "/bufferView", "bufferView " + std::to_string(*view) + " does not exist (the file has " +
+                                                 std::to_string(view_count) + ")");
+            }
+        }
     }
 
     void check_extensions() {
@@ -259,6 +445,7 @@ private:
                 metallic *= mean.b;
             }
             out.phong = phong_from_metallic_roughness(metallic, roughness);
+            out.specular_tint = std::clamp(metallic, 0.0f, 1.0f);
             if (m.emissiveFactor.size() == 3) out.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
             auto strength = m.extensions.find("KHR_materials_emissive_strength");
             if (strength != m.extensions.end() && strength->second.Has("emissiveStrength"))
@@ -559,11 +746,17 @@ private:
                 out.children.push_back(child);
             }
         }
-        // Cycles: walking up from any node must reach a root within n steps.
+        // Cycles: every node has at most one parent, so the walk up from a node reaches a root, a
+        // node already known to reach one, or a node of this same walk (a cycle). Each node is
+        // walked once: O(n) however deep the tree.
+        auto parent_of = [&](int node) { return asset_.nodes[static_cast<std::size_t>(node)].parent; };
+        std::vector<char> state(n, 0);  // 0 not walked yet, 1 on the current walk, 2 reaches a root
         for (std::size_t i = 0; i < n; ++i) {
             int at = static_cast<int>(i);
-            for (std::size_t steps = 0; at >= 0; ++steps, at = asset_.nodes[static_cast<std::size_t>(at)].parent)
-                if (steps > n) fail("/nodes/" + std::to_string(i), "node hierarchy has a cycle");
+            for (; at >= 0 && state[static_cast<std::size_t>(at)] == 0; at = parent_of(at)) state[static_cast<std::size_t>(at)] = 1;
+            if (at >= 0 && state[static_cast<std::size_t>(at)] == 1) fail("/nodes/" + std::to_string(i), "node hierarchy has a cycle");
+            for (at = static_cast<int>(i); at >= 0 && state[static_cast<std::size_t>(at)] == 1; at = parent_of(at))
+                state[static_cast<std::size_t>(at)] = 2;
         }
         int scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
         if (!model_.scenes.empty()) {
@@ -613,6 +806,7 @@ private:
     GltfLoadOptions options_;
     tinygltf::Model model_;
     std::unique_ptr<JsonDocument> json_;
+    std::optional<GlbLayout> glb_;
     Fail fail_;
     GltfAsset asset_;
 };

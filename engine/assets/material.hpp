@@ -56,6 +56,9 @@ struct Material {
     float alpha_cutoff = 0.5f;
     bool double_sided = false;
     glm::vec3 emissive{0.0f};  // linear, added to the lit colour
+    // Specular colour = mix(white, C_mat, specular_tint). 0 keeps the seed's white highlight
+    // (scene files); glTF sets it to metallic, as metals reflect in their own colour.
+    float specular_tint = 0.0f;
 
     TextureSlot& map(MapKind k) { return maps[static_cast<int>(k)]; }
     const TextureSlot& map(MapKind k) const { return maps[static_cast<int>(k)]; }

@@ -356,6 +356,7 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
         if (object.maps[static_cast<int>(MapKind::height)] == 0) mode = Displacement::off;
         object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), 0, 0);
         object.emissive = glm::vec4(material.emissive, material.alpha_cutoff);
+        object.specular = glm::vec4(material.specular_tint, 0.0f, 0.0f, 0.0f);
         glNamedBufferSubData(object_ubo_.get(), 0, sizeof(ObjectBlock), &object);
 
         // Per-material state on top of the pass's: double-sided meshes are never culled,

@@ -35,11 +35,12 @@ struct ObjectBlock {
     glm::ivec4 uv_sets;    // UV set of each map, same order
     glm::vec4 map_params;  // x occlusionStrength, y normalScale, z heightScale, w heightOffset
     glm::ivec4 mode;       // x displacement: 0 off, 1 vertex, 2 tessellated; y alpha: 0 opaque, 1 mask, 2 blend
+    glm::vec4 specular;    // x specular tint (0 white … 1 base colour)
     glm::vec4 emissive;    // rgb linear emission, a = alpha cutoff
     glm::vec4 uv_transform[8];  // per map (same order as maps), two rows of an affine UV transform
 };
 
 static_assert(sizeof(FrameBlock) == 2 * 64 + 3 * 16 + kMaxLights * 32, "std140 layout of Frame");
-static_assert(sizeof(ObjectBlock) == 2 * 64 + 15 * 16, "std140 layout of Object");
+static_assert(sizeof(ObjectBlock) == 2 * 64 + 16 * 16, "std140 layout of Object");
 
 }  // namespace eclat

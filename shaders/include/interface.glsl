@@ -47,6 +47,7 @@ layout(std140, binding = 1) uniform Object {
     ivec4 u_uv_sets;          // UV set (0 or 1) of each map, same order
     vec4 u_map_params;        // x occlusionStrength, y normalScale, z heightScale, w heightOffset
     ivec4 u_mode;             // x displacement mode, y alpha mode
+    vec4 u_specular;          // x specular tint: specular colour = mix(white, C_mat, tint)
     vec4 u_emissive;          // rgb linear emission, a = alpha cutoff
     vec4 u_uv_transform[8];   // per map, two rows of an affine UV transform (KHR_texture_transform)
 };

@@ -29,6 +29,8 @@ struct BadCase {
     std::vector<std::string> expected;  // all must appear in what()
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+
 std::vector<BadCase> read_expected() {
     std::vector<BadCase> cases;
     std::ifstream in(kCorpus / "expected.tsv");

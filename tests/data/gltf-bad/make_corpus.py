@@ -155,7 +155,7 @@ def _():
     return edit(lambda g: g["bufferViews"][2].update(buffer=4))
 
 
-@case("bufferview-index-out-of-range.gltf", ["/accessors/1: ", "bufferView 9 does not exist"])
+@case("bufferview-index-out-of-range.gltf", ["/accessors/1/bufferView: ", "bufferView 9 does not exist"])
 def _():
     return edit(lambda g: g["accessors"][1].update(bufferView=9))
 
@@ -193,7 +193,7 @@ def _():
 EXTRA_FILES = {"buffer-short-bin.bin": base_buffer()[:100]}
 
 
-@case("buffer-short-datauri.gltf", ["/buffers/0/byteLength: ", "byteLength is 200"])
+@case("buffer-short-datauri.gltf", ["/buffers/0/byteLength: ", "its data: URI holds 140 bytes but byteLength is 200"])
 def _():
     return edit(lambda g: g["buffers"][0].update(byteLength=200))
 
@@ -297,6 +297,29 @@ def _():
     return edit(lambda g: g["images"][0].update(uri="no-such-image.png"))
 
 
+@case("image-bufferview-past-buffer.gltf", ["/bufferViews/4: ", "runs past buffer 0 (140 bytes)"])
+def _():
+    def fn(g):
+        g["bufferViews"].append({"buffer": 0, "byteOffset": 0, "byteLength": 100000000})
+        g["images"][0] = {"bufferView": 4, "mimeType": "image/png"}
+    return edit(fn)
+
+
+@case("image-bufferview-out-of-range.gltf", ["/images/0/bufferView: ", "bufferView 6 does not exist"])
+def _():
+    return edit(lambda g: g["images"].__setitem__(0, {"bufferView": 6, "mimeType": "image/png"}))
+
+
+@case("material-texture-out-of-range.gltf", ["/materials/0/pbrMetallicRoughness/baseColorTexture/index: ", "texture 2 does not exist"])
+def _():
+    return edit(lambda g: g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"].update(index=2))
+
+
+@case("node-mesh-out-of-range.gltf", ["/nodes/0/mesh: ", "mesh 3 does not exist"])
+def _():
+    return edit(lambda g: g["nodes"][0].update(mesh=3))
+
+
 @case("image-garbage.gltf", ["/images/0: ", "cannot read image"])
 def _():
     garbage = bytes((i * 37 + 11) % 256 for i in range(64))
@@ -368,6 +391,11 @@ def _():
 @case("glb-bad-magic.glb", ["glb-bad-magic.glb: ", "not a binary glTF (the file does not start with 'glTF')"])
 def _():
     return b"GLTF" + BASE_GLB[4:]
+
+
+@case("glb-version-1.glb", ["glb-version-1.glb: ", "GLB version 1 is not supported (only 2)"])
+def _():
+    return BASE_GLB[:4] + struct.pack("<I", 1) + BASE_GLB[8:]
 
 
 @case("glb-json-garbage.glb", ["glb-json-garbage.glb:1:1: ", "JSON syntax error"])
