@@ -2,9 +2,11 @@
 #
 #   blender -b --factory-startup --python assets/blender/make_scene.py -- assets/blender/eclat_lab.glb
 #
-# Written for Blender 3.4 (its bundled glTF exporter, io_scene_gltf2 3.4.x). Deterministic: no
-# random numbers, no time stamps, fixed object/data names; the textures are read from
-# assets/textures/rock/ (never modified; downscaled copies go to a temporary directory).
+# Written for Blender 3.4 (its bundled glTF exporter, io_scene_gltf2 3.4.x). Deterministic (the
+# same Blender build writes a byte-identical .glb): no random numbers, no time stamps, fixed
+# object/data names, meshes built from Python lists. The textures are read from
+# assets/textures/rock/ and never modified (downscaled copies, if EMBED_SIZE asks for them, go
+# to a temporary directory).
 # See assets/blender/README.md for what the export contains.
 
 import math
@@ -250,7 +252,7 @@ def cube(name, size, material, location, rotation_z_degrees):
 
 def build_objects(rock, ground_mat, block):
     ground = grid("Ground", 8.0, 96, ground_mat, tiles=4.0)
-    sphere = uv_sphere("Sphere", 0.8, 64, 32, rock, location=(-1.1, 0.2, 0.85))
+    sphere = uv_sphere("Sphere", 0.8, 64, 32, rock, location=(-1.1, 0.2, 0.8))
     box = cube("Cube", 1.0, block, location=(1.25, -0.2, 0.5), rotation_z_degrees=25.0)
     # Child of the cube: a small sphere resting on its top face, offset towards one corner, so
     # the child's world transform is parent (translated, rotated 25° about up) × local.

@@ -510,14 +510,18 @@ private:
         if (x.IsObject() && x.Has("height_texture")) {
             const tinygltf::Value& v = x.Get("height_texture");
             if (!v.IsString()) fail(p + "/extras/height_texture", "expected a path relative to the glTF file");
-            std::filesystem::path path = file_.parent_path() / v.Get<std::string>();
-            try {
-                asset_.images.push_back(load_image(path));
-            } catch (const Error& e) {
-                fail(p + "/extras/height_texture", e.what());
+            std::filesystem::path path = (file_.parent_path() / v.Get<std::string>()).lexically_normal();
+            auto known = extra_images_.find(path.string());
+            if (known == extra_images_.end()) {
+                try {
+                    asset_.images.push_back(load_image(path));
+                } catch (const Error& e) {
+                    fail(p + "/extras/height_texture", e.what());
+                }
+                asset_.image_names.push_back(v.Get<std::string>());
+                known = extra_images_.emplace(path.string(), static_cast<int>(asset_.images.size() - 1)).first;
             }
-            asset_.image_names.push_back(v.Get<std::string>());
-            out.map(MapKind::height).image = static_cast<int>(asset_.images.size() - 1);
+            out.map(MapKind::height).image = known->second;
             if (x.Has("height_scale") && x.Get("height_scale").IsNumber())
                 out.height_scale = static_cast<float>(x.Get("height_scale").GetNumberAsDouble());
             if (x.Has("height_offset") && x.Get("height_offset").IsNumber())
@@ -809,6 +813,7 @@ private:
     std::optional<GlbLayout> glb_;
     Fail fail_;
     GltfAsset asset_;
+    std::map<std::string, int> extra_images_;  // height maps named in extras, decoded once per file
 };
 
 }  // namespace
