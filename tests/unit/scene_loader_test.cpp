@@ -564,7 +564,7 @@ const std::map<std::string, std::set<std::string>> kOtherObjectKeys = {
     {"maps", {"occlusion", "normal", "height"}},
     {"phong", {"ka", "kd", "ks", "shininess"}},
     {"textureObject", {"file", "uvSet", "enabled", "wrap", "filter", "mipmaps"}},
-    {"entity", {"name", "transform", "mesh", "material", "light", "children"}},
+    {"entity", {"name", "transform", "mesh", "material", "light", "children", "gltf", "overrides"}},
     {"transform", {"translation", "rotation", "rotationEuler", "scale"}},
     {"uvsphereMesh", {"shape", "segments", "rings", "radius"}},
     {"planeMesh", {"shape", "size", "subdivisions"}},
