@@ -25,5 +25,13 @@ for args in "--size 0x5" "--size 100000x100000" "--size big"; do
 done
 "$eclat" render "$dir/../../../scenes/lab/phong.json" -o "$work/no/such/dir/x.png" >/dev/null 2>&1
 if [[ $? -eq 2 ]]; then pass=$((pass+1)); else echo "FAIL unwritable output"; fail=$((fail+1)); fi
+# No usable EGL (GLVND finds no vendor library): a clear error listing every attempt, exit 2.
+err=$(__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$eclat" render "$dir/../../../scenes/lab/phong.json" -o "$work/egl.png" 2>&1 >/dev/null)
+rc=$?
+if [[ $rc -eq 2 && "$err" == *"cannot create a headless OpenGL 4.5 core context"* && ! -e "$work/egl.png" ]]; then
+  pass=$((pass+1))
+else
+  echo "FAIL no EGL: exit $rc: $err"; fail=$((fail+1))
+fi
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
