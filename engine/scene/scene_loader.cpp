@@ -104,25 +104,30 @@ private:
             static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture"};
             for (int k = 0; k < kMapCount; ++k)
                 if (m.has(keys[k])) mat.maps[k] = read_texture(m, keys[k], static_cast<MapKind>(k));
-            mat.occlusion_strength = static_cast<float>(m.number("occlusionStrength", mat.occlusion_strength, 0.0, 1.0));
-            mat.normal_scale = static_cast<float>(m.number("normalScale", mat.normal_scale, -100.0, 100.0));
-            mat.height_scale = static_cast<float>(m.number("heightScale", mat.height_scale, -1e3, 1e3));
-            mat.height_offset = static_cast<float>(m.number("heightOffset", mat.height_offset, -1e3, 1e3));
-            if (m.has("displacement")) mat.displacement = read_displacement(m, "displacement");
-            if (m.has("phong")) {
-                JsonObject p = m.object("phong");
-                mat.phong.ka = static_cast<float>(p.number("ka", mat.phong.ka, 0.0, 1e3));
-                mat.phong.kd = static_cast<float>(p.number("kd", mat.phong.kd, 0.0, 1e3));
-                mat.phong.ks = static_cast<float>(p.number("ks", mat.phong.ks, 0.0, 1e3));
-                mat.phong.shininess = static_cast<float>(p.number("shininess", mat.phong.shininess, 0.0, 1e4));
-                p.finish();
-            }
+            read_phong_and_strengths(m, mat);
             m.finish();
             material_index_[name] = static_cast<std::uint32_t>(scene_.materials.size());
             material_pointer_.push_back(m.pointer());
             scene_.materials.push_back(std::move(mat));
         }
         materials.finish();
+    }
+
+    // The keys a scene material and a glTF override share; absent keys keep the current value.
+    static void read_phong_and_strengths(JsonObject& m, Material& mat) {
+        if (m.has("phong")) {
+            JsonObject p = m.object("phong");
+            mat.phong.ka = static_cast<float>(p.number("ka", mat.phong.ka, 0.0, 1e3));
+            mat.phong.kd = static_cast<float>(p.number("kd", mat.phong.kd, 0.0, 1e3));
+            mat.phong.ks = static_cast<float>(p.number("ks", mat.phong.ks, 0.0, 1e3));
+            mat.phong.shininess = static_cast<float>(p.number("shininess", mat.phong.shininess, 0.0, 1e4));
+            p.finish();
+        }
+        mat.occlusion_strength = static_cast<float>(m.number("occlusionStrength", mat.occlusion_strength, 0.0, 1.0));
+        mat.normal_scale = static_cast<float>(m.number("normalScale", mat.normal_scale, -100.0, 100.0));
+        mat.height_scale = static_cast<float>(m.number("heightScale", mat.height_scale, -1e3, 1e3));
+        mat.height_offset = static_cast<float>(m.number("heightOffset", mat.height_offset, -1e3, 1e3));
+        if (m.has("displacement")) mat.displacement = read_displacement(m, "displacement");
     }
 
     static Displacement read_displacement(JsonObject& o, const std::string& key) {
@@ -300,19 +305,7 @@ private:
             by_name.allow(name);
             Material& m = scene_.materials[copies + static_cast<std::uint32_t>(found - names.begin())];
             JsonObject mo(doc_, value, by_name.pointer_of(name));
-            if (mo.has("phong")) {
-                JsonObject p = mo.object("phong");
-                m.phong.ka = static_cast<float>(p.number("ka", m.phong.ka, 0.0, 1e3));
-                m.phong.kd = static_cast<float>(p.number("kd", m.phong.kd, 0.0, 1e3));
-                m.phong.ks = static_cast<float>(p.number("ks", m.phong.ks, 0.0, 1e3));
-                m.phong.shininess = static_cast<float>(p.number("shininess", m.phong.shininess, 0.0, 1e4));
-                p.finish();
-            }
-            m.occlusion_strength = static_cast<float>(mo.number("occlusionStrength", m.occlusion_strength, 0.0, 1.0));
-            m.normal_scale = static_cast<float>(mo.number("normalScale", m.normal_scale, -100.0, 100.0));
-            m.height_scale = static_cast<float>(mo.number("heightScale", m.height_scale, -1e3, 1e3));
-            m.height_offset = static_cast<float>(mo.number("heightOffset", m.height_offset, -1e3, 1e3));
-            if (mo.has("displacement")) m.displacement = read_displacement(mo, "displacement");
+            read_phong_and_strengths(mo, m);
             if (mo.has("maps")) {
                 JsonObject maps = mo.object("maps");
                 m.map(MapKind::base_color).enabled = maps.boolean("baseColor", m.map(MapKind::base_color).enabled);
