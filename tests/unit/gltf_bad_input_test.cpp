@@ -95,7 +95,7 @@ std::string case_name(const ::testing::TestParamInfo<BadCase>& info) {
     return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, GltfBadInput, ::testing::ValuesIn(read_expected()), case_name);
+INSTANTIATE_TEST_SUITE_P(GltfBadInputFiles, GltfBadInput, ::testing::ValuesIn(read_expected()), case_name);
 
 // The corpus and expected.tsv agree: every case file has an entry, every entry a file, and
 // the support files (the valid bases, a short .bin) are the only extra files.
