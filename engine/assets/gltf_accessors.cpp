@@ -133,6 +133,11 @@ void validate_buffers(const tinygltf::Model& model, std::size_t max_elements, co
         if (a.count == 0) fail(p + "/count", "count must be at least 1");
         if (a.count > max_elements)
             fail(p + "/count", "count " + std::to_string(a.count) + " exceeds the limit of " + std::to_string(max_elements));
+        // An accessor without a bufferView is all zeros (plus sparse values): its size is not
+        // backed by bytes in the file, so a few bytes of JSON could ask for gigabytes.
+        if (a.bufferView < 0 && a.count > kMaxUnbackedElements)
+            fail(p + "/count", "count " + std::to_string(a.count) + " without a bufferView exceeds the limit of " +
+                                   std::to_string(kMaxUnbackedElements) + " for zero-filled accessors");
         std::size_t elem = static_cast<std::size_t>(comps) * static_cast<std::size_t>(csize);
         if (a.bufferView >= 0) {
             if (static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size())

@@ -15,6 +15,9 @@ namespace eclat::gltf_detail {
 // Raised through `fail(pointer, message)` so the loader can add file and line:col.
 using Fail = std::function<void(const std::string& pointer, const std::string& message)>;
 
+// Zero-filled (bufferView-less) accessors may have at most this many elements (64 MiB as vec4).
+inline constexpr std::size_t kMaxUnbackedElements = std::size_t{1} << 22;
+
 int component_count(int type);     // SCALAR 1 ... MAT4 16; 0 if unknown
 int component_size(int component);  // bytes; 0 if unknown
 
