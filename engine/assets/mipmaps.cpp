@@ -10,7 +10,21 @@ namespace eclat {
 namespace {
 
 float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
-float linear_to_srgb(float c) { return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; }
+// Linear → sRGB byte without a pow per texel: byte b is chosen when v lies between the linear
+// values of b − ½ and b + ½, found by binary search (exactly the rounding of the formula).
+const std::array<float, 255>& srgb_byte_thresholds() {
+    static const std::array<float, 255> t = [] {
+        std::array<float, 255> out{};
+        for (int i = 0; i < 255; ++i) out[static_cast<std::size_t>(i)] = srgb_to_linear((i + 0.5f) / 255.0f);
+        return out;
+    }();
+    return t;
+}
+
+std::uint8_t linear_to_srgb_byte(float v) {
+    const auto& t = srgb_byte_thresholds();
+    return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), v) - t.begin());
+}
 
 const std::array<float, 256>& srgb_decode_table() {
     static const std::array<float, 256> table = [] {
@@ -51,7 +65,8 @@ void write(ImageData& img, int x, int y, int k, float v, bool srgb) {
     std::size_t i = (static_cast<std::size_t>(y) * img.width + x) * 4 + k;
     switch (img.type) {
         case PixelType::u8:
-            img.pixels[i] = static_cast<std::uint8_t>(std::lround(std::clamp((srgb && k < 3) ? linear_to_srgb(v) : v, 0.0f, 1.0f) * 255.0f));
+            img.pixels[i] = (srgb && k < 3) ? linear_to_srgb_byte(v)
+                                            : static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
             break;
         case PixelType::u16: {
             auto u = static_cast<std::uint16_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 65535.0f));

@@ -9,6 +9,12 @@
 namespace eclat {
 
 GlTexture upload_texture(const ImageData& image, ColorSpace space, const SamplerSettings& sampler) {
+    bool srgb = space == ColorSpace::srgb && image.type == PixelType::u8;
+    return upload_texture(image, sampler.mipmaps ? build_mip_chain(image, srgb) : std::vector<ImageData>{}, space, sampler);
+}
+
+GlTexture upload_texture(const ImageData& image, const std::vector<ImageData>& mips, ColorSpace space,
+                         const SamplerSettings& sampler) {
     GLenum internal = GL_RGBA8;
     GLenum type = GL_UNSIGNED_BYTE;
     switch (image.type) {
@@ -16,9 +22,6 @@ GlTexture upload_texture(const ImageData& image, ColorSpace space, const Sampler
         case PixelType::u16: internal = GL_RGBA16; type = GL_UNSIGNED_SHORT; break;
         case PixelType::f32: internal = GL_RGBA32F; type = GL_FLOAT; break;
     }
-    const bool srgb = internal == GL_SRGB8_ALPHA8;
-    std::vector<ImageData> mips;
-    if (sampler.mipmaps) mips = build_mip_chain(image, srgb);
     const GLsizei levels = 1 + static_cast<GLsizei>(mips.size());
 
     GLuint name = 0;

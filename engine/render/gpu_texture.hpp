@@ -1,5 +1,7 @@
 #pragma once
 // Material textures on the GPU: sRGB or linear internal format, full mip chain, sampler state.
+#include <vector>
+
 #include "assets/image.hpp"
 #include "render/gl_object.hpp"
 
@@ -17,5 +19,8 @@ struct SamplerSettings {
 
 // sRGB applies to 8-bit images only (16-bit and float data are linear by nature).
 GlTexture upload_texture(const ImageData& image, ColorSpace space, const SamplerSettings& sampler);
+// The same with the mip chain already built (build_mip_chain), e.g. on other threads.
+GlTexture upload_texture(const ImageData& image, const std::vector<ImageData>& mips, ColorSpace space,
+                         const SamplerSettings& sampler);
 
 }  // namespace eclat

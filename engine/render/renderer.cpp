@@ -7,10 +7,13 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <future>
+#include <set>
 
 #include "core/error.hpp"
 #include "core/suggest.hpp"
 #include "core/transform.hpp"
+#include "assets/mipmaps.hpp"
 #include "render/gpu_texture.hpp"
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
@@ -210,9 +213,31 @@ void Renderer::upload(const Scene& scene) {
     meshes_.clear();
     for (const auto& mesh : scene.meshes) meshes_.push_back(upload_mesh(mesh));
     textures_.clear();
+    // Mip chains are CPU work: build them for every texture at once, on all cores, then upload.
+    struct Job {
+        std::pair<int, bool> key;
+        SamplerSettings sampler;
+        std::future<std::vector<ImageData>> mips;
+    };
+    std::vector<Job> jobs;
+    std::set<std::pair<int, bool>> queued;
     for (const auto& material : scene.materials)
-        for (int k = 0; k < kMapCount; ++k)
-            if (material.maps[k].image >= 0) texture_for(scene, material.maps[k], k == static_cast<int>(MapKind::base_color));
+        for (int k = 0; k < kMapCount; ++k) {
+            const TextureSlot& slot = material.maps[k];
+            auto key = std::make_pair(slot.image, k == static_cast<int>(MapKind::base_color));
+            if (slot.image < 0 || !queued.insert(key).second) continue;
+            const ImageData* image = &scene.images.at(static_cast<std::size_t>(slot.image));
+            bool srgb = key.second && image->type == PixelType::u8;
+            SamplerSettings sampler = sampler_for(slot);
+            jobs.push_back({key, sampler, std::async(std::launch::async, [image, srgb, mipmaps = sampler.mipmaps] {
+                                return mipmaps ? build_mip_chain(*image, srgb) : std::vector<ImageData>{};
+                            })});
+        }
+    for (auto& job : jobs) {
+        const ImageData& image = scene.images[static_cast<std::size_t>(job.key.first)];
+        textures_.emplace(job.key, upload_texture(image, job.mips.get(), job.key.second ? ColorSpace::srgb : ColorSpace::linear,
+                                                  job.sampler));
+    }
 }
 
 GLuint Renderer::texture_for(const Scene& scene, const TextureSlot& slot, bool srgb) {
