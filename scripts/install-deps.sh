@@ -9,7 +9,7 @@ packages=(
   libdraco-dev nlohmann-json3-dev libimgui-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libepoxy-dev libgl1-mesa-dri libegl-mesa0
-  xvfb xauth
+  xvfb xauth fonts-dejavu-core
 )
 
 missing=()

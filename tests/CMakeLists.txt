@@ -44,3 +44,8 @@ add_test(NAME snapshot.gltf_samples
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/snapshot_gltf_samples.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-out/gltf-samples")
 set_tests_properties(snapshot.gltf_samples PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+add_test(NAME cli.contact_sheet
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/contact_sheet.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/contact-sheet-out")
+set_tests_properties(cli.contact_sheet PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     add(add_snapshot_command);
     add(add_graph_command);
     add(add_info_command);
+    add(add_contact_sheet_command);
 
     try {
         app.parse(argc, argv);

@@ -1,0 +1,102 @@
+// eclat contact-sheet DIR -o sheet.png: every glTF under a folder rendered into one labelled
+// grid, so a person sees at a glance what loads and how it looks. Files that fail to load get
+// a dark red cell, and their errors are printed.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "assets/image.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "core/file_io.hpp"
+#include "render/offscreen_renderer.hpp"
+#include "scene/gltf_scene.hpp"
+
+namespace eclat::cli {
+
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+struct SheetOptions {
+    std::string folder;
+    std::string output;
+    std::string cell = "320x240";
+    int columns = 0;  // 0 = about square
+};
+
+int run_contact_sheet(const SheetOptions& o) {
+    glm::ivec2 cell = parse_size(o.cell);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(o.folder, ec)) throw Error({o.folder}, "not a folder");
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(o.folder)) {
+        std::string ext = e.path().extension().string();
+        for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (e.is_regular_file() && (ext == ".gltf" || ext == ".glb")) files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw Error({o.folder}, "no .gltf or .glb files found");
+    int columns = o.columns > 0 ? o.columns : static_cast<int>(std::ceil(std::sqrt(double(files.size()))));
+    int rows = static_cast<int>((files.size() + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
+    const int label = 18;
+    glm::ivec2 sheet_size{columns * cell.x, rows * (cell.y + label)};
+    check_output_size(sheet_size);
+
+    OIIO::ImageBuf sheet(OIIO::ImageSpec(sheet_size.x, sheet_size.y, 4, OIIO::TypeDesc::UINT8));
+    const float background[4] = {0.12f, 0.12f, 0.12f, 1.0f};
+    OIIO::ImageBufAlgo::fill(sheet, background);
+    OffscreenRenderer renderer;
+    int failed = 0;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        int x = static_cast<int>(i % static_cast<std::size_t>(columns)) * cell.x;
+        int y = static_cast<int>(i / static_cast<std::size_t>(columns)) * (cell.y + label);
+        std::string name = std::filesystem::relative(files[i], o.folder).generic_string();
+        // Labels name the file and its folder (sample variants differ only there), cut to the cell.
+        std::string label_text = files[i].stem().string() + " (" + files[i].parent_path().filename().string() + ")";
+        std::size_t fits = static_cast<std::size_t>(std::max(4, cell.x / 7));
+        if (label_text.size() > fits) label_text = label_text.substr(0, fits - 1) + "…";
+        try {
+            Scene scene = scene_from_gltf(files[i]);
+            OffscreenRequest request;
+            request.size = cell;
+            RenderedImage image = renderer.render(scene, request);
+            OIIO::ImageBuf tile(OIIO::ImageSpec(cell.x, cell.y, 4, OIIO::TypeDesc::UINT8), image.rgba8.data());
+            OIIO::ImageBufAlgo::paste(sheet, x, y, 0, 0, tile);
+        } catch (const Error& e) {
+            ++failed;
+            const float red[4] = {0.35f, 0.05f, 0.05f, 1.0f};
+            OIIO::ImageBufAlgo::fill(sheet, red, OIIO::ROI(x, x + cell.x, y, y + cell.y));
+            std::fprintf(stderr, "eclat: %s\n", e.what());
+        }
+        // The label under each cell; without a usable font the names are still printed below.
+        const float white[3] = {0.9f, 0.9f, 0.9f};
+        OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + cell.y + label - 5, label_text, 12, "DejaVuSans", white);
+        std::printf("%3zu  %s\n", i + 1, name.c_str());
+    }
+    std::filesystem::path out(o.output);
+    write_atomically(out, [&](const std::filesystem::path& tmp) {
+        if (!sheet.write(tmp.string(), OIIO::TypeDesc::UINT8))
+            throw Error({o.output}, "cannot write: " + sheet.geterror());
+    });
+    std::printf("%s: %zu files, %d failed to load\n", out.string().c_str(), files.size(), failed);
+    return failed == 0 ? kExitOk : kExitBadInput;
+}
+
+}  // namespace
+
+Action add_contact_sheet_command(CLI::App& app) {
+    auto o = std::make_shared<SheetOptions>();
+    CLI::App* cmd = app.add_subcommand("contact-sheet", "Render every glTF under a folder into one labelled grid image");
+    cmd->add_option("folder", o->folder, "Folder searched recursively for .gltf and .glb")->required();
+    cmd->add_option("-o,--output", o->output, "Sheet image (.png)")->required();
+    cmd->add_option("--cell", o->cell, "Size of each cell WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--columns", o->columns, "Cells per row (default: about square)")->check(CLI::Range(1, 1000));
+    return [o] { return run_contact_sheet(*o); };
+}
+
+}  // namespace eclat::cli
