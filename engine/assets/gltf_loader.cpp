@@ -374,8 +374,8 @@ private:
                        : w == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? TextureWrap::mirror
                                                                     : TextureWrap::repeat;
             };
-            slot.wrap = wrap(s.wrapS);  // one wrap mode per texture in our sampler model: S decides
-            if (s.wrapT != s.wrapS) warn(tp, "different wrapS and wrapT; using wrapS for both");
+            slot.wrap = wrap(s.wrapS);
+            slot.wrap_t = wrap(s.wrapT);
             slot.filter = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? TextureFilter::nearest : TextureFilter::linear;
             slot.mipmaps = s.minFilter == -1 || s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
                            s.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST ||

@@ -16,7 +16,8 @@ struct TextureSlot {
     int image = -1;  // index into the owner's images (Scene::images); -1 = none
     int uv_set = 0;  // which UV set samples it (0 or 1)
     bool enabled = true;  // false keeps the file but draws as if the map were absent
-    TextureWrap wrap = TextureWrap::repeat;
+    TextureWrap wrap = TextureWrap::repeat;    // along u (S)
+    TextureWrap wrap_t = TextureWrap::repeat;  // along v (T); scene files set both with "wrap"
     TextureFilter filter = TextureFilter::linear;
     bool mipmaps = true;
     // KHR_texture_transform as an affine map: uv' = (dot(rows[0], (u, v, 1)), dot(rows[1], (u, v, 1))).

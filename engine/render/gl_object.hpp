@@ -41,6 +41,7 @@ inline void framebuffer(GLuint n) { glDeleteFramebuffers(1, &n); }
 inline void vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }
 inline void program(GLuint n) { glDeleteProgram(n); }
 inline void shader(GLuint n) { glDeleteShader(n); }
+inline void sampler(GLuint n) { glDeleteSamplers(1, &n); }
 }  // namespace gl_delete
 
 using GlBuffer = GlObject<gl_delete::buffer>;
@@ -49,5 +50,6 @@ using GlFramebuffer = GlObject<gl_delete::framebuffer>;
 using GlVertexArray = GlObject<gl_delete::vertex_array>;
 using GlProgram = GlObject<gl_delete::program>;
 using GlShader = GlObject<gl_delete::shader>;
+using GlSampler = GlObject<gl_delete::sampler>;
 
 }  // namespace eclat

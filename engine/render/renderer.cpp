@@ -72,7 +72,8 @@ GLenum gl_wrap(TextureWrap w) {
 
 SamplerSettings sampler_for(const TextureSlot& slot) {
     SamplerSettings s;
-    s.wrap_s = s.wrap_t = gl_wrap(slot.wrap);
+    s.wrap_s = gl_wrap(slot.wrap);
+    s.wrap_t = gl_wrap(slot.wrap_t);
     s.mipmaps = slot.mipmaps;
     bool nearest = slot.filter == TextureFilter::nearest;
     s.mag_filter = nearest ? GL_NEAREST : GL_LINEAR;
@@ -228,10 +229,9 @@ void Renderer::upload(const Scene& scene) {
             if (slot.image < 0 || !queued.insert(key).second) continue;
             const ImageData* image = &scene.images.at(static_cast<std::size_t>(slot.image));
             bool srgb = key.second && image->type == PixelType::u8;
-            SamplerSettings sampler = sampler_for(slot);
-            jobs.push_back({key, sampler, std::async(std::launch::async, [image, srgb, mipmaps = sampler.mipmaps] {
-                                return mipmaps ? build_mip_chain(*image, srgb) : std::vector<ImageData>{};
-                            })});
+            // Every texture gets its full mip chain; the sampler object decides whether to use it.
+            SamplerSettings sampler;
+            jobs.push_back({key, sampler, std::async(std::launch::async, [image, srgb] { return build_mip_chain(*image, srgb); })});
         }
     for (auto& job : jobs) {
         const ImageData& image = scene.images[static_cast<std::size_t>(job.key.first)];
@@ -245,7 +245,23 @@ GLuint Renderer::texture_for(const Scene& scene, const TextureSlot& slot, bool s
     auto it = textures_.find(key);
     if (it == textures_.end()) {
         const ImageData& image = scene.images.at(static_cast<std::size_t>(slot.image));
-        it = textures_.emplace(key, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, sampler_for(slot))).first;
+        it = textures_.emplace(key, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, SamplerSettings{})).first;
+    }
+    return it->second.get();
+}
+
+GLuint Renderer::sampler_object(const TextureSlot& slot) {
+    SamplerSettings s = sampler_for(slot);
+    auto key = std::make_tuple(s.wrap_s, s.wrap_t, s.min_filter, s.mag_filter);
+    auto it = samplers_.find(key);
+    if (it == samplers_.end()) {
+        GLuint name = 0;
+        glCreateSamplers(1, &name);
+        glSamplerParameteri(name, GL_TEXTURE_WRAP_S, static_cast<GLint>(s.wrap_s));
+        glSamplerParameteri(name, GL_TEXTURE_WRAP_T, static_cast<GLint>(s.wrap_t));
+        glSamplerParameteri(name, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(s.min_filter));
+        glSamplerParameteri(name, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(s.mag_filter));
+        it = samplers_.emplace(key, GlSampler(name)).first;
     }
     return it->second.get();
 }
@@ -375,7 +391,11 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
             object.uv_sets[k] = slot.uv_set;
             object.uv_transform[2 * k] = glm::vec4(slot.uv_transform[0], 0.0f);
             object.uv_transform[2 * k + 1] = glm::vec4(slot.uv_transform[1], 0.0f);
-            if (on) glBindTextureUnit(kUnitBaseColor + static_cast<GLuint>(k), texture_for(scene, slot, k == 0));
+            if (on) {
+                GLuint unit = kUnitBaseColor + static_cast<GLuint>(k);
+                glBindTextureUnit(unit, texture_for(scene, slot, k == 0));
+                glBindSampler(unit, sampler_object(slot));
+            }
         }
         Displacement mode = settings.displacement.value_or(scene.displacement.value_or(material.displacement));
         if (object.maps[static_cast<int>(MapKind::height)] == 0) mode = Displacement::off;

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -60,6 +61,9 @@ private:
     void allocate_targets(glm::ivec2 output_size);
     void draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings);
     GLuint texture_for(const Scene& scene, const TextureSlot& slot, bool srgb);
+    // Sampling state lives in sampler objects, not in textures: one image may be sampled
+    // several ways (glTF samplers are per texture, images are shared).
+    GLuint sampler_object(const TextureSlot& slot);
 
     GraphicsContext& context_;
     PipelineDesc pipeline_;
@@ -81,7 +85,8 @@ private:
     glm::mat4 last_view_{1.0f};
 
     std::vector<GpuMesh> meshes_;
-    std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture
+    std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture, full mip chain
+    std::map<std::tuple<GLenum, GLenum, GLenum, GLenum>, GlSampler> samplers_;  // wrap s, wrap t, min, mag
     GlBuffer frame_ubo_;
     GlBuffer object_ubo_;
     GlVertexArray empty_vao_;

@@ -159,6 +159,7 @@ private:
             slot.enabled = t.boolean("enabled", true);
             std::string wrap = t.choice("wrap", "repeat", {"repeat", "clamp", "mirror"});
             slot.wrap = wrap == "clamp" ? TextureWrap::clamp : wrap == "mirror" ? TextureWrap::mirror : TextureWrap::repeat;
+            slot.wrap_t = slot.wrap;
             slot.filter = t.choice("filter", "linear", {"linear", "nearest"}) == "nearest" ? TextureFilter::nearest
                                                                                            : TextureFilter::linear;
             slot.mipmaps = t.boolean("mipmaps", true);
