@@ -69,27 +69,30 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     }
     const std::size_t bytes = image.component_bytes();
     const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;
-    std::vector<std::uint8_t> file_pixels(count * spec.nchannels * bytes);
-    if (!in->read_image(0, 0, 0, spec.nchannels, read_type, file_pixels.data()))
+    // Decode straight into the RGBA buffer (stride 4 components), then fill what the file lacks:
+    // one allocation and one pass instead of a staging copy (these are the big buffers of a load).
+    const int c = std::min(spec.nchannels, 4);
+    image.pixels.resize(count * 4 * bytes);
+    const auto xstride = static_cast<OIIO::stride_t>(4 * bytes);
+    if (!in->read_image(0, 0, 0, c, read_type, image.pixels.data(), xstride))
         throw Error({name}, "cannot decode image: " + in->geterror());
     in->close();
 
-    // Expand to RGBA: grey → rgb, grey+alpha → rgb+a, rgb → rgb+1.
-    image.pixels.resize(count * 4 * bytes);
-    const int c = spec.nchannels;
-    std::vector<std::uint8_t> one(bytes, 0xff);
+    // grey → rgb, grey+alpha → rgb+a, rgb → rgb+1.
+    std::uint8_t one[4] = {0xff, 0xff, 0xff, 0xff};
     if (image.type == PixelType::f32) {
         float f = 1.0f;
-        std::memcpy(one.data(), &f, 4);
+        std::memcpy(one, &f, 4);
     }
-    for (std::size_t p = 0; p < count; ++p) {
-        const std::uint8_t* src = file_pixels.data() + p * c * bytes;
-        std::uint8_t* dst = image.pixels.data() + p * 4 * bytes;
-        for (int k = 0; k < 4; ++k) {
-            const std::uint8_t* from;
-            if (c >= 3) from = k < 3 ? src + k * bytes : (c >= 4 ? src + 3 * bytes : one.data());
-            else from = k < 3 ? src : (c == 2 ? src + bytes : one.data());
-            std::memcpy(dst + k * bytes, from, bytes);
+    if (c < 4) {
+        for (std::size_t p = 0; p < count; ++p) {
+            std::uint8_t* px = image.pixels.data() + p * 4 * bytes;
+            if (c == 2) std::memcpy(px + 3 * bytes, px + bytes, bytes);
+            else std::memcpy(px + 3 * bytes, one, bytes);
+            if (c <= 2) {
+                std::memcpy(px + bytes, px, bytes);
+                std::memcpy(px + 2 * bytes, px, bytes);
+            }
         }
     }
     return image;

@@ -10,16 +10,18 @@
 
 namespace eclat {
 
-GltfResources append_gltf_resources(Scene& scene, const GltfAsset& asset) {
+GltfResources append_gltf_resources(Scene& scene, GltfAsset& asset) {
     GltfResources r;
     r.first_mesh = static_cast<std::uint32_t>(scene.meshes.size());
     r.first_material = static_cast<std::uint32_t>(scene.materials.size());
     r.first_image = static_cast<int>(scene.images.size());
-    scene.meshes.insert(scene.meshes.end(), asset.mesh_data.begin(), asset.mesh_data.end());
+    for (auto& mesh : asset.mesh_data) scene.meshes.push_back(std::move(mesh));
+    asset.mesh_data.clear();
     for (std::size_t i = 0; i < asset.images.size(); ++i) {
-        scene.images.push_back(asset.images[i]);
+        scene.images.push_back(std::move(asset.images[i]));
         scene.image_files.push_back(asset.file.string() + ": " + asset.image_names[i]);
     }
+    asset.images.clear();
     for (Material m : asset.materials) {
         for (auto& slot : m.maps)
             if (slot.image >= 0) slot.image += r.first_image;

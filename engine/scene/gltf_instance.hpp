@@ -18,7 +18,9 @@ struct GltfResources {
     int first_image = 0;
 };
 
-GltfResources append_gltf_resources(Scene& scene, const GltfAsset& asset);
+// Moves the asset's mesh data and decoded images into the scene (they are the bulk of its
+// memory, and instantiating needs only the node tree, meshes and materials, which stay).
+GltfResources append_gltf_resources(Scene& scene, GltfAsset& asset);
 
 // Creates the asset's node tree under a new root entity (returned) placed by `root_transform`,
 // parented to `parent` (may be null). Lights become Light components in Phong units (see
