@@ -35,8 +35,7 @@ int run_contact_sheet(const SheetOptions& o) {
     if (!std::filesystem::is_directory(o.folder, ec)) throw Error({o.folder}, "not a folder");
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::recursive_directory_iterator(o.folder)) {
-        std::string ext = e.path().extension().string();
-        for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        std::string ext = lowercase_extension(e.path());
         if (e.is_regular_file() && (ext == ".gltf" || ext == ".glb")) files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());

@@ -5,6 +5,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "scene/gltf_scene.hpp"
 
@@ -20,19 +21,13 @@ struct RenderOptions {
     bool timings = false;
 };
 
-std::string lower_extension(const std::filesystem::path& p) {
-    std::string ext = p.extension().string();
-    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
 int run_render(const RenderOptions& o) {
     using Clock = std::chrono::steady_clock;
     auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     auto t0 = Clock::now();
 
     std::filesystem::path out(o.output);
-    std::string ext = lower_extension(out);
+    std::string ext = lowercase_extension(out);
     if (ext != ".png" && ext != ".exr" && ext != ".jpg" && ext != ".tif")
         throw Error({o.output}, "unsupported output type '" + ext + "' (use .png, or .exr for the linear HDR image)");
     glm::ivec2 size = parse_size(o.size);

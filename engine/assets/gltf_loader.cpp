@@ -112,11 +112,6 @@ std::optional<std::uint64_t> member_unsigned(const Json& object, const char* key
     return it->get<std::uint64_t>();
 }
 
-std::string lower(std::string s) {
-    for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 std::string url_decode(const std::string& s) {
     std::string out;
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -157,7 +152,7 @@ private:
     void warn(const std::string& pointer, const std::string& message) { asset_.warnings.push_back(pointer + ": " + message); }
 
     void parse() {
-        std::string ext = lower(file_.extension().string());
+        std::string ext = lowercase_extension(file_);
         if (ext != ".gltf" && ext != ".glb") throw Error({file_.string()}, "not a glTF file (expected .gltf or .glb)");
         std::string bytes = read_text_file(file_);
         if (ext == ".glb") glb_ = read_glb_layout(bytes, file_.string());

@@ -99,8 +99,7 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
 }
 
 void save_image(const std::filesystem::path& path, int width, int height, OIIO::TypeDesc type, const void* data) {
-    std::string ext = path.extension().string();
-    for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    std::string ext = lowercase_extension(path);
     write_atomically(path, [&](const std::filesystem::path& tmp) {
         auto out = OIIO::ImageOutput::create(ext.empty() ? std::string("png") : ext.substr(1));
         if (!out) throw Error({path.string()}, "cannot write images of type '" + ext + "': " + OIIO::geterror());

@@ -1,6 +1,7 @@
 #include "core/file_io.hpp"
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -21,6 +22,12 @@ std::string read_text_file(const std::filesystem::path& path) {
     text << in.rdbuf();
     if (in.bad()) throw Error({path.string()}, "read failed");
     return text.str();
+}
+
+std::string lowercase_extension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
 }
 
 std::filesystem::path temporary_sibling(const std::filesystem::path& target) {

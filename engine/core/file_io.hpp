@@ -9,6 +9,9 @@ namespace eclat {
 
 std::string read_text_file(const std::filesystem::path& path);
 
+// ".PNG" → ".png": file types are chosen by extension, whatever its case.
+std::string lowercase_extension(const std::filesystem::path& path);
+
 // A temporary sibling of `target` that keeps its extension (writers pick formats by it).
 std::filesystem::path temporary_sibling(const std::filesystem::path& target);
 

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "assets/gltf_asset.hpp"
+#include "core/file_io.hpp"
 #include "core/transform.hpp"
 #include "scene/gltf_instance.hpp"
 #include "scene/scene_loader.hpp"
@@ -54,8 +55,7 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
 }
 
 Scene load_any_scene(const std::filesystem::path& file) {
-    std::string ext = file.extension().string();
-    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::string ext = lowercase_extension(file);
     if (ext == ".gltf" || ext == ".glb") return scene_from_gltf(file);
     return load_scene(file);
 }

@@ -7,10 +7,10 @@ eclat=$1 root=$2 out=$3
 mkdir -p "$out"
 bad="$root/tests/data/gltf-bad"
 n=$(find "$bad" -name '*.gltf' -o -name '*.glb' | wc -l)
-errors=$("$eclat" contact-sheet "$bad" -o "$out/bad.png" --cell 64x48 2>&1 >/dev/null | grep -c "eclat: ")
+# One run: its stderr (one "eclat:" line per broken file) and its exit code.
+"$eclat" contact-sheet "$bad" -o "$out/bad.png" --cell 64x48 >/dev/null 2>"$out/bad.err"
 rc=$?
-"$eclat" contact-sheet "$bad" -o "$out/bad.png" --cell 64x48 >/dev/null 2>&1
-rc=$?
+errors=$(grep -c "eclat: " "$out/bad.err")
 [[ $rc -eq 2 ]] || { echo "FAIL: broken folder exit $rc (want 2)"; exit 1; }
 [[ -s "$out/bad.png" ]] || { echo "FAIL: no sheet written for the broken folder"; exit 1; }
 base_files=$(find "$bad" -name 'base.gltf' -o -name 'base.glb' | wc -l)
