@@ -26,13 +26,19 @@ RenderedImage OffscreenRenderer::render(const Scene& scene, const OffscreenReque
     image.times.context_ms = context_ms_;
     context_->resize(request.size);
 
+    // A batch (eclat snapshot, contact-sheet) renders many scenes with one pipeline: parse it
+    // and build its programs once, then only the scene's assets change.
     auto start = Clock::now();
-    PipelineDesc pipeline = load_pipeline(request.pipeline.value_or(scene.pipeline));
-    image.times.pipeline_ms = ms_since(start);
-
-    start = Clock::now();
-    Renderer renderer(*context_, std::move(pipeline));
-    image.times.shaders_ms = ms_since(start);
+    std::filesystem::path pipeline_file = std::filesystem::absolute(request.pipeline.value_or(scene.pipeline)).lexically_normal();
+    auto cached = renderers_.find(pipeline_file.string());
+    if (cached == renderers_.end()) {
+        PipelineDesc pipeline = load_pipeline(pipeline_file);
+        image.times.pipeline_ms = ms_since(start);
+        start = Clock::now();
+        cached = renderers_.emplace(pipeline_file.string(), std::make_unique<Renderer>(*context_, std::move(pipeline))).first;
+        image.times.shaders_ms = ms_since(start);
+    }
+    Renderer& renderer = *cached->second;
 
     start = Clock::now();
     renderer.upload(scene);

@@ -2,6 +2,7 @@
 // Renders scenes to images with no window: one EGL context kept across calls, so a batch of
 // snapshots pays for context creation once.
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -38,6 +39,7 @@ public:
 
 private:
     std::unique_ptr<HeadlessContext> context_;
+    std::map<std::string, std::unique_ptr<Renderer>> renderers_;  // by pipeline file
     double context_ms_ = 0;
 };
 
