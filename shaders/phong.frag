@@ -1,6 +1,7 @@
 #version 450 core
 #include "include/interface.glsl"
 #include "include/material.glsl"
+#include "include/lighting.glsl"
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
@@ -9,7 +10,16 @@ layout(location = 3) in vec2 v_uv0;
 layout(location = 4) in vec2 v_uv1;
 layout(location = 5) in vec4 v_color;
 
+#ifdef ECLAT_GBUFFER
+// The G-buffer of pipelines/deferred.json (rgba16f each): what phong_lighting() needs.
+layout(location = 0) out vec4 o_gbuffer_color;     // rgb C_mat (linear), a = mix(1, ao, occlusionStrength)
+layout(location = 1) out vec4 o_gbuffer_normal;    // xyz shading normal (view space), w = specular tint
+layout(location = 2) out vec4 o_gbuffer_phong;     // k_a, k_d, k_s, shininess
+layout(location = 3) out vec4 o_gbuffer_geometry;  // xyz geometric normal (view space)
+layout(location = 4) out vec4 o_gbuffer_emission;  // rgb emission
+#else
 layout(location = 0) out vec4 o_color;
+#endif
 
 struct Frame3 {
     vec3 T, B, N;  // view space, orthonormal (Gram–Schmidt), B = cross(N, T) · w
@@ -45,12 +55,9 @@ vec3 height_gradient_normal(vec3 N, vec2 uv) {
     return normalize(N - surface_gradient);
 }
 
-// Phong in view space, linear light, as the seed states it:
-//   ambient  = k_a · C_mat · C_ambient · mix(1, ao, occlusionStrength)
-//   diffuse  = k_d · max(N·L, 0) · C_mat · C_light
-//   specular = k_s · max(R·V, 0)^shininess · C_light      (R = reflect(−L, N))
-//              (· C_spec for glTF metals; C_spec is white for scene-file materials)
-// Specular is dropped where N·L ≤ 0, so a light behind the surface adds nothing.
+// The surface at this fragment (maps applied), then either lit here (forward) or written to
+// the G-buffer for the deferred lighting pass (ECLAT_GBUFFER), which calls the same
+// phong_lighting() on what is stored.
 void main() {
     vec2 uv_base = map_uv(MAP_BASE_COLOR, v_uv0, v_uv1);
     vec2 uv_ao = map_uv(MAP_OCCLUSION, v_uv0, v_uv1);
@@ -64,6 +71,8 @@ void main() {
     vec3 c_mat = base.rgb;
     float ao = u_maps.y != 0 ? texture(u_occlusion_texture, uv_ao).r : 1.0;
     float height = u_maps.w != 0 ? height_at(uv_height) : 0.0;  // data for the height view
+    vec3 emission = u_emissive.rgb;
+    if (u_mode.w != 0) emission *= texture(u_emissive_texture, map_uv(MAP_EMISSIVE, v_uv0, v_uv1)).rgb;
 
     vec3 geometric_n = normalize(cross(dFdx(v_position), dFdy(v_position)));
     Frame3 f = tangent_frame(geometric_n);
@@ -75,32 +84,22 @@ void main() {
     } else if (displacement_on()) {
         N = height_gradient_normal(f.N, uv_height);
     }
-    vec3 V = normalize(-v_position);
-
-    float k_a = u_phong.x, k_d = u_phong.y, k_s = u_phong.z, shininess = u_phong.w;
     vec3 c_spec = mix(vec3(1.0), c_mat, u_specular.x);  // white unless a glTF metal tints it
-    vec3 ambient = k_a * c_mat * u_ambient.rgb * mix(1.0, ao, u_map_params.x);
-    vec3 diffuse = vec3(0.0);
-    vec3 specular = vec3(0.0);
-    for (int i = 0; i < u_frame_params.y; ++i) {
-        Light light = u_lights[i];
-        vec3 to_light = light.position.xyz - v_position;
-        vec3 L = light.position.w == 0.0 ? light.position.xyz : normalize(to_light);
-        vec3 c_light = light.color.rgb;
-        if (light.position.w != 0.0 && light.color.w != 0.0) c_light /= max(dot(to_light, to_light), 1e-8);
-        float n_dot_l = dot(N, L);
-        diffuse += k_d * max(n_dot_l, 0.0) * c_mat * c_light;
-        if (n_dot_l > 0.0) {
-            vec3 R = reflect(-L, N);
-            specular += k_s * pow(max(dot(R, V), 0.0), shininess) * c_light * c_spec;
-        }
-    }
+    float ao_term = mix(1.0, ao, u_map_params.x);
 
+#ifdef ECLAT_GBUFFER
+    o_gbuffer_color = vec4(c_mat, ao_term);
+    o_gbuffer_normal = vec4(N, u_specular.x);
+    o_gbuffer_phong = u_phong;
+    o_gbuffer_geometry = vec4(geometric_n, 0.0);
+    o_gbuffer_emission = vec4(emission, 0.0);
+#else
+    PhongTerms t = phong_lighting(v_position, N, geometric_n, c_mat, c_spec, u_phong, ao_term);
     vec3 color;
     switch (u_frame_params.x) {
-        case VIEW_AMBIENT: color = ambient; break;
-        case VIEW_DIFFUSE: color = diffuse; break;
-        case VIEW_SPECULAR: color = specular; break;
+        case VIEW_AMBIENT: color = t.ambient; break;
+        case VIEW_DIFFUSE: color = t.diffuse; break;
+        case VIEW_SPECULAR: color = t.specular; break;
         case VIEW_NORMAL: color = N * 0.5 + 0.5; break;
         case VIEW_GEOMETRIC_NORMAL: color = geometric_n * 0.5 + 0.5; break;
         case VIEW_TANGENT: color = f.T * 0.5 + 0.5; break;
@@ -109,7 +108,8 @@ void main() {
         case VIEW_AO: color = vec3(ao); break;
         case VIEW_HEIGHT: color = vec3(height); break;
         case VIEW_BASE_COLOR: color = c_mat; break;
-        default: color = ambient + diffuse + specular + u_emissive.rgb; break;
+        default: color = t.ambient + t.diffuse + t.specular + emission; break;
     }
     o_color = vec4(color, base.a);
+#endif
 }

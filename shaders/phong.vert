@@ -1,6 +1,7 @@
 #version 450 core
 #include "include/interface.glsl"
 #include "include/material.glsl"
+#include "include/instancing.glsl"
 
 layout(location = ATTR_POSITION) in vec3 a_position;
 layout(location = ATTR_NORMAL) in vec3 a_normal;
@@ -17,15 +18,16 @@ layout(location = 4) out vec2 v_uv1;
 layout(location = 5) out vec4 v_color;
 
 void main() {
-    vec3 n = normalize(mat3(u_normal_matrix) * a_normal);
+    mat4 model_view = instance_model_view();
+    vec3 n = normalize(instance_normal_matrix() * a_normal);
     // A mirroring model matrix flips the UV frame's handedness.
-    float mirror = determinant(mat3(u_model_view)) < 0.0 ? -1.0 : 1.0;
-    v_tangent = vec4(mat3(u_model_view) * a_tangent.xyz, a_tangent.w * mirror);
+    float mirror = determinant(mat3(model_view)) < 0.0 ? -1.0 : 1.0;
+    v_tangent = vec4(mat3(model_view) * a_tangent.xyz, a_tangent.w * mirror);
     v_normal = n;
     v_uv0 = a_uv0;
     v_uv1 = a_uv1;
     v_color = a_color;
-    vec3 p = (u_model_view * vec4(a_position, 1.0)).xyz;
+    vec3 p = (model_view * vec4(a_position, 1.0)).xyz;
 #ifdef ECLAT_TESSELLATION
     // The evaluation stage displaces and projects the refined vertices.
     v_position = p;

@@ -1,5 +1,6 @@
 #version 450 core
 #include "include/interface.glsl"
+#include "include/instancing.glsl"
 
 layout(location = ATTR_POSITION) in vec3 a_position;
 layout(location = ATTR_NORMAL) in vec3 a_normal;
@@ -9,8 +10,9 @@ layout(location = 0) out vec3 v_normal;
 layout(location = 1) out vec4 v_tangent;
 
 void main() {
-    gl_Position = u_model_view * vec4(a_position, 1.0);  // view space; the geometry stage projects
-    v_normal = normalize(mat3(u_normal_matrix) * a_normal);
-    float mirror = determinant(mat3(u_model_view)) < 0.0 ? -1.0 : 1.0;
-    v_tangent = vec4(normalize(mat3(u_model_view) * a_tangent.xyz), a_tangent.w * mirror);
+    mat4 model_view = instance_model_view();
+    gl_Position = model_view * vec4(a_position, 1.0);  // view space; the geometry stage projects
+    v_normal = normalize(instance_normal_matrix() * a_normal);
+    float mirror = determinant(mat3(model_view)) < 0.0 ? -1.0 : 1.0;
+    v_tangent = vec4(normalize(mat3(model_view) * a_tangent.xyz), a_tangent.w * mirror);
 }

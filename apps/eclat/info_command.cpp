@@ -9,7 +9,7 @@ namespace eclat::cli {
 namespace {
 
 const char* map_label(int k) {
-    static const char* labels[kMapCount] = {"base colour", "occlusion", "normal", "height"};
+    static const char* labels[kMapCount] = {"base colour", "occlusion", "normal", "height", "emissive"};
     return labels[k];
 }
 

@@ -445,12 +445,9 @@ private:
             auto strength = m.extensions.find("KHR_materials_emissive_strength");
             if (strength != m.extensions.end() && strength->second.Has("emissiveStrength"))
                 out.emissive *= static_cast<float>(strength->second.Get("emissiveStrength").GetNumberAsDouble());
-            if (m.emissiveTexture.index >= 0) {
-                // The factor scales the texture; without drawing the texture, the factor alone
-                // would make the whole surface glow.
-                warn(p + "/emissiveTexture", "emissive textures are not drawn yet; emission left out");
-                out.emissive = glm::vec3(0.0f);
-            }
+            if (m.emissiveTexture.index >= 0)
+                out.map(MapKind::emissive) = texture_slot(m.emissiveTexture.index, m.emissiveTexture.texCoord,
+                                                          m.emissiveTexture.extensions, p + "/emissiveTexture");
             out.alpha_mode = m.alphaMode == "MASK" ? AlphaMode::mask : m.alphaMode == "BLEND" ? AlphaMode::blend : AlphaMode::opaque;
             out.alpha_cutoff = static_cast<float>(m.alphaCutoff);
             out.double_sided = m.doubleSided;

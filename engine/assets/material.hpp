@@ -1,5 +1,5 @@
 #pragma once
-// Materials as the engine draws them: Phong parameters plus up to four maps on fixed texture
+// Materials as the engine draws them: Phong parameters plus up to five maps on fixed texture
 // units. Scene files and glTF files both produce these.
 #include <string>
 
@@ -36,8 +36,10 @@ struct PhongParameters {
 enum class Displacement { off, vertex, tessellated };
 
 // The material maps on their fixed texture units (shaders/include/interface.glsl).
-enum class MapKind { base_color = 0, occlusion = 1, normal = 2, height = 3 };
-inline constexpr int kMapCount = 4;
+enum class MapKind { base_color = 0, occlusion = 1, normal = 2, height = 3, emissive = 4 };
+inline constexpr int kMapCount = 5;
+// Colour maps are sRGB-encoded (glTF 3.9.2); data maps are linear.
+inline constexpr bool is_color_map(MapKind k) { return k == MapKind::base_color || k == MapKind::emissive; }
 
 // glTF alpha modes: opaque ignores alpha, mask discards below the cutoff, blend is drawn after
 // the opaque meshes, back to front.
@@ -46,7 +48,7 @@ enum class AlphaMode { opaque, mask, blend };
 struct Material {
     std::string name;
     glm::vec4 base_color{1.0f};  // linear RGBA factor
-    TextureSlot maps[kMapCount];  // base colour is sRGB; occlusion, normal and height are linear
+    TextureSlot maps[kMapCount];  // base colour and emissive are sRGB; occlusion, normal and height are linear
     float occlusion_strength = 1.0f;  // ambient *= mix(1, ao, strength)
     float normal_scale = 1.0f;        // scales the normal map's xy
     float height_scale = 0.2f;        // displacement = (height - offset) * scale, along the normal
@@ -56,7 +58,7 @@ struct Material {
     AlphaMode alpha_mode = AlphaMode::opaque;
     float alpha_cutoff = 0.5f;
     bool double_sided = false;
-    glm::vec3 emissive{0.0f};  // linear, added to the lit colour
+    glm::vec3 emissive{0.0f};  // linear, added to the lit colour (times the emissive map when bound)
     // Specular colour = mix(white, C_mat, specular_tint). 0 keeps the seed's white highlight
     // (scene files); glTF sets it to metallic, as metals reflect in their own colour.
     float specular_tint = 0.0f;

@@ -58,7 +58,21 @@ GpuMesh upload_mesh(const MeshData& mesh) {
     attrib(attribute::uv0, 2, offsetof(Vertex, uv0));
     attrib(attribute::uv1, 2, offsetof(Vertex, uv1));
     attrib(attribute::color, 4, offsetof(Vertex, color));
+    for (GLuint column = 0; column < 4; ++column) {
+        GLuint location = attribute::instance0 + column;
+        glEnableVertexArrayAttrib(name, location);
+        glVertexArrayAttribFormat(name, location, 4, GL_FLOAT, GL_FALSE, column * sizeof(glm::vec4));
+        glVertexArrayAttribBinding(name, location, attribute::instance_binding);
+    }
+    glVertexArrayBindingDivisor(name, attribute::instance_binding, 1);
     return gpu;
+}
+
+GlBuffer upload_instance_matrices(const std::vector<glm::mat4>& matrices) {
+    GLuint name = 0;
+    glCreateBuffers(1, &name);
+    glNamedBufferStorage(name, static_cast<GLsizeiptr>(matrices.size() * sizeof(glm::mat4)), matrices.data(), 0);
+    return GlBuffer(name);
 }
 
 }  // namespace eclat

@@ -18,6 +18,7 @@
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
 #include "render/shader_interface.hpp"
+#include "scene/bounds.hpp"
 
 namespace eclat {
 
@@ -29,6 +30,8 @@ struct Renderer::Target {
 
 struct Renderer::PassRuntime {
     const PassDesc* desc = nullptr;
+    int light = -1;        // "view": "light:N" — a shadow pass rendering from light N
+    int shadow_read = -1;  // index into desc->read of a depth map a light pass wrote: bound as the shadow map
     std::string program;  // empty = none
     std::vector<ViewMode> only_in_views;
     GlFramebuffer framebuffer;  // empty when the pass draws to $output
@@ -36,7 +39,21 @@ struct Renderer::PassRuntime {
     glm::ivec2 size{0};
 };
 
+struct Renderer::LightView {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    float texel_world = 0.0f;  // world-space size of one shadow-map texel near the scene's centre
+};
+
 namespace {
+
+// Depth-buffer texels of a shadow map are compared, not read: see shadow_visibility() in
+// shaders/include/lighting.glsl. These keep acne off lit surfaces at the cost of a little
+// light leaking into contact shadows.
+constexpr float kShadowDepthBias = 0.0005f;
+constexpr float kShadowNormalOffsetTexels = 1.5f;
+constexpr float kShadowPolygonOffsetFactor = 1.5f, kShadowPolygonOffsetUnits = 2.0f;
+constexpr int kShadowPcfRadius = 1;  // 3×3 taps of the 2×2 compare filter
 
 struct GlFormat {
     GLenum internal;
@@ -115,6 +132,24 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
         auto runtime = std::make_unique<PassRuntime>();
         runtime->desc = &pass;
         runtime->program = pass.program;
+        if (pass.view.kind == ViewRef::Kind::light) {
+            if (pass.depth.empty())
+                throw Error(pass.where.pass, "pass '" + pass.name + "' renders from a light (a shadow map) but has no "
+                                             "\"depth\" attachment to render into");
+            for (const auto& other : passes_)
+                if (other->light >= 0)
+                    throw Error(pass.where.pass, "pass '" + pass.name + "': a pipeline has one shadow-map pass for now, "
+                                                 "and '" + other->desc->name + "' already renders from a light");
+            runtime->light = pass.view.light;
+        }
+        for (const GraphEdge& edge : graph_.edges) {
+            if (edge.to != index) continue;
+            const PassDesc& from = pipeline_.passes[static_cast<std::size_t>(edge.from)];
+            const ResourceDesc* r = pipeline_.find_resource(edge.resource);
+            if (from.view.kind != ViewRef::Kind::light || !r || !is_depth(r->format)) continue;
+            for (std::size_t i = 0; i < pass.read.size(); ++i)
+                if (pass.read[i] == edge.resource) runtime->shadow_read = static_cast<int>(i);
+        }
         if (!pass.program.empty() && pass.only_in_views.empty()) program_variant(pass.program, false);
         for (std::size_t i = 0; i < pass.only_in_views.size(); ++i) {
             auto mode = parse_view_mode(pass.only_in_views[i]);
@@ -126,7 +161,18 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
         passes_.push_back(std::move(runtime));
     }
     frame_ubo_ = make_uniform_buffer(sizeof(FrameBlock));
+    light_frame_ubo_ = make_uniform_buffer(sizeof(FrameBlock));
     object_ubo_ = make_uniform_buffer(sizeof(ObjectBlock));
+    identity_instance_ = upload_instance_matrices({glm::mat4(1.0f)});
+    GLuint sampler = 0;
+    glCreateSamplers(1, &sampler);
+    shadow_sampler_ = GlSampler(sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     GLuint vao = 0;
     glCreateVertexArrays(1, &vao);
     empty_vao_ = GlVertexArray(vao);
@@ -213,6 +259,10 @@ void Renderer::allocate_targets(glm::ivec2 output_size) {
 void Renderer::upload(const Scene& scene) {
     meshes_.clear();
     for (const auto& mesh : scene.meshes) meshes_.push_back(upload_mesh(mesh));
+    instance_buffers_.clear();
+    scene.world.view<Instances>().each([&](Entity e, const Instances& instances) {
+        if (!instances.matrices.empty()) instance_buffers_.emplace(e.bits(), upload_instance_matrices(instances.matrices));
+    });
     textures_.clear();
     // Mip chains are CPU work: build them for every texture at once, on all cores, then upload.
     struct Job {
@@ -225,7 +275,7 @@ void Renderer::upload(const Scene& scene) {
     for (const auto& material : scene.materials)
         for (int k = 0; k < kMapCount; ++k) {
             const TextureSlot& slot = material.maps[k];
-            auto key = std::make_pair(slot.image, k == static_cast<int>(MapKind::base_color));
+            auto key = std::make_pair(slot.image, is_color_map(static_cast<MapKind>(k)));
             if (slot.image < 0 || !queued.insert(key).second) continue;
             const ImageData* image = &scene.images.at(static_cast<std::size_t>(slot.image));
             bool srgb = key.second && image->type == PixelType::u8;
@@ -266,6 +316,48 @@ GLuint Renderer::sampler_object(const TextureSlot& slot) {
     return it->second.get();
 }
 
+std::vector<std::pair<const Light*, glm::mat4>> Renderer::collect_lights(const Scene& scene) const {
+    std::vector<std::tuple<std::uint32_t, const Light*, glm::mat4>> found;
+    scene.world.view<Light, WorldTransform>().each([&](Entity e, const Light& light, const WorldTransform& world) {
+        found.emplace_back(e.index(), &light, world.matrix);
+    });
+    // Views iterate their smallest set back to front; people count lights in file order.
+    std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+    std::vector<std::pair<const Light*, glm::mat4>> lights;
+    for (const auto& [index, light, matrix] : found) lights.emplace_back(light, matrix);
+    return lights;
+}
+
+std::optional<Renderer::LightView> Renderer::light_view(const Scene& scene, const Light& light, const glm::mat4& world,
+                                                        glm::ivec2 map_size) const {
+    if (!light.cast_shadows || light.type == LightType::point) return std::nullopt;
+    Bounds bounds = world_bounds(scene);
+    if (bounds.empty) return std::nullopt;
+    glm::vec3 centre = bounds.centre();
+    float radius = std::max(bounds.radius(), 1e-3f);
+    glm::vec3 dir = glm::normalize(glm::mat3(world) * light.direction);
+    glm::vec3 up = std::abs(dir.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    LightView v;
+    float edge = static_cast<float>(std::max(map_size.x, map_size.y));
+    if (light.type == LightType::directional) {
+        // An orthographic box around the scene's bounding sphere, seen from outside it.
+        glm::vec3 eye = centre - dir * (2.0f * radius);
+        v.view = glm::lookAt(eye, centre, up);
+        v.projection = glm::ortho(-radius, radius, -radius, radius, 0.5f * radius, 3.5f * radius);
+        v.texel_world = 2.0f * radius / edge;
+    } else {
+        glm::vec3 eye = glm::vec3(world[3]);
+        float distance = glm::length(centre - eye);
+        float far_plane = distance + radius;
+        float near_plane = std::max(distance - radius, far_plane * 1e-3f);
+        float fov = std::min(2.0f * light.outer_cone, glm::radians(170.0f));
+        v.view = glm::lookAt(eye, eye + dir, up);
+        v.projection = glm::perspective(fov, 1.0f, near_plane, far_plane);
+        v.texel_world = 2.0f * std::tan(0.5f * fov) * std::max(distance, near_plane) / edge;
+    }
+    return v;
+}
+
 void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     OutputTarget output = context_.output();
     allocate_targets(output.size);
@@ -279,20 +371,52 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
                                         -cam.ortho_half_height, cam.ortho_half_height, cam.near_plane, cam.far_plane)
                            : glm::perspective(glm::radians(cam.fov_y_degrees), aspect, cam.near_plane, cam.far_plane);
     frame.ambient = glm::vec4(scene.ambient.color * scene.ambient.intensity, 1.0f);
+    auto lights = collect_lights(scene);
     int light_count = 0;
-    scene.world.view<Light, WorldTransform>().each([&](Entity, const Light& light, const WorldTransform& world) {
-        if (light_count >= kMaxLights) return;
+    for (const auto& [light, world] : lights) {
+        if (light_count >= kMaxLights) break;
         LightBlock& block = frame.lights[light_count++];
-        block.color = glm::vec4(light.color * light.intensity, light.inverse_square ? 1.0f : 0.0f);
-        if (light.type == LightType::directional) {
-            glm::vec3 dir = glm::mat3(world.matrix) * light.direction;
-            block.position = glm::vec4(-glm::normalize(glm::mat3(frame.view) * dir), 0.0f);
+        block.color = glm::vec4(light->color * light->intensity, light->inverse_square ? 1.0f : 0.0f);
+        glm::vec3 dir = glm::normalize(glm::mat3(frame.view) * (glm::mat3(world) * light->direction));
+        if (light->type == LightType::directional) {
+            block.position = glm::vec4(-dir, 0.0f);
         } else {
-            block.position = glm::vec4(glm::vec3(frame.view * world.matrix[3]), 1.0f);
+            block.position = glm::vec4(glm::vec3(frame.view * world[3]), 1.0f);
+            block.params.y = light->range;
         }
-    });
+        if (light->type == LightType::spot) {
+            // glTF's angular attenuation: clamp(cosθ·scale + offset, 0, 1)², linear in cosθ
+            // from the outer cone (0) to the inner (1).
+            float cos_outer = std::cos(light->outer_cone), cos_inner = std::cos(light->inner_cone);
+            float scale = 1.0f / std::max(0.001f, cos_inner - cos_outer);
+            block.spot = glm::vec4(dir, scale);
+            block.params.x = -cos_outer * scale;
+        }
+    }
+
+    // The shadow-map pass, if its light casts shadows this frame.
+    FrameBlock light_frame = frame;
+    std::optional<LightView> shadow;
+    for (auto& runtime : passes_) {
+        if (runtime->light < 0) continue;
+        if (runtime->light < light_count) {
+            const auto& [light, world] = lights[static_cast<std::size_t>(runtime->light)];
+            shadow = light_view(scene, *light, world, targets_.at(runtime->desc->depth)->size);
+        }
+        if (shadow) {
+            light_frame.view = shadow->view;
+            light_frame.projection = shadow->projection;
+            const glm::mat4 to_texture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+            frame.shadow_matrix = to_texture * shadow->projection * shadow->view * glm::inverse(frame.view);
+            frame.shadow_params = glm::vec4(kShadowDepthBias, kShadowNormalOffsetTexels * shadow->texel_world,
+                                            static_cast<float>(kShadowPcfRadius), 1.0f);
+            frame.lights[runtime->light].params.z = 1.0f;
+        }
+    }
+
     frame.params = glm::ivec4(static_cast<int>(settings.view), light_count, is_data_view(settings.view) ? 1 : 0, 0);
     frame.viewport = glm::vec4(output.size.x, output.size.y, settings.tessellation_edge_pixels, settings.tbn_line_length);
+    light_frame.params = frame.params;
     glNamedBufferSubData(frame_ubo_.get(), 0, sizeof(FrameBlock), &frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo_.get());
     glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, object_ubo_.get());
@@ -304,6 +428,9 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
             std::find(runtime->only_in_views.begin(), runtime->only_in_views.end(), settings.view) ==
                 runtime->only_in_views.end())
             continue;
+        // A shadow pass for a light that casts none this frame draws nothing; its readers are
+        // told (params.z) not to look at the map.
+        if (runtime->light >= 0 && !shadow) continue;
         glBindFramebuffer(GL_FRAMEBUFFER, runtime->to_output ? output.framebuffer : runtime->framebuffer.get());
         glm::ivec2 size = runtime->to_output ? output.size : runtime->size;
         glViewport(0, 0, size.x, size.y);
@@ -339,10 +466,24 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
         }
         for (std::size_t i = 0; i < pass.read.size(); ++i)
             glBindTextureUnit(kUnitPassInput0 + static_cast<GLuint>(i), targets_.at(pass.read[i])->texture.get());
+        if (runtime->shadow_read >= 0) {
+            glBindTextureUnit(kUnitShadowMap, targets_.at(pass.read[static_cast<std::size_t>(runtime->shadow_read)])->texture.get());
+            glBindSampler(kUnitShadowMap, shadow_sampler_.get());
+        }
 
         if (!runtime->program.empty()) glUseProgram(program_variant(runtime->program, false));
         if (pass.type == "scene") {
-            draw_scene(scene, *runtime, settings);
+            if (runtime->light >= 0) {
+                glNamedBufferSubData(light_frame_ubo_.get(), 0, sizeof(FrameBlock), &light_frame);
+                glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, light_frame_ubo_.get());
+                glEnable(GL_POLYGON_OFFSET_FILL);
+                glPolygonOffset(kShadowPolygonOffsetFactor, kShadowPolygonOffsetUnits);
+                draw_scene(scene, *runtime, settings, shadow->view);
+                glDisable(GL_POLYGON_OFFSET_FILL);
+                glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo_.get());
+            } else {
+                draw_scene(scene, *runtime, settings, frame.view);
+            }
         } else if (pass.type == "fullscreen") {
             glBindVertexArray(empty_vao_.get());
             glDisable(GL_CULL_FACE);
@@ -352,23 +493,25 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings) {
+void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings, const glm::mat4& view) {
     const bool points = pass.desc->draw == DrawMode::points;
     const bool toggles[kMapCount] = {true, scene.maps.occlusion && settings.maps.occlusion,
-                                     scene.maps.normal && settings.maps.normal, scene.maps.height && settings.maps.height};
+                                     scene.maps.normal && settings.maps.normal, scene.maps.height && settings.maps.height,
+                                     true};
     // Opaque and masked meshes first, in world order; blended ones after, farthest first.
     struct Draw {
+        Entity entity;
         const MeshRenderer* renderer;
         glm::mat4 model_view;
         float depth;
     };
     std::vector<Draw> opaque, blended;
-    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity, const MeshRenderer& r, const WorldTransform& world) {
+    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity e, const MeshRenderer& r, const WorldTransform& world) {
         if (r.mesh >= meshes_.size() || r.material >= scene.materials.size()) return;
-        glm::mat4 mv = last_view_ * world.matrix;
+        glm::mat4 mv = view * world.matrix;
         const MeshData& m = scene.meshes[r.mesh];
         float depth = (mv * glm::vec4(0.5f * (m.bounds_min + m.bounds_max), 1.0f)).z;
-        (scene.materials[r.material].alpha_mode == AlphaMode::blend ? blended : opaque).push_back({&r, mv, depth});
+        (scene.materials[r.material].alpha_mode == AlphaMode::blend ? blended : opaque).push_back({e, &r, mv, depth});
     });
     std::stable_sort(blended.begin(), blended.end(), [](const Draw& a, const Draw& b) { return a.depth < b.depth; });
     opaque.insert(opaque.end(), blended.begin(), blended.end());
@@ -377,6 +520,8 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
     for (const Draw& d : opaque) {
         const MeshRenderer& renderer = *d.renderer;
         const Material& material = scene.materials[renderer.material];
+        auto instances = instance_buffers_.find(d.entity.bits());
+        const bool instanced = instances != instance_buffers_.end();
         ObjectBlock object{};
         object.model_view = d.model_view;
         object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
@@ -384,22 +529,27 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
         object.phong = {material.phong.ka, material.phong.kd, material.phong.ks, material.phong.shininess};
         object.map_params = {material.occlusion_strength, material.normal_scale, material.height_scale,
                              material.height_offset};
+        bool on[kMapCount];
         for (int k = 0; k < kMapCount; ++k) {
             const TextureSlot& slot = material.maps[k];
-            bool on = material.uses(static_cast<MapKind>(k)) && toggles[k];
-            object.maps[k] = on ? 1 : 0;
-            object.uv_sets[k] = slot.uv_set;
+            on[k] = material.uses(static_cast<MapKind>(k)) && toggles[k];
+            if (k < 4) {
+                object.maps[k] = on[k] ? 1 : 0;
+                object.uv_sets[k] = slot.uv_set;
+            }
             object.uv_transform[2 * k] = glm::vec4(slot.uv_transform[0], 0.0f);
             object.uv_transform[2 * k + 1] = glm::vec4(slot.uv_transform[1], 0.0f);
-            if (on) {
+            if (on[k]) {
                 GLuint unit = kUnitBaseColor + static_cast<GLuint>(k);
-                glBindTextureUnit(unit, texture_for(scene, slot, k == 0));
+                glBindTextureUnit(unit, texture_for(scene, slot, is_color_map(static_cast<MapKind>(k))));
                 glBindSampler(unit, sampler_object(slot));
             }
         }
+        const TextureSlot& emissive = material.map(MapKind::emissive);
         Displacement mode = settings.displacement.value_or(scene.displacement.value_or(material.displacement));
         if (object.maps[static_cast<int>(MapKind::height)] == 0) mode = Displacement::off;
-        object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), 0, 0);
+        object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), instanced ? 1 : 0,
+                                 on[static_cast<int>(MapKind::emissive)] ? 1 + emissive.uv_set : 0);
         object.emissive = glm::vec4(material.emissive, material.alpha_cutoff);
         object.specular = glm::vec4(material.specular_tint, 0.0f, 0.0f, 0.0f);
         glNamedBufferSubData(object_ubo_.get(), 0, sizeof(ObjectBlock), &object);
@@ -417,16 +567,19 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
 
         const GpuMesh& mesh = meshes_[renderer.mesh];
         glBindVertexArray(mesh.vao.get());
+        glVertexArrayVertexBuffer(mesh.vao.get(), attribute::instance_binding,
+                                  instanced ? instances->second.get() : identity_instance_.get(), 0, sizeof(glm::mat4));
+        const GLsizei count = instanced ? static_cast<GLsizei>(scene.world.get<Instances>(d.entity).matrices.size()) : 1;
         const bool tessellate = !points && mode == Displacement::tessellated &&
                                 !programs_.at(pass.program).desc->tess_control.empty();
         glUseProgram(program_variant(pass.program, tessellate));
         if (points) {
-            glDrawArrays(GL_POINTS, 0, mesh.vertex_count);
+            glDrawArraysInstanced(GL_POINTS, 0, mesh.vertex_count, count);
         } else if (tessellate) {
             glPatchParameteri(GL_PATCH_VERTICES, 3);
-            glDrawElements(GL_PATCHES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+            glDrawElementsInstanced(GL_PATCHES, mesh.index_count, GL_UNSIGNED_INT, nullptr, count);
         } else {
-            glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+            glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, count);
         }
         if (blend) {
             if (st.blend == Blend::none) glDisable(GL_BLEND);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -17,6 +18,7 @@
 #include "render/gpu_mesh.hpp"
 #include "render/graph/graph_compiler.hpp"
 #include "render/graph/pipeline_desc.hpp"
+#include "scene/components.hpp"
 #include "scene/scene.hpp"
 
 namespace eclat {
@@ -59,7 +61,14 @@ private:
     struct Target;
     struct PassRuntime;
     void allocate_targets(glm::ivec2 output_size);
-    void draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings);
+    struct LightView;
+    // The frame's lights in scene order (entity creation order), as `light:N` counts them.
+    std::vector<std::pair<const Light*, glm::mat4>> collect_lights(const Scene& scene) const;
+    // The view and projection a shadow pass renders `light` with, fitted to the scene's bounds;
+    // nullopt for lights that cast no shadows (or cannot: point lights need cube maps).
+    std::optional<LightView> light_view(const Scene& scene, const Light& light, const glm::mat4& world,
+                                        glm::ivec2 map_size) const;
+    void draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings, const glm::mat4& view);
     GLuint texture_for(const Scene& scene, const TextureSlot& slot, bool srgb);
     // Sampling state lives in sampler objects, not in textures: one image may be sampled
     // several ways (glTF samplers are per texture, images are shared).
@@ -87,9 +96,13 @@ private:
     std::vector<GpuMesh> meshes_;
     std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture, full mip chain
     std::map<std::tuple<GLenum, GLenum, GLenum, GLenum>, GlSampler> samplers_;  // wrap s, wrap t, min, mag
-    GlBuffer frame_ubo_;
+    std::map<std::uint32_t, GlBuffer> instance_buffers_;  // by entity bits: EXT_mesh_gpu_instancing matrices
+    GlBuffer identity_instance_;                          // bound for uninstanced draws
+    GlBuffer frame_ubo_;        // the camera's view
+    GlBuffer light_frame_ubo_;  // a shadow pass's light view
     GlBuffer object_ubo_;
     GlVertexArray empty_vao_;
+    GlSampler shadow_sampler_;  // depth compare, linear: the hardware's 2×2 PCF tap
 };
 
 }  // namespace eclat

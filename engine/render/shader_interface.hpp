@@ -8,13 +8,16 @@ namespace eclat {
 inline constexpr int kMaxLights = 8;
 inline constexpr unsigned kFrameBlockBinding = 0;
 inline constexpr unsigned kObjectBlockBinding = 1;
-inline constexpr unsigned kUnitBaseColor = 0;  // then 1 occlusion, 2 normal, 3 height
-inline constexpr unsigned kUnitPassInput0 = 4;
+inline constexpr unsigned kUnitBaseColor = 0;  // then 1 occlusion, 2 normal, 3 height, 4 emissive
+inline constexpr unsigned kUnitPassInput0 = 5;
+inline constexpr unsigned kUnitShadowMap = 15;
 inline constexpr unsigned kMaxTextureUnits = 16;
 
 struct LightBlock {
     glm::vec4 position;  // view space; w = 0: directional (xyz towards the light)
     glm::vec4 color;     // rgb = colour × intensity; w = 1: falls off with 1/d²
+    glm::vec4 spot{0.0f};    // xyz = cone axis (view space, outwards); w = cone scale, 0 = not a spot
+    glm::vec4 params{0.0f};  // x = cone offset, y = range (0 = unbounded), z = 1 if the shadow map shadows it
 };
 
 struct FrameBlock {
@@ -23,6 +26,8 @@ struct FrameBlock {
     glm::vec4 ambient;
     glm::ivec4 params;  // x = view mode, y = light count, z = 1 if the view shows data (no sRGB)
     glm::vec4 viewport; // x, y = output size in pixels; z = target tessellated edge length (px); w = TBN line length
+    glm::mat4 shadow_matrix;    // view space → shadow map texture space
+    glm::vec4 shadow_params;    // x = depth bias, y = normal offset (view units), z = PCF radius (texels)
     LightBlock lights[kMaxLights];
 };
 
@@ -34,13 +39,14 @@ struct ObjectBlock {
     glm::ivec4 maps;       // 1 where the map is bound and on: x base colour, y occlusion, z normal, w height
     glm::ivec4 uv_sets;    // UV set of each map, same order
     glm::vec4 map_params;  // x occlusionStrength, y normalScale, z heightScale, w heightOffset
-    glm::ivec4 mode;       // x displacement: 0 off, 1 vertex, 2 tessellated; y alpha: 0 opaque, 1 mask, 2 blend
+    glm::ivec4 mode;       // x displacement: 0 off, 1 vertex, 2 tessellated; y alpha: 0 opaque, 1 mask, 2 blend;
+                           // z 1 = instanced; w emissive map: 0 off, 1 + its UV set
     glm::vec4 specular;    // x specular tint (0 white … 1 base colour)
     glm::vec4 emissive;    // rgb linear emission, a = alpha cutoff
-    glm::vec4 uv_transform[8];  // per map (same order as maps), two rows of an affine UV transform
+    glm::vec4 uv_transform[10];  // per map (same order as MapKind), two rows of an affine UV transform
 };
 
-static_assert(sizeof(FrameBlock) == 2 * 64 + 3 * 16 + kMaxLights * 32, "std140 layout of Frame");
-static_assert(sizeof(ObjectBlock) == 2 * 64 + 16 * 16, "std140 layout of Object");
+static_assert(sizeof(FrameBlock) == 3 * 64 + 4 * 16 + kMaxLights * 64, "std140 layout of Frame");
+static_assert(sizeof(ObjectBlock) == 2 * 64 + 18 * 16, "std140 layout of Object");
 
 }  // namespace eclat

@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <string>
 
+#include <vector>
+
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace eclat {
@@ -23,18 +26,32 @@ struct MeshRenderer {
     std::uint32_t material = 0;  // index into Scene::materials
 };
 
-enum class LightType { directional, point };
+// Draws the entity's mesh once per matrix (each applied before the entity's world transform),
+// in one instanced draw call: EXT_mesh_gpu_instancing.
+struct Instances {
+    std::vector<glm::mat4> matrices;
+};
+
+enum class LightType { directional, point, spot };
 
 // Directional lights shine along `direction` (in their entity's frame; world space for scene
-// files, −Z of the node for glTF); point lights sit at their entity's world position. Scene-file
-// point lights do not fall off (the seed's Phong model has no attenuation term); glTF point
-// lights are physical and fall off with the inverse square of distance.
+// files, −Z of the node for glTF); point and spot lights sit at their entity's world position,
+// spots shining along `direction` within their cone. Scene-file point lights do not fall off
+// (the seed's Phong model has no attenuation term); glTF point and spot lights are physical and
+// fall off with the inverse square of distance, windowed to zero at `range` (KHR_lights_punctual).
 struct Light {
     LightType type = LightType::directional;
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
     glm::vec3 direction{0.0f, 0.0f, -1.0f};
     bool inverse_square = false;
+    float range = 0.0f;  // 0 = unbounded
+    // Spot cone half-angles in radians: full intensity inside `inner_cone`, none outside
+    // `outer_cone`, the glTF spec's smooth falloff between.
+    float inner_cone = 0.0f;
+    float outer_cone = 0.7853982f;
+    // Drawn into a shadow map by pipelines with a shadow pass for this light ("view": "light:N").
+    bool cast_shadows = false;
 };
 
 }  // namespace eclat

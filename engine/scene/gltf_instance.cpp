@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/transform.hpp"
+#include "scene/bounds.hpp"
 
 namespace eclat {
 
@@ -67,30 +68,28 @@ struct Instancer {
         scene.world.get<SourceRef>(e).pointer = "/nodes/" + std::to_string(index);
         if (n.mesh >= 0) {
             const GltfMesh& mesh = asset.meshes[static_cast<std::size_t>(n.mesh)];
-            // One entity per primitive and per instance; the node's own entity takes the first
-            // primitive of a plain (uninstanced) node.
-            std::vector<glm::mat4> instances = n.instances.empty() ? std::vector<glm::mat4>{glm::mat4(1.0f)} : n.instances;
-            for (std::size_t i = 0; i < instances.size(); ++i) {
-                for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
-                    bool own = n.instances.empty() && k == 0;
-                    Entity target = e;
-                    if (!own) {
-                        Transform t;
-                        t.matrix = instances[i];
-                        target = make(e, mesh.name + " #" + std::to_string(k) + (n.instances.empty() ? "" : " instance " + std::to_string(i)), t);
-                    }
-                    add_mesh(target, mesh.primitives[k]);
-                }
+            // The node's own entity takes the first primitive, children the others. Instanced
+            // nodes (EXT_mesh_gpu_instancing) keep one entity per primitive carrying all the
+            // instance matrices, drawn in one instanced call.
+            for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
+                Entity target = k == 0 ? e : make(e, mesh.name + " #" + std::to_string(k), Transform{});
+                add_mesh(target, mesh.primitives[k]);
+                if (!n.instances.empty()) scene.world.emplace<Instances>(target, Instances{n.instances});
             }
         }
         if (n.light >= 0) {
             const GltfLight& gl = asset.lights[static_cast<std::size_t>(n.light)];
             Light light;
-            light.type = gl.type == GltfLight::Type::directional ? LightType::directional : LightType::point;
+            light.type = gl.type == GltfLight::Type::directional ? LightType::directional
+                         : gl.type == GltfLight::Type::spot       ? LightType::spot
+                                                                  : LightType::point;
             light.color = gl.color;
             light.intensity = phong_intensity_from_gltf(gl);
             light.direction = {0, 0, -1};  // glTF lights point down their node's −Z
             light.inverse_square = gl.type != GltfLight::Type::directional;
+            light.range = gl.range;
+            light.inner_cone = gl.inner_cone;
+            light.outer_cone = gl.outer_cone;
             scene.world.emplace<Light>(e, light);
         }
         if (n.camera >= 0 && camera && !camera->found) {
@@ -113,21 +112,11 @@ Entity instantiate_gltf(Scene& scene, const GltfAsset& asset, const GltfResource
 }
 
 CameraSettings frame_bounds(const Scene& scene) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity, const MeshRenderer& r, const WorldTransform& w) {
-        const MeshData& m = scene.meshes[r.mesh];
-        for (int c = 0; c < 8; ++c) {
-            glm::vec3 corner((c & 1) ? m.bounds_max.x : m.bounds_min.x, (c & 2) ? m.bounds_max.y : m.bounds_min.y,
-                             (c & 4) ? m.bounds_max.z : m.bounds_min.z);
-            glm::vec3 p = glm::vec3(w.matrix * glm::vec4(corner, 1.0f));
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-    });
+    Bounds bounds = world_bounds(scene);
     CameraSettings cam;
-    if (lo.x > hi.x) return cam;  // nothing to frame
-    glm::vec3 centre = 0.5f * (lo + hi);
-    float radius = std::max(0.5f * glm::length(hi - lo), 1e-4f);
+    if (bounds.empty) return cam;  // nothing to frame
+    glm::vec3 centre = bounds.centre();
+    float radius = std::max(bounds.radius(), 1e-4f);
     float half_fov = glm::radians(cam.fov_y_degrees) * 0.5f;
     // Distance at which the bounding sphere fits the vertical field of view, with a margin.
     float distance = radius / std::sin(half_fov) * 1.05f;

@@ -101,7 +101,10 @@ private:
             Material mat;
             mat.name = name;
             mat.base_color = m.vec4("baseColor", mat.base_color);
-            static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture"};
+            // A texture alone should glow as painted (glTF's factor defaults to 0 instead).
+            mat.emissive = m.vec3("emissive", m.has("emissiveTexture") ? glm::vec3(1.0f) : mat.emissive);
+            static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture",
+                                                  "emissiveTexture"};
             for (int k = 0; k < kMapCount; ++k)
                 if (m.has(keys[k])) mat.maps[k] = read_texture(m, keys[k], static_cast<MapKind>(k));
             read_phong_and_strengths(m, mat);
@@ -188,8 +191,8 @@ private:
     // What each map needs from its file, checked once the image is decoded.
     void check_image_use(const ImageData& image, const PendingImage& pending) const {
         for (const auto& use : pending.uses) {
-            if (use.kind == MapKind::base_color && image.type != PixelType::u8)
-                doc_.fail(use.pointer, pending.path.string() + ": a base colour texture must be 8-bit sRGB, this one has " +
+            if (is_color_map(use.kind) && image.type != PixelType::u8)
+                doc_.fail(use.pointer, pending.path.string() + ": a colour texture (base colour, emissive) must be 8-bit sRGB, this one has " +
                                            (image.type == PixelType::u16 ? "16-bit" : "floating-point") + " pixels");
             if (use.kind == MapKind::normal && image.source_channels < 3)
                 doc_.fail(use.pointer, pending.path.string() + ": a normal map needs RGB (tangent-space xyz), this image has " +
@@ -313,6 +316,7 @@ private:
                 m.map(MapKind::occlusion).enabled = maps.boolean("occlusion", m.map(MapKind::occlusion).enabled);
                 m.map(MapKind::normal).enabled = maps.boolean("normal", m.map(MapKind::normal).enabled);
                 m.map(MapKind::height).enabled = maps.boolean("height", m.map(MapKind::height).enabled);
+                m.map(MapKind::emissive).enabled = maps.boolean("emissive", m.map(MapKind::emissive).enabled);
                 maps.finish();
             }
             mo.finish();
@@ -325,7 +329,8 @@ private:
     void check_uv_sets(JsonObject& entity, const MeshRenderer& r) const {
         const Material& mat = scene_.materials[r.material];
         const MeshData& mesh = scene_.meshes[r.mesh];
-        static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture"};
+        static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture",
+                                                  "emissiveTexture"};
         for (int k = 0; k < kMapCount; ++k) {
             if (mat.maps[k].image >= 0 && mat.maps[k].uv_set == 1 && mesh.uv1.empty())
                 entity.fail("material", "material '" + mat.name + "' samples its " + keys[k] +
@@ -382,14 +387,26 @@ private:
     Light read_light(JsonObject l) {
         Light light;
         l.at("type");  // required: a missing type is reported as such, at the light
-        light.type = l.choice("type", "", {"directional", "point"}) == "point" ? LightType::point : LightType::directional;
+        std::string type = l.choice("type", "", {"directional", "point", "spot"});
+        light.type = type == "point" ? LightType::point : type == "spot" ? LightType::spot : LightType::directional;
         light.color = l.vec3("color", light.color);
         light.intensity = static_cast<float>(l.number("intensity", light.intensity, 0.0, 1e9));
-        if (light.type == LightType::directional) {
+        if (light.type != LightType::point) {
             light.direction = l.vec3("direction", light.direction);
             if (glm::length(light.direction) < 1e-6f) l.fail("direction", "direction has zero length");
             light.direction = glm::normalize(light.direction);
         }
+        if (light.type == LightType::spot) {
+            // Degrees in scene files (people write 30, not 0.5236); radians inside.
+            float inner = static_cast<float>(l.number("innerConeDegrees", 0.0, 0.0, 90.0));
+            float outer = static_cast<float>(l.number("outerConeDegrees", 45.0, 0.0, 90.0));
+            if (inner >= outer)
+                l.fail(l.has("innerConeDegrees") ? "innerConeDegrees" : "outerConeDegrees",
+                       "innerConeDegrees must be smaller than outerConeDegrees");
+            light.inner_cone = glm::radians(inner);
+            light.outer_cone = glm::radians(outer);
+        }
+        light.cast_shadows = l.boolean("castShadows", false);
         l.finish();
         return light;
     }

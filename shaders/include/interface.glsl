@@ -27,6 +27,8 @@
 struct Light {
     vec4 position;  // view space; w = 0: directional, xyz = unit direction towards the light
     vec4 color;     // rgb = colour × intensity; w = 1: falls off with 1/d²
+    vec4 spot;      // xyz = cone axis (view space, from the light outwards); w = cone scale, 0 = not a spot
+    vec4 params;    // x = cone offset, y = range (0 = unbounded), z = 1 if u_shadow_map shadows it
 };
 
 layout(std140, binding = 0) uniform Frame {
@@ -35,6 +37,8 @@ layout(std140, binding = 0) uniform Frame {
     vec4 u_ambient;       // rgb = ambient colour × intensity
     ivec4 u_frame_params; // x = view mode, y = light count, z = 1 if the view shows data
     vec4 u_viewport;      // xy = output size (px), z = tessellated edge target (px), w = TBN line length
+    mat4 u_shadow_matrix; // view space → shadow map texture space ([0,1]³ inside the map)
+    vec4 u_shadow_params; // x = depth bias, y = normal offset (view units), z = PCF radius (texels)
     Light u_lights[MAX_LIGHTS];
 };
 
@@ -46,23 +50,26 @@ layout(std140, binding = 1) uniform Object {
     ivec4 u_maps;             // 1 where bound and on: x base colour, y occlusion, z normal, w height
     ivec4 u_uv_sets;          // UV set (0 or 1) of each map, same order
     vec4 u_map_params;        // x occlusionStrength, y normalScale, z heightScale, w heightOffset
-    ivec4 u_mode;             // x displacement mode, y alpha mode
+    ivec4 u_mode;             // x displacement mode, y alpha mode, z 1 = instanced, w emissive map: 0 off, 1 + UV set
     vec4 u_specular;          // x specular tint: specular colour = mix(white, C_mat, tint)
-    vec4 u_emissive;          // rgb linear emission, a = alpha cutoff
-    vec4 u_uv_transform[8];   // per map, two rows of an affine UV transform (KHR_texture_transform)
+    vec4 u_emissive;          // rgb linear emission (factor × map), a = alpha cutoff
+    vec4 u_uv_transform[10];  // per map (base, occlusion, normal, height, emissive), two rows of an affine UV transform
 };
 
 #define ALPHA_OPAQUE 0
 #define ALPHA_MASK 1
 #define ALPHA_BLEND 2
 
-// Fixed texture units: 0 base colour (sRGB), 1 occlusion, 2 normal, 3 height (linear); pass
-// inputs from 4 on.
+// Fixed texture units: 0 base colour (sRGB), 1 occlusion, 2 normal, 3 height (linear),
+// 4 emissive (sRGB); pass inputs from 5 on; the shadow map on the last unit, so its
+// sampler2DShadow never shares a unit with a sampler2D (a draw error in GL).
 #define UNIT_BASE_COLOR 0
 #define UNIT_OCCLUSION 1
 #define UNIT_NORMAL 2
 #define UNIT_HEIGHT 3
-#define UNIT_PASS_INPUT0 4
+#define UNIT_EMISSIVE 4
+#define UNIT_PASS_INPUT0 5
+#define UNIT_SHADOW_MAP 15
 
 // Vertex inputs.
 #define ATTR_POSITION 0
@@ -71,5 +78,6 @@ layout(std140, binding = 1) uniform Object {
 #define ATTR_UV0 3
 #define ATTR_UV1 4
 #define ATTR_COLOR 5
+#define ATTR_INSTANCE0 6  // mat4 per instance, columns at 6..9
 
 #endif

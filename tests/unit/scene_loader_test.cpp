@@ -485,7 +485,7 @@ TEST_F(SceneLoaderErrors, SixteenBitBaseColourIsRefused) {
     image("rgb16.png", 3, OIIO::TypeDesc::UINT16);
     const std::string text = "{\"materials\": {\"m\": {\"baseColorTexture\": \"rgb16.png\"}}}";
     EXPECT_EQ(error(text), at(text, "\"rgb16.png\"") + ": /materials/m/baseColorTexture: " + (dir_ / "rgb16.png").string() +
-                               ": a base colour texture must be 8-bit sRGB, this one has 16-bit pixels");
+                               ": a colour texture (base colour, emissive) must be 8-bit sRGB, this one has 16-bit pixels");
 }
 
 TEST_F(SceneLoaderErrors, FloatBaseColourIsRefused) {
@@ -555,9 +555,10 @@ TEST(SceneLoaderShipped, EveryShippedSceneLoads) {
 // the loader, add it here and to scenes/schema/scene.schema.json.
 const std::set<std::string> kTopLevelKeys = {"$schema", "description", "pipeline", "camera", "ambient",
                                              "view",    "maps",        "displacement", "materials", "entities"};
-const std::set<std::string> kMaterialKeys = {"baseColor",    "baseColorTexture", "occlusionTexture", "normalTexture",
-                                             "heightTexture", "occlusionStrength", "normalScale",     "heightScale",
-                                             "heightOffset",  "displacement",      "phong"};
+const std::set<std::string> kMaterialKeys = {"baseColor",     "baseColorTexture",  "occlusionTexture", "normalTexture",
+                                             "heightTexture", "occlusionStrength", "normalScale",      "heightScale",
+                                             "heightOffset",  "displacement",      "phong",            "emissive",
+                                             "emissiveTexture"};
 const std::map<std::string, std::set<std::string>> kOtherObjectKeys = {
     {"camera", {"position", "target", "up", "fovY", "near", "far"}},
     {"ambient", {"color", "intensity"}},
@@ -569,8 +570,9 @@ const std::map<std::string, std::set<std::string>> kOtherObjectKeys = {
     {"uvsphereMesh", {"shape", "segments", "rings", "radius"}},
     {"planeMesh", {"shape", "size", "subdivisions"}},
     {"cubeMesh", {"shape", "size"}},
-    {"directionalLight", {"type", "color", "intensity", "direction"}},
-    {"pointLight", {"type", "color", "intensity"}},
+    {"directionalLight", {"type", "color", "intensity", "direction", "castShadows"}},
+    {"pointLight", {"type", "color", "intensity", "castShadows"}},
+    {"spotLight", {"type", "color", "intensity", "direction", "innerConeDegrees", "outerConeDegrees", "castShadows"}},
 };
 
 class SceneLoaderSchema : public ::testing::Test {
@@ -617,7 +619,7 @@ TEST_F(SceneLoaderSchema, EnumsEqualTheLoadersChoices) {
     EXPECT_EQ(strings(def("mesh").at("properties").at("shape").at("enum")),
               (std::vector<std::string>{"uvsphere", "plane", "cube", "mirrored-plane"}));
     EXPECT_EQ(strings(def("light").at("properties").at("type").at("enum")),
-              (std::vector<std::string>{"directional", "point"}));
+              (std::vector<std::string>{"directional", "point", "spot"}));
     EXPECT_EQ(strings(def("textureObject").at("properties").at("wrap").at("enum")),
               (std::vector<std::string>{"repeat", "clamp", "mirror"}));
     EXPECT_EQ(strings(def("textureObject").at("properties").at("filter").at("enum")),
