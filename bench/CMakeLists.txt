@@ -16,3 +16,8 @@ target_link_libraries(eclat_bench_frame PRIVATE eclat_render benchmark::benchmar
 target_compile_definitions(eclat_bench_frame PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      ECLAT_BINARY="$<TARGET_FILE:eclat>")
 eclat_warnings(eclat_bench_frame)
+
+# The pass-graph compiler alone (no GL): parse + compile + alias plan of a generated 50-pass graph.
+add_executable(eclat_bench_graph graph_compile_bench.cpp)
+target_link_libraries(eclat_bench_graph PRIVATE eclat_render_graph benchmark::benchmark)
+eclat_warnings(eclat_bench_graph)

@@ -2,19 +2,41 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "render/graph/graph_alias.hpp"
 #include "render/graph/graph_compiler.hpp"
+#include "render/graph/graph_dot.hpp"
 #include "render/graph/pipeline_parse.hpp"
 
 namespace eclat::cli {
 
+namespace {
+
+struct GraphOptions {
+    std::string file;
+    bool dot = false;
+    std::string size = "1280x720";
+};
+
+}  // namespace
+
 Action add_graph_command(CLI::App& app) {
-    auto file = std::make_shared<std::string>();
+    auto options = std::make_shared<GraphOptions>();
     CLI::App* cmd = app.add_subcommand("graph", "Compile a pass graph (no GL needed) and print its plan");
-    cmd->add_option("pipeline", *file, "Pipeline file (.json)")->required();
-    return [file] {
-        PipelineDesc desc = load_pipeline(*file);
+    cmd->add_option("pipeline", options->file, "Pipeline file (.json)")->required();
+    cmd->add_flag("--dot", options->dot, "Print the plan as Graphviz (dot -Tsvg) instead of text");
+    cmd->add_option("--size", options->size, "Output size the aliasing plan is computed for (WxH)")
+        ->capture_default_str();
+    return [options] {
+        // The size is checked first so a bad --size costs no pipeline load.
+        glm::ivec2 size = parse_size(options->size);
+        PipelineDesc desc = load_pipeline(options->file);
         CompiledGraph graph = compile(desc);
-        std::printf("%s", graph.describe().c_str());
+        AliasPlan plan = plan_aliases(desc, graph, size);
+        if (options->dot) {
+            std::printf("%s", graph_to_dot(desc, graph, plan, size).c_str());
+        } else {
+            std::printf("%s%s", graph.describe().c_str(), describe_aliases(desc, plan, size).c_str());
+        }
         return kExitOk;
     };
 }

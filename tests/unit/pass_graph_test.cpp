@@ -10,6 +10,7 @@
 #include "render/graph/formats.hpp"
 #include "render/graph/graph_compiler.hpp"
 #include "render/graph/graph_order.hpp"
+#include "render/graph/graph_phases.hpp"
 #include "render/graph/pipeline_parse.hpp"
 
 namespace eclat {
@@ -360,7 +361,55 @@ TEST(PassGraphError, UnknownPassType) {
     std::string forward = R"({"name": "forward", "type": "scen", "program": "p", "color": ["hdr"], "depth": "depth"})";
     EXPECT_THAT(error_of(pipeline({forward, kTonemapPass})),
                 HasSubstr("test.json:5:33: /passes/0/type: unknown pass type 'scen' (did you mean 'scene'?); "
-                          "expected one of: scene, fullscreen"));
+                          "expected one of: scene, fullscreen, blit, debug"));
+}
+
+TEST(PassGraphError, UnknownPassTypeInACodeBuiltDescription) {
+    // Code can build descriptions the parser never saw; the compiler checks the type again.
+    PipelineDesc desc = parse_pipeline(pipeline({kForwardPass, kTonemapPass}), "test.json");
+    desc.passes[1].type = "fulscreen";
+    try {
+        compile(desc);
+        ADD_FAILURE() << "expected an unknown type error";
+    } catch (const Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("test.json:6:33: /passes/1/type: pass 'tonemap' has unknown type 'fulscreen' "
+                                        "(did you mean 'fullscreen'?)"));
+    }
+}
+
+TEST(PassGraphError, DependencyCyclePrintsTheCycle) {
+    // Pipeline files cannot make a cycle today (a read sees only earlier writes, so every hazard
+    // points forwards); the phase that orders passes still refuses one, naming its path.
+    PipelineDesc desc = parse_pipeline(pipeline({kForwardPass, kTonemapPass}), "test.json");
+    graph_detail::VersionedGraph graph;
+    graph.hazards = {{0, 1}, {1, 0}};
+    try {
+        graph_detail::execution_order(desc, graph, {true, true});
+        ADD_FAILURE() << "expected a dependency cycle";
+    } catch (const Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("test.json:5:5: /passes/0: dependency cycle: 'forward' -> 'tonemap' -> 'forward'"));
+    }
+}
+
+TEST(PassGraphError, UnorderedWritersOfOneVersion) {
+    // Two slots of one pass writing one resource would write one version with no order between
+    // them; writes in different passes are ordered by declaration instead (next test).
+    std::string mrt = R"({"name": "gbuffer", "type": "scene", "program": "p", "color": ["hdr", "hdr"]})";
+    EXPECT_THAT(error_of(pipeline({mrt, kTonemapPass})),
+                HasSubstr("test.json:5:75: /passes/0/color/1: unordered writers: pass 'gbuffer' writes 'hdr' through "
+                          "color[0] and color[1], two writes of one version with no order between them"));
+}
+
+TEST(PassGraphCompile, WritersInTwoPassesAreOrderedByDeclaration) {
+    // Neither pass reads the other, but each write makes a new version: "second" draws on top of
+    // "first" (no clear), so it runs after it and tonemap sees second's version.
+    std::string first = R"({"name": "first", "type": "scene", "program": "p", "color": ["hdr"]})";
+    std::string second = R"({"name": "second", "type": "scene", "program": "p", "color": ["hdr"]})";
+    CompiledGraph graph = compile_text(pipeline({first, second, kTonemapPass}));
+    EXPECT_THAT(names_in_order(graph), ElementsAre("first", "second", "tonemap"));
+    ASSERT_EQ(graph.edges.size(), 2u);
+    EXPECT_EQ(graph.edges[1].from, 1);
+    EXPECT_EQ(graph.edges[1].to, 2);
 }
 
 TEST(PassGraphError, DuplicatePassName) {

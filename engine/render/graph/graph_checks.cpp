@@ -1,6 +1,7 @@
 // Phases 1 and 2: names, then bindings. They look at disabled passes too, so a pass that is
 // switched off today is still valid when someone switches it on.
-#include "core/json.hpp"
+#include <algorithm>
+
 #include "core/suggest.hpp"
 #include "render/graph/graph_phases.hpp"
 #include "render/graph/graph_text.hpp"
@@ -20,51 +21,51 @@ std::vector<std::string> declared_names(const PipelineDesc& desc, bool with_outp
 }
 
 // Code-built descriptions may leave locations out; errors then just lack a place.
-SourceLocation location(const std::vector<SourceLocation>& where, std::size_t k) {
-    return k < where.size() ? where[k] : SourceLocation{};
+const SourceLocation& location(const std::vector<SourceLocation>& where, std::size_t k) {
+    static const SourceLocation nowhere;
+    return k < where.size() ? where[k] : nowhere;
 }
 
-// One bound resource of a pass, for the checks that treat all slots alike.
+// One bound resource of a pass, for the checks that treat all slots alike. It points into the
+// PassDesc and builds its texts only for messages: compile() walks every slot twice.
 struct Slot {
-    std::string resource;
-    std::string label;  // "color[0]", "depth", "read[1]"
-    SourceLocation where;
-    bool is_write;
-    FormatClass accepted;
-    std::string rule;   // what the slot accepts, for messages
+    enum class Kind { read, color, depth };
+    const std::string* name;
+    Kind kind;
+    std::size_t index;  // within read or color
+    const SourceLocation* where;
+
+    const std::string& resource() const { return *name; }
+    bool is_write() const { return kind != Kind::read; }
+    // "read[1]", "color[0]", "depth"
+    std::string label() const {
+        if (kind == Kind::depth) return "depth";
+        return (kind == Kind::read ? "read[" : "color[") + std::to_string(index) + "]";
+    }
+    FormatClass accepted(const PassType& type) const {
+        return kind == Kind::read ? type.read_formats : kind == Kind::color ? type.color_formats : type.depth_formats;
+    }
+    // What the slot accepts: "reads of a 'blit' pass take color formats".
+    std::string rule(const PassDesc& pass, const PassType& type) const {
+        const char* slot = kind == Kind::read ? "reads" : kind == Kind::color ? "color slots" : "the depth slot";
+        return std::string(slot) + " of a '" + pass.type + "' pass " + (kind == Kind::depth ? "takes " : "take ") +
+               std::string(format_class_name(accepted(type)));
+    }
 };
 
-std::vector<Slot> slots_of(const PassDesc& pass, const PassType& type) {
-    std::string of_type = " of a '" + pass.type + "' pass ";
-    auto rule = [&](const std::string& slot, const char* verb, FormatClass accepted) {
-        return slot + of_type + verb + " " + std::string(format_class_name(accepted));
-    };
+std::vector<Slot> slots_of(const PassDesc& pass) {
     std::vector<Slot> slots;
+    slots.reserve(pass.read.size() + pass.color.size() + 1);
     for (std::size_t k = 0; k < pass.read.size(); ++k)
-        slots.push_back({pass.read[k], "read[" + std::to_string(k) + "]", location(pass.where.read, k), false,
-                         type.read_formats, rule("reads", "take", type.read_formats)});
+        slots.push_back({&pass.read[k], Slot::Kind::read, k, &location(pass.where.read, k)});
     for (std::size_t k = 0; k < pass.color.size(); ++k)
-        slots.push_back({pass.color[k], "color[" + std::to_string(k) + "]", location(pass.where.color, k), true,
-                         type.color_formats, rule("color slots", "take", type.color_formats)});
-    if (!pass.depth.empty())
-        slots.push_back({pass.depth, "depth", pass.where.depth, true, type.depth_formats,
-                         rule("the depth slot", "takes", type.depth_formats)});
+        slots.push_back({&pass.color[k], Slot::Kind::color, k, &location(pass.where.color, k)});
+    if (!pass.depth.empty()) slots.push_back({&pass.depth, Slot::Kind::depth, 0, &pass.where.depth});
     return slots;
 }
 
 Format format_of(const PipelineDesc& desc, int resource) {
     return resource == output_index(desc) ? kOutputFormat : desc.resources[resource].format;
-}
-
-// Attachments of one framebuffer must agree on size; output-relative sizes only agree with the
-// same scale, since the output size is not known until run time. The text is exact (a float's
-// JSON text round-trips), so equal text means equal size.
-std::string size_of(const PipelineDesc& desc, int resource) {
-    const float output_scale = 1.0f;
-    if (resource == output_index(desc)) return "scale " + Json(output_scale).dump();
-    const ResourceDesc& r = desc.resources[resource];
-    if (r.is_absolute()) return std::to_string(r.size.x) + "x" + std::to_string(r.size.y);
-    return "scale " + Json(r.scale).dump();
 }
 
 void check_program(const PipelineDesc& desc, const PassDesc& pass, const PassType& type) {
@@ -80,23 +81,40 @@ void check_program(const PipelineDesc& desc, const PassDesc& pass, const PassTyp
     }
 }
 
-void check_slot_names(const PipelineDesc& desc, const PassDesc& pass, const PassType& type) {
-    for (const Slot& slot : slots_of(pass, type)) {
-        if (!slot.is_write && slot.resource == kOutputResource)
-            fail(slot.where, "pass " + quoted(pass.name) + " reads '$output', the final image, which passes can only write");
-        if (resource_index(desc, slot.resource) >= 0) continue;
-        std::string verb = slot.is_write ? "writes" : "reads";
-        fail(slot.where, "pass " + quoted(pass.name) + " " + verb + " unknown resource " + quoted(slot.resource) +
-                             did_you_mean(slot.resource, declared_names(desc, slot.is_write)));
+void check_slot_names(const PipelineDesc& desc, const PassDesc& pass) {
+    for (const Slot& slot : slots_of(pass)) {
+        if (!slot.is_write() && slot.resource() == kOutputResource)
+            fail(*slot.where, "pass " + quoted(pass.name) + " reads '$output', the final image, which passes can only write");
+        if (resource_index(desc, slot.resource()) >= 0) continue;
+        std::string verb = slot.is_write() ? "writes" : "reads";
+        fail(*slot.where, "pass " + quoted(pass.name) + " " + verb + " unknown resource " + quoted(slot.resource()) +
+                              did_you_mean(slot.resource(), declared_names(desc, slot.is_write())));
     }
 }
 
+// "exactly 1", "at most 8", "1 to 8": how many of something a pass type takes.
+std::string count_rule(int min, int max) {
+    if (min == max) return "exactly " + std::to_string(min);
+    if (min == 0) return "at most " + std::to_string(max);
+    return std::to_string(min) + " to " + std::to_string(max);
+}
+
+std::string plural(std::size_t n, const std::string& noun) { return noun + (n == 1 ? "" : "s"); }
+
 void check_slot_counts(const PassDesc& pass, const PassType& type) {
     std::string kind = "a '" + pass.type + "' pass";
-    if (!pass.read.empty() && !type.takes_reads) fail(location(pass.where.read, 0), kind + " takes no 'read'");
-    if (pass.color.size() > static_cast<std::size_t>(type.max_color))
-        fail(location(pass.where.color, type.max_color),
-             kind + " takes at most " + std::to_string(type.max_color) + " color attachments");
+    const std::size_t reads = pass.read.size(), colors = pass.color.size();
+    if (!pass.read.empty() && type.max_reads == 0) fail(location(pass.where.read, 0), kind + " takes no 'read'");
+    if (reads > static_cast<std::size_t>(type.max_reads) || reads < static_cast<std::size_t>(type.min_reads))
+        fail(reads > 0 ? location(pass.where.read, std::min<std::size_t>(reads - 1, type.max_reads)) : pass.where.pass,
+             kind + " reads " + count_rule(type.min_reads, type.max_reads) + " " +
+                 plural(static_cast<std::size_t>(type.max_reads), "resource") + ", found " + std::to_string(reads));
+    if (colors > static_cast<std::size_t>(type.max_color) || colors < static_cast<std::size_t>(type.min_color))
+        fail(colors > static_cast<std::size_t>(type.max_color) ? location(pass.where.color, type.max_color)
+                                                               : pass.where.pass,
+             kind + " takes " + count_rule(type.min_color, type.max_color) + " " +
+                 plural(static_cast<std::size_t>(type.max_color), "color attachment") + ", found " +
+                 std::to_string(colors));
     if (!pass.depth.empty() && !type.has_depth_slot) fail(pass.where.depth, kind + " has no depth slot");
     if (pass.color.empty() && pass.depth.empty())
         fail(pass.where.pass, "pass " + quoted(pass.name) + " writes nothing: give it 'color' or 'depth'");
@@ -106,38 +124,47 @@ void check_slot_counts(const PassDesc& pass, const PassType& type) {
         fail(pass.where.clear_depth, "pass " + quoted(pass.name) + " clears depth but has no depth attachment");
 }
 
-// Sampling a texture while rendering into it is undefined in GL, and binding one twice is a
-// typo; both are refused rather than guessed at.
+// Sampling a texture while rendering into it is undefined in GL, and reading one twice is a
+// typo; both are refused rather than guessed at. Writing one resource through two slots is the
+// only way to get two unordered writers of one version (writes in different passes are ordered
+// by declaration: each makes a new version), so it is refused too.
 void check_slot_overlap(const PassDesc& pass, const std::vector<Slot>& slots) {
     for (std::size_t j = 0; j < slots.size(); ++j) {
         for (std::size_t i = 0; i < j; ++i) {
-            if (slots[i].resource != slots[j].resource) continue;
-            const Slot& read = slots[i].is_write ? slots[j] : slots[i];
-            const Slot& write = slots[i].is_write ? slots[i] : slots[j];
-            if (slots[i].is_write != slots[j].is_write)
-                fail(read.where, "pass " + quoted(pass.name) + " reads " + quoted(read.resource) + " while writing it (" +
-                                     write.label + "); render into another resource instead");
-            fail(slots[j].where, "pass " + quoted(pass.name) + " binds " + quoted(slots[j].resource) + " twice (" +
-                                     slots[i].label + " and " + slots[j].label + ")");
+            if (slots[i].resource() != slots[j].resource()) continue;
+            const Slot& read = slots[i].is_write() ? slots[j] : slots[i];
+            const Slot& write = slots[i].is_write() ? slots[i] : slots[j];
+            if (slots[i].is_write() != slots[j].is_write())
+                fail(*read.where, "pass " + quoted(pass.name) + " reads " + quoted(read.resource()) +
+                                      " while writing it (" + write.label() + "); render into another resource instead");
+            if (slots[i].is_write())
+                fail(*slots[j].where, "unordered writers: pass " + quoted(pass.name) + " writes " +
+                                          quoted(slots[j].resource()) + " through " + slots[i].label() + " and " +
+                                          slots[j].label() + ", two writes of one version with no order between them");
+            fail(*slots[j].where, "pass " + quoted(pass.name) + " binds " + quoted(slots[j].resource()) + " twice (" +
+                                      slots[i].label() + " and " + slots[j].label() + ")");
         }
     }
 }
 
-void check_slot_formats(const PipelineDesc& desc, const PassDesc& pass, const std::vector<Slot>& slots) {
+void check_slot_formats(const PipelineDesc& desc, const PassDesc& pass, const PassType& type,
+                        const std::vector<Slot>& slots) {
     int first_attachment = -1;
     for (const Slot& slot : slots) {
-        int resource = resource_index(desc, slot.resource);
+        int resource = resource_index(desc, slot.resource());
         Format format = format_of(desc, resource);
-        if (!accepts(slot.accepted, format))
-            fail(slot.where, "format mismatch: pass " + quoted(pass.name) + " binds " + quoted(slot.resource) + " (" +
-                                 std::string(format_name(format)) + ") as " + slot.label + ", but " + slot.rule);
-        if (!slot.is_write) continue;
+        if (!accepts(slot.accepted(type), format))
+            fail(*slot.where, "format mismatch: pass " + quoted(pass.name) + " binds " + quoted(slot.resource()) + " (" +
+                                  std::string(format_name(format)) + ") as " + slot.label() + ", but " +
+                                  slot.rule(pass, type));
+        if (!slot.is_write()) continue;
         if (first_attachment < 0) {
             first_attachment = resource;
-        } else if (size_of(desc, resource) != size_of(desc, first_attachment)) {
-            fail(slot.where, "pass " + quoted(pass.name) + " attaches " + quoted(slot.resource) + " (" +
-                                 size_of(desc, resource) + ") with " + quoted(resource_name(desc, first_attachment)) +
-                                 " (" + size_of(desc, first_attachment) + "); attachments of a pass must be the same size");
+        } else if (size_class(desc, resource) != size_class(desc, first_attachment)) {
+            fail(*slot.where, "pass " + quoted(pass.name) + " attaches " + quoted(slot.resource()) + " (" +
+                                  size_class(desc, resource) + ") with " + quoted(resource_name(desc, first_attachment)) +
+                                  " (" + size_class(desc, first_attachment) +
+                                  "); attachments of a pass must be the same size");
         }
     }
 }
@@ -175,8 +202,9 @@ void check_names(const PipelineDesc& desc) {
             fail(pass.where.type, "pass " + quoted(pass.name) + " has unknown type " + quoted(pass.type) +
                                       did_you_mean(pass.type, pass_type_names()));
         check_program(desc, pass, *type);
-        check_slot_names(desc, pass, *type);
+        check_slot_names(desc, pass);
     }
+    check_relative_sizes(desc);
     if (!desc.linear_output.empty() && (desc.linear_output == kOutputResource || !desc.find_resource(desc.linear_output)))
         fail(desc.linear_output_where, "linearOutput names unknown resource " + quoted(desc.linear_output) +
                                            did_you_mean(desc.linear_output, declared_names(desc, false)));
@@ -185,10 +213,10 @@ void check_names(const PipelineDesc& desc) {
 void check_bindings(const PipelineDesc& desc) {
     for (const PassDesc& pass : desc.passes) {
         const PassType& type = *find_pass_type(pass.type);
-        std::vector<Slot> slots = slots_of(pass, type);
+        std::vector<Slot> slots = slots_of(pass);
         check_slot_counts(pass, type);
         check_slot_overlap(pass, slots);
-        check_slot_formats(desc, pass, slots);
+        check_slot_formats(desc, pass, type, slots);
     }
     if (const ResourceDesc* linear = desc.find_resource(desc.linear_output); linear && is_depth(linear->format))
         fail(desc.linear_output_where, "linearOutput " + quoted(linear->name) + " has depth format " +

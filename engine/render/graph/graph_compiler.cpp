@@ -11,33 +11,6 @@ using namespace graph_detail;
 
 namespace {
 
-// Phase 5: order the live passes. Every hazard edge points from an earlier-declared pass to a
-// later one (a read sees only earlier writes), so no cycle can arise today and the order equals
-// declaration order; the check stays so that a future ordering feature (explicit "after", reads
-// of later writes) cannot silently produce a wrong order.
-std::vector<int> execution_order(const PipelineDesc& desc, const VersionedGraph& graph, const std::vector<bool>& live) {
-    std::vector<int> node_of(desc.passes.size(), -1), pass_of;
-    for (std::size_t p = 0; p < desc.passes.size(); ++p) {
-        if (!live[p]) continue;
-        node_of[p] = static_cast<int>(pass_of.size());
-        pass_of.push_back(static_cast<int>(p));
-    }
-    std::vector<std::pair<int, int>> edges;
-    for (auto [before, after] : graph.hazards)
-        if (live[before] && live[after] && before != after) edges.emplace_back(node_of[before], node_of[after]);
-
-    TopologicalOrder sorted = stable_topological_order(static_cast<int>(pass_of.size()), edges);
-    if (!sorted.cycle.empty()) {
-        std::string path;
-        for (int node : sorted.cycle) path += "'" + desc.passes[pass_of[node]].name + "' -> ";
-        path += "'" + desc.passes[pass_of[sorted.cycle.front()]].name + "'";
-        throw Error(desc.passes[pass_of[sorted.cycle.front()]].where.pass, "dependency cycle: " + path);
-    }
-    std::vector<int> order;
-    for (int node : sorted.order) order.push_back(pass_of[node]);
-    return order;
-}
-
 // Phase 6: first and last use of each transient.
 std::vector<ResourceLifetime> lifetimes_of(const PipelineDesc& desc, const std::vector<int>& order) {
     std::vector<ResourceLifetime> spans(desc.resources.size());
@@ -65,6 +38,37 @@ std::vector<ResourceLifetime> lifetimes_of(const PipelineDesc& desc, const std::
 }
 
 }  // namespace
+
+namespace graph_detail {
+
+// Phase 5: order the live passes. Every hazard edge points from an earlier-declared pass to a
+// later one (a read sees only earlier writes), so no cycle can arise today and the order equals
+// declaration order; the check stays so that a future ordering feature (explicit "after", reads
+// of later writes) cannot silently produce a wrong order.
+std::vector<int> execution_order(const PipelineDesc& desc, const VersionedGraph& graph, const std::vector<bool>& live) {
+    std::vector<int> node_of(desc.passes.size(), -1), pass_of;
+    for (std::size_t p = 0; p < desc.passes.size(); ++p) {
+        if (!live[p]) continue;
+        node_of[p] = static_cast<int>(pass_of.size());
+        pass_of.push_back(static_cast<int>(p));
+    }
+    std::vector<std::pair<int, int>> edges;
+    for (auto [before, after] : graph.hazards)
+        if (live[before] && live[after] && before != after) edges.emplace_back(node_of[before], node_of[after]);
+
+    TopologicalOrder sorted = stable_topological_order(static_cast<int>(pass_of.size()), edges);
+    if (!sorted.cycle.empty()) {
+        std::string path;
+        for (int node : sorted.cycle) path += "'" + desc.passes[pass_of[node]].name + "' -> ";
+        path += "'" + desc.passes[pass_of[sorted.cycle.front()]].name + "'";
+        throw Error(desc.passes[pass_of[sorted.cycle.front()]].where.pass, "dependency cycle: " + path);
+    }
+    std::vector<int> order;
+    for (int node : sorted.order) order.push_back(pass_of[node]);
+    return order;
+}
+
+}  // namespace graph_detail
 
 CompiledGraph compile(const PipelineDesc& desc) {
     check_names(desc);

@@ -14,6 +14,10 @@
 //   final versions of $output, of linearOutput and of imported resources are kept, then every
 //   pass whose versions nobody uses is culled and reported.
 // - Order: stable topological order (ties keep declaration order).
+// - Two passes writing one resource are ordered by declaration (each write is a new version);
+//   one pass writing a resource through two slots is the "unordered writers" error.
+// docs/pass-graph.md has the whole set of rules; aliasing is in graph_alias.hpp, sizes in
+// resource_size.hpp.
 #include <string>
 #include <vector>
 

@@ -2,6 +2,7 @@
 // The compiler's phases, in the order compile() runs them. Internal to engine/render/graph.
 // Each phase may assume the earlier ones passed, so an error is reported once, by the phase
 // that owns it (an unknown resource is never also a format mismatch or a read-before-write).
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -16,10 +17,16 @@ int resource_index(const PipelineDesc& desc, std::string_view name);  // -1 if u
 const std::string& resource_name(const PipelineDesc& desc, int resource);
 bool is_imported(const PipelineDesc& desc, int resource);
 
-// Phase 1: pass names unique, pass types and programs known, every slot names a resource.
+// Phase 1: pass names unique, pass types and programs known, every slot names a resource,
+// "relativeTo" chains name resources and end (check_relative_sizes, in resource_size.cpp).
 void check_names(const PipelineDesc& desc);
+void check_relative_sizes(const PipelineDesc& desc);
 // Phase 2: slots the pass type has, formats each slot accepts, one size per pass, clears.
 void check_bindings(const PipelineDesc& desc);
+// What attachments of one framebuffer must share: "WxH" for sizes known now, otherwise
+// "scale s" (or "scale s1 * s2" along a relativeTo chain, since each step rounds) of the output.
+// Equal text means equal size at every output size.
+std::string size_class(const PipelineDesc& desc, int resource);
 
 // Phase 3: versions. Every write makes a version; a pass consumes the versions it reads and,
 // when it draws on top without clearing, the version it overwrites.
@@ -41,5 +48,9 @@ VersionedGraph build_versions(const PipelineDesc& desc);
 
 // Phase 4: which enabled passes contribute to an output.
 std::vector<bool> live_passes(const PipelineDesc& desc, const VersionedGraph& graph);
+
+// Phase 5: the live passes in a stable topological order of the hazards; a cycle is an Error
+// at its first pass that prints the cycle ('a' -> 'b' -> 'a').
+std::vector<int> execution_order(const PipelineDesc& desc, const VersionedGraph& graph, const std::vector<bool>& live);
 
 }  // namespace eclat::graph_detail

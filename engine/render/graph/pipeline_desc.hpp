@@ -26,12 +26,16 @@ inline constexpr int kMaxColorAttachments = 8;
 struct ResourceDesc {
     std::string name;
     Format format = Format::rgba8;
-    float scale = 1.0f;      // multiple of the output size; used when `size` is {0, 0}
-    glm::ivec2 size{0, 0};   // absolute size in pixels, or {0, 0} for output-relative
+    float scale = 1.0f;      // multiple of the output size (or of `relative_to`'s); used when `size` is {0, 0}
+    glm::ivec2 size{0, 0};   // absolute size in pixels, or {0, 0} for a relative size
+    // The resource whose size `scale` multiplies; empty = the output. Resolve sizes with
+    // resolved_size() (resource_size.hpp), which follows these chains.
+    std::string relative_to;
     int mips = 1;
     int layers = 1;
     bool imported = false;   // contents come from outside the graph (read before any write is fine)
     SourceLocation where;
+    SourceLocation relative_to_where;
 
     bool is_absolute() const { return size.x > 0; }
 };
@@ -66,26 +70,39 @@ struct ViewRef {
 };
 
 struct PassLocations {
-    SourceLocation pass, name, type, program, depth, clear_color, clear_depth;
-    std::vector<SourceLocation> read, color, views;  // one per entry of PassDesc::read / color
+    SourceLocation pass, name, type, program, depth, clear_color, clear_depth, filter;
+    std::vector<SourceLocation> read, color, views;  // one per entry of PassDesc::read / color / only_in_views
+    // One per entry of PassDesc::read: the "sampler" value, or an empty location for a plain name.
+    std::vector<SourceLocation> read_samplers;
 };
 
-// How a scene pass submits meshes: as triangles, or as their vertices alone (for debug passes
-// whose geometry shader expands each vertex, such as the TBN lines).
+// How a scene or debug pass submits meshes: as triangles, or as their vertices alone (for debug
+// passes whose geometry shader expands each vertex, such as the TBN lines).
 enum class DrawMode { triangles, points };
+
+// Which meshes a scene or debug pass draws, by material: a shadow pass wants only casters, a
+// transparency pass only blended materials. Names in JSON: "all", "opaque", "masked",
+// "blended", "opaqueAndMasked", "shadowCasters".
+enum class DrawFilter { all, opaque, masked, blended, opaque_and_masked, shadow_casters };
+std::string_view draw_filter_name(DrawFilter filter);
+std::vector<std::string> draw_filter_names();  // in enum order, for "did you mean" and "expected one of"
 
 struct PassDesc {
     std::string name;
     std::string type;                // a pass type name (see pass_types.hpp)
     std::string program;             // empty = none
     std::vector<std::string> read;   // sampled resources
+    // Parallel to `read`: the GLSL sampler uniform each input binds to ({"resource": ...,
+    // "sampler": "uShadowMap"}), or "" for a plain name (bound by position only, unit 4 + i).
+    std::vector<std::string> read_samplers;
     std::vector<std::string> color;  // colour attachments, in attachment order
     std::string depth;               // depth attachment; empty = none
     std::optional<glm::vec4> clear_color;  // clears every colour attachment
     std::optional<float> clear_depth;
     RasterState state;
     bool enabled = true;
-    DrawMode draw = DrawMode::triangles;
+    DrawMode draw = DrawMode::triangles;  // the pass type's default unless "draw" is given
+    DrawFilter filter = DrawFilter::all;  // scene and debug passes only
     // Run only when the frame shows one of these view modes (empty = always). A skipped pass
     // draws nothing, so it must draw on top of its targets rather than clear them.
     std::vector<std::string> only_in_views;

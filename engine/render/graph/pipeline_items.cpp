@@ -4,7 +4,6 @@
 
 #include "core/suggest.hpp"
 #include "render/graph/graph_text.hpp"
-#include "render/graph/pass_types.hpp"
 
 namespace eclat::graph_detail {
 
@@ -55,13 +54,6 @@ glm::ivec2 pixel_size(JsonObject& obj, const std::string& key) {
     return size;
 }
 
-bool is_identifier(const std::string& name) {
-    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
-    for (char c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-    return true;
-}
-
 std::map<std::string, std::string> parse_defines(JsonObject& obj) {
     std::map<std::string, std::string> defines;
     if (!obj.has("defines")) return defines;
@@ -84,35 +76,14 @@ std::map<std::string, std::string> parse_defines(JsonObject& obj) {
     return defines;
 }
 
-ViewRef parse_view(JsonObject& obj) {
-    std::string text = obj.string("view");
-    if (text == "camera") return {};
-    const std::string prefix = "light:";
-    std::string digits = text.starts_with(prefix) ? text.substr(prefix.size()) : "";
-    bool is_index = !digits.empty() && digits.size() <= 4;
-    for (char c : digits) is_index = is_index && std::isdigit(static_cast<unsigned char>(c));
-    if (!is_index) obj.fail("view", "expected \"camera\" or \"light:N\" (N = a light's index), found \"" + text + "\"");
-    return {ViewRef::Kind::light, std::stoi(digits)};
-}
-
-RasterState parse_state(JsonObject& pass, RasterState state) {
-    if (!pass.has("state")) return state;
-    JsonObject obj = pass.object("state");
-    expect_keys(obj, {"depthTest", "depthWrite", "cull", "blend"});
-    state.depth_test = obj.boolean("depthTest", state.depth_test);
-    state.depth_write = obj.boolean("depthWrite", state.depth_write);
-    static const std::vector<std::string> culls{"back", "front", "none"};
-    static const std::vector<std::string> blends{"none", "alpha", "additive"};
-    const std::string current_cull = culls[static_cast<int>(state.cull)];
-    const std::string current_blend = blends[static_cast<int>(state.blend)];
-    std::string cull = obj.choice("cull", current_cull, culls);
-    std::string blend = obj.choice("blend", current_blend, blends);
-    state.cull = cull == "back" ? Cull::back : cull == "front" ? Cull::front : Cull::none;
-    state.blend = blend == "alpha" ? Blend::alpha : blend == "additive" ? Blend::additive : Blend::none;
-    return state;
-}
-
 }  // namespace
+
+bool is_identifier(const std::string& name) {
+    if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+    for (char c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    return true;
+}
 
 ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, const Json& value,
                             const std::string& pointer) {
@@ -121,7 +92,7 @@ ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, co
     if (name.empty() || name[0] == '$')
         doc.fail(pointer, "resource names must be non-empty and not start with '$' (reserved)");
     JsonObject obj(doc, value, pointer);
-    expect_keys(obj, {"format", "scale", "size", "mips", "layers", "imported"});
+    expect_keys(obj, {"format", "scale", "size", "relativeTo", "mips", "layers", "imported"});
 
     ResourceDesc r;
     r.name = name;
@@ -136,6 +107,17 @@ ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, co
     r.scale = static_cast<float>(obj.number("scale", 1.0, 0.0, 16.0));
     if (r.scale <= 0.0f) obj.fail("scale", "scale must be greater than 0 (it multiplies the output size)");
     if (obj.has("size")) r.size = pixel_size(obj, "size");
+    // Whether the named resource exists, and chains without cycles, is the compiler's check
+    // (code-built descriptions need it too).
+    if (obj.has("relativeTo")) {
+        if (obj.has("size"))
+            obj.fail("relativeTo", "'relativeTo' gives the size that 'scale' multiplies; a resource with an absolute "
+                                   "'size' takes neither");
+        r.relative_to = obj.string("relativeTo");
+        if (r.relative_to.empty()) obj.fail("relativeTo", "name must not be empty");
+        r.relative_to_where = doc.locate(obj.pointer_of("relativeTo"));
+        if (r.relative_to == kOutputResource) r.relative_to.clear();  // the default, spelled out
+    }
     r.mips = obj.integer("mips", 1, 1, 15);  // 15 levels take 16384 down to 1
     r.layers = obj.integer("layers", 1, 1, 2048);
     r.imported = obj.boolean("imported", false);
@@ -165,70 +147,6 @@ ProgramDesc parse_program(const JsonDocument& doc, const std::string& name, cons
                  "tessellation needs both 'tessControl' and 'tessEval'");
     p.defines = parse_defines(obj);
     p.where = doc.locate(pointer);
-    return p;
-}
-
-PassDesc parse_pass(const JsonDocument& doc, const Json& value, const std::string& pointer) {
-    JsonObject obj(doc, value, pointer);
-    expect_keys(obj, {"name", "type", "program", "read", "color", "depth", "clear", "state", "enabled", "view", "draw",
-                      "views"});
-    PassDesc p;
-    p.where.pass = doc.locate(pointer);
-    auto where_of = [&](const char* key) { return doc.locate(obj.pointer_of(key)); };
-
-    p.name = obj.string("name");
-    if (p.name.empty()) obj.fail("name", "a pass name must not be empty");
-    p.where.name = where_of("name");
-    p.type = obj.string("type");
-    const PassType* type = find_pass_type(p.type);
-    if (!type)
-        obj.fail("type", "unknown pass type '" + p.type + "'" + did_you_mean(p.type, pass_type_names()) +
-                             "; expected one of: " + join(pass_type_names()));
-    p.where.type = where_of("type");
-    p.program = obj.string("program", "");
-    if (obj.has("program")) p.where.program = where_of("program");
-
-    p.read = name_list(obj, "read", p.where.read);
-    p.color = name_list(obj, "color", p.where.color);
-    if (p.color.size() > static_cast<std::size_t>(kMaxColorAttachments))
-        obj.fail("color", "at most " + std::to_string(kMaxColorAttachments) + " color attachments, found " +
-                              std::to_string(p.color.size()));
-    p.depth = obj.string("depth", "");
-    if (obj.has("depth")) {
-        if (p.depth.empty()) obj.fail("depth", "name must not be empty");
-        p.where.depth = where_of("depth");
-    }
-
-    if (obj.has("clear")) {
-        JsonObject clear = obj.object("clear");
-        expect_keys(clear, {"color", "depth"});
-        if (clear.has("color")) {
-            p.clear_color = clear.vec4("color", {});
-            p.where.clear_color = doc.locate(clear.pointer_of("color"));
-        }
-        if (clear.has("depth")) {
-            p.clear_depth = static_cast<float>(clear.number("depth", 0.0, 1.0));
-            p.where.clear_depth = doc.locate(clear.pointer_of("depth"));
-        }
-    }
-    p.state = parse_state(obj, type->default_state);
-    p.enabled = obj.boolean("enabled", true);
-    if (obj.has("draw")) {
-        if (p.type != "scene") obj.fail("draw", "only 'scene' passes draw meshes, so only they take 'draw'");
-        p.draw = obj.choice("draw", "triangles", {"triangles", "points"}) == "points" ? DrawMode::points
-                                                                                    : DrawMode::triangles;
-    }
-    // View modes are a scene-layer notion: the names are kept here and checked by the renderer.
-    p.only_in_views = name_list(obj, "views", p.where.views);
-    if (obj.has("views") && p.only_in_views.empty()) obj.fail("views", "list at least one view, or leave 'views' out");
-    if (!p.only_in_views.empty() && (p.clear_color || p.clear_depth))
-        obj.fail("views", "a pass that runs only in some views must not clear: when skipped, its targets must still "
-                          "hold what earlier passes drew");
-    if (obj.has("view")) {
-        if (!type->uses_view)
-            obj.fail("view", "a '" + p.type + "' pass draws no scene, so it takes no 'view'");
-        p.view = parse_view(obj);
-    }
     return p;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Parsers for the entries of a pipeline file (one resource, program or pass) and the JSON
-// helpers they share with the file-level reader. Internal to engine/render/graph.
+// helpers they share with the file-level reader. Internal to engine/render/graph; passes are
+// parsed in pipeline_pass.cpp, everything else in pipeline_items.cpp.
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ void expect_keys(JsonObject& obj, std::initializer_list<const char*> keys);
 const Json& object_value(JsonObject& obj, const std::string& key);
 // An optional array of non-empty names; appends one location per entry to `where`.
 std::vector<std::string> name_list(JsonObject& obj, const std::string& key, std::vector<SourceLocation>& where);
+
+// Letters, digits and '_', not starting with a digit (define names, sampler names).
+bool is_identifier(const std::string& name);
 
 ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, const Json& value,
                             const std::string& pointer);
