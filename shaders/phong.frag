@@ -96,7 +96,12 @@ void main() {
 #else
     PhongTerms t = phong_lighting(v_position, N, geometric_n, c_mat, c_spec, u_phong, ao_term);
     vec3 color;
-    switch (u_frame_params.x) {
+#ifdef ECLAT_FORCE_VIEW
+    const int view = ECLAT_FORCE_VIEW;  // debug.json: one program per view, chosen as a pass
+#else
+    const int view = u_frame_params.x;
+#endif
+    switch (view) {
         case VIEW_AMBIENT: color = t.ambient; break;
         case VIEW_DIFFUSE: color = t.diffuse; break;
         case VIEW_SPECULAR: color = t.specular; break;

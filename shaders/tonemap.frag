@@ -14,6 +14,10 @@ layout(location = 0) out vec4 o_color;
 
 void main() {
     vec3 hdr = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0).rgb;
+#ifdef ECLAT_DATA_OUTPUT
+    vec3 display = clamp(hdr, 0.0, 1.0);  // debug.json's data views: the values as they are
+#else
     vec3 display = u_frame_params.z != 0 ? clamp(hdr, 0.0, 1.0) : linear_to_srgb(hdr * EXPOSURE);
+#endif
     o_color = vec4(display, 1.0);
 }

@@ -39,6 +39,21 @@ void add_frame_options(CLI::App& cmd, FrameOptions& o) {
         ->check(CLI::IsMember({"vertex", "tessellated", "off"}));
 }
 
+void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
+    cmd.add_option("--pipeline", o.pipeline, "Pass graph file overriding the scene's pipeline");
+    cmd.add_option("--pass", o.passes, "Switch a pipeline pass on or off before it compiles: NAME=on or NAME=off (repeatable)");
+}
+
+void apply_pipeline_options(const PipelineOptions& o, OffscreenRequest& request) {
+    if (!o.pipeline.empty()) request.pipeline = std::filesystem::path(o.pipeline);
+    static const std::regex re(R"(([^=]+)=(on|off))");
+    for (const auto& text : o.passes) {
+        std::smatch m;
+        if (!std::regex_match(text, m, re)) throw Error("--pass: expected NAME=on or NAME=off, got '" + text + "'");
+        request.pass_enabled[m[1]] = m[2] == "on";
+    }
+}
+
 FrameSettings frame_settings(const FrameOptions& o, const Scene& scene) {
     FrameSettings s;
     s.view = o.view.empty() ? scene.view : parse_view(o.view);

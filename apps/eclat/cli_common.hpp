@@ -7,6 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <vector>
+
+#include "render/offscreen_renderer.hpp"
 #include "render/renderer.hpp"
 #include "scene/view_mode.hpp"
 
@@ -28,6 +31,15 @@ struct FrameOptions {
     std::string displacement;
 };
 void add_frame_options(CLI::App& cmd, FrameOptions& options);
+// The pipeline choices the offscreen commands share: --pipeline and --pass NAME=on|off.
+struct PipelineOptions {
+    std::string pipeline;
+    std::vector<std::string> passes;
+};
+void add_pipeline_options(CLI::App& cmd, PipelineOptions& options);
+// Fills request.pipeline and request.pass_enabled; a malformed --pass throws.
+void apply_pipeline_options(const PipelineOptions& options, OffscreenRequest& request);
+
 // The frame settings for `scene`: the scene's own view unless --view is given.
 FrameSettings frame_settings(const FrameOptions& options, const Scene& scene);
 

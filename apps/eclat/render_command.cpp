@@ -17,7 +17,7 @@ struct RenderOptions {
     std::string output;
     std::string size = "1280x720";
     FrameOptions frame;
-    std::string pipeline;
+    PipelineOptions pipeline;
     bool timings = false;
 };
 
@@ -33,7 +33,7 @@ int run_render(const RenderOptions& o) {
     glm::ivec2 size = parse_size(o.size);
     OffscreenRequest request;
     request.size = size;
-    if (!o.pipeline.empty()) request.pipeline = std::filesystem::path(o.pipeline);
+    apply_pipeline_options(o.pipeline, request);
     request.want_linear = ext == ".exr";
 
     Scene scene = load_any_scene(o.scene);
@@ -69,7 +69,7 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("-o,--output", o->output, "Output image: .png (sRGB) or .exr (linear HDR)")->required();
     cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
-    cmd->add_option("--pipeline", o->pipeline, "Pass graph file overriding the scene's pipeline");
+    add_pipeline_options(*cmd, o->pipeline);
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
     return [o] { return run_render(*o); };
 }

@@ -22,6 +22,7 @@ struct SnapshotOptions {
     std::string out = "snapshot-out";
     std::string size = "480x270";
     std::string tolerance;
+    PipelineOptions pipeline;
     bool update = false;
 };
 
@@ -119,6 +120,7 @@ int run_snapshot(const SnapshotOptions& o) {
             Scene scene = load_any_scene(entry.file);
             OffscreenRequest request;
             request.size = size;
+            apply_pipeline_options(o.pipeline, request);
             request.frame.view = scene.view;  // scenes carry their own view and map switches
             RenderedImage image = renderer.render(scene, request);
             std::filesystem::path target = o.update ? golden : actual;
@@ -156,6 +158,7 @@ Action add_snapshot_command(CLI::App& app) {
     cmd->add_option("--out", o->out, "Where rendered images and diffs go")->capture_default_str();
     cmd->add_option("--size", o->size, "Render size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--tolerance", o->tolerance, "Tolerance JSON (default: GOLDENS/tolerance.json)");
+    add_pipeline_options(*cmd, o->pipeline);
     cmd->add_flag("--update", o->update, "Write the renders as the new goldens (review them before committing)");
     return [o] { return run_snapshot(*o); };
 }

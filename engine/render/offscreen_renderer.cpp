@@ -1,12 +1,27 @@
 #include "render/offscreen_renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include <epoxy/gl.h>
 
+#include "core/error.hpp"
+#include "core/suggest.hpp"
 #include "render/graph/pipeline_parse.hpp"
 
 namespace eclat {
+
+void set_passes_enabled(PipelineDesc& pipeline, const std::map<std::string, bool>& enabled) {
+    for (const auto& [name, on] : enabled) {
+        auto pass = std::find_if(pipeline.passes.begin(), pipeline.passes.end(), [&](const PassDesc& p) { return p.name == name; });
+        if (pass == pipeline.passes.end()) {
+            std::vector<std::string> names;
+            for (const auto& p : pipeline.passes) names.push_back(p.name);
+            throw Error(SourceLocation(pipeline.file), "--pass: the pipeline has no pass '" + name + "'" + did_you_mean(name, names));
+        }
+        pass->enabled = on;
+    }
+}
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -30,12 +45,15 @@ RenderedImage OffscreenRenderer::render(const Scene& scene, const OffscreenReque
     // and build its programs once, then only the scene's assets change.
     auto start = Clock::now();
     std::filesystem::path pipeline_file = std::filesystem::absolute(request.pipeline.value_or(scene.pipeline)).lexically_normal();
-    auto cached = renderers_.find(pipeline_file.string());
+    std::string key = pipeline_file.string();
+    for (const auto& [name, on] : request.pass_enabled) key += "|" + name + (on ? "=on" : "=off");
+    auto cached = renderers_.find(key);
     if (cached == renderers_.end()) {
         PipelineDesc pipeline = load_pipeline(pipeline_file);
+        set_passes_enabled(pipeline, request.pass_enabled);
         image.times.pipeline_ms = ms_since(start);
         start = Clock::now();
-        cached = renderers_.emplace(pipeline_file.string(), std::make_unique<Renderer>(*context_, std::move(pipeline))).first;
+        cached = renderers_.emplace(key, std::make_unique<Renderer>(*context_, std::move(pipeline))).first;
         image.times.shaders_ms = ms_since(start);
     }
     Renderer& renderer = *cached->second;

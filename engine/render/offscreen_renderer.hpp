@@ -28,7 +28,12 @@ struct OffscreenRequest {
     FrameSettings frame;
     std::optional<std::filesystem::path> pipeline;  // overrides the scene's
     bool want_linear = false;
+    // Switches passes on or off by name before the pipeline compiles (`--pass NAME=on|off`).
+    std::map<std::string, bool> pass_enabled;
 };
+
+// Sets PassDesc::enabled of the named passes; an unknown name throws with a suggestion.
+void set_passes_enabled(PipelineDesc& pipeline, const std::map<std::string, bool>& enabled);
 
 class OffscreenRenderer {
 public:

@@ -15,6 +15,8 @@
 #include "core/transform.hpp"
 #include "assets/mipmaps.hpp"
 #include "render/gpu_texture.hpp"
+#include "render/graph/graph_alias.hpp"
+#include "render/graph/resource_size.hpp"
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
 #include "render/shader_interface.hpp"
@@ -35,6 +37,8 @@ struct Renderer::PassRuntime {
     std::string program;  // empty = none
     std::vector<ViewMode> only_in_views;
     GlFramebuffer framebuffer;  // empty when the pass draws to $output
+    GlFramebuffer blit_source;  // blit passes: reads its one input
+    std::vector<int> read_units;  // per read: the unit its named sampler is bound to (-1 = by position); looked up once
     bool to_output = false;
     glm::ivec2 size{0};
 };
@@ -205,11 +209,24 @@ void Renderer::allocate_targets(glm::ivec2 output_size) {
     if (output_size == allocated_size_) return;
     check_output_size(output_size);
     targets_.clear();
-    for (const auto& r : pipeline_.resources) {
-        auto target = std::make_unique<Target>();
+    // Transients whose lifetimes do not overlap share one texture (plan_aliases); imported
+    // resources get their own; resources no live pass uses get none.
+    alias_plan_ = plan_aliases(pipeline_, graph_, output_size);
+    std::map<int, std::shared_ptr<Target>> slots;
+    for (std::size_t i = 0; i < pipeline_.resources.size(); ++i) {
+        const ResourceDesc& r = pipeline_.resources[i];
+        int slot = alias_plan_.slot_of_resource[i];
+        if (slot < 0 && !r.imported) continue;
+        if (slot >= 0) {
+            auto found = slots.find(slot);
+            if (found != slots.end()) {
+                targets_.emplace(r.name, found->second);
+                continue;
+            }
+        }
+        auto target = std::make_shared<Target>();
         target->desc = &r;
-        target->size = r.is_absolute() ? r.size
-                                       : glm::max(glm::ivec2(1), glm::ivec2(glm::vec2(output_size) * r.scale + 0.5f));
+        target->size = resolved_size(pipeline_, static_cast<int>(i), output_size);
         check_output_size(target->size);
         GLuint name = 0;
         glCreateTextures(GL_TEXTURE_2D, 1, &name);
@@ -220,6 +237,7 @@ void Renderer::allocate_targets(glm::ivec2 output_size) {
         glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glTextureParameteri(name, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTextureParameteri(name, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        if (slot >= 0) slots.emplace(slot, target);
         targets_.emplace(r.name, std::move(target));
     }
     for (auto& runtime : passes_) {
@@ -227,6 +245,13 @@ void Renderer::allocate_targets(glm::ivec2 output_size) {
         runtime->framebuffer.reset();
         runtime->to_output = false;
         runtime->size = output_size;
+        if (pass.type == "blit") {
+            GLuint source = 0;
+            glCreateFramebuffers(1, &source);
+            runtime->blit_source = GlFramebuffer(source);
+            glNamedFramebufferTexture(source, GL_COLOR_ATTACHMENT0, targets_.at(pass.read[0])->texture.get(), 0);
+            glNamedFramebufferReadBuffer(source, GL_COLOR_ATTACHMENT0);
+        }
         if (pass.color.size() == 1 && pass.color[0] == kOutputResource) {
             runtime->to_output = true;
             continue;
@@ -358,6 +383,36 @@ std::optional<Renderer::LightView> Renderer::light_view(const Scene& scene, cons
     return v;
 }
 
+void Renderer::bind_reads(PassRuntime& runtime) {
+    const PassDesc& pass = *runtime.desc;
+    if (runtime.read_units.empty()) {
+        // A named sampler binds where the program's layout(binding) puts it; a sampler2DShadow
+        // also gets the depth-compare sampler object.
+        GLuint program = runtime.program.empty() ? 0 : program_variant(runtime.program, false);
+        for (std::size_t i = 0; i < pass.read.size(); ++i) {
+            int unit = -1;
+            const std::string& name = i < pass.read_samplers.size() ? pass.read_samplers[i] : std::string();
+            if (!name.empty()) {
+                GLint location = program ? glGetUniformLocation(program, name.c_str()) : -1;
+                if (location < 0)
+                    throw Error(pass.where.read_samplers[i], "pass '" + pass.name + "' binds '" + pass.read[i] +
+                                                                 "' to sampler '" + name + "', which program '" + pass.program +
+                                                                 "' does not declare (or never uses)");
+                glGetUniformiv(program, location, &unit);
+            }
+            runtime.read_units.push_back(unit);
+        }
+        runtime.read_units.push_back(-2);  // marks the lookup as done, also for passes without reads
+    }
+    for (std::size_t i = 0; i < pass.read.size(); ++i) {
+        GLuint texture = targets_.at(pass.read[i])->texture.get();
+        int unit = runtime.read_units[i];
+        GLuint target_unit = unit >= 0 ? static_cast<GLuint>(unit) : kUnitPassInput0 + static_cast<GLuint>(i);
+        glBindTextureUnit(target_unit, texture);
+        glBindSampler(target_unit, target_unit == kUnitShadowMap ? shadow_sampler_.get() : 0);
+    }
+}
+
 void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     OutputTarget output = context_.output();
     allocate_targets(output.size);
@@ -464,15 +519,14 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
             glClear(GL_DEPTH_BUFFER_BIT);
             glDepthMask(st.depth_write ? GL_TRUE : GL_FALSE);
         }
-        for (std::size_t i = 0; i < pass.read.size(); ++i)
-            glBindTextureUnit(kUnitPassInput0 + static_cast<GLuint>(i), targets_.at(pass.read[i])->texture.get());
+        if (!runtime->program.empty()) glUseProgram(program_variant(runtime->program, false));
+        bind_reads(*runtime);
         if (runtime->shadow_read >= 0) {
             glBindTextureUnit(kUnitShadowMap, targets_.at(pass.read[static_cast<std::size_t>(runtime->shadow_read)])->texture.get());
             glBindSampler(kUnitShadowMap, shadow_sampler_.get());
         }
 
-        if (!runtime->program.empty()) glUseProgram(program_variant(runtime->program, false));
-        if (pass.type == "scene") {
+        if (pass.type == "scene" || pass.type == "debug") {
             if (runtime->light >= 0) {
                 glNamedBufferSubData(light_frame_ubo_.get(), 0, sizeof(FrameBlock), &light_frame);
                 glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, light_frame_ubo_.get());
@@ -488,6 +542,11 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
             glBindVertexArray(empty_vao_.get());
             glDisable(GL_CULL_FACE);
             glDrawArrays(GL_TRIANGLES, 0, 3);
+        } else if (pass.type == "blit") {
+            glm::ivec2 from = targets_.at(pass.read[0])->size;
+            glBlitNamedFramebuffer(runtime->blit_source.get(), runtime->to_output ? output.framebuffer : runtime->framebuffer.get(),
+                                   0, 0, from.x, from.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT,
+                                   from == size ? GL_NEAREST : GL_LINEAR);
         }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -506,8 +565,22 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
         float depth;
     };
     std::vector<Draw> opaque, blended;
+    const DrawFilter filter = pass.desc->filter;
+    auto wanted = [filter](AlphaMode a) {
+        switch (filter) {
+            case DrawFilter::all: return true;
+            case DrawFilter::opaque: return a == AlphaMode::opaque;
+            case DrawFilter::masked: return a == AlphaMode::mask;
+            case DrawFilter::blended: return a == AlphaMode::blend;
+            // Blended materials cast no shadow: a shadow map stores one depth, not a coverage.
+            case DrawFilter::opaque_and_masked:
+            case DrawFilter::shadow_casters: return a != AlphaMode::blend;
+        }
+        return true;
+    };
     scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity e, const MeshRenderer& r, const WorldTransform& world) {
         if (r.mesh >= meshes_.size() || r.material >= scene.materials.size()) return;
+        if (!wanted(scene.materials[r.material].alpha_mode)) return;
         glm::mat4 mv = view * world.matrix;
         const MeshData& m = scene.meshes[r.mesh];
         float depth = (mv * glm::vec4(0.5f * (m.bounds_min + m.bounds_max), 1.0f)).z;

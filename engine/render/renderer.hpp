@@ -16,6 +16,7 @@
 #include "platform/graphics_context.hpp"
 #include "render/gl_object.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/graph/graph_alias.hpp"
 #include "render/graph/graph_compiler.hpp"
 #include "render/graph/pipeline_desc.hpp"
 #include "scene/components.hpp"
@@ -56,11 +57,14 @@ public:
 
     const PipelineDesc& pipeline() const { return pipeline_; }
     const CompiledGraph& graph() const { return graph_; }
+    // Which transients share a texture at the current output size, and the bytes saved.
+    const AliasPlan& alias_plan() const { return alias_plan_; }
 
 private:
     struct Target;
     struct PassRuntime;
     void allocate_targets(glm::ivec2 output_size);
+    void bind_reads(PassRuntime& runtime);
     struct LightView;
     // The frame's lights in scene order (entity creation order), as `light:N` counts them.
     std::vector<std::pair<const Light*, glm::mat4>> collect_lights(const Scene& scene) const;
@@ -88,7 +92,8 @@ private:
     };
     GLuint program_variant(const std::string& name, bool tessellated);
     std::map<std::string, ProgramVariants> programs_;
-    std::map<std::string, std::unique_ptr<Target>> targets_;
+    std::map<std::string, std::shared_ptr<Target>> targets_;  // by resource name; aliased resources share one
+    AliasPlan alias_plan_;
     std::vector<std::unique_ptr<PassRuntime>> passes_;  // same order as graph_.order
     glm::ivec2 allocated_size_{0};
     glm::mat4 last_view_{1.0f};
