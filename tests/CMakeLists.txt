@@ -49,3 +49,23 @@ add_test(NAME cli.contact_sheet
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/contact_sheet.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/contact-sheet-out")
 set_tests_properties(cli.contact_sheet PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
+
+# The deferred pipeline against the same reviewed goldens: forward and deferred must agree
+# (tests/render/forward_deferred_test.cpp holds the tighter per-pixel bar).
+add_test(NAME snapshot.scenes_deferred
+         COMMAND eclat snapshot "${PROJECT_SOURCE_DIR}/scenes" --goldens "${CMAKE_CURRENT_SOURCE_DIR}/snapshots"
+                 --pipeline "${PROJECT_SOURCE_DIR}/scenes/pipelines/deferred.json" --out "${CMAKE_BINARY_DIR}/snapshot-out-deferred")
+set_tests_properties(snapshot.scenes_deferred PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600)
+add_test(NAME snapshot.gltf_samples_deferred
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/snapshot_gltf_samples.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-out-deferred/gltf-samples" --pipeline "${PROJECT_SOURCE_DIR}/scenes/pipelines/deferred.json")
+set_tests_properties(snapshot.gltf_samples_deferred PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# FXAA changes edges, so it has goldens of its own; forward and deferred FXAA share them.
+foreach(variant forward-fxaa deferred-fxaa)
+  add_test(NAME snapshot.${variant}
+           COMMAND eclat snapshot "${PROJECT_SOURCE_DIR}/scenes/showcase.json" "${PROJECT_SOURCE_DIR}/scenes/lab/shadows.json"
+                   --goldens "${CMAKE_CURRENT_SOURCE_DIR}/snapshots/fxaa" --tolerance "${CMAKE_CURRENT_SOURCE_DIR}/snapshots/tolerance.json"
+                   --pipeline "${PROJECT_SOURCE_DIR}/scenes/pipelines/${variant}.json" --out "${CMAKE_BINARY_DIR}/snapshot-out-${variant}")
+  set_tests_properties(snapshot.${variant} PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
+endforeach()

@@ -1,0 +1,103 @@
+// Forward and deferred renders of one scene must agree: both pipelines call the same
+// phong_lighting() (shaders/include/lighting.glsl), the deferred one on G-buffer values. The
+// issue's bar: mean colour difference below 1/255, and no pixel off by more than 4/255 outside
+// edges (where the G-buffer's one sample per pixel meets different geometry than the forward
+// pass's interpolants would, and derivatives straddle two surfaces).
+#include "render_fixture.hpp"
+
+#include <cstdio>
+
+#include "scene/gltf_scene.hpp"
+
+namespace eclat::test {
+namespace {
+
+constexpr glm::ivec2 kSize{480, 270};
+
+RenderedImage render_pipeline(Scene& scene, const std::string& name) {
+    update_world_transforms(scene.world);
+    OffscreenRequest request;
+    request.size = kSize;
+    request.frame.view = scene.view;
+    request.pipeline = source_path("scenes/pipelines/" + name + ".json");
+    return shared_renderer().render(scene, request);
+}
+
+// A pixel is on an edge when a neighbour in either image differs from it by more than 24/255 in
+// some channel: silhouettes, shadow borders and texture discontinuities.
+bool on_edge(const std::vector<std::uint8_t>& img, int x, int y) {
+    auto at = [&](int px, int py, int c) { return int(img[(static_cast<std::size_t>(py) * kSize.x + px) * 4 + c]); };
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            int nx = std::clamp(x + dx, 0, kSize.x - 1), ny = std::clamp(y + dy, 0, kSize.y - 1);
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(at(nx, ny, c) - at(x, y, c)) > 24) return true;
+        }
+    return false;
+}
+
+void expect_pipelines_agree(Scene& scene, const std::string& what) {
+    RenderedImage forward = render_pipeline(scene, "forward");
+    RenderedImage deferred = render_pipeline(scene, "deferred");
+    ASSERT_EQ(forward.rgba8.size(), deferred.rgba8.size());
+    double sum = 0.0;
+    int worst = 0, edges = 0, over = 0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            bool edge = on_edge(forward.rgba8, x, y) || on_edge(deferred.rgba8, x, y);
+            edges += edge;
+            for (int c = 0; c < 3; ++c) {
+                std::size_t i = (static_cast<std::size_t>(y) * kSize.x + x) * 4 + c;
+                int d = std::abs(int(forward.rgba8[i]) - int(deferred.rgba8[i]));
+                sum += d;
+                if (!edge) {
+                    worst = std::max(worst, d);
+                    over += d > 4;
+                }
+            }
+        }
+    double mean = sum / (3.0 * kSize.x * kSize.y);
+    double edge_fraction = double(edges) / (kSize.x * kSize.y);
+    EXPECT_LT(mean, 1.0) << what << ": mean difference " << mean << "/255";
+    EXPECT_LE(worst, 4) << what << ": " << over << " channel values off by more than 4/255 outside edges";
+    // The edge rule must not excuse the whole image (lab/mirror-uv, all fine bumps, has 26 %).
+    EXPECT_LT(edge_fraction, 0.3) << what << ": " << edge_fraction * 100 << "% of pixels counted as edges";
+    std::printf("%s: mean %.4f/255, max %d/255 outside edges, %.1f%% edge pixels\n", what.c_str(), mean, worst,
+                edge_fraction * 100.0);
+}
+
+class LabScenes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LabScenes, ForwardEqualsDeferred) {
+    Scene scene = load_scene(source_path("scenes/" + GetParam() + ".json"));
+    expect_pipelines_agree(scene, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, LabScenes,
+                         ::testing::Values("showcase", "lab/phong", "lab/ao", "lab/height", "lab/normal-mapping",
+                                           "lab/all-maps", "lab/tessellated", "lab/mirror-uv", "lab/shadows", "lab/spot"),
+                         [](const auto& test_info) {
+                             std::string name = test_info.param;
+                             for (char& ch : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return name;
+                         });
+
+// Two real samples: a normal-mapped mirror test and blended materials (drawn forward on top of
+// the deferred lighting).
+class GltfSamples : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GltfSamples, ForwardEqualsDeferred) {
+    std::filesystem::path file = source_path("../shared/gltf-samples/" + GetParam());
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << "no glTF sample at " << file.string() << " (../shared is outside the repo)";
+    Scene scene = scene_from_gltf(file);
+    expect_pipelines_agree(scene, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, GltfSamples,
+                         ::testing::Values("NormalTangentMirrorTest/glTF-Binary/NormalTangentMirrorTest.glb",
+                                           "AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb"),
+                         [](const auto& test_info) { return test_info.param.substr(0, test_info.param.find('/')); });
+
+}  // namespace
+}  // namespace eclat::test
