@@ -101,3 +101,46 @@ INSTANTIATE_TEST_SUITE_P(Samples, GltfSamples,
 
 }  // namespace
 }  // namespace eclat::test
+
+namespace eclat::test {
+namespace {
+
+// debug.json draws each data view with its own program (chosen by switching passes on and off);
+// each must show what the forward pipeline's --view shows.
+TEST(DebugPipeline, EachViewPassEqualsTheForwardView) {
+    Scene scene = load_scene(source_path("scenes/lab/normal-mapping.json"));
+    update_world_transforms(scene.world);
+    for (ViewMode view : {ViewMode::normal, ViewMode::uv, ViewMode::tangent, ViewMode::ao}) {
+        std::string name = view_mode_name(view);
+        OffscreenRequest forward;
+        forward.size = kSize;
+        forward.frame.view = view;
+        forward.pipeline = source_path("scenes/pipelines/forward.json");
+        OffscreenRequest debug;
+        debug.size = kSize;
+        debug.pipeline = source_path("scenes/pipelines/debug.json");
+        if (view != ViewMode::normal) debug.pass_enabled = {{"normal", false}, {name, true}};
+        RenderedImage a = shared_renderer().render(scene, forward);
+        RenderedImage b = shared_renderer().render(scene, debug);
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < a.rgba8.size(); ++i) differing += std::abs(int(a.rgba8[i]) - int(b.rgba8[i])) > 1;
+        EXPECT_EQ(differing, 0u) << name;
+    }
+}
+
+TEST(DebugPipeline, UnknownPassNameIsAnErrorWithASuggestion) {
+    Scene scene = load_scene(source_path("scenes/lab/phong.json"));
+    OffscreenRequest request;
+    request.size = {64, 64};
+    request.pipeline = source_path("scenes/pipelines/debug.json");
+    request.pass_enabled = {{"nromal", false}};
+    try {
+        shared_renderer().render(scene, request);
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no pass 'nromal' (did you mean 'normal'?)"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace eclat::test
