@@ -7,6 +7,7 @@
 // engine's (counter bytes_differing_from_engine, 0 = the same frame).
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -115,7 +116,8 @@ struct MinimalGl {
         frame.ambient = glm::vec4(1.0f);
         frame.params = glm::ivec4(0, 1, 0, 0);  // lit, one light, colour (not data) view
         frame.viewport = glm::vec4(kFrameSize, 8.0f, 0.06f);
-        frame.lights[0] = {glm::vec4(glm::vec3(frame.view * glm::vec4(2.5f, 2.0f, 3.0f, 1.0f)), 1.0f), glm::vec4(1.0f)};
+        // White, w = 0: scene-file point lights do not fall off.
+        frame.lights[0] = {glm::vec4(glm::vec3(frame.view * glm::vec4(2.5f, 2.0f, 3.0f, 1.0f)), 1.0f), glm::vec4(1.0f, 1.0f, 1.0f, 0.0f)};
         ObjectBlock object{};
         object.model_view = frame.view;
         object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
@@ -172,6 +174,10 @@ std::size_t bytes_differing_from_engine(MinimalGl& gl, const OutputTarget& outpu
     std::vector<std::uint8_t> ours = read_output_bottom_up(output);
     std::size_t differ = 0;
     for (std::size_t i = 0; i < ours.size(); ++i) differ += ours[i] != engine[i];
+    if (const char* dump = std::getenv("ECLAT_BENCH_DUMP")) {  // both images, bottom row first, to compare by eye
+        save_image_rgba8(std::string(dump) + "-engine.png", output.size.x, output.size.y, engine);
+        save_image_rgba8(std::string(dump) + "-baseline.png", output.size.x, output.size.y, ours);
+    }
     return differ;
 }
 

@@ -46,5 +46,7 @@ inline FrameSettings frame_settings(const Scene& scene) {
 // Frees the cached scenes, then the context, while GL is still usable (called from main, so
 // static destruction order never decides it).
 void release_gl();
+// The pipeline benchmarks' renderers (pipeline_bench.cpp); release_gl() calls it first.
+void release_pipeline_scenes();
 
 }  // namespace eclat::bench

@@ -36,6 +36,7 @@ EngineScene& engine_scene(const std::string& relative_scene_path) {
 }
 
 void release_gl() {
+    release_pipeline_scenes();
     g_scenes.clear();
     g_context.reset();
 }
