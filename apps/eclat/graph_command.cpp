@@ -5,6 +5,7 @@
 #include "render/graph/graph_alias.hpp"
 #include "render/graph/graph_compiler.hpp"
 #include "render/graph/graph_dot.hpp"
+#include "render/graph/pass_through.hpp"
 #include "render/graph/pipeline_parse.hpp"
 
 namespace eclat::cli {
@@ -15,6 +16,7 @@ struct GraphOptions {
     std::string file;
     bool dot = false;
     std::string size = "1280x720";
+    std::vector<std::string> passes;  // --pass NAME=on|off
 };
 
 }  // namespace
@@ -23,6 +25,7 @@ Action add_graph_command(CLI::App& app) {
     auto options = std::make_shared<GraphOptions>();
     CLI::App* cmd = app.add_subcommand("graph", "Compile a pass graph (no GL needed) and print its plan");
     cmd->add_option("pipeline", options->file, "Pipeline file (.json)")->required();
+    cmd->add_option("--pass", options->passes, "Switch a pass on or off first: NAME=on or NAME=off (repeatable)");
     cmd->add_flag("--dot", options->dot, "Print the plan as Graphviz (dot -Tsvg) instead of text");
     cmd->add_option("--size", options->size, "Output size the aliasing plan is computed for (WxH)")
         ->capture_default_str();
@@ -30,6 +33,10 @@ Action add_graph_command(CLI::App& app) {
         // The size is checked first so a bad --size costs no pipeline load.
         glm::ivec2 size = parse_size(options->size);
         PipelineDesc desc = load_pipeline(options->file);
+        OffscreenRequest switches;
+        apply_pipeline_options({"", options->passes}, switches);
+        set_passes_enabled(desc, switches.pass_enabled);
+        apply_pass_throughs(desc);  // as the renderer does
         CompiledGraph graph = compile(desc);
         AliasPlan plan = plan_aliases(desc, graph, size);
         if (options->dot) {

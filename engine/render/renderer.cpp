@@ -16,6 +16,7 @@
 #include "assets/mipmaps.hpp"
 #include "render/gpu_texture.hpp"
 #include "render/graph/graph_alias.hpp"
+#include "render/graph/pass_through.hpp"
 #include "render/graph/resource_size.hpp"
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
@@ -122,8 +123,15 @@ std::string resolve_shader_path(const std::string& name, const std::filesystem::
     return std::filesystem::absolute(pipeline_file.parent_path() / p).lexically_normal().string();
 }
 
+namespace {
+PipelineDesc with_pass_throughs(PipelineDesc pipeline) {
+    apply_pass_throughs(pipeline);
+    return pipeline;
+}
+}  // namespace
+
 Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
-    : context_(context), pipeline_(std::move(pipeline)), graph_(compile(pipeline_)) {
+    : context_(context), pipeline_(with_pass_throughs(std::move(pipeline))), graph_(compile(pipeline_)) {
     for (const auto& p : pipeline_.programs) programs_[p.name].desc = &p;
     for (int index : graph_.order) {
         const PassDesc& pass = pipeline_.passes[static_cast<std::size_t>(index)];

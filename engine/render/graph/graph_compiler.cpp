@@ -82,6 +82,7 @@ CompiledGraph compile(const PipelineDesc& desc) {
     for (std::size_t p = 0; p < desc.passes.size(); ++p) {
         const PassDesc& pass = desc.passes[p];
         compiled.pass_names.push_back(pass.name);
+        if (pass.pass_through) compiled.passed_through.push_back(pass.name);
         if (!pass.enabled) compiled.disabled.push_back(pass.name);
         else if (!live[p]) compiled.culled.push_back(pass.name);
     }

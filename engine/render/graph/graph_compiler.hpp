@@ -45,6 +45,7 @@ struct CompiledGraph {
     std::vector<int> order;                  // live passes in execution order (indices into PipelineDesc::passes)
     std::vector<std::string> culled;         // enabled passes whose results never reach an output, declaration order
     std::vector<std::string> disabled;       // passes with "enabled": false, declaration order
+    std::vector<std::string> passed_through; // disabled passes running as copies (apply_pass_throughs)
     std::vector<ResourceLifetime> lifetimes; // transients used by live passes, by first use
     std::vector<GraphEdge> edges;            // data dependencies between live passes, in order of `to`
     std::vector<std::string> pass_names;     // PipelineDesc::passes[i].name, so describe() needs no desc

@@ -22,6 +22,7 @@ std::string CompiledGraph::describe() const {
     }
     if (!culled.empty()) out << "culled (no output uses them): " << join(culled) << "\n";
     if (!disabled.empty()) out << "disabled: " << join(disabled) << "\n";
+    if (!passed_through.empty()) out << "disabled, copying their input to their output: " << join(passed_through) << "\n";
     if (!lifetimes.empty()) {
         std::size_t width = 0;
         for (const auto& span : lifetimes) width = std::max(width, span.name.size());

@@ -101,6 +101,9 @@ struct PassDesc {
     std::optional<float> clear_depth;
     RasterState state;
     bool enabled = true;
+    // Set by apply_pass_throughs(): this pass was disabled and now runs as a copy of its input
+    // (its type is then "blit").
+    bool pass_through = false;
     DrawMode draw = DrawMode::triangles;  // the pass type's default unless "draw" is given
     DrawFilter filter = DrawFilter::all;  // scene and debug passes only
     // Run only when the frame shows one of these view modes (empty = always). A skipped pass

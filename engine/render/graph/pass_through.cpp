@@ -1,0 +1,22 @@
+#include "render/graph/pass_through.hpp"
+
+namespace eclat {
+
+std::vector<std::string> apply_pass_throughs(PipelineDesc& desc) {
+    std::vector<std::string> changed;
+    for (PassDesc& pass : desc.passes) {
+        if (pass.enabled || (pass.type != "fullscreen" && pass.type != "blit")) continue;
+        if (pass.read.size() != 1 || pass.color.size() != 1 || !pass.depth.empty() || pass.read[0] == pass.color[0]) continue;
+        pass.type = "blit";
+        pass.program.clear();
+        pass.read_samplers.assign(pass.read.size(), "");
+        pass.clear_color.reset();
+        pass.clear_depth.reset();
+        pass.enabled = true;
+        pass.pass_through = true;
+        changed.push_back(pass.name);
+    }
+    return changed;
+}
+
+}  // namespace eclat

@@ -1,0 +1,49 @@
+// Disabled passes: post effects become copies of their input, overlays are dropped.
+#include <gtest/gtest.h>
+
+#include "render/graph/graph_compiler.hpp"
+#include "render/graph/pass_through.hpp"
+#include "render/graph/pipeline_parse.hpp"
+
+namespace {
+
+const char* kPipeline = R"({
+  "resources": {"hdr": {"format": "rgba16f"}, "ldr": {"format": "rgba8"}, "depth": {"format": "depth24"}},
+  "programs": {"p": {"vertex": "a.vert", "fragment": "a.frag"}},
+  "passes": [
+    {"name": "scene", "type": "scene", "program": "p", "color": ["hdr"], "depth": "depth", "clear": {"color": [0,0,0,1], "depth": 1}},
+    {"name": "overlay", "type": "debug", "program": "p", "color": ["hdr"], "depth": "depth", "enabled": false},
+    {"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["ldr"]},
+    {"name": "fxaa", "type": "fullscreen", "program": "p", "read": ["ldr"], "color": ["$output"], "enabled": false}
+  ]
+})";
+
+TEST(PassThrough, DisabledPostEffectBecomesACopyOfItsInput) {
+    eclat::PipelineDesc desc = eclat::parse_pipeline(kPipeline, "test.json");
+    EXPECT_EQ(eclat::apply_pass_throughs(desc), std::vector<std::string>{"fxaa"});
+    const eclat::PassDesc& fxaa = desc.passes[3];
+    EXPECT_TRUE(fxaa.enabled);
+    EXPECT_TRUE(fxaa.pass_through);
+    EXPECT_EQ(fxaa.type, "blit");
+    EXPECT_TRUE(fxaa.program.empty());
+    eclat::CompiledGraph graph = eclat::compile(desc);
+    EXPECT_EQ(graph.order, (std::vector<int>{0, 2, 3}));  // scene, tonemap, fxaa (as a copy)
+    EXPECT_EQ(graph.passed_through, std::vector<std::string>{"fxaa"});
+    EXPECT_EQ(graph.disabled, std::vector<std::string>{"overlay"});
+    EXPECT_NE(graph.describe().find("copying their input to their output: fxaa"), std::string::npos);
+}
+
+TEST(PassThrough, WithoutTheFallbackTheOutputWouldBeUnwritten) {
+    eclat::PipelineDesc desc = eclat::parse_pipeline(kPipeline, "test.json");
+    // compile() alone keeps the rule "disabled = dropped": nothing writes $output then.
+    EXPECT_THROW(eclat::compile(desc), eclat::Error);
+}
+
+TEST(PassThrough, OverlaysAndInPlacePassesAreNotCopies) {
+    eclat::PipelineDesc desc = eclat::parse_pipeline(kPipeline, "test.json");
+    eclat::apply_pass_throughs(desc);
+    EXPECT_FALSE(desc.passes[1].enabled);  // draws on top of hdr: dropped, hdr passes through as it is
+    EXPECT_FALSE(desc.passes[1].pass_through);
+}
+
+}  // namespace
