@@ -1,5 +1,7 @@
 #include "core/json.hpp"
 
+#include <algorithm>
+
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -32,7 +34,7 @@ LineCol line_col_at(const std::string& text, std::size_t offset) {
 // A minimal scanner over already-validated JSON text, used only to find where a value starts.
 class Scanner {
 public:
-    explicit Scanner(const std::string& text) : t_(text) {}
+    explicit Scanner(const std::string& text, std::size_t start = 0) : t_(text), i_(start) {}
 
     void ws() {
         while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r')) ++i_;
@@ -211,16 +213,42 @@ JsonDocument JsonDocument::parse(std::string text, std::string file_name) {
     return doc;
 }
 
+// Parsers record a location for nearly every value they read (so that later checks can name
+// it), which made locating the cost of parsing: each call rescanned the text from the start.
+// Offsets of the containers on the way are cached, so a pointer starts scanning from its
+// nearest located ancestor, and line:col comes from a binary search over line starts.
 SourceLocation JsonDocument::locate(const std::string& pointer) const {
     SourceLocation where{file_, 0, 0, pointer};
-    Scanner scan(text_);
-    for (const auto& token : split_pointer(pointer)) {
-        if (!scan.enter(token)) return where;
+    std::vector<std::string> tokens = split_pointer(pointer);
+    std::size_t depth = tokens.size();
+    std::string prefix = pointer;
+    std::size_t start = 0;
+    while (depth > 0) {
+        auto cached = offsets_.find(prefix);
+        if (cached != offsets_.end()) {
+            start = cached->second;
+            break;
+        }
+        --depth;
+        prefix.resize(prefix.rfind('/'));
+    }
+    Scanner scan(text_, start);
+    for (std::size_t k = depth; k < tokens.size(); ++k) {
+        if (!scan.enter(tokens[k])) return where;
+        prefix += "/" + pointer_token(tokens[k]);
+        scan.ws();
+        offsets_.emplace(prefix, scan.offset());
     }
     scan.ws();
-    LineCol lc = line_col_at(text_, scan.offset());
-    where.line = lc.line;
-    where.column = lc.column;
+    if (line_starts_.empty()) {
+        line_starts_.push_back(0);
+        for (std::size_t i = 0; i < text_.size(); ++i)
+            if (text_[i] == '\n') line_starts_.push_back(i + 1);
+    }
+    std::size_t offset = std::min(scan.offset(), text_.size());
+    auto line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset) - 1;
+    where.line = static_cast<int>(line - line_starts_.begin()) + 1;
+    where.column = static_cast<int>(offset - *line) + 1;
     return where;
 }
 

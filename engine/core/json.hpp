@@ -3,6 +3,7 @@
 // well as the JSON pointer, and a checked object reader that refuses unknown keys and wrong
 // types with a message a person can act on.
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -36,6 +37,8 @@ private:
     std::string file_;
     std::string text_;
     Json root_;
+    mutable std::map<std::string, std::size_t> offsets_;  // pointer → offset of its value (locate's cache)
+    mutable std::vector<std::size_t> line_starts_;        // offset of each line's first byte, built on first use
 };
 
 // Escapes one reference token for use in a JSON pointer (RFC 6901: ~ → ~0, / → ~1).

@@ -301,3 +301,22 @@ TEST(JsonObjectRead, ConstructingFromANonObjectNamesThePointer) {
 }
 
 }  // namespace
+
+// locate() caches container offsets: asking in any order must give what a fresh document gives.
+TEST(JsonLocate, CachedAnswersEqualFreshOnesInAnyOrder) {
+    const std::string text = "{\n  \"a\": [1, {\"b\": [true, null]}, \"x\"],\n  \"c~d\": {\"e/f\": {\"g\": 2}},\n"
+                             "  \"h\": [[0, [1, 2]], {}]\n}\n";
+    const std::vector<std::string> pointers = {"/h/0/1/1", "/a/1/b/1", "/c~0d/e~1f/g", "/a", "/a/2", "/h/1",
+                                               "/a/1/b",   "/h/0",     "/c~0d",        "",   "/missing", "/a/9"};
+    eclat::JsonDocument shared = eclat::JsonDocument::parse(text, "t.json");
+    for (int round = 0; round < 2; ++round)
+        for (const auto& p : pointers) {
+            eclat::SourceLocation cached = shared.locate(p);
+            eclat::SourceLocation fresh = eclat::JsonDocument::parse(text, "t.json").locate(p);
+            EXPECT_EQ(cached.line, fresh.line) << p;
+            EXPECT_EQ(cached.column, fresh.column) << p;
+        }
+    eclat::SourceLocation g = shared.locate("/c~0d/e~1f/g");
+    EXPECT_EQ(g.line, 3);
+    EXPECT_EQ(g.column, 24);
+}
