@@ -172,6 +172,13 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
         }
         passes_.push_back(std::move(runtime));
     }
+    for (std::size_t i = 0; i < pipeline_.views.size(); ++i) {
+        auto mode = parse_view_mode(pipeline_.views[i]);
+        if (!mode)
+            throw Error(pipeline_.views_where[i], "unknown view '" + pipeline_.views[i] + "'" +
+                                                      did_you_mean(pipeline_.views[i], view_mode_names()));
+        views_.push_back(*mode);
+    }
     frame_ubo_ = make_uniform_buffer(sizeof(FrameBlock));
     light_frame_ubo_ = make_uniform_buffer(sizeof(FrameBlock));
     object_ubo_ = make_uniform_buffer(sizeof(ObjectBlock));
@@ -422,6 +429,12 @@ void Renderer::bind_reads(PassRuntime& runtime) {
 }
 
 void Renderer::render(const Scene& scene, const FrameSettings& settings) {
+    if (!views_.empty() && std::find(views_.begin(), views_.end(), settings.view) == views_.end()) {
+        std::string list;
+        for (const auto& v : pipeline_.views) list += (list.empty() ? "" : ", ") + v;
+        throw Error(SourceLocation(pipeline_.file), "this pipeline cannot show the view '" + view_mode_name(settings.view) +
+                                                        "' (it shows " + list + "); forward.json and debug.json show every view");
+    }
     OutputTarget output = context_.output();
     allocate_targets(output.size);
 

@@ -91,6 +91,7 @@ private:
         GlProgram tessellated;  // with the tessellation stages
     };
     GLuint program_variant(const std::string& name, bool tessellated);
+    std::vector<ViewMode> views_;  // the pipeline's "views"; empty = every view
     std::map<std::string, ProgramVariants> programs_;
     std::map<std::string, std::shared_ptr<Target>> targets_;  // by resource name; aliased resources share one
     AliasPlan alias_plan_;

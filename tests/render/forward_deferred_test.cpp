@@ -144,3 +144,27 @@ TEST(DebugPipeline, UnknownPassNameIsAnErrorWithASuggestion) {
 
 }  // namespace
 }  // namespace eclat::test
+
+namespace eclat::test {
+namespace {
+
+// The G-buffer holds no UVs or tangents: deferred refuses those views instead of drawing lit.
+TEST(DeferredPipeline, RefusesViewsItsGBufferCannotShow) {
+    Scene scene = load_scene(source_path("scenes/lab/phong.json"));
+    OffscreenRequest request;
+    request.size = {64, 64};
+    request.pipeline = source_path("scenes/pipelines/deferred.json");
+    request.frame.view = ViewMode::uv;
+    try {
+        shared_renderer().render(scene, request);
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("deferred.json: this pipeline cannot show the view 'uv'"), std::string::npos)
+            << e.what();
+    }
+    request.frame.view = ViewMode::normal;
+    EXPECT_NO_THROW(shared_renderer().render(scene, request));
+}
+
+}  // namespace
+}  // namespace eclat::test

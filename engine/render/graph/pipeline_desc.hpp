@@ -119,6 +119,10 @@ struct PipelineDesc {
     std::vector<ProgramDesc> programs;    // likewise
     std::vector<PassDesc> passes;         // declaration order, included files first
     std::string linear_output;            // resource holding the linear HDR image; empty = none
+    // The view modes (--view) this pipeline can show; empty = all. A frame asking for another
+    // is refused rather than drawn half-configured (deferred's G-buffer has no UVs, say).
+    std::vector<std::string> views;
+    std::vector<SourceLocation> views_where;
     SourceLocation linear_output_where;
     SourceLocation passes_where;          // the loaded file's "passes", for whole-graph errors
 

@@ -38,11 +38,15 @@ private:
 
         JsonObject root(doc, doc.root(), "");
         // "$schema" lets editors find the JSON Schema; the engine ignores it.
-        expect_keys(root, {"$schema", "include", "resources", "programs", "passes", "linearOutput"});
+        expect_keys(root, {"$schema", "include", "resources", "programs", "passes", "linearOutput", "views"});
         if (root.has("include")) read_includes(doc, root);
         if (root.has("resources")) read_resources(doc, root);
         if (root.has("programs")) read_programs(doc, root);
         if (is_root || root.has("passes")) read_passes(doc, root, is_root);
+        if (root.has("views")) {
+            // The including file's list wins: a pipeline says what it can show as a whole.
+            desc_.views = name_list(root, "views", desc_.views_where);
+        }
         if (root.has("linearOutput")) {
             desc_.linear_output = root.string("linearOutput");
             if (desc_.linear_output.empty()) root.fail("linearOutput", "name must not be empty");
