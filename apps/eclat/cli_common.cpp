@@ -37,6 +37,7 @@ void add_frame_options(CLI::App& cmd, FrameOptions& o) {
     cmd.add_flag("--no-height", o.no_height, "Switch height maps (and displacement) off for every material");
     cmd.add_option("--displacement", o.displacement, "Override every material's displacement: vertex, tessellated, off")
         ->check(CLI::IsMember({"vertex", "tessellated", "off"}));
+    cmd.add_flag("--shadows", o.shadows, "Every light casts shadows (the pipeline's shadow pass renders light 0's map)");
 }
 
 void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {
@@ -52,6 +53,10 @@ void apply_pipeline_options(const PipelineOptions& o, OffscreenRequest& request)
         if (!std::regex_match(text, m, re)) throw Error("--pass: expected NAME=on or NAME=off, got '" + text + "'");
         request.pass_enabled[m[1]] = m[2] == "on";
     }
+}
+
+void apply_scene_options(const FrameOptions& o, Scene& scene) {
+    if (o.shadows) scene.world.view<Light>().each([](Entity, Light& light) { light.cast_shadows = true; });
 }
 
 FrameSettings frame_settings(const FrameOptions& o, const Scene& scene) {

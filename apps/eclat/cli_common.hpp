@@ -29,6 +29,7 @@ struct FrameOptions {
     std::string view;
     bool no_ao = false, no_normal = false, no_height = false;
     std::string displacement;
+    bool shadows = false;
 };
 void add_frame_options(CLI::App& cmd, FrameOptions& options);
 // The pipeline choices the offscreen commands share: --pipeline and --pass NAME=on|off.
@@ -42,5 +43,8 @@ void apply_pipeline_options(const PipelineOptions& options, OffscreenRequest& re
 
 // The frame settings for `scene`: the scene's own view unless --view is given.
 FrameSettings frame_settings(const FrameOptions& options, const Scene& scene);
+// What the options change in the scene itself: --shadows makes every light cast shadows (the
+// pipeline's shadow pass then draws its light's map; glTF files carry no shadow flag).
+void apply_scene_options(const FrameOptions& options, Scene& scene);
 
 }  // namespace eclat::cli

@@ -35,8 +35,11 @@ int run_render(const RenderOptions& o) {
     request.size = size;
     apply_pipeline_options(o.pipeline, request);
     request.want_linear = ext == ".exr";
+    // One scene, one frame: its pixels and vertex arrays can go once they are on the GPU.
+    request.release_cpu_copies = true;
 
     Scene scene = load_any_scene(o.scene);
+    apply_scene_options(o.frame, scene);
     request.frame = frame_settings(o.frame, scene);
     auto t_scene = Clock::now();
 

@@ -24,6 +24,7 @@ struct ViewOptions {
 int run_view(const ViewOptions& o) {
     glm::ivec2 size = parse_size(o.size);
     Scene scene = load_any_scene(o.scene);
+    apply_scene_options(o.frame, scene);
     FrameSettings settings = frame_settings(o.frame, scene);
     PipelineDesc pipeline = load_pipeline(o.pipeline.empty() ? scene.pipeline : std::filesystem::path(o.pipeline));
 

@@ -296,46 +296,102 @@ void Renderer::allocate_targets(glm::ivec2 output_size) {
     allocated_size_ = output_size;
 }
 
-void Renderer::upload(const Scene& scene) {
-    meshes_.clear();
-    for (const auto& mesh : scene.meshes) meshes_.push_back(upload_mesh(mesh));
-    instance_buffers_.clear();
-    scene.world.view<Instances>().each([&](Entity e, const Instances& instances) {
-        if (!instances.matrices.empty()) instance_buffers_.emplace(e.bits(), upload_instance_matrices(instances.matrices));
-    });
-    textures_.clear();
-    // Mip chains are CPU work: build them for every texture at once, on all cores, then upload.
-    struct Job {
-        std::pair<int, bool> key;
-        SamplerSettings sampler;
-        std::future<std::vector<ImageData>> mips;
+void Renderer::upload(const Scene& scene) { upload_assets(scene, nullptr, UploadOptions{}); }
+
+void Renderer::upload(Scene& scene, const UploadOptions& options) {
+    upload_assets(scene, options.release_cpu_copies ? &scene : nullptr, options);
+}
+
+void Renderer::upload_assets(const Scene& scene, Scene* release, const UploadOptions& options) {
+    auto drop = [](auto& vector) { std::decay_t<decltype(vector)>().swap(vector); };  // frees, unlike clear()
+    auto buffer_bytes = [](GLuint buffer) {
+        GLint64 size = 0;
+        glGetNamedBufferParameteri64v(buffer, GL_BUFFER_SIZE, &size);
+        return static_cast<std::size_t>(size);
     };
-    std::vector<Job> jobs;
+    auto freed_before = [&](const std::string& what) {
+        return Error({scene.file.string()}, what + " was freed by an earlier upload (UploadOptions::release_cpu_copies); "
+                                                   "load the scene again to upload it again");
+    };
+    meshes_.clear();
+    textures_.clear();
+    instance_buffers_.clear();
+    gpu_bytes_ = 0;
+
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+        const MeshData& mesh = scene.meshes[i];
+        // compute_bounds() leaves an empty mesh at zero bounds; a released one keeps its own.
+        if (mesh.positions.empty() && (mesh.bounds_min != glm::vec3(0.0f) || mesh.bounds_max != glm::vec3(0.0f)))
+            throw freed_before("mesh " + std::to_string(i));
+        meshes_.push_back(upload_mesh(mesh));
+        gpu_bytes_ += buffer_bytes(meshes_.back().vertices.get()) + buffer_bytes(meshes_.back().indices.get());
+        if (release) {
+            // Drawing reads bounds_min/max only (depth sorting, world_bounds()); they stay.
+            MeshData& m = release->meshes[i];
+            drop(m.positions), drop(m.normals), drop(m.tangents), drop(m.uv0), drop(m.uv1), drop(m.colors), drop(m.indices);
+        }
+    }
+    scene.world.view<Instances>().each([&](Entity e, const Instances& instances) {
+        if (instances.matrices.empty()) return;
+        GlBuffer& buffer = instance_buffers_.emplace(e.bits(), upload_instance_matrices(instances.matrices)).first->second;
+        gpu_bytes_ += buffer_bytes(buffer.get());
+    });
+
+    // Every map of every material, once per (image, colour space); every texture gets its full
+    // mip chain and the sampler object decides whether to use it.
+    std::vector<std::pair<int, bool>> keys;
     std::set<std::pair<int, bool>> queued;
     for (const auto& material : scene.materials)
         for (int k = 0; k < kMapCount; ++k) {
             const TextureSlot& slot = material.maps[k];
             auto key = std::make_pair(slot.image, is_color_map(static_cast<MapKind>(k)));
             if (slot.image < 0 || !queued.insert(key).second) continue;
-            const ImageData* image = &scene.images.at(static_cast<std::size_t>(slot.image));
-            bool srgb = key.second && image->type == PixelType::u8;
-            // Every texture gets its full mip chain; the sampler object decides whether to use it.
-            SamplerSettings sampler;
-            jobs.push_back({key, sampler, std::async(std::launch::async, [image, srgb] { return build_mip_chain(*image, srgb); })});
+            const ImageData& image = scene.images.at(static_cast<std::size_t>(slot.image));
+            if (image.pixels.empty() && image.width > 0)
+                throw freed_before("image " + (static_cast<std::size_t>(slot.image) < scene.image_files.size()
+                                                   ? scene.image_files[static_cast<std::size_t>(slot.image)]
+                                                   : std::to_string(slot.image)));
+            keys.push_back(key);
         }
-    for (auto& job : jobs) {
-        const ImageData& image = scene.images[static_cast<std::size_t>(job.key.first)];
-        textures_.emplace(job.key, upload_texture(image, job.mips.get(), job.key.second ? ColorSpace::srgb : ColorSpace::linear,
-                                                  job.sampler));
+    // Largest first: the peak of CPU + GPU bytes comes with the last upload, when every other
+    // texture is already on the GPU and only the last image is still in memory as well.
+    const SamplerSettings sampler;
+    auto bytes_of = [&](const std::pair<int, bool>& key) {
+        return texture_bytes(scene.images[static_cast<std::size_t>(key.first)], sampler.mipmaps);
+    };
+    std::stable_sort(keys.begin(), keys.end(), [&](const auto& a, const auto& b) { return bytes_of(a) > bytes_of(b); });
+    std::map<int, std::size_t> last_use;  // image → its last texture in `keys`
+    std::vector<TextureUpload> uploads;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        last_use[keys[i].first] = i;
+        uploads.push_back({&scene.images[static_cast<std::size_t>(keys[i].first)],
+                           keys[i].second ? ColorSpace::srgb : ColorSpace::linear, sampler});
     }
+    upload_textures(uploads, options.mip_chains_ahead, [&](std::size_t i, GlTexture texture) {
+        gpu_bytes_ += texture_bytes(*uploads[i].image, uploads[i].sampler.mipmaps);
+        textures_.emplace(keys[i], std::move(texture));
+        if (release && last_use.at(keys[i].first) == i) drop(release->images[static_cast<std::size_t>(keys[i].first)].pixels);
+    });
+    // Images no map samples (a metallic-roughness texture stands in through its mean) are never
+    // uploaded and nothing reads them after loading.
+    if (release)
+        for (auto& image : release->images) drop(image.pixels);
 }
 
 GLuint Renderer::texture_for(const Scene& scene, const TextureSlot& slot, bool srgb) {
     auto key = std::make_pair(slot.image, srgb);
     auto it = textures_.find(key);
     if (it == textures_.end()) {
-        const ImageData& image = scene.images.at(static_cast<std::size_t>(slot.image));
-        it = textures_.emplace(key, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, SamplerSettings{})).first;
+        // A map upload() did not see (the materials changed since): upload it now.
+        const auto index = static_cast<std::size_t>(slot.image);
+        const ImageData& image = scene.images.at(index);
+        if (image.pixels.empty() && image.width > 0)
+            throw Error({scene.file.string()}, "image " + (index < scene.image_files.size() ? scene.image_files[index] : std::to_string(index)) +
+                                                   " was freed after upload (UploadOptions::release_cpu_copies) and is "
+                                                   "not on the GPU; upload the scene again after changing its materials");
+        const SamplerSettings sampler;
+        it = textures_.emplace(key, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, sampler)).first;
+        gpu_bytes_ += texture_bytes(image, sampler.mipmaps);
     }
     return it->second.get();
 }
@@ -473,10 +529,18 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     // The shadow-map pass, if its light casts shadows this frame.
     FrameBlock light_frame = frame;
     std::optional<LightView> shadow;
+    // "light:N" counts the lights that cast shadows (castShadows, directional or spot), in scene
+    // order: light:0 is the first such light wherever it sits among the others.
+    std::vector<int> casters;
+    for (int i = 0; i < light_count; ++i)
+        if (lights[static_cast<std::size_t>(i)].first->cast_shadows && lights[static_cast<std::size_t>(i)].first->type != LightType::point)
+            casters.push_back(i);
     for (auto& runtime : passes_) {
         if (runtime->light < 0) continue;
-        if (runtime->light < light_count) {
-            const auto& [light, world] = lights[static_cast<std::size_t>(runtime->light)];
+        int index = -1;
+        if (runtime->light < static_cast<int>(casters.size())) {
+            index = casters[static_cast<std::size_t>(runtime->light)];
+            const auto& [light, world] = lights[static_cast<std::size_t>(index)];
             shadow = light_view(scene, *light, world, targets_.at(runtime->desc->depth)->size);
         }
         if (shadow) {
@@ -486,7 +550,7 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
             frame.shadow_matrix = to_texture * shadow->projection * shadow->view * glm::inverse(frame.view);
             frame.shadow_params = glm::vec4(kShadowDepthBias, kShadowNormalOffsetTexels * shadow->texel_world,
                                             static_cast<float>(kShadowPcfRadius), 1.0f);
-            frame.lights[runtime->light].params.z = 1.0f;
+            frame.lights[index].params.z = 1.0f;
         }
     }
 

@@ -50,7 +50,8 @@ struct Light {
     // `outer_cone`, the glTF spec's smooth falloff between.
     float inner_cone = 0.0f;
     float outer_cone = 0.7853982f;
-    // Drawn into a shadow map by pipelines with a shadow pass for this light ("view": "light:N").
+    // Drawn into a shadow map by pipelines with a shadow pass: "view": "light:N" renders the N-th
+    // light (in scene order) that casts shadows. Point lights cannot yet (no cube maps).
     bool cast_shadows = false;
 };
 
