@@ -93,7 +93,7 @@ struct PassDesc {
     std::string program;             // empty = none
     std::vector<std::string> read;   // sampled resources
     // Parallel to `read`: the GLSL sampler uniform each input binds to ({"resource": ...,
-    // "sampler": "uShadowMap"}), or "" for a plain name (bound by position only, unit 4 + i).
+    // "sampler": "uShadowMap"}), or "" for a plain name (bound by position only, unit 5 + i).
     std::vector<std::string> read_samplers;
     std::vector<std::string> color;  // colour attachments, in attachment order
     std::string depth;               // depth attachment; empty = none
