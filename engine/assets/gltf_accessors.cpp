@@ -213,15 +213,22 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int index,
          a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
          a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         fail(p, "indices must be SCALAR unsigned byte, short or int");
-    std::vector<glm::vec4> values = read_floats(model, index, fail);
-    // Floats hold integers exactly up to 2^24; read 32-bit indices directly instead.
-    std::vector<std::uint32_t> out(a.count);
-    if (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT && a.bufferView >= 0 && !a.sparse.isSparse) {
+    // Decoded as integers, dense part and sparse substitutions alike: a float holds integers
+    // exactly only up to 2^24, and converting 0xFFFFFFFF through one overflows uint32_t.
+    // validate_buffers() has checked every range read here.
+    const std::size_t csize = static_cast<std::size_t>(component_size(a.componentType));
+    std::vector<std::uint32_t> out(a.count, 0);
+    if (a.bufferView >= 0) {
         const std::uint8_t* base = view_data(model, a.bufferView, a.byteOffset);
-        std::size_t stride = view_stride(model, a.bufferView, 4);
+        std::size_t stride = view_stride(model, a.bufferView, csize);
         for (std::size_t i = 0; i < a.count; ++i) out[i] = decode_index(base + i * stride, a.componentType);
-    } else {
-        for (std::size_t i = 0; i < a.count; ++i) out[i] = static_cast<std::uint32_t>(values[i].x);
+    }
+    if (a.sparse.isSparse) {
+        const std::size_t isize = static_cast<std::size_t>(component_size(a.sparse.indices.componentType));
+        const std::uint8_t* idx = view_data(model, a.sparse.indices.bufferView, static_cast<std::size_t>(a.sparse.indices.byteOffset));
+        const std::uint8_t* val = view_data(model, a.sparse.values.bufferView, static_cast<std::size_t>(a.sparse.values.byteOffset));
+        for (std::size_t k = 0; k < static_cast<std::size_t>(a.sparse.count); ++k)
+            out[decode_index(idx + k * isize, a.sparse.indices.componentType)] = decode_index(val + k * csize, a.componentType);
     }
     return out;
 }
