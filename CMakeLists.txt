@@ -11,6 +11,7 @@ endif()
 
 option(ECLAT_BUILD_TESTS "Build the test suites" ON)
 option(ECLAT_BUILD_BENCH "Build the benchmarks" ON)
+option(ECLAT_BUILD_FUZZ "Build the libFuzzer targets (Clang, instrumented build folder; see fuzz/README.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(EclatWarnings)
@@ -27,3 +28,5 @@ endif()
 if(ECLAT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# Always: eclat_fuzz_replay and its fuzz.* tests; the fuzzers themselves with ECLAT_BUILD_FUZZ.
+add_subdirectory(fuzz)
