@@ -209,6 +209,19 @@ JsonDocument JsonDocument::parse(std::string text, std::string file_name) {
         if (reason.find("- unexpected ") != std::string::npos) at = token_start(doc.text_, at);
         LineCol lc = line_col_at(doc.text_, at);
         throw Error({doc.file_, lc.line, lc.column, ""}, "JSON syntax error: " + reason);
+    } catch (const Json::exception& e) {
+        // Parses that fail after the syntax is fine: a number beyond double's range ("1e309")
+        // is out_of_range.406, which would otherwise escape as a non-Error and end the process.
+        std::string what = e.what();
+        std::string reason = what.substr(what.find(']') == std::string::npos ? 0 : what.find(']') + 2);
+        std::size_t quote = reason.find('\'');
+        std::size_t at = std::string::npos;
+        if (quote != std::string::npos) {
+            std::string token = reason.substr(quote + 1, reason.find('\'', quote + 1) - quote - 1);
+            if (!token.empty()) at = doc.text_.find(token);
+        }
+        LineCol lc = at == std::string::npos ? LineCol{0, 0} : line_col_at(doc.text_, at);
+        throw Error({doc.file_, lc.line, lc.column, ""}, "JSON error: " + reason);
     }
     return doc;
 }

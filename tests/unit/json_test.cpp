@@ -320,3 +320,16 @@ TEST(JsonLocate, CachedAnswersEqualFreshOnesInAnyOrder) {
     EXPECT_EQ(g.line, 3);
     EXPECT_EQ(g.column, 24);
 }
+
+// A number beyond double's range is well-formed JSON that nlohmann cannot hold: it must be an
+// Error with a place, not an exception that ends the process (found by the fuzzer).
+TEST(JsonParse, NumberOverflowIsAnErrorWithLineAndColumn) {
+    try {
+        eclat::JsonDocument::parse("{\n  \"a\": [1, 1e309]\n}", "big.json");
+        FAIL() << "expected an error";
+    } catch (const eclat::Error& e) {
+        std::string what = e.what();
+        EXPECT_NE(what.find("big.json:2:12"), std::string::npos) << what;
+        EXPECT_NE(what.find("number overflow"), std::string::npos) << what;
+    }
+}
