@@ -47,3 +47,29 @@ TEST(PassThrough, OverlaysAndInPlacePassesAreNotCopies) {
 }
 
 }  // namespace
+
+namespace {
+
+// relativeTo chains are bounded (found by the fuzzer: 2000 chained resources took 7 s).
+std::string chain_pipeline(int length) {
+    std::string resources = R"("r0": {"format": "rgba8", "scale": 1.0})";
+    for (int i = 1; i < length; ++i)
+        resources += ",\n\"r" + std::to_string(i) + R"(": {"format": "rgba8", "scale": 1.0, "relativeTo": "r)" +
+                     std::to_string(i - 1) + "\"}";
+    return R"({"resources": {)" + resources + R"(}, "programs": {"p": {"vertex": "a.vert", "fragment": "a.frag"}},
+      "passes": [{"name": "out", "type": "fullscreen", "program": "p", "color": ["$output"]}]})";
+}
+
+TEST(RelativeToChains, ThirtyTwoStepsAreFineThirtyThreeAreRefused) {
+    EXPECT_NO_THROW(eclat::compile(eclat::parse_pipeline(chain_pipeline(33), "chain.json")));  // r32 is 32 steps from r0
+    try {
+        eclat::compile(eclat::parse_pipeline(chain_pipeline(34), "chain.json"));
+        FAIL() << "expected an error";
+    } catch (const eclat::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/resources/r33/relativeTo: resource 'r33' is more than 32 relativeTo steps"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace

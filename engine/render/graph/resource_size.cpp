@@ -17,6 +17,9 @@ namespace {
 using namespace graph_detail;
 
 constexpr float kMaxResolved = 16777216.0f;  // 2^24: far above any texture, far below INT_MAX
+// Every resource walks its own chain; without a bound, n chained resources cost O(n²) steps of an
+// O(n) name lookup (2000 chained resources took 7 s). Real pyramids are a dozen levels deep.
+constexpr std::size_t kMaxChainSteps = 32;
 
 bool relative_to_output(const ResourceDesc& r) { return r.relative_to.empty() || r.relative_to == kOutputResource; }
 
@@ -44,6 +47,10 @@ std::vector<int> size_chain(const PipelineDesc& desc, int resource) {
             throw Error(desc.resources[cycle.front()].relative_to_where, "relativeTo cycle: " + path);
         }
         chain.push_back(next);
+        if (chain.size() > kMaxChainSteps + 1)  // the chain holds the resource itself too
+            throw Error(desc.resources[resource].relative_to_where,
+                        "resource " + graph_detail::quoted(desc.resources[resource].name) + " is more than " +
+                            std::to_string(kMaxChainSteps) + " relativeTo steps from an absolute or output-sized resource");
     }
 }
 
