@@ -2,6 +2,7 @@
 // here before it is trusted, and every error names the file, the JSON pointer and, where the
 // JSON text is at hand, line:col.
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <future>
 #include <map>
@@ -9,6 +10,8 @@
 #include <set>
 
 #include <glm/gtc/quaternion.hpp>
+#include <draco/compression/decode.h>
+#include <draco/core/decoder_buffer.h>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "assets/gltf_accessors.hpp"
@@ -176,6 +179,9 @@ private:
             throw Error(where, "JSON nested too deeply (more than " + std::to_string(kMaxJsonDepth) + " levels)");
         }
         check_image_views();
+        check_extension_indices();
+        check_draco_extensions(bytes);
+        start_external_images();
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(keep_image_bytes, nullptr);
         std::string err, warn_text;
@@ -222,6 +228,132 @@ private:
             if (size && length && (offset + *length > *size || offset + *length < offset))
                 fail(vp, "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(*length) +
                              " runs past buffer " + std::to_string(*buffer) + " (" + std::to_string(*size) + " bytes)");
+        }
+    }
+
+    // Extension fields we read through tinygltf's GetNumberAsInt(), which converts any number to
+    // int (undefined behaviour for 1e300): each must be a whole number in range, checked here.
+    void check_extension_indices() const {
+        const Json& root = json_->root();
+        auto require_index = [&](const Json& object, const char* key, const std::string& pointer) {
+            if (!object.is_object() || !object.contains(key)) return;
+            const Json& v = object.at(key);
+            if (!v.is_number_unsigned() || v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT32_MAX))
+                fail(pointer + "/" + key, "expected a non-negative whole number (an index), found " + v.dump());
+        };
+        auto extension = [](const Json& object, const char* name) -> const Json* {
+            if (!object.is_object() || !object.contains("extensions") || !object.at("extensions").is_object()) return nullptr;
+            const Json& e = object.at("extensions");
+            return e.contains(name) && e.at(name).is_object() ? &e.at(name) : nullptr;
+        };
+        if (const Json* nodes = member_array(root, "nodes"))
+            for (std::size_t i = 0; i < nodes->size(); ++i) {
+                const std::string p = "/nodes/" + std::to_string(i) + "/extensions";
+                if (const Json* light = extension((*nodes)[i], "KHR_lights_punctual")) require_index(*light, "light", p + "/KHR_lights_punctual");
+                if (const Json* inst = extension((*nodes)[i], "EXT_mesh_gpu_instancing"))
+                    if (inst->contains("attributes") && inst->at("attributes").is_object())
+                        for (const auto& [name, value] : inst->at("attributes").items())
+                            require_index(inst->at("attributes"), name.c_str(), p + "/EXT_mesh_gpu_instancing/attributes");
+            }
+        if (const Json* materials = member_array(root, "materials"))
+            for (std::size_t i = 0; i < materials->size(); ++i)
+                if (const Json* height = extension((*materials)[i], "ECLAT_materials_height"))
+                    if (height->contains("heightTexture")) {
+                        const std::string p = "/materials/" + std::to_string(i) + "/extensions/ECLAT_materials_height/heightTexture";
+                        require_index(height->at("heightTexture"), "index", p);
+                        require_index(height->at("heightTexture"), "texCoord", p);
+                    }
+    }
+
+    // tinygltf's Draco path (ParseDracoExtension) indexes bufferViews, buffers and accessors
+    // with the extension's values unchecked: a bad index reads past its vectors. Checked here,
+    // in the JSON, before tinygltf sees the file.
+    void check_draco_extensions(const std::string& file_bytes) const {
+        const Json& root = json_->root();
+        const Json* meshes = member_array(root, "meshes");
+        if (!meshes) return;
+        const Json* views = member_array(root, "bufferViews");
+        const Json* buffers = member_array(root, "buffers");
+        const Json* accessors = member_array(root, "accessors");
+        const std::size_t accessor_count = accessors ? accessors->size() : 0;
+        for (std::size_t m = 0; m < meshes->size(); ++m) {
+            const Json* prims = member_array((*meshes)[m], "primitives");
+            if (!prims) continue;
+            for (std::size_t k = 0; k < prims->size(); ++k) {
+                const Json& prim = (*prims)[k];
+                const std::string pp = "/meshes/" + std::to_string(m) + "/primitives/" + std::to_string(k);
+                if (!prim.is_object() || !prim.contains("extensions") || !prim.at("extensions").is_object()) continue;
+                const Json& exts = prim.at("extensions");
+                if (!exts.contains("KHR_draco_mesh_compression")) continue;
+                const Json& draco = exts.at("KHR_draco_mesh_compression");
+                const std::string dp = pp + "/extensions/KHR_draco_mesh_compression";
+                auto view = member_unsigned(draco, "bufferView");
+                if (!view) fail(dp + "/bufferView", "expected the index of the bufferView holding the compressed data");
+                if (!views || *view >= views->size())
+                    fail(dp + "/bufferView", "bufferView " + std::to_string(*view) + " does not exist");
+                const Json& bv = (*views)[*view];
+                const std::string vp = "/bufferViews/" + std::to_string(*view);
+                auto buffer = member_unsigned(bv, "buffer");
+                if (!buffer || !buffers || *buffer >= buffers->size())
+                    fail(vp + "/buffer", "the Draco data's bufferView names no existing buffer");
+                auto size = member_unsigned((*buffers)[*buffer], "byteLength");
+                auto length = member_unsigned(bv, "byteLength");
+                std::uint64_t offset = member_unsigned(bv, "byteOffset").value_or(0);
+                if (!size || !length || offset + *length > *size || offset + *length < offset)
+                    fail(vp, "the Draco data's bufferView runs past buffer " + std::to_string(*buffer));
+                if (prim.contains("indices")) {
+                    auto indices = member_unsigned(prim, "indices");
+                    if (!indices || *indices >= accessor_count) fail(pp + "/indices", "accessor does not exist");
+                }
+                const Json* attributes = draco.contains("attributes") && draco.at("attributes").is_object() ? &draco.at("attributes") : nullptr;
+                const Json* prim_attributes =
+                    prim.contains("attributes") && prim.at("attributes").is_object() ? &prim.at("attributes") : nullptr;
+                if (!attributes) fail(dp + "/attributes", "expected an object mapping attribute names to Draco ids");
+                for (const auto& [name, id] : attributes->items()) {
+                    if (!id.is_number_unsigned() || id.get<std::uint64_t>() > static_cast<std::uint64_t>(INT32_MAX))
+                        fail(dp + "/attributes/" + pointer_token(name), "expected a Draco attribute id (a whole number)");
+                    if (!prim_attributes || !prim_attributes->contains(name))
+                        fail(dp + "/attributes/" + pointer_token(name), "the primitive has no attribute '" + name + "' for it");
+                    auto accessor = member_unsigned(*prim_attributes, name.c_str());
+                    if (!accessor || *accessor >= accessor_count)
+                        fail(pp + "/attributes/" + pointer_token(name), "accessor does not exist");
+                }
+                // tinygltf dereferences the attribute Draco returns for each id without a null
+                // check, so the ids must exist in the compressed data: decode it once here.
+                std::string data = buffer_bytes(*buffer, file_bytes);
+                if (data.size() < offset + *length) continue;  // unreadable buffer: tinygltf's own error names it
+                draco::DecoderBuffer in;
+                in.Init(data.data() + offset, *length);
+                draco::Decoder decoder;
+                auto decoded = decoder.DecodeMeshFromBuffer(&in);
+                if (!decoded.ok()) fail(dp, "the Draco data does not decode: " + decoded.status().error_msg_string());
+                for (const auto& [name, id] : attributes->items())
+                    if (!decoded.value()->GetAttributeByUniqueId(static_cast<std::uint32_t>(id.get<std::uint64_t>())))
+                        fail(dp + "/attributes/" + pointer_token(name),
+                             "the Draco data has no attribute with id " + std::to_string(id.get<std::uint64_t>()));
+            }
+        }
+    }
+
+    // The bytes of buffer `index` as tinygltf will see them: the .glb's BIN chunk, a data: URI
+    // (base64) or a file next to the glTF; empty when it cannot be read (tinygltf then refuses
+    // the file with its own message).
+    std::string buffer_bytes(std::size_t index, const std::string& file_bytes) const {
+        const Json& b = (*member_array(json_->root(), "buffers"))[index];
+        if (!b.contains("uri") || !b.at("uri").is_string()) {
+            if (!glb_ || !glb_->has_bin || index != 0) return {};
+            std::size_t start = 20 + glb_->json_length + 8;
+            return start <= file_bytes.size() ? file_bytes.substr(start, glb_->bin_length) : std::string();
+        }
+        const std::string uri = b.at("uri").get<std::string>();
+        if (uri.rfind("data:", 0) == 0) {
+            std::size_t comma = uri.find(',');
+            return comma == std::string::npos ? std::string() : tinygltf::base64_decode(uri.substr(comma + 1));
+        }
+        try {
+            return read_text_file(file_.parent_path() / url_decode(uri));
+        } catch (const Error&) {
+            return {};
         }
     }
 

@@ -17,3 +17,9 @@
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
+
+namespace tinygltf {
+// Defined in tinygltf's implementation section (tinygltf_impl.cpp) but declared only there: the
+// loader decodes a data: URI buffer with it to check Draco data before tinygltf does.
+std::string base64_decode(std::string const& s);
+}  // namespace tinygltf
