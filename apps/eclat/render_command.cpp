@@ -1,5 +1,7 @@
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "assets/image.hpp"
 #include "cli_common.hpp"
@@ -12,6 +14,15 @@
 namespace eclat::cli {
 
 namespace {
+// A "VmRSS:"/"VmHWM:" line of /proc/self/status in MiB; 0 where there is none (not Linux).
+double status_mib(const char* key) {
+    std::ifstream in("/proc/self/status");
+    const std::string prefix = std::string(key) + ":";
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0) return std::stod(line.substr(prefix.size())) / 1024.0;  // "  1234 kB"
+    return 0;
+}
+
 struct RenderOptions {
     std::string scene;
     std::string output;
@@ -25,6 +36,7 @@ int run_render(const RenderOptions& o) {
     using Clock = std::chrono::steady_clock;
     auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     auto t0 = Clock::now();
+    const double rss_start = o.timings ? status_mib("VmRSS") : 0;
 
     std::filesystem::path out(o.output);
     std::string ext = lowercase_extension(out);
@@ -42,6 +54,7 @@ int run_render(const RenderOptions& o) {
     apply_scene_options(o.frame, scene);
     request.frame = frame_settings(o.frame, scene);
     auto t_scene = Clock::now();
+    const double rss_scene = o.timings ? status_mib("VmRSS") : 0;
 
     OffscreenRenderer renderer;
     RenderedImage image = renderer.render(scene, request);
@@ -58,6 +71,10 @@ int run_render(const RenderOptions& o) {
                      "upload %.1f | draw %.1f | readback %.1f | encode %.1f | total %.1f\n",
                      ms(t0, t_scene), t.context_ms, t.pipeline_ms, t.shaders_ms, t.upload_ms, t.draw_ms, t.readback_ms,
                      ms(t_render, t_end), ms(t0, t_end));
+        // VmHWM, not the parent's wait4() ru_maxrss: a child started by posix_spawn (vfork)
+        // is charged its parent's peak as well.
+        std::fprintf(stderr, "eclat: memory (MiB): RSS at start %.1f | after scene load %.1f | peak %.1f | on the GPU %.1f\n",
+                     rss_start, rss_scene, status_mib("VmHWM"), static_cast<double>(image.gpu_bytes) / (1024.0 * 1024.0));
         std::fprintf(stderr, "eclat: %s\n", renderer.description().c_str());
     }
     std::printf("%s\n", out.string().c_str());

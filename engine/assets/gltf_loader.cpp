@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <future>
 #include <map>
 #include <optional>
@@ -14,6 +15,7 @@
 #include <draco/core/decoder_buffer.h>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "assets/buffer_memory.hpp"
 #include "assets/gltf_accessors.hpp"
 #include "assets/gltf_asset.hpp"
 #include "assets/gltf_materials.hpp"
@@ -40,6 +42,30 @@ bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::stri
                       int size, void*) {
     image->image.assign(bytes, bytes + size);
     image->as_is = true;
+    return true;
+}
+
+// tinygltf's ReadWholeFile (same messages), with the buffer from allocate_bytes(): a .bin of a
+// few MiB is then not faulted in page by page.
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& filepath, void*) {
+    std::ifstream f(filepath.c_str(), std::ifstream::binary);
+    if (!f) {
+        if (err) *err += "File open error : " + filepath + "\n";
+        return false;
+    }
+    f.seekg(0, f.end);
+    const std::streamoff size = f.tellg();
+    f.seekg(0, f.beg);
+    if (size < 0) {
+        if (err) *err += "Invalid file size : " + filepath + " (does the path point to a directory?)";
+        return false;
+    }
+    if (size == 0) {
+        if (err) *err += "File is empty : " + filepath + "\n";
+        return false;
+    }
+    allocate_bytes(*out, static_cast<std::size_t>(size));
+    f.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
     return true;
 }
 
@@ -138,9 +164,20 @@ public:
         asset_.file = file_;
         check_extensions();
         validate_buffers(model_, options_.max_elements, fail_);
-        convert_images();
-        convert_materials();
-        convert_meshes();
+        start_images();
+        // Materials and meshes are converted while the images decode: on two cores this hides
+        // them (and the tinygltf parse, which started after the external images) behind the
+        // decode instead of adding them after it. Image errors still come first, as when the
+        // images were decoded before anything else.
+        try {
+            convert_materials();
+            convert_meshes();
+        } catch (const Error&) {
+            finish_images();
+            throw;
+        }
+        finish_images();
+        apply_texture_means();
         convert_cameras_and_lights();
         convert_nodes();
         note_skipped_features();
@@ -184,6 +221,7 @@ private:
         start_external_images();
         tinygltf::TinyGLTF loader;
         loader.SetImageLoader(keep_image_bytes, nullptr);
+        loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file, &tinygltf::WriteWholeFile, nullptr});
         std::string err, warn_text;
         std::string base = file_.parent_path().string();
         bool ok = ext == ".glb"
@@ -451,36 +489,98 @@ private:
 
     // --- images and textures ------------------------------------------------------------
 
-    void convert_images() {
-        std::vector<std::future<ImageData>> jobs;
+    // Decoded on worker threads, one task per image; a metallic-roughness texture's mean (all
+    // its material needs of it) is taken there too, while the pixels are still in cache.
+    struct DecodedImage {
+        ImageData image;
+        std::optional<glm::vec4> mean;
+    };
+    template <typename Decode>
+    std::future<DecodedImage> decode_async(bool mean, Decode decode) {
+        return std::async(std::launch::async, [mean, decode] {
+            DecodedImage d{decode(), std::nullopt};
+            if (mean) d.mean = mean_texel(d.image);
+            return d;
+        });
+    }
+
+    // Image files the JSON names (a uri that is not data:, no bufferView) start decoding before
+    // tinygltf parses the file and reads its buffers; tinygltf never reads them
+    // (TINYGLTF_NO_EXTERNAL_IMAGE). Everything else waits for tinygltf (start_images()).
+    void start_external_images() {
+        const Json& root = json_->root();
+        const Json* images = member_array(root, "images");
+        if (!images) return;
+        // Sources of metallicRoughnessTexture, found as far as the JSON is well formed; what
+        // this misses is averaged later, on this thread (apply_texture_means()).
+        wants_mean_.assign(images->size(), 0);
+        const Json* textures = member_array(root, "textures");
+        if (const Json* materials = member_array(root, "materials"))
+            for (const Json& m : *materials) {
+                if (!m.is_object() || !m.contains("pbrMetallicRoughness")) continue;
+                const Json& pbr = m.at("pbrMetallicRoughness");
+                if (!pbr.is_object() || !pbr.contains("metallicRoughnessTexture")) continue;
+                auto texture = member_unsigned(pbr.at("metallicRoughnessTexture"), "index");
+                if (!texture || !textures || *texture >= textures->size()) continue;
+                auto source = member_unsigned((*textures)[*texture], "source");
+                if (source && *source < images->size()) wants_mean_[*source] = 1;
+            }
+        image_jobs_.resize(images->size());
+        for (std::size_t i = 0; i < images->size(); ++i) {
+            const Json& img = (*images)[i];
+            if (!img.is_object() || img.contains("bufferView")) continue;
+            auto uri = img.find("uri");
+            if (uri == img.end() || !uri->is_string()) continue;
+            const std::string text = uri->get<std::string>();
+            if (text.empty() || text.rfind("data:", 0) == 0) continue;
+            std::filesystem::path path = file_.parent_path() / url_decode(text);
+            image_jobs_[i] = decode_async(wants_mean_[i] != 0, [path] { return load_image(path); });
+        }
+    }
+
+    void start_images() {
+        image_jobs_.resize(model_.images.size());
+        wants_mean_.resize(model_.images.size(), 0);
+        asset_.image_names.resize(model_.images.size());
+        asset_.images.resize(model_.images.size());  // filled by finish_images(); height maps from extras go after
         for (std::size_t i = 0; i < model_.images.size(); ++i) {
             const tinygltf::Image& img = model_.images[i];
             std::string pointer = "/images/" + std::to_string(i);
+            const bool mean = wants_mean_[i] != 0;
             if (!img.image.empty()) {
                 std::string hint = img.mimeType == "image/jpeg" ? ".jpg" : img.mimeType == "image/png" ? ".png" : "";
                 if (hint.empty() && !img.uri.empty()) hint = std::filesystem::path(img.uri).extension().string();
                 if (hint.empty()) hint = ".png";
                 std::string name = file_.string() + " image " + std::to_string(i) + hint;
-                asset_.image_names.push_back(img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "image " + std::to_string(i) + " (embedded)" : img.uri);
-                jobs.push_back(std::async(std::launch::async, [bytes = img.image, name] {
-                    return load_image_from_memory(bytes, name);
-                }));
+                asset_.image_names[i] = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "image " + std::to_string(i) + " (embedded)" : img.uri;
+                // The encoded bytes stay in model_, which outlives the task: no copy.
+                const std::vector<std::uint8_t>* bytes = &img.image;
+                if (!image_jobs_[i].valid())
+                    image_jobs_[i] = decode_async(mean, [bytes, name] { return load_image_from_memory(*bytes, name); });
             } else if (!img.uri.empty()) {
+                asset_.image_names[i] = img.uri;
                 std::filesystem::path path = file_.parent_path() / url_decode(img.uri);
-                asset_.image_names.push_back(img.uri);
-                jobs.push_back(std::async(std::launch::async, [path] { return load_image(path); }));
+                if (!image_jobs_[i].valid()) image_jobs_[i] = decode_async(mean, [path] { return load_image(path); });
             } else {
                 fail(pointer, "image has neither a uri nor a bufferView");
             }
         }
-        for (std::size_t i = 0; i < jobs.size(); ++i) {
+    }
+
+    void finish_images() {
+        for (std::size_t i = 0; i < image_jobs_.size(); ++i) {
+            if (!image_jobs_[i].valid()) continue;
             try {
-                asset_.images.push_back(jobs[i].get());
+                DecodedImage d = image_jobs_[i].get();
+                asset_.images[i] = std::move(d.image);
+                if (d.mean) image_means_[static_cast<int>(i)] = *d.mean;
             } catch (const Error& e) {
-                for (std::size_t k = i + 1; k < jobs.size(); ++k) jobs[k].wait();
+                for (std::size_t k = i + 1; k < image_jobs_.size(); ++k)
+                    if (image_jobs_[k].valid()) image_jobs_[k].wait();
                 fail("/images/" + std::to_string(i), e.what());
             }
         }
+        image_jobs_.clear();
     }
 
     TextureSlot texture_slot(int texture, int tex_coord, const tinygltf::ExtensionMap& extensions, const std::string& pointer) {
@@ -565,11 +665,10 @@ private:
             if (pbr.metallicRoughnessTexture.index >= 0) {
                 // Phong has one k_s and shininess per material: the texture's mean stands for it
                 // (glTF: green = roughness, blue = metallic, both scaled by the factors).
+                // Its image may still be decoding: apply_texture_means() finishes the job.
                 TextureSlot mr = texture_slot(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
                                               pbr.metallicRoughnessTexture.extensions, p + "/pbrMetallicRoughness/metallicRoughnessTexture");
-                glm::vec4 mean = mean_texel(asset_.images[static_cast<std::size_t>(mr.image)]);
-                roughness *= mean.g;
-                metallic *= mean.b;
+                pending_means_.push_back({i, mr.image});
             }
             out.phong = phong_from_metallic_roughness(metallic, roughness);
             out.specular_tint = std::clamp(metallic, 0.0f, 1.0f);
@@ -590,29 +689,20 @@ private:
         }
     }
 
-    static glm::vec4 mean_texel(const ImageData& img) {
-        glm::dvec4 sum(0.0);
-        const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
-        const std::size_t step = std::max<std::size_t>(1, n / 65536);  // a sample is plenty for a mean
-        std::size_t count = 0;
-        for (std::size_t i = 0; i < n; i += step, ++count) {
-            for (int k = 0; k < 4; ++k) {
-                std::size_t at = i * 4 + static_cast<std::size_t>(k);
-                double v = 0;
-                if (img.type == PixelType::u8) v = img.pixels[at] / 255.0;
-                else if (img.type == PixelType::u16) {
-                    std::uint16_t u;
-                    std::memcpy(&u, img.pixels.data() + at * 2, 2);
-                    v = u / 65535.0;
-                } else {
-                    float f;
-                    std::memcpy(&f, img.pixels.data() + at * 4, 4);
-                    v = f;
-                }
-                sum[k] += v;
-            }
+    // The metallic/roughness parts of convert_materials() that need the texture's mean, once the
+    // images are decoded; the file's own Phong extras still win.
+    void apply_texture_means() {
+        for (const auto& [index, image] : pending_means_) {
+            const tinygltf::Material& m = model_.materials[index];
+            Material& out = asset_.materials[index];
+            auto known = image_means_.find(image);
+            const glm::vec4 mean = known != image_means_.end() ? known->second : mean_texel(asset_.images[static_cast<std::size_t>(image)]);
+            const float roughness = static_cast<float>(m.pbrMetallicRoughness.roughnessFactor) * mean.g;
+            const float metallic = static_cast<float>(m.pbrMetallicRoughness.metallicFactor) * mean.b;
+            out.phong = phong_from_metallic_roughness(metallic, roughness);
+            out.specular_tint = std::clamp(metallic, 0.0f, 1.0f);
+            read_phong_extras(m.extras, out, "/materials/" + std::to_string(index) + "/extras");
         }
-        return glm::vec4(sum / double(std::max<std::size_t>(count, 1)));
     }
 
     // Our height texture: ECLAT_materials_height, or Blender custom properties in extras.
@@ -719,13 +809,20 @@ private:
             if (!std::isfinite(v.x + v.y + v.z)) fail(p + "/attributes/POSITION", "contains a non-finite value");
             m.positions.emplace_back(v);
         }
-        for (const auto& v : attribute(prim, "NORMAL", p, pos.size())) m.normals.emplace_back(v);
-        for (const auto& v : attribute(prim, "TANGENT", p, pos.size())) m.tangents.emplace_back(glm::vec3(v), v.w < 0 ? -1.0f : 1.0f);
-        for (const auto& v : attribute(prim, "TEXCOORD_0", p, pos.size())) m.uv0.emplace_back(v);
-        for (const auto& v : attribute(prim, "TEXCOORD_1", p, pos.size())) m.uv1.emplace_back(v);
+        // Reserved: growing by doubling would allocate (and fault in) each stream ~17 times.
+        auto convert = [&](const char* name, auto& out, auto element) {
+            std::vector<glm::vec4> values = attribute(prim, name, p, pos.size());
+            out.reserve(values.size());
+            for (const auto& v : values) out.push_back(element(v));
+        };
+        convert("NORMAL", m.normals, [](const glm::vec4& v) { return glm::vec3(v); });
+        convert("TANGENT", m.tangents, [](const glm::vec4& v) { return glm::vec4(glm::vec3(v), v.w < 0 ? -1.0f : 1.0f); });
+        convert("TEXCOORD_0", m.uv0, [](const glm::vec4& v) { return glm::vec2(v); });
+        convert("TEXCOORD_1", m.uv1, [](const glm::vec4& v) { return glm::vec2(v); });
         auto colors = attribute(prim, "COLOR_0", p, pos.size());
         if (!colors.empty()) {
             int comps = component_count(model_.accessors[static_cast<std::size_t>(prim.attributes.at("COLOR_0"))].type);
+            m.colors.reserve(colors.size());
             for (auto c : colors) m.colors.push_back(comps == 3 ? glm::vec4(glm::vec3(c), 1.0f) : c);
         }
         for (const auto& [name, _] : prim.attributes)
@@ -743,7 +840,7 @@ private:
             indices.resize(pos.size());
             for (std::size_t i = 0; i < pos.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
         }
-        m.indices = triangle_list(indices, mode);
+        m.indices = mode == TINYGLTF_MODE_TRIANGLES ? std::move(indices) : triangle_list(indices, mode);
         if (m.indices.size() % 3 != 0) m.indices.resize(m.indices.size() - m.indices.size() % 3);
         if (m.indices.empty()) {
             warn(p, "no complete triangle; primitive skipped");
@@ -938,6 +1035,11 @@ private:
     Fail fail_;
     GltfAsset asset_;
     std::map<std::string, int> extra_images_;  // height maps named in extras, decoded once per file
+    // Declared after model_, so destroyed before it: a task may still read model_'s image bytes.
+    std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
+    std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
+    std::map<int, glm::vec4> image_means_;               // by image, computed while decoding
+    std::vector<std::pair<std::size_t, int>> pending_means_;  // (material, image) waiting for a mean
 };
 
 }  // namespace

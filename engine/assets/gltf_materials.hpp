@@ -1,5 +1,8 @@
 #pragma once
 // glTF metallic/roughness → Éclat's Phong parameters (internal to engine/assets).
+#include <glm/vec4.hpp>
+
+#include "assets/image.hpp"
 #include "assets/material.hpp"
 
 namespace eclat::gltf_detail {
@@ -12,5 +15,9 @@ namespace eclat::gltf_detail {
 //   k_d       = 1 − metallic
 //   k_a       = 0.2 · (1 − metallic) + 0.05
 PhongParameters phong_from_metallic_roughness(float metallic, float roughness);
+
+// The mean RGBA of an image in [0, 1], from an even sample of ≤ 65536 texels: Phong has one
+// k_s and shininess per material, so a metallicRoughness texture stands in through its mean.
+glm::vec4 mean_texel(const ImageData& img);
 
 }  // namespace eclat::gltf_detail

@@ -1,10 +1,12 @@
 #include "assets/image.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include "assets/buffer_memory.hpp"
 #include "core/error.hpp"
 #include "core/file_io.hpp"
 
@@ -14,6 +16,46 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy);
+
+// In place, for `count` RGBA texels whose first `c` (< 4) components are filled:
+// grey → rgb, grey+alpha → rgb+a, rgb → rgb+1.
+void fill_missing_channels(std::uint8_t* pixels, std::size_t count, int c, std::size_t bytes, PixelType type) {
+    std::uint8_t one[4] = {0xff, 0xff, 0xff, 0xff};
+    if (type == PixelType::f32) {
+        const float f = 1.0f;
+        std::memcpy(one, &f, 4);
+    }
+    for (std::size_t p = 0; p < count; ++p) {
+        std::uint8_t* px = pixels + p * 4 * bytes;
+        if (c == 2) std::memcpy(px + 3 * bytes, px + bytes, bytes);
+        else std::memcpy(px + 3 * bytes, one, bytes);
+        if (c <= 2) {
+            std::memcpy(px + bytes, px, bytes);
+            std::memcpy(px + 2 * bytes, px, bytes);
+        }
+    }
+}
+
+// `count` texels of `c` packed components at `src` → RGBA at `dst`, expanded as
+// fill_missing_channels does. 8-bit RGB, the common case, gets a loop of its own.
+void spread_to_rgba(const std::uint8_t* src, std::uint8_t* dst, std::size_t count, int c, std::size_t bytes, PixelType type) {
+    if (c == 4) {
+        std::memcpy(dst, src, count * 4 * bytes);
+        return;
+    }
+    if (c == 3 && bytes == 1) {
+        for (std::size_t p = 0; p < count; ++p, src += 3, dst += 4) {
+            dst[0] = src[0];
+            dst[1] = src[1];
+            dst[2] = src[2];
+            dst[3] = 0xff;
+        }
+        return;
+    }
+    const std::size_t texel = static_cast<std::size_t>(c) * bytes;
+    for (std::size_t p = 0; p < count; ++p) std::memcpy(dst + p * 4 * bytes, src + p * texel, texel);
+    fill_missing_channels(dst, count, c, bytes, type);
+}
 }  // namespace
 
 ImageData load_image(const std::filesystem::path& path) {
@@ -69,32 +111,37 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     }
     const std::size_t bytes = image.component_bytes();
     const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;
-    // Decode straight into the RGBA buffer (stride 4 components), then fill what the file lacks:
-    // one allocation and one pass instead of a staging copy (these are the big buffers of a load).
     const int c = std::min(spec.nchannels, 4);
-    image.pixels.resize(count * 4 * bytes);
-    const auto xstride = static_cast<OIIO::stride_t>(4 * bytes);
-    if (!in->read_image(0, 0, 0, c, read_type, image.pixels.data(), xstride))
-        throw Error({name}, "cannot decode image: " + in->geterror());
-    in->close();
-
-    // grey → rgb, grey+alpha → rgb+a, rgb → rgb+1.
-    std::uint8_t one[4] = {0xff, 0xff, 0xff, 0xff};
-    if (image.type == PixelType::f32) {
-        float f = 1.0f;
-        std::memcpy(one, &f, 4);
-    }
-    if (c < 4) {
-        for (std::size_t p = 0; p < count; ++p) {
-            std::uint8_t* px = image.pixels.data() + p * 4 * bytes;
-            if (c == 2) std::memcpy(px + 3 * bytes, px + bytes, bytes);
-            else std::memcpy(px + 3 * bytes, one, bytes);
-            if (c <= 2) {
-                std::memcpy(px + bytes, px, bytes);
-                std::memcpy(px + 2 * bytes, px, bytes);
-            }
+    allocate_bytes(image.pixels, count * 4 * bytes);
+    // Untiled files stored in the type we keep (8-bit PNG and JPEG, 16-bit PNG) are read in
+    // native bands of rows into one small buffer and spread to RGBA from there, while the band
+    // is in cache. Through read_image(), OpenImageIO would first read the whole image into a
+    // buffer of its own (12 MiB for a 2048² RGB PNG) and copy it over: one more big allocation
+    // to fault in and one more pass over memory.
+    const bool native = spec.tile_width == 0 && spec.depth <= 1 && spec.channelformats.empty() &&
+                        spec.format == read_type && spec.nchannels == c;
+    if (native) {
+        // Small enough to come from malloc's arena (below its 128 KiB mmap threshold), so it is
+        // not faulted in afresh for every image.
+        constexpr std::size_t kBandBytes = std::size_t{96} << 10;
+        const std::size_t row_bytes = static_cast<std::size_t>(spec.width) * c * bytes;
+        const int band = static_cast<int>(std::clamp<std::size_t>(kBandBytes / row_bytes, 1, spec.height));
+        std::vector<std::uint8_t> rows(static_cast<std::size_t>(band) * row_bytes);
+        for (int y = 0; y < spec.height; y += band) {
+            const int end = std::min(spec.height, y + band);
+            if (!in->read_native_scanlines(0, 0, spec.y + y, spec.y + end, spec.z, rows.data()))
+                throw Error({name}, "cannot decode image: " + in->geterror());
+            spread_to_rgba(rows.data(), image.pixels.data() + static_cast<std::size_t>(y) * spec.width * 4 * bytes,
+                           static_cast<std::size_t>(end - y) * spec.width, c, bytes, image.type);
         }
+    } else {
+        // Decode straight into the RGBA buffer (stride 4 components), then fill what the file lacks.
+        const auto xstride = static_cast<OIIO::stride_t>(4 * bytes);
+        if (!in->read_image(0, 0, 0, c, read_type, image.pixels.data(), xstride))
+            throw Error({name}, "cannot decode image: " + in->geterror());
+        if (c < 4) fill_missing_channels(image.pixels.data(), count, c, bytes, image.type);
     }
+    in->close();
     return image;
 }
 

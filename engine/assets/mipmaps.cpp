@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "assets/buffer_memory.hpp"
+
 namespace eclat {
 
 namespace {
@@ -24,6 +26,36 @@ const std::array<float, 255>& srgb_byte_thresholds() {
 std::uint8_t linear_to_srgb_byte(float v) {
     const auto& t = srgb_byte_thresholds();
     return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), v) - t.begin());
+}
+
+// The same byte, found from a table of where to start looking instead of a binary search:
+// bucket b of kBuckets holds the count of thresholds ≤ (b − 1) / kBuckets, a lower bound for
+// every v in bucket b however v · kBuckets rounded, and a short scan over the exact thresholds
+// finishes the job (≤ 3 steps: the thresholds are ≥ 1 / 3300 apart).
+constexpr int kBuckets = 4096;
+std::uint8_t linear_to_srgb_byte_fast(float v) {
+    static const std::array<std::uint8_t, kBuckets + 1> start = [] {
+        const auto& t = srgb_byte_thresholds();
+        std::array<std::uint8_t, kBuckets + 1> out{};
+        for (int b = 1; b <= kBuckets; ++b) {
+            const float edge = static_cast<float>(b - 1) / kBuckets;
+            out[static_cast<std::size_t>(b)] = static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), edge) - t.begin());
+        }
+        return out;
+    }();
+    const auto& t = srgb_byte_thresholds();
+    if (!(v > 0.0f)) return linear_to_srgb_byte(v);  // 0, negatives and NaN: as the search says
+    const int bucket = v >= 1.0f ? kBuckets : static_cast<int>(v * kBuckets);
+    unsigned byte = start[static_cast<std::size_t>(bucket)];
+    while (byte < 255 && t[byte] <= v) ++byte;
+    return static_cast<std::uint8_t>(byte);
+}
+
+// std::lround(std::clamp(v, 0, 1) * 255) without the libm call: for x ≥ 0 lround is
+// floor(x + 0.5) of the exact value, which double holds exactly for any float below 2^24.
+std::uint8_t unit_to_byte(float v) {
+    const float x = std::clamp(v, 0.0f, 1.0f) * 255.0f;
+    return static_cast<std::uint8_t>(static_cast<int>(static_cast<double>(x) + 0.5));
 }
 
 const std::array<float, 256>& srgb_decode_table() {
@@ -77,13 +109,46 @@ void write(ImageData& img, int x, int y, int k, float v, bool srgb) {
     }
 }
 
+// 8-bit RGBA, the common case, with the same arithmetic as the generic loop below (the same
+// float values summed in the same order, the same rounding), so the bytes are identical; it
+// reads rows through pointers and converts through tables instead of a switch, a division
+// and a binary search per component.
+void half_u8(const ImageData& src, ImageData& dst, bool srgb) {
+    static const std::array<float, 256> unit = [] {
+        std::array<float, 256> t{};
+        for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = static_cast<float>(i) / 255.0f;
+        return t;
+    }();
+    const std::array<float, 256>& color = srgb ? srgb_decode_table() : unit;
+    const std::size_t src_row = static_cast<std::size_t>(src.width) * 4;
+    for (int y = 0; y < dst.height; ++y) {
+        const int y0 = std::min(2 * y, src.height - 1), y1 = std::min(2 * y + 1, src.height - 1);
+        const std::uint8_t* r0 = src.pixels.data() + static_cast<std::size_t>(y0) * src_row;
+        const std::uint8_t* r1 = src.pixels.data() + static_cast<std::size_t>(y1) * src_row;
+        std::uint8_t* out = dst.pixels.data() + static_cast<std::size_t>(y) * dst.width * 4;
+        for (int x = 0; x < dst.width; ++x, out += 4) {
+            const std::size_t x0 = static_cast<std::size_t>(std::min(2 * x, src.width - 1)) * 4;
+            const std::size_t x1 = static_cast<std::size_t>(std::min(2 * x + 1, src.width - 1)) * 4;
+            for (std::size_t k = 0; k < 3; ++k) {
+                const float v = 0.25f * (color[r0[x0 + k]] + color[r0[x1 + k]] + color[r1[x0 + k]] + color[r1[x1 + k]]);
+                out[k] = srgb ? linear_to_srgb_byte_fast(v) : unit_to_byte(v);
+            }
+            out[3] = unit_to_byte(0.25f * (unit[r0[x0 + 3]] + unit[r0[x1 + 3]] + unit[r1[x0 + 3]] + unit[r1[x1 + 3]]));
+        }
+    }
+}
+
 ImageData half(const ImageData& src, bool srgb) {
     ImageData dst;
     dst.width = std::max(1, src.width / 2);
     dst.height = std::max(1, src.height / 2);
     dst.source_channels = src.source_channels;
     dst.type = src.type;
-    dst.pixels.resize(static_cast<std::size_t>(dst.width) * dst.height * 4 * src.component_bytes());
+    allocate_bytes(dst.pixels, static_cast<std::size_t>(dst.width) * dst.height * 4 * src.component_bytes());
+    if (src.type == PixelType::u8) {
+        half_u8(src, dst, srgb);
+        return dst;
+    }
     Reader read{src, srgb};
     for (int y = 0; y < dst.height; ++y) {
         int y0 = std::min(2 * y, src.height - 1), y1 = std::min(2 * y + 1, src.height - 1);

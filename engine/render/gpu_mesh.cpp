@@ -1,7 +1,10 @@
 #include "render/gpu_mesh.hpp"
 
 #include <cstddef>
+#include <string>
 #include <vector>
+
+#include "core/error.hpp"
 
 namespace eclat {
 
@@ -20,22 +23,30 @@ struct Vertex {
 GpuMesh upload_mesh(const MeshData& mesh) {
     validate(mesh);
     const std::size_t n = mesh.vertex_count();
-    std::vector<Vertex> vertices(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        Vertex& v = vertices[i];
-        v.position = mesh.positions[i];
-        v.normal = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
-        v.tangent = mesh.tangents.empty() ? glm::vec4(1, 0, 0, 1) : mesh.tangents[i];
-        v.uv0 = mesh.uv0.empty() ? glm::vec2(0) : mesh.uv0[i];
-        v.uv1 = mesh.uv1.empty() ? v.uv0 : mesh.uv1[i];
-        v.color = mesh.colors.empty() ? glm::vec4(1) : mesh.colors[i];
-    }
+    const auto size = static_cast<GLsizeiptr>(n * sizeof(Vertex));
 
     GpuMesh gpu;
     GLuint name = 0;
     glCreateBuffers(1, &name);
     gpu.vertices = GlBuffer(name);
-    glNamedBufferStorage(name, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(), 0);
+    // Interleaved straight into the buffer's own storage, mapped: no staging array of 72 bytes
+    // per vertex to allocate, fault in and have GL copy again.
+    glNamedBufferStorage(name, size, nullptr, GL_MAP_WRITE_BIT);
+    if (n > 0) {
+        auto* out = static_cast<Vertex*>(glMapNamedBufferRange(name, 0, size, GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+        if (!out) throw Error("cannot map a vertex buffer of " + std::to_string(size) + " bytes (out of memory?)");
+        for (std::size_t i = 0; i < n; ++i) {
+            Vertex v;
+            v.position = mesh.positions[i];
+            v.normal = mesh.normals.empty() ? glm::vec3(0, 0, 1) : mesh.normals[i];
+            v.tangent = mesh.tangents.empty() ? glm::vec4(1, 0, 0, 1) : mesh.tangents[i];
+            v.uv0 = mesh.uv0.empty() ? glm::vec2(0) : mesh.uv0[i];
+            v.uv1 = mesh.uv1.empty() ? v.uv0 : mesh.uv1[i];
+            v.color = mesh.colors.empty() ? glm::vec4(1) : mesh.colors[i];
+            out[i] = v;  // whole vertices only: mapped memory may be write-combined
+        }
+        if (!glUnmapNamedBuffer(name)) throw Error("a vertex buffer's contents were lost while mapped; try again");
+    }
     glCreateBuffers(1, &name);
     gpu.indices = GlBuffer(name);
     glNamedBufferStorage(name, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <future>
+#include <thread>
 #include <vector>
 
 #include "assets/mipmaps.hpp"
@@ -42,6 +45,44 @@ GlTexture upload_texture(const ImageData& image, const std::vector<ImageData>& m
     glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
     glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(sampler.mag_filter));
     return texture;
+}
+
+std::size_t texture_bytes(const ImageData& image, bool mipmaps) {
+    const std::size_t texel = 4 * image.component_bytes();
+    std::size_t total = 0;
+    int w = image.width, h = image.height;
+    const int levels = mipmaps ? mip_level_count(w, h) : 1;
+    for (int level = 0; level < levels; ++level) {
+        total += static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * texel;
+        w = std::max(1, w / 2);
+        h = std::max(1, h / 2);
+    }
+    return total;
+}
+
+void upload_textures(const std::vector<TextureUpload>& textures, unsigned ahead,
+                     const std::function<void(std::size_t, GlTexture)>& uploaded) {
+    if (ahead == 0) ahead = std::max(1u, std::thread::hardware_concurrency());
+    std::deque<std::future<std::vector<ImageData>>> chains;  // textures [done, started)
+    std::size_t started = 0;
+    auto start_next = [&] {
+        const TextureUpload& t = textures[started++];
+        const bool srgb = t.space == ColorSpace::srgb && t.image->type == PixelType::u8;
+        const bool mipmaps = t.sampler.mipmaps;
+        chains.push_back(std::async(std::launch::async, [image = t.image, srgb, mipmaps] {
+            return mipmaps ? build_mip_chain(*image, srgb) : std::vector<ImageData>{};
+        }));
+    };
+    while (started < textures.size() && chains.size() < ahead) start_next();
+    for (std::size_t i = 0; i < textures.size(); ++i) {
+        std::vector<ImageData> mips = chains.front().get();
+        chains.pop_front();
+        GlTexture texture = upload_texture(*textures[i].image, mips, textures[i].space, textures[i].sampler);
+        for (ImageData& level : mips) release_buffer(level.pixels);  // GL has its copy
+        mips.clear();
+        uploaded(i, std::move(texture));
+        if (started < textures.size()) start_next();
+    }
 }
 
 }  // namespace eclat

@@ -1,7 +1,10 @@
 #pragma once
 // Material textures on the GPU: sRGB or linear internal format, full mip chain, sampler state.
+#include <cstddef>
+#include <functional>
 #include <vector>
 
+#include "assets/buffer_memory.hpp"  // release_buffer(), for what upload_textures() callers free
 #include "assets/image.hpp"
 #include "render/gl_object.hpp"
 
@@ -22,5 +25,25 @@ GlTexture upload_texture(const ImageData& image, ColorSpace space, const Sampler
 // The same with the mip chain already built (build_mip_chain), e.g. on other threads.
 GlTexture upload_texture(const ImageData& image, const std::vector<ImageData>& mips, ColorSpace space,
                          const SamplerSettings& sampler);
+
+// What upload_texture(image, ...) stores on the GPU: level 0 and, with `mipmaps`, every level
+// below it, RGBA in the image's component type.
+std::size_t texture_bytes(const ImageData& image, bool mipmaps);
+
+struct TextureUpload {
+    const ImageData* image = nullptr;
+    ColorSpace space = ColorSpace::srgb;
+    SamplerSettings sampler;
+};
+
+// Uploads `textures` in order on the calling thread (the one whose GL context is current).
+// Mip chains are built on worker threads at most `ahead` textures before their upload (0 = one
+// per hardware thread), so no more than `ahead` chains exist at once, and each chain is freed
+// as soon as its texture is complete. `uploaded(i, texture)` then runs on the calling thread,
+// before any further chain is started: the place to free texture i's image once no later
+// texture reads it. That keeps a scene's CPU bytes falling while its GPU bytes rise, instead of
+// holding every image and every chain until the last upload.
+void upload_textures(const std::vector<TextureUpload>& textures, unsigned ahead,
+                     const std::function<void(std::size_t, GlTexture)>& uploaded);
 
 }  // namespace eclat

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include <epoxy/gl.h>
 
@@ -37,6 +38,16 @@ OffscreenRenderer::OffscreenRenderer(const HeadlessOptions& options) {
 }
 
 RenderedImage OffscreenRenderer::render(const Scene& scene, const OffscreenRequest& request) {
+    if (request.release_cpu_copies)
+        throw std::invalid_argument("OffscreenRenderer::render: release_cpu_copies needs a Scene it may change");
+    return render_scene(scene, nullptr, request);
+}
+
+RenderedImage OffscreenRenderer::render(Scene& scene, const OffscreenRequest& request) {
+    return render_scene(scene, request.release_cpu_copies ? &scene : nullptr, request);
+}
+
+RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release, const OffscreenRequest& request) {
     RenderedImage image;
     image.times.context_ms = context_ms_;
     context_->resize(request.size);
@@ -59,9 +70,11 @@ RenderedImage OffscreenRenderer::render(const Scene& scene, const OffscreenReque
     Renderer& renderer = *cached->second;
 
     start = Clock::now();
-    renderer.upload(scene);
+    if (release) renderer.upload(*release, UploadOptions{.release_cpu_copies = true});
+    else renderer.upload(scene);
     glFinish();
     image.times.upload_ms = ms_since(start);
+    image.gpu_bytes = renderer.gpu_bytes();
 
     start = Clock::now();
     renderer.render(scene, request.frame);

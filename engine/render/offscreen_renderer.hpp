@@ -21,6 +21,7 @@ struct RenderedImage {
     std::vector<std::uint8_t> rgba8;  // top row first
     std::vector<float> linear_rgba;   // filled when asked for
     PhaseTimes times;
+    std::size_t gpu_bytes = 0;  // what the upload put on the GPU (Renderer::gpu_bytes)
 };
 
 struct OffscreenRequest {
@@ -30,6 +31,10 @@ struct OffscreenRequest {
     bool want_linear = false;
     // Switches passes on or off by name before the pipeline compiles (`--pass NAME=on|off`).
     std::map<std::string, bool> pass_enabled;
+    // Frees the scene's image pixels and mesh arrays as they reach the GPU
+    // (UploadOptions::release_cpu_copies), for a scene drawn once (`eclat render`). Only the
+    // render(Scene&) overload can; batches and tests that draw a scene again leave it off.
+    bool release_cpu_copies = false;
 };
 
 // Sets PassDesc::enabled of the named passes; an unknown name throws with a suggestion.
@@ -38,11 +43,15 @@ void set_passes_enabled(PipelineDesc& pipeline, const std::map<std::string, bool
 class OffscreenRenderer {
 public:
     explicit OffscreenRenderer(const HeadlessOptions& options = {});
+    // request.release_cpu_copies needs the overload below; here it throws std::invalid_argument.
     RenderedImage render(const Scene& scene, const OffscreenRequest& request);
+    RenderedImage render(Scene& scene, const OffscreenRequest& request);
     std::string description() const { return context_->description(); }
     double context_ms() const { return context_ms_; }
 
 private:
+    // `release` is the scene itself when request.release_cpu_copies allows freeing its copies.
+    RenderedImage render_scene(const Scene& scene, Scene* release, const OffscreenRequest& request);
     std::unique_ptr<HeadlessContext> context_;
     std::map<std::string, std::unique_ptr<Renderer>> renderers_;  // by pipeline file
     double context_ms_ = 0;

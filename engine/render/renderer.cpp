@@ -303,7 +303,7 @@ void Renderer::upload(Scene& scene, const UploadOptions& options) {
 }
 
 void Renderer::upload_assets(const Scene& scene, Scene* release, const UploadOptions& options) {
-    auto drop = [](auto& vector) { std::decay_t<decltype(vector)>().swap(vector); };  // frees, unlike clear()
+    auto drop = [](auto& vector) { release_buffer(vector); };  // its pages too, so RSS falls now
     auto buffer_bytes = [](GLuint buffer) {
         GLint64 size = 0;
         glGetNamedBufferParameteri64v(buffer, GL_BUFFER_SIZE, &size);

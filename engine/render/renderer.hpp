@@ -36,6 +36,16 @@ struct FrameSettings {
     float tbn_line_length = 0.06f;              // view-space length of the TBN debug lines
 };
 
+struct UploadOptions {
+    // Frees each image's pixels right after its last texture is uploaded and each mesh's vertex
+    // and index arrays after its buffers, keeping what is read later (image sizes and type,
+    // mesh bounds). For one-shot renders (`eclat render`): uploading the scene again throws.
+    bool release_cpu_copies = false;
+    // Mip chains built ahead of the texture being uploaded, on worker threads; more keeps the
+    // cores busy, fewer keeps fewer CPU bytes alive. 0 = one per hardware thread.
+    unsigned mip_chains_ahead = 0;
+};
+
 class Renderer {
 public:
     // Builds every program of the live passes; a shader error throws with file:line.
@@ -44,8 +54,16 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Uploads meshes and textures (call again after the scene's assets change).
+    // Uploads meshes and textures (call again after the scene's assets change). The scene keeps
+    // its CPU copies, so it can be uploaded again (tests, snapshot batches, the viewer).
     void upload(const Scene& scene);
+    // The same, and with options.release_cpu_copies it frees the scene's CPU copies as they
+    // reach the GPU (see UploadOptions). A separate overload because only it may change the
+    // scene: a const Scene can never lose its pixels by accident.
+    void upload(Scene& scene, const UploadOptions& options);
+    // Bytes of what upload() and lazily uploaded textures put on the GPU: textures with their
+    // mip chains, vertex, index and instance buffers (not the pipeline's render targets).
+    std::size_t gpu_bytes() const { return gpu_bytes_; }
     // Draws one frame into the context's output.
     void render(const Scene& scene, const FrameSettings& settings);
 
@@ -74,6 +92,8 @@ private:
                                         glm::ivec2 map_size) const;
     void draw_scene(const Scene& scene, const PassRuntime& pass, const FrameSettings& settings, const glm::mat4& view);
     GLuint texture_for(const Scene& scene, const TextureSlot& slot, bool srgb);
+    // Both upload() overloads: `release` is the scene itself when its CPU copies may go.
+    void upload_assets(const Scene& scene, Scene* release, const UploadOptions& options);
     // Sampling state lives in sampler objects, not in textures: one image may be sampled
     // several ways (glTF samplers are per texture, images are shared).
     GLuint sampler_object(const TextureSlot& slot);
@@ -101,6 +121,7 @@ private:
 
     std::vector<GpuMesh> meshes_;
     std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture, full mip chain
+    std::size_t gpu_bytes_ = 0;
     std::map<std::tuple<GLenum, GLenum, GLenum, GLenum>, GlSampler> samplers_;  // wrap s, wrap t, min, mag
     std::map<std::uint32_t, GlBuffer> instance_buffers_;  // by entity bits: EXT_mesh_gpu_instancing matrices
     GlBuffer identity_instance_;                          // bound for uninstanced draws
