@@ -76,6 +76,9 @@ struct GltfAsset {
 struct GltfLoadOptions {
     // Largest accessor element count / image edge accepted before anything is allocated.
     std::size_t max_elements = std::size_t{1} << 27;
+    // Most images one file may have: each decodes on a thread of its own (5000 tiny images in a
+    // 200 KB file took seconds; 40 000 exhausted thread creation).
+    std::size_t max_images = 4096;
 };
 
 // Loads .gltf (external files and data: URIs) or .glb. Throws Error naming the file and the

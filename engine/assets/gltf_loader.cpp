@@ -1,6 +1,7 @@
 // glTF 2.0 → GltfAsset. tinygltf parses (and decodes Draco); everything it hands over is checked
 // here before it is trusted, and every error names the file, the JSON pointer and, where the
 // JSON text is at hand, line:col.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -8,7 +9,10 @@
 #include <future>
 #include <map>
 #include <optional>
+#include <semaphore>
 #include <set>
+#include <system_error>
+#include <thread>
 
 #include <glm/gtc/quaternion.hpp>
 #include <draco/compression/decode.h>
@@ -495,13 +499,24 @@ private:
         ImageData image;
         std::optional<glm::vec4> mean;
     };
+    // At most as many decodes run at once as there are cores (the rest wait on the semaphore),
+    // so many images cannot multiply the memory of decoding in flight.
     template <typename Decode>
     std::future<DecodedImage> decode_async(bool mean, Decode decode) {
-        return std::async(std::launch::async, [mean, decode] {
-            DecodedImage d{decode(), std::nullopt};
-            if (mean) d.mean = mean_texel(d.image);
-            return d;
-        });
+        try {
+            return std::async(std::launch::async, [this, mean, decode] {
+                decode_slots_.acquire();
+                struct Release {
+                    std::counting_semaphore<64>& s;
+                    ~Release() { s.release(); }
+                } release{decode_slots_};
+                DecodedImage d{decode(), std::nullopt};
+                if (mean) d.mean = mean_texel(d.image);
+                return d;
+            });
+        } catch (const std::system_error& e) {
+            throw Error({file_.string()}, std::string("cannot start an image-decoding thread: ") + e.what());
+        }
     }
 
     // Image files the JSON names (a uri that is not data:, no bufferView) start decoding before
@@ -511,6 +526,9 @@ private:
         const Json& root = json_->root();
         const Json* images = member_array(root, "images");
         if (!images) return;
+        if (images->size() > options_.max_images)
+            fail("/images", std::to_string(images->size()) + " images, more than the " + std::to_string(options_.max_images) +
+                                " a file may have");
         // Sources of metallicRoughnessTexture, found as far as the JSON is well formed; what
         // this misses is averaged later, on this thread (apply_texture_means()).
         wants_mean_.assign(images->size(), 0);
@@ -1036,6 +1054,9 @@ private:
     GltfAsset asset_;
     std::map<std::string, int> extra_images_;  // height maps named in extras, decoded once per file
     // Declared after model_, so destroyed before it: a task may still read model_'s image bytes.
+    // Declared before image_jobs_ so that it outlives them: a job's future waits for its task
+    // when destroyed, and the task releases its slot.
+    std::counting_semaphore<64> decode_slots_{static_cast<std::ptrdiff_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u))};
     std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
     std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
     std::map<int, glm::vec4> image_means_;               // by image, computed while decoding

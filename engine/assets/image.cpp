@@ -95,6 +95,15 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
         throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                                 " is outside 1.." + std::to_string(kMaxImageDimension));
     if (spec.nchannels < 1) throw Error({name}, "image has no channels");
+    {
+        // Bounded before anything is allocated: a 600-byte PNG header can claim 16384² × 16 bits.
+        const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
+        const std::size_t decoded = static_cast<std::size_t>(spec.width) * spec.height * 4 * component;
+        if (decoded > kMaxImageBytes)
+            throw Error({name}, "image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " would decode to " +
+                                    std::to_string(decoded >> 20) + " MiB, more than the " +
+                                    std::to_string(kMaxImageBytes >> 20) + " MiB an image may take");
+    }
 
     ImageData image;
     image.width = spec.width;
