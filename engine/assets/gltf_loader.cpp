@@ -499,8 +499,10 @@ private:
         ImageData image;
         std::optional<glm::vec4> mean;
     };
-    // At most as many decodes run at once as there are cores (the rest wait on the semaphore),
-    // so many images cannot multiply the memory of decoding in flight.
+    // At most 2 × cores decodes (at least 4) run at once, the rest wait on the semaphore, so many
+    // images cannot multiply the memory of decoding in flight. One per core measured slower
+    // (WaterBottle load 1.25 × its decode floor instead of 1.04–1.08: decoding waits on page
+    // faults, so a second decode per core fills the gaps).
     template <typename Decode>
     std::future<DecodedImage> decode_async(bool mean, Decode decode) {
         try {
@@ -1056,7 +1058,7 @@ private:
     // Declared after model_, so destroyed before it: a task may still read model_'s image bytes.
     // Declared before image_jobs_ so that it outlives them: a job's future waits for its task
     // when destroyed, and the task releases its slot.
-    std::counting_semaphore<64> decode_slots_{static_cast<std::ptrdiff_t>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u))};
+    std::counting_semaphore<64> decode_slots_{static_cast<std::ptrdiff_t>(std::clamp(2 * std::thread::hardware_concurrency(), 4u, 64u))};
     std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
     std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
     std::map<int, glm::vec4> image_means_;               // by image, computed while decoding
