@@ -16,7 +16,7 @@ struct ViewOptions {
     std::string scene;
     std::string size = "1280x720";
     FrameOptions frame;
-    std::string pipeline;
+    PipelineOptions pipeline;
     int frames = 0;
     std::string screenshot;
 };
@@ -26,7 +26,10 @@ int run_view(const ViewOptions& o) {
     Scene scene = load_any_scene(o.scene);
     apply_scene_options(o.frame, scene);
     FrameSettings settings = frame_settings(o.frame, scene);
-    PipelineDesc pipeline = load_pipeline(o.pipeline.empty() ? scene.pipeline : std::filesystem::path(o.pipeline));
+    OffscreenRequest choice;  // the same --pipeline / --pass handling as render and snapshot
+    apply_pipeline_options(o.pipeline, choice);
+    PipelineDesc pipeline = load_pipeline(choice.pipeline.value_or(scene.pipeline));
+    set_passes_enabled(pipeline, choice.pass_enabled);
 
     WindowOptions wo;
     wo.size = size;
@@ -66,7 +69,7 @@ Action add_view_command(CLI::App& app) {
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
     cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
-    cmd->add_option("--pipeline", o->pipeline, "Pass graph file overriding the scene's pipeline");
+    add_pipeline_options(*cmd, o->pipeline);
     cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");
     return [o] { return run_view(*o); };
