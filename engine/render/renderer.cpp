@@ -39,7 +39,8 @@ struct Renderer::PassRuntime {
     std::vector<ViewMode> only_in_views;
     GlFramebuffer framebuffer;  // empty when the pass draws to $output
     GlFramebuffer blit_source;  // blit passes: reads its one input
-    std::vector<int> read_units;  // per read: the unit its named sampler is bound to (-1 = by position); looked up once
+    std::vector<int> read_units;  // per read: the unit its named sampler is bound to (-1 = by position)
+    bool read_units_known = false;  // looked up once, at the pass's first run
     bool to_output = false;
     glm::ivec2 size{0};
 };
@@ -456,7 +457,7 @@ std::optional<Renderer::LightView> Renderer::light_view(const Scene& scene, cons
 
 void Renderer::bind_reads(PassRuntime& runtime) {
     const PassDesc& pass = *runtime.desc;
-    if (runtime.read_units.empty()) {
+    if (!runtime.read_units_known) {
         // A named sampler binds where the program's layout(binding) puts it; a sampler2DShadow
         // also gets the depth-compare sampler object.
         GLuint program = runtime.program.empty() ? 0 : program_variant(runtime.program, false);
@@ -473,7 +474,7 @@ void Renderer::bind_reads(PassRuntime& runtime) {
             }
             runtime.read_units.push_back(unit);
         }
-        runtime.read_units.push_back(-2);  // marks the lookup as done, also for passes without reads
+        runtime.read_units_known = true;
     }
     for (std::size_t i = 0; i < pass.read.size(); ++i) {
         GLuint texture = targets_.at(pass.read[i])->texture.get();

@@ -22,6 +22,10 @@ std::filesystem::path default_pipeline_path() { return data_directory() / "scene
 
 namespace {
 
+// Scene-file keys of the material maps, in MapKind order.
+constexpr const char* kMapKeys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture",
+                                             "emissiveTexture"};
+
 struct ImageUse {
     MapKind kind;
     std::string pointer;
@@ -103,10 +107,8 @@ private:
             mat.base_color = m.vec4("baseColor", mat.base_color);
             // A texture alone should glow as painted (glTF's factor defaults to 0 instead).
             mat.emissive = m.vec3("emissive", m.has("emissiveTexture") ? glm::vec3(1.0f) : mat.emissive);
-            static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture",
-                                                  "emissiveTexture"};
             for (int k = 0; k < kMapCount; ++k)
-                if (m.has(keys[k])) mat.maps[k] = read_texture(m, keys[k], static_cast<MapKind>(k));
+                if (m.has(kMapKeys[k])) mat.maps[k] = read_texture(m, kMapKeys[k], static_cast<MapKind>(k));
             read_phong_and_strengths(m, mat);
             m.finish();
             material_index_[name] = static_cast<std::uint32_t>(scene_.materials.size());
@@ -329,11 +331,9 @@ private:
     void check_uv_sets(JsonObject& entity, const MeshRenderer& r) const {
         const Material& mat = scene_.materials[r.material];
         const MeshData& mesh = scene_.meshes[r.mesh];
-        static const char* keys[kMapCount] = {"baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture",
-                                                  "emissiveTexture"};
         for (int k = 0; k < kMapCount; ++k) {
             if (mat.maps[k].image >= 0 && mat.maps[k].uv_set == 1 && mesh.uv1.empty())
-                entity.fail("material", "material '" + mat.name + "' samples its " + keys[k] +
+                entity.fail("material", "material '" + mat.name + "' samples its " + kMapKeys[k] +
                                             " with uvSet 1, but this mesh has only one UV set (see " +
                                             material_pointer_[r.material] + ")");
         }

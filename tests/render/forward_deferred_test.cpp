@@ -99,11 +99,6 @@ INSTANTIATE_TEST_SUITE_P(Samples, GltfSamples,
                                            "AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb"),
                          [](const auto& test_info) { return test_info.param.substr(0, test_info.param.find('/')); });
 
-}  // namespace
-}  // namespace eclat::test
-
-namespace eclat::test {
-namespace {
 
 // debug.json draws each data view with its own program (chosen by switching passes on and off);
 // each must show what the forward pipeline's --view shows.
@@ -142,11 +137,6 @@ TEST(DebugPipeline, UnknownPassNameIsAnErrorWithASuggestion) {
     }
 }
 
-}  // namespace
-}  // namespace eclat::test
-
-namespace eclat::test {
-namespace {
 
 // The G-buffer holds no UVs or tangents: deferred refuses those views instead of drawing lit.
 TEST(DeferredPipeline, RefusesViewsItsGBufferCannotShow) {
