@@ -19,5 +19,5 @@ eclat_warnings(eclat_bench_frame)
 
 # The pass-graph compiler alone (no GL): parse + compile + alias plan of a generated 50-pass graph.
 add_executable(eclat_bench_graph graph_compile_bench.cpp)
-target_link_libraries(eclat_bench_graph PRIVATE eclat_render_graph benchmark::benchmark)
+target_link_libraries(eclat_bench_graph PRIVATE eclat_graph benchmark::benchmark)
 eclat_warnings(eclat_bench_graph)

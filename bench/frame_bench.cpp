@@ -5,7 +5,7 @@
 #include <epoxy/gl.h>
 
 #include "bench_common.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/pass_graph_parse.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace eclat::bench {
@@ -25,7 +25,7 @@ EngineScene& engine_scene(const std::string& relative_scene_path) {
     if (!slot) {
         HeadlessContext& ctx = context();
         auto s = std::make_unique<EngineScene>(EngineScene{load_scene(source_path(relative_scene_path)), nullptr});
-        s->renderer = std::make_unique<Renderer>(ctx, load_pipeline(s->scene.pipeline));
+        s->renderer = std::make_unique<Renderer>(ctx, load_pass_graph(s->scene.pipeline));
         s->renderer->upload(s->scene);
         // The first frame allocates the pass graph's targets; keep that out of every timing.
         s->renderer->render(s->scene, frame_settings(s->scene));

@@ -23,7 +23,7 @@
 #include "assets/gltf_asset.hpp"
 #include "assets/image.hpp"
 #include "bench_common.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/pass_graph_parse.hpp"
 #include "scene/gltf_scene.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -84,7 +84,7 @@ void BM_GltfLoadToFirstFrame(benchmark::State& state, const char* relative) {
     ctx.resize(kFrameSize);
     for (auto _ : state) {
         Scene scene = scene_from_gltf(file);
-        Renderer renderer(ctx, load_pipeline(scene.pipeline));
+        Renderer renderer(ctx, load_pass_graph(scene.pipeline));
         renderer.upload(scene);
         renderer.render(scene, frame_settings(scene));
         glFinish();
@@ -181,7 +181,7 @@ void BM_GltfPeakRss(benchmark::State& state, const char* relative) {
         // a shadow map and the JIT of a plain lit draw (one frame of Box.gltf, its key light
         // included), then Box is dropped again.
         Scene scene = scene_from_gltf(sample(kBox));
-        auto renderer = std::make_unique<Renderer>(ctx, load_pipeline(scene.pipeline));
+        auto renderer = std::make_unique<Renderer>(ctx, load_pass_graph(scene.pipeline));
         renderer->upload(scene);
         renderer->render(scene, frame_settings(scene));
         glFinish();

@@ -5,9 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "render/graph/graph_alias.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/graph_alias.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_graph_parse.hpp"
 
 namespace {
 
@@ -44,8 +44,8 @@ std::string generated_pipeline() {
 void BM_ParseCompileAlias(benchmark::State& state) {
     const std::string text = generated_pipeline();
     for (auto _ : state) {
-        eclat::PipelineDesc desc = eclat::parse_pipeline(text, "generated.json");
-        eclat::CompiledGraph graph = eclat::compile(desc);
+        eclat::PassGraph desc = eclat::parse_pass_graph(text, "generated.json");
+        eclat::CompiledPassGraph graph = eclat::compile(desc);
         eclat::AliasPlan plan = eclat::plan_aliases(desc, graph, {1280, 720});
         benchmark::DoNotOptimize(plan.bytes_aliased);
     }
@@ -53,8 +53,8 @@ void BM_ParseCompileAlias(benchmark::State& state) {
 BENCHMARK(BM_ParseCompileAlias)->Unit(benchmark::kMicrosecond);
 
 void BM_Compile(benchmark::State& state) {
-    const eclat::PipelineDesc desc = eclat::parse_pipeline(generated_pipeline(), "generated.json");
-    eclat::CompiledGraph graph;
+    const eclat::PassGraph desc = eclat::parse_pass_graph(generated_pipeline(), "generated.json");
+    eclat::CompiledPassGraph graph;
     for (auto _ : state) {
         graph = eclat::compile(desc);
         benchmark::DoNotOptimize(graph.order.data());
@@ -65,8 +65,8 @@ void BM_Compile(benchmark::State& state) {
 BENCHMARK(BM_Compile)->Unit(benchmark::kMicrosecond);
 
 void BM_PlanAliases(benchmark::State& state) {
-    const eclat::PipelineDesc desc = eclat::parse_pipeline(generated_pipeline(), "generated.json");
-    const eclat::CompiledGraph graph = eclat::compile(desc);
+    const eclat::PassGraph desc = eclat::parse_pass_graph(generated_pipeline(), "generated.json");
+    const eclat::CompiledPassGraph graph = eclat::compile(desc);
     eclat::AliasPlan plan;
     for (auto _ : state) {
         plan = eclat::plan_aliases(desc, graph, {1280, 720});

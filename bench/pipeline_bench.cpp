@@ -5,7 +5,7 @@
 #include <epoxy/gl.h>
 
 #include "bench_common.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/pass_graph_parse.hpp"
 #include "scene/gltf_scene.hpp"
 
 namespace eclat::bench {
@@ -25,7 +25,7 @@ PipelineScene* pipeline_scene(const std::filesystem::path& scene_file, const std
         auto s = std::make_unique<PipelineScene>();
         s->scene = load_any_scene(scene_file);
         update_world_transforms(s->scene.world);
-        s->renderer = std::make_unique<Renderer>(context(), load_pipeline(source_path("scenes/pipelines/" + pipeline + ".json")));
+        s->renderer = std::make_unique<Renderer>(context(), load_pass_graph(source_path("scenes/pipelines/" + pipeline + ".json")));
         s->renderer->upload(s->scene);
         s->renderer->render(s->scene, frame_settings(s->scene));
         glFinish();

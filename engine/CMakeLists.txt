@@ -1,7 +1,7 @@
 # One static library per layer; each links only the layers below it.
 function(eclat_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
-  string(REPLACE "/" "_" target "${name}")  # render/graph -> eclat_render_graph
+  string(REPLACE "/" "_" target "${name}")
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
   if(sources)
     add_library(eclat_${target} STATIC ${sources})
@@ -17,9 +17,10 @@ endfunction()
 
 eclat_layer(core DEPS glm::glm nlohmann_json::nlohmann_json Threads::Threads)
 eclat_layer(assets DEPS eclat_core PkgConfig::OIIO draco::draco)
-eclat_layer(scene DEPS eclat_assets)
+# The pass graph (parse, compile, alias, view names) is pure C++ (no GL), so it is unit-tested
+# on JSON alone; the scene names its default view with it, the renderer executes it.
+eclat_layer(graph DEPS eclat_core)
+eclat_layer(scene DEPS eclat_assets eclat_graph)
 eclat_layer(platform DEPS eclat_core PkgConfig::EPOXY OpenGL::EGL glfw)
-# The pass-graph compiler is pure C++ (no GL), so it is unit-tested on JSON alone.
-eclat_layer(render/graph DEPS eclat_core)
-eclat_layer(render DEPS eclat_scene eclat_platform eclat_render_graph PkgConfig::EPOXY)
+eclat_layer(render DEPS eclat_scene eclat_platform eclat_graph PkgConfig::EPOXY)
 target_compile_definitions(eclat_core PRIVATE ECLAT_DATA_DIR="${PROJECT_SOURCE_DIR}")

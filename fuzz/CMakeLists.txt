@@ -12,7 +12,7 @@
 #   cmake --build build-fuzz --target eclat_fuzz_gltf eclat_fuzz_pipeline
 
 add_executable(eclat_fuzz_replay replay_main.cpp gltf_fuzz.cpp pipeline_fuzz.cpp)
-target_link_libraries(eclat_fuzz_replay PRIVATE eclat_assets eclat_render_graph)
+target_link_libraries(eclat_fuzz_replay PRIVATE eclat_assets eclat_graph)
 eclat_warnings(eclat_fuzz_replay)
 set(eclat_fuzz_definitions ECLAT_FUZZ_PIPELINE_PARTS="${PROJECT_SOURCE_DIR}/scenes/pipelines/parts")
 target_compile_definitions(eclat_fuzz_replay PRIVATE ${eclat_fuzz_definitions})
@@ -69,7 +69,7 @@ endforeach()
 
 foreach(name gltf pipeline)
   add_executable(eclat_fuzz_${name} ${name}_fuzz.cpp)
-  target_link_libraries(eclat_fuzz_${name} PRIVATE eclat_assets eclat_render_graph)
+  target_link_libraries(eclat_fuzz_${name} PRIVATE eclat_assets eclat_graph)
   target_compile_definitions(eclat_fuzz_${name} PRIVATE ECLAT_LIBFUZZER ${eclat_fuzz_definitions})
   target_link_options(eclat_fuzz_${name} PRIVATE -fsanitize=fuzzer)
   eclat_warnings(eclat_fuzz_${name})

@@ -1,5 +1,5 @@
-// Fuzz harness for the pipeline parser and the pass-graph compiler (eclat_render_graph, no GL):
-// parse_pipeline(bytes) → compile() → describe(), then plan_aliases() → describe_aliases() at
+// Fuzz harness for the pipeline parser and the pass-graph compiler (eclat_graph, no GL):
+// parse_pass_graph(bytes) → compile() → describe(), then plan_aliases() → describe_aliases() at
 // 1280x720 where the library has them (graph_alias.hpp). The input is named input.json in a
 // per-process scratch folder (under /dev/shm when it exists) that holds files to include, so
 // "include" is fuzzed too, the same way on every run: a valid fragment (common.json), one that
@@ -22,10 +22,10 @@
 
 #include "core/error.hpp"
 #include "fuzz_targets.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/pipeline_parse.hpp"
-#if __has_include("render/graph/graph_alias.hpp")
-#include "render/graph/graph_alias.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_graph_parse.hpp"
+#if __has_include("graph/graph_alias.hpp")
+#include "graph/graph_alias.hpp"
 #define ECLAT_FUZZ_ALIASES 1
 #endif
 
@@ -100,7 +100,7 @@ Scratch& scratch() {
     std::abort();
 }
 
-void check_graph(const PipelineDesc& desc, const CompiledGraph& g) {
+void check_graph(const PassGraph& desc, const CompiledPassGraph& g) {
     const std::size_t passes = desc.passes.size();
     if (g.pass_names.size() != passes)
         broken(std::to_string(g.pass_names.size()) + " pass names for " + std::to_string(passes) + " passes");
@@ -127,7 +127,7 @@ void check_graph(const PipelineDesc& desc, const CompiledGraph& g) {
 }
 
 #ifdef ECLAT_FUZZ_ALIASES
-void check_aliases(const PipelineDesc& desc, const CompiledGraph& g, const AliasPlan& plan) {
+void check_aliases(const PassGraph& desc, const CompiledPassGraph& g, const AliasPlan& plan) {
     if (plan.slot_of_resource.size() != desc.resources.size())
         broken(std::to_string(plan.slot_of_resource.size()) + " alias slots for " + std::to_string(desc.resources.size()) + " resources");
     if (plan.slot_count < 0 || static_cast<std::size_t>(plan.slot_count) != plan.slots.size())
@@ -155,8 +155,8 @@ void check_aliases(const PipelineDesc& desc, const CompiledGraph& g, const Alias
 Outcome pipeline_one_input(const std::uint8_t* data, std::size_t size) {
     std::string text(reinterpret_cast<const char*>(data), size);
     try {
-        PipelineDesc desc = parse_pipeline(std::move(text), scratch().input_name());
-        CompiledGraph graph = compile(desc);
+        PassGraph desc = parse_pass_graph(std::move(text), scratch().input_name());
+        CompiledPassGraph graph = compile(desc);
         check_graph(desc, graph);
         (void)graph.describe();
 #ifdef ECLAT_FUZZ_ALIASES

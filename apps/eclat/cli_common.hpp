@@ -11,7 +11,7 @@
 
 #include "render/offscreen_renderer.hpp"
 #include "render/renderer.hpp"
-#include "scene/view_mode.hpp"
+#include "graph/view_mode.hpp"
 
 namespace eclat::cli {
 

@@ -2,11 +2,11 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "render/graph/graph_alias.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/graph_dot.hpp"
-#include "render/graph/pass_through.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/graph_alias.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/graph_dot.hpp"
+#include "graph/pass_through.hpp"
+#include "graph/pass_graph_parse.hpp"
 
 namespace eclat::cli {
 
@@ -32,12 +32,12 @@ Action add_graph_command(CLI::App& app) {
     return [options] {
         // The size is checked first so a bad --size costs no pipeline load.
         glm::ivec2 size = parse_size(options->size);
-        PipelineDesc desc = load_pipeline(options->file);
+        PassGraph desc = load_pass_graph(options->file);
         OffscreenRequest switches;
         apply_pipeline_options({"", options->passes}, switches);
         set_passes_enabled(desc, switches.pass_enabled);
         apply_pass_throughs(desc);  // as the renderer does
-        CompiledGraph graph = compile(desc);
+        CompiledPassGraph graph = compile(desc);
         AliasPlan plan = plan_aliases(desc, graph, size);
         if (options->dot) {
             std::printf("%s", graph_to_dot(desc, graph, plan, size).c_str());

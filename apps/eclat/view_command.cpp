@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "orbit_camera.hpp"
 #include "platform/window.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/pass_graph_parse.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_scene.hpp"
 
@@ -28,7 +28,7 @@ int run_view(const ViewOptions& o) {
     FrameSettings settings = frame_settings(o.frame, scene);
     OffscreenRequest choice;  // the same --pipeline / --pass handling as render and snapshot
     apply_pipeline_options(o.pipeline, choice);
-    PipelineDesc pipeline = load_pipeline(choice.pipeline.value_or(scene.pipeline));
+    PassGraph pipeline = load_pass_graph(choice.pipeline.value_or(scene.pipeline));
     set_passes_enabled(pipeline, choice.pass_enabled);
 
     WindowOptions wo;

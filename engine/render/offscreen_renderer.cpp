@@ -8,11 +8,11 @@
 
 #include "core/error.hpp"
 #include "core/suggest.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/pass_graph_parse.hpp"
 
 namespace eclat {
 
-void set_passes_enabled(PipelineDesc& pipeline, const std::map<std::string, bool>& enabled) {
+void set_passes_enabled(PassGraph& pipeline, const std::map<std::string, bool>& enabled) {
     for (const auto& [name, on] : enabled) {
         auto pass = std::find_if(pipeline.passes.begin(), pipeline.passes.end(), [&](const PassDesc& p) { return p.name == name; });
         if (pass == pipeline.passes.end()) {
@@ -60,7 +60,7 @@ RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release
     for (const auto& [name, on] : request.pass_enabled) key += "|" + name + (on ? "=on" : "=off");
     auto cached = renderers_.find(key);
     if (cached == renderers_.end()) {
-        PipelineDesc pipeline = load_pipeline(pipeline_file);
+        PassGraph pipeline = load_pass_graph(pipeline_file);
         set_passes_enabled(pipeline, request.pass_enabled);
         image.times.pipeline_ms = ms_since(start);
         start = Clock::now();

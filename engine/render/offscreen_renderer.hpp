@@ -38,7 +38,7 @@ struct OffscreenRequest {
 };
 
 // Sets PassDesc::enabled of the named passes; an unknown name throws with a suggestion.
-void set_passes_enabled(PipelineDesc& pipeline, const std::map<std::string, bool>& enabled);
+void set_passes_enabled(PassGraph& pipeline, const std::map<std::string, bool>& enabled);
 
 class OffscreenRenderer {
 public:

@@ -15,9 +15,9 @@
 #include "core/transform.hpp"
 #include "assets/mipmaps.hpp"
 #include "render/gpu_texture.hpp"
-#include "render/graph/graph_alias.hpp"
-#include "render/graph/pass_through.hpp"
-#include "render/graph/resource_size.hpp"
+#include "graph/graph_alias.hpp"
+#include "graph/pass_through.hpp"
+#include "graph/resource_size.hpp"
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
 #include "render/shader_interface.hpp"
@@ -33,6 +33,7 @@ struct Renderer::Target {
 
 struct Renderer::PassRuntime {
     const PassDesc* desc = nullptr;
+    int index = -1;        // into PassGraph::passes and CompiledPassGraph::kinds
     int light = -1;        // "view": "light:N" — a shadow pass rendering from light N
     int shadow_read = -1;  // index into desc->read of a depth map a light pass wrote: bound as the shadow map
     std::string program;  // empty = none
@@ -125,13 +126,13 @@ std::string resolve_shader_path(const std::string& name, const std::filesystem::
 }
 
 namespace {
-PipelineDesc with_pass_throughs(PipelineDesc pipeline) {
+PassGraph with_pass_throughs(PassGraph pipeline) {
     apply_pass_throughs(pipeline);
     return pipeline;
 }
 }  // namespace
 
-Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
+Renderer::Renderer(GraphicsContext& context, PassGraph pipeline)
     : context_(context), pipeline_(with_pass_throughs(std::move(pipeline))), graph_(compile(pipeline_)) {
     for (const auto& p : pipeline_.programs) programs_[p.name].desc = &p;
     for (int index : graph_.order) {
@@ -144,6 +145,7 @@ Renderer::Renderer(GraphicsContext& context, PipelineDesc pipeline)
         }
         auto runtime = std::make_unique<PassRuntime>();
         runtime->desc = &pass;
+        runtime->index = index;
         runtime->program = pass.program;
         if (pass.view.kind == ViewRef::Kind::light) {
             if (pass.depth.empty())
@@ -261,7 +263,7 @@ void Renderer::allocate_targets(glm::ivec2 output_size) {
         runtime->framebuffer.reset();
         runtime->to_output = false;
         runtime->size = output_size;
-        if (pass.type == "blit") {
+        if (graph_.kinds[static_cast<std::size_t>(runtime->index)] == PassKind::blit) {
             GLuint source = 0;
             glCreateFramebuffers(1, &source);
             runtime->blit_source = GlFramebuffer(source);
@@ -612,7 +614,8 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
             glBindSampler(kUnitShadowMap, shadow_sampler_.get());
         }
 
-        if (pass.type == "scene" || pass.type == "debug") {
+        const PassKind kind = graph_.kinds[static_cast<std::size_t>(runtime->index)];
+        if (kind == PassKind::scene || kind == PassKind::debug) {
             if (runtime->light >= 0) {
                 glNamedBufferSubData(light_frame_ubo_.get(), 0, sizeof(FrameBlock), &light_frame);
                 glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, light_frame_ubo_.get());
@@ -624,11 +627,11 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
             } else {
                 draw_scene(scene, *runtime, settings, frame.view);
             }
-        } else if (pass.type == "fullscreen") {
+        } else if (kind == PassKind::fullscreen) {
             glBindVertexArray(empty_vao_.get());
             glDisable(GL_CULL_FACE);
             glDrawArrays(GL_TRIANGLES, 0, 3);
-        } else if (pass.type == "blit") {
+        } else if (kind == PassKind::blit) {
             glm::ivec2 from = targets_.at(pass.read[0])->size;
             glBlitNamedFramebuffer(runtime->blit_source.get(), runtime->to_output ? output.framebuffer : runtime->framebuffer.get(),
                                    0, 0, from.x, from.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT,

@@ -16,9 +16,9 @@
 #include "platform/graphics_context.hpp"
 #include "render/gl_object.hpp"
 #include "render/gpu_mesh.hpp"
-#include "render/graph/graph_alias.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/graph_alias.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_graph.hpp"
 #include "scene/components.hpp"
 #include "scene/scene.hpp"
 
@@ -49,7 +49,7 @@ struct UploadOptions {
 class Renderer {
 public:
     // Builds every program of the live passes; a shader error throws with file:line.
-    Renderer(GraphicsContext& context, PipelineDesc pipeline);
+    Renderer(GraphicsContext& context, PassGraph pipeline);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -73,8 +73,8 @@ public:
     std::vector<float> read_linear_output() const;
     glm::ivec2 output_size() const { return context_.output().size; }
 
-    const PipelineDesc& pipeline() const { return pipeline_; }
-    const CompiledGraph& graph() const { return graph_; }
+    const PassGraph& pipeline() const { return pipeline_; }
+    const CompiledPassGraph& graph() const { return graph_; }
     // Which transients share a texture at the current output size, and the bytes saved.
     const AliasPlan& alias_plan() const { return alias_plan_; }
 
@@ -99,8 +99,8 @@ private:
     GLuint sampler_object(const TextureSlot& slot);
 
     GraphicsContext& context_;
-    PipelineDesc pipeline_;
-    CompiledGraph graph_;
+    PassGraph pipeline_;
+    CompiledPassGraph graph_;
     // Variants are built on first use: a tessellated variant only when a material asks for
     // tessellation, a view-only pass's program only when that view is shown (each costs
     // 8-65 ms of compile time on llvmpipe). Passes that always run are built up front, so their

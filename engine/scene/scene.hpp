@@ -13,7 +13,7 @@
 #include "assets/mesh.hpp"
 #include "core/ecs.hpp"
 #include "scene/components.hpp"
-#include "scene/view_mode.hpp"
+#include "graph/view_mode.hpp"
 
 namespace eclat {
 

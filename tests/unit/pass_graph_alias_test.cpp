@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "render/graph/graph_alias.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/graph_dot.hpp"
-#include "render/graph/pipeline_parse.hpp"
-#include "render/graph/resource_size.hpp"
+#include "graph/graph_alias.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/graph_dot.hpp"
+#include "graph/pass_graph_parse.hpp"
+#include "graph/resource_size.hpp"
 
 namespace eclat {
 namespace {
@@ -34,7 +34,7 @@ std::string pipeline(const std::string& resources, const std::vector<std::string
 
 std::string error_of(const std::string& text) {
     try {
-        compile(parse_pipeline(text, "test.json"));
+        compile(parse_pass_graph(text, "test.json"));
     } catch (const Error& e) {
         return e.what();
     }
@@ -48,7 +48,7 @@ std::string pass(const std::string& name, const std::string& reads, const std::s
            R"(], "color": [)" + color + "]}";
 }
 
-int index_of(const PipelineDesc& desc, const std::string& name) {
+int index_of(const PassGraph& desc, const std::string& name) {
     for (std::size_t r = 0; r < desc.resources.size(); ++r)
         if (desc.resources[r].name == name) return static_cast<int>(r);
     ADD_FAILURE() << "no resource " << name;
@@ -65,7 +65,7 @@ const char* const kSizedResources =
        "explicitOutput": {"format": "rgba8", "relativeTo": "$output", "scale": 2})";
 
 TEST(PassGraphSize, ResolvedSizeFollowsRelativeToChains) {
-    PipelineDesc desc = parse_pipeline(pipeline(kSizedResources, {pass("out", "", R"("$output")")}), "test.json");
+    PassGraph desc = parse_pass_graph(pipeline(kSizedResources, {pass("out", "", R"("$output")")}), "test.json");
     const glm::ivec2 output{1281, 721};
     auto size = [&](const char* name) { return resolved_size(desc, index_of(desc, name), output); };
     EXPECT_EQ(size("half"), glm::ivec2(641, 361));     // 640.5 and 360.5 round half up
@@ -83,7 +83,7 @@ TEST(PassGraphSize, ResolvedSizeFollowsRelativeToChains) {
 TEST(PassGraphSize, AttachmentsRelativeToTheSameSizeMatch) {
     // "d" has hdr's size through relativeTo, so hdr and d make one framebuffer.
     std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "depth": "d"})";
-    CompiledGraph graph = compile(parse_pipeline(
+    CompiledPassGraph graph = compile(parse_pass_graph(
         pipeline(R"("hdr": {"format": "rgba16f"}, "d": {"format": "depth24", "relativeTo": "hdr"})",
                  {forward, pass("tonemap", R"("hdr")", R"("$output")")}),
         "test.json"));
@@ -137,7 +137,7 @@ std::vector<std::string> chain_passes() {
 
 AliasPlan plan_for(const std::string& resources, const std::vector<std::string>& passes, const std::string& tail = "",
                    glm::ivec2 output = {64, 32}) {
-    PipelineDesc desc = parse_pipeline(pipeline(resources, passes, tail), "test.json");
+    PassGraph desc = parse_pass_graph(pipeline(resources, passes, tail), "test.json");
     return plan_aliases(desc, compile(desc), output);
 }
 
@@ -202,7 +202,7 @@ TEST(PassGraphAlias, SizesAreComparedAfterResolving) {
 TEST(PassGraphAlias, LinearOutputIsNeverShared) {
     // c would fit a's slot, but it is read back after the frame.
     const char* resources = R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, "c": {"format": "rgba16f"})";
-    PipelineDesc desc = parse_pipeline(pipeline(resources, chain_passes(), ",\n  \"linearOutput\": \"c\""), "test.json");
+    PassGraph desc = parse_pass_graph(pipeline(resources, chain_passes(), ",\n  \"linearOutput\": \"c\""), "test.json");
     AliasPlan plan = plan_aliases(desc, compile(desc), {64, 32});
     EXPECT_THAT(plan.slot_of_resource, ElementsAre(0, 1, 2));
     EXPECT_EQ(plan.bytes_aliased, 3 * kRgba16fAt64x32);
@@ -248,7 +248,7 @@ TEST(PassGraphAlias, TextureBytesSumMipsAndLayers) {
 
 TEST(PassGraphAlias, DescribeListsSlotsAndBytes) {
     const char* resources = R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, "c": {"format": "rgba16f"})";
-    PipelineDesc desc = parse_pipeline(pipeline(resources, chain_passes()), "test.json");
+    PassGraph desc = parse_pass_graph(pipeline(resources, chain_passes()), "test.json");
     AliasPlan plan = plan_aliases(desc, compile(desc), {64, 32});
     EXPECT_EQ(describe_aliases(desc, plan, {64, 32}),
               "aliasing at 64x32 (3 transients in 2 slots):\n"
@@ -262,8 +262,8 @@ TEST(PassGraphDot, PassesBoxesResourcesEllipsesCulledGreyAliasesNoted) {
     passes.push_back(pass("unused", R"("a")", R"("u")"));
     const char* resources = R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, "c": {"format": "rgba16f"},
                                "u": {"format": "rgba8"})";
-    PipelineDesc desc = parse_pipeline(pipeline(resources, passes), "test.json");
-    CompiledGraph graph = compile(desc);
+    PassGraph desc = parse_pass_graph(pipeline(resources, passes), "test.json");
+    CompiledPassGraph graph = compile(desc);
     std::string dot = graph_to_dot(desc, graph, plan_aliases(desc, graph, {64, 32}), {64, 32});
     EXPECT_THAT(dot, HasSubstr("digraph pipeline {\n"));
     EXPECT_THAT(dot, HasSubstr("  p0 [shape=box, label=\"0. A\\n(fullscreen)\"];\n"));
@@ -282,8 +282,8 @@ TEST(PassGraphDot, PassesBoxesResourcesEllipsesCulledGreyAliasesNoted) {
 
 TEST(PassGraphDot, NamesAreEscaped) {
     std::string weird = R"({"name": "say \"hi\"", "type": "fullscreen", "program": "p", "color": ["$output"]})";
-    PipelineDesc desc = parse_pipeline(pipeline("", {weird}), "test.json");
-    CompiledGraph graph = compile(desc);
+    PassGraph desc = parse_pass_graph(pipeline("", {weird}), "test.json");
+    CompiledPassGraph graph = compile(desc);
     EXPECT_THAT(graph_to_dot(desc, graph, plan_aliases(desc, graph, {8, 8}), {8, 8}),
                 HasSubstr("label=\"0. say \\\"hi\\\"\\n(fullscreen)\""));
 }

@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "render/graph/formats.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/graph_order.hpp"
-#include "render/graph/graph_phases.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/formats.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/graph_order.hpp"
+#include "graph/graph_phases.hpp"
+#include "graph/pass_graph_parse.hpp"
 
 namespace eclat {
 namespace {
@@ -33,7 +33,7 @@ std::string pipeline(const std::vector<std::string>& passes,
     return text;
 }
 
-CompiledGraph compile_text(const std::string& text) { return compile(parse_pipeline(text, "test.json")); }
+CompiledPassGraph compile_text(const std::string& text) { return compile(parse_pass_graph(text, "test.json")); }
 
 // The full message of the Error that parsing or compiling `text` throws.
 std::string error_of(const std::string& text) {
@@ -46,7 +46,7 @@ std::string error_of(const std::string& text) {
     return "";
 }
 
-std::vector<std::string> names_in_order(const CompiledGraph& graph) {
+std::vector<std::string> names_in_order(const CompiledPassGraph& graph) {
     std::vector<std::string> names;
     for (int pass : graph.order) names.push_back(graph.pass_names[pass]);
     return names;
@@ -60,7 +60,7 @@ const char* const kTonemapPass =
 // --- parsing ---------------------------------------------------------------------------------
 
 TEST(PassGraphParse, ReadsEveryField) {
-    PipelineDesc desc = parse_pipeline(R"({
+    PassGraph desc = parse_pass_graph(R"({
   "resources": {
     "hdr":    {"format": "rgba16f", "scale": 0.5},
     "shadow": {"format": "depth32f", "size": [2048, 1024], "mips": 2, "layers": 4}
@@ -124,7 +124,7 @@ TEST(PassGraphParse, ReadsEveryField) {
 }
 
 TEST(PassGraphParse, StateDefaultsComeFromThePassType) {
-    PipelineDesc desc = parse_pipeline(pipeline({kForwardPass, kTonemapPass}), "test.json");
+    PassGraph desc = parse_pass_graph(pipeline({kForwardPass, kTonemapPass}), "test.json");
     EXPECT_TRUE(desc.passes[0].state.depth_test);
     EXPECT_EQ(desc.passes[0].state.cull, Cull::back);
     EXPECT_FALSE(desc.passes[1].state.depth_test);
@@ -147,7 +147,7 @@ TEST(PassGraphParse, FormatTableKnowsDepthAndSizes) {
 // --- compiling -------------------------------------------------------------------------------
 
 TEST(PassGraphCompile, ForwardPipelineRunsInDependencyOrder) {
-    CompiledGraph graph = compile_text(pipeline({kForwardPass, kTonemapPass}));
+    CompiledPassGraph graph = compile_text(pipeline({kForwardPass, kTonemapPass}));
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "tonemap"));
     EXPECT_THAT(graph.order, ElementsAre(0, 1));
     EXPECT_TRUE(graph.culled.empty());
@@ -173,7 +173,7 @@ TEST(PassGraphCompile, IndependentPassesKeepDeclarationOrder) {
 TEST(PassGraphCompile, CullsPassWhoseOutputNobodyUses) {
     std::string debug = R"({"name": "debug", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["ao"]})";
     std::string feeds_debug = R"({"name": "ssao", "type": "scene", "program": "p", "color": ["extra"]})";
-    CompiledGraph graph = compile_text(
+    CompiledPassGraph graph = compile_text(
         pipeline({kForwardPass, feeds_debug, debug, kTonemapPass},
                  R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"}, "ao": {"format": "r8"},
                     "extra": {"format": "r8"})"));
@@ -186,7 +186,7 @@ TEST(PassGraphCompile, CullingFollowsChainsBackwards) {
     // blur reads ssao, nothing reads blur: both go, though ssao has a reader.
     std::string ssao = R"({"name": "ssao", "type": "fullscreen", "program": "p", "read": ["depth"], "color": ["ao"]})";
     std::string blur = R"({"name": "blur", "type": "fullscreen", "program": "p", "read": ["ao"], "color": ["ao2"]})";
-    CompiledGraph graph = compile_text(pipeline(
+    CompiledPassGraph graph = compile_text(pipeline(
         {kForwardPass, ssao, blur, kTonemapPass},
         R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"}, "ao": {"format": "r8"}, "ao2": {"format": "r8"})"));
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "tonemap"));
@@ -200,11 +200,11 @@ TEST(PassGraphCompile, LifetimesSpanFirstToLastUse) {
         R"({"name": "light", "type": "fullscreen", "program": "p", "read": ["ao"], "color": ["lit"]})";
     std::string tonemap =
         R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr", "lit"], "color": ["$output"]})";
-    PipelineDesc desc = parse_pipeline(
+    PassGraph desc = parse_pass_graph(
         pipeline({kForwardPass, ssao, light, tonemap},
                  R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"}, "ao": {"format": "r8"}, "lit": {"format": "rgba16f"})"),
         "test.json");
-    CompiledGraph graph = compile(desc);
+    CompiledPassGraph graph = compile(desc);
     ASSERT_THAT(names_in_order(graph), ElementsAre("forward", "ssao", "light", "tonemap"));
     ASSERT_EQ(graph.lifetimes.size(), 4u);
     auto span = [&](const std::string& name) {
@@ -228,7 +228,7 @@ TEST(PassGraphCompile, LinearOutputIsKeptAndLivesToTheEnd) {
     std::string forward =
         R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr", "$output"], "depth": "depth"})";
     std::string overlay = R"({"name": "overlay", "type": "fullscreen", "program": "p", "color": ["$output"]})";
-    CompiledGraph graph = compile_text(pipeline({forward, overlay}, R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
+    CompiledPassGraph graph = compile_text(pipeline({forward, overlay}, R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
                                                 ",\n  \"linearOutput\": \"hdr\""));
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "overlay"));
     ASSERT_EQ(graph.lifetimes.size(), 2u);
@@ -242,7 +242,7 @@ TEST(PassGraphCompile, ClearingWriteMakesEarlierVersionDead) {
     std::string first = R"({"name": "first", "type": "scene", "program": "p", "color": ["hdr"]})";
     std::string second =
         R"({"name": "second", "type": "scene", "program": "p", "color": ["hdr"], "clear": {"color": [0, 0, 0, 1]}})";
-    CompiledGraph graph = compile_text(pipeline({first, second, kTonemapPass}));
+    CompiledPassGraph graph = compile_text(pipeline({first, second, kTonemapPass}));
     EXPECT_THAT(names_in_order(graph), ElementsAre("second", "tonemap"));
     EXPECT_THAT(graph.culled, ElementsAre("first"));
 }
@@ -250,7 +250,7 @@ TEST(PassGraphCompile, ClearingWriteMakesEarlierVersionDead) {
 TEST(PassGraphCompile, DrawingOnTopUsesTheEarlierVersion) {
     // "decals" does not clear, so it draws over what "forward" wrote and needs it.
     std::string decals = R"({"name": "decals", "type": "scene", "program": "p", "color": ["hdr"]})";
-    CompiledGraph graph = compile_text(pipeline({kForwardPass, decals, kTonemapPass}));
+    CompiledPassGraph graph = compile_text(pipeline({kForwardPass, decals, kTonemapPass}));
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "decals", "tonemap"));
     ASSERT_EQ(graph.edges.size(), 2u);
     EXPECT_EQ(graph.edges[0].from, 0);  // decals <- forward
@@ -261,7 +261,7 @@ TEST(PassGraphCompile, DrawingOnTopUsesTheEarlierVersion) {
 
 TEST(PassGraphCompile, DisabledPassIsDroppedAndReadersSeeTheEarlierVersion) {
     std::string bloom = R"({"name": "bloom", "type": "scene", "program": "p", "color": ["hdr"], "enabled": false})";
-    CompiledGraph graph = compile_text(pipeline({kForwardPass, bloom, kTonemapPass}));
+    CompiledPassGraph graph = compile_text(pipeline({kForwardPass, bloom, kTonemapPass}));
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "tonemap"));
     EXPECT_THAT(graph.disabled, ElementsAre("bloom"));
     EXPECT_TRUE(graph.culled.empty());
@@ -271,7 +271,7 @@ TEST(PassGraphCompile, DisabledPassIsDroppedAndReadersSeeTheEarlierVersion) {
 TEST(PassGraphCompile, ImportedResourceMayBeReadFirstAndIsNotTransient) {
     std::string taa =
         R"({"name": "taa", "type": "fullscreen", "program": "p", "read": ["history"], "color": ["$output"]})";
-    CompiledGraph graph = compile_text(pipeline({taa}, R"("history": {"format": "rgba16f", "imported": true})"));
+    CompiledPassGraph graph = compile_text(pipeline({taa}, R"("history": {"format": "rgba16f", "imported": true})"));
     EXPECT_THAT(names_in_order(graph), ElementsAre("taa"));
     EXPECT_TRUE(graph.lifetimes.empty());
 }
@@ -366,7 +366,7 @@ TEST(PassGraphError, UnknownPassType) {
 
 TEST(PassGraphError, UnknownPassTypeInACodeBuiltDescription) {
     // Code can build descriptions the parser never saw; the compiler checks the type again.
-    PipelineDesc desc = parse_pipeline(pipeline({kForwardPass, kTonemapPass}), "test.json");
+    PassGraph desc = parse_pass_graph(pipeline({kForwardPass, kTonemapPass}), "test.json");
     desc.passes[1].type = "fulscreen";
     try {
         compile(desc);
@@ -380,7 +380,7 @@ TEST(PassGraphError, UnknownPassTypeInACodeBuiltDescription) {
 TEST(PassGraphError, DependencyCyclePrintsTheCycle) {
     // Pipeline files cannot make a cycle today (a read sees only earlier writes, so every hazard
     // points forwards); the phase that orders passes still refuses one, naming its path.
-    PipelineDesc desc = parse_pipeline(pipeline({kForwardPass, kTonemapPass}), "test.json");
+    PassGraph desc = parse_pass_graph(pipeline({kForwardPass, kTonemapPass}), "test.json");
     graph_detail::VersionedGraph graph;
     graph.hazards = {{0, 1}, {1, 0}};
     try {
@@ -405,7 +405,7 @@ TEST(PassGraphCompile, WritersInTwoPassesAreOrderedByDeclaration) {
     // "first" (no clear), so it runs after it and tonemap sees second's version.
     std::string first = R"({"name": "first", "type": "scene", "program": "p", "color": ["hdr"]})";
     std::string second = R"({"name": "second", "type": "scene", "program": "p", "color": ["hdr"]})";
-    CompiledGraph graph = compile_text(pipeline({first, second, kTonemapPass}));
+    CompiledPassGraph graph = compile_text(pipeline({first, second, kTonemapPass}));
     EXPECT_THAT(names_in_order(graph), ElementsAre("first", "second", "tonemap"));
     ASSERT_EQ(graph.edges.size(), 2u);
     EXPECT_EQ(graph.edges[1].from, 1);
@@ -510,7 +510,7 @@ TEST(PassGraphOrder, ReportsACycleInEdgeOrder) {
 const std::filesystem::path kDataDir = std::filesystem::path(ECLAT_SOURCE_DIR) / "tests/data/pipelines";
 
 TEST(PassGraphInclude, IncludedFilesAreMergedFirst) {
-    PipelineDesc desc = load_pipeline(kDataDir / "with_include.json");
+    PassGraph desc = load_pass_graph(kDataDir / "with_include.json");
     ASSERT_EQ(desc.passes.size(), 2u);
     EXPECT_EQ(desc.passes[0].name, "forward");  // from common.json
     EXPECT_EQ(desc.passes[0].where.pass.file, (kDataDir / "common.json").string());
@@ -520,7 +520,7 @@ TEST(PassGraphInclude, IncludedFilesAreMergedFirst) {
 
 TEST(PassGraphInclude, IncludeCycleIsAnError) {
     try {
-        load_pipeline(kDataDir / "cycle_a.json");
+        load_pass_graph(kDataDir / "cycle_a.json");
         ADD_FAILURE() << "expected an include cycle error";
     } catch (const Error& e) {
         EXPECT_THAT(e.what(), HasSubstr("cycle_b.json:2:15: /include/0: include cycle: "));
@@ -530,7 +530,7 @@ TEST(PassGraphInclude, IncludeCycleIsAnError) {
 
 TEST(PassGraphInclude, RedefiningAnIncludedResourceIsAnError) {
     try {
-        load_pipeline(kDataDir / "redefines.json");
+        load_pass_graph(kDataDir / "redefines.json");
         ADD_FAILURE() << "expected a duplicate definition error";
     } catch (const Error& e) {
         EXPECT_THAT(e.what(), HasSubstr("redefines.json:3:24: /resources/hdr: resource 'hdr' is already defined at "));
@@ -546,7 +546,7 @@ TEST(PassGraphInclude, MissingIncludeNamesTheEntry) {
 TEST(PassGraphFile, ShippedForwardPipelineCompiles) {
     std::filesystem::path path = std::filesystem::path(ECLAT_SOURCE_DIR) / "scenes/pipelines/forward.json";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
-    CompiledGraph graph = compile(load_pipeline(path));
+    CompiledPassGraph graph = compile(load_pass_graph(path));
     EXPECT_FALSE(graph.order.empty());
     EXPECT_TRUE(graph.culled.empty()) << graph.describe();
 }

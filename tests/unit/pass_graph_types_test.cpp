@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/pass_types.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_types.hpp"
+#include "graph/pass_graph_parse.hpp"
 
 namespace eclat {
 namespace {
@@ -29,7 +29,7 @@ std::string pipeline(const std::vector<std::string>& passes) {
     return text;
 }
 
-PipelineDesc parse(const std::vector<std::string>& passes) { return parse_pipeline(pipeline(passes), "test.json"); }
+PassGraph parse(const std::vector<std::string>& passes) { return parse_pass_graph(pipeline(passes), "test.json"); }
 
 std::string error_of(const std::vector<std::string>& passes) {
     try {
@@ -41,7 +41,7 @@ std::string error_of(const std::vector<std::string>& passes) {
     return "";
 }
 
-std::vector<std::string> names_in_order(const CompiledGraph& graph) {
+std::vector<std::string> names_in_order(const CompiledPassGraph& graph) {
     std::vector<std::string> names;
     for (int pass : graph.order) names.push_back(graph.pass_names[pass]);
     return names;
@@ -57,7 +57,7 @@ const char* const kTonemap =
 TEST(PassGraphBlit, CopiesOneColorImageWithoutAProgram) {
     std::string blit = R"({"name": "copy", "type": "blit", "read": ["hdr"], "color": ["ldr"]})";
     std::string show = R"({"name": "show", "type": "blit", "read": ["ldr"], "color": ["$output"]})";
-    CompiledGraph graph = compile(parse({kForward, blit, show}));
+    CompiledPassGraph graph = compile(parse({kForward, blit, show}));
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "copy", "show"));
     const PassType* type = find_pass_type("blit");
     ASSERT_NE(type, nullptr);
@@ -104,13 +104,13 @@ TEST(PassGraphBlit, BothEndsMustBeColor) {
 
 TEST(PassGraphDebug, DrawsPointsOverTheSceneByDefault) {
     std::string lines = R"({"name": "tbn", "type": "debug", "program": "p", "color": ["hdr"], "depth": "depth"})";
-    PipelineDesc desc = parse({kForward, lines, kTonemap});
+    PassGraph desc = parse({kForward, lines, kTonemap});
     const PassDesc& debug = desc.passes[1];
     EXPECT_EQ(debug.draw, DrawMode::points);
     EXPECT_TRUE(debug.state.depth_test);
     EXPECT_FALSE(debug.state.depth_write);  // tested against the scene's depth, never hiding it
     EXPECT_EQ(debug.state.cull, Cull::none);
-    CompiledGraph graph = compile(desc);
+    CompiledPassGraph graph = compile(desc);
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "tbn", "tonemap"));
     std::string triangles =
         R"({"name": "tbn", "type": "debug", "program": "p", "color": ["hdr"], "draw": "triangles"})";
@@ -173,7 +173,7 @@ TEST(PassGraphError, FilterAndDrawOnlyOnMeshPasses) {
 TEST(PassGraphSampler, ReadEntriesAreNamesOrObjectsWithASampler) {
     std::string tonemap =
         R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": [{"resource": "hdr", "sampler": "uHdr"}, "depth"], "color": ["$output"]})";
-    PipelineDesc desc = parse({kForward, tonemap});
+    PassGraph desc = parse({kForward, tonemap});
     const PassDesc& pass = desc.passes[1];
     EXPECT_THAT(pass.read, ElementsAre("hdr", "depth"));
     EXPECT_THAT(pass.read_samplers, ElementsAre("uHdr", ""));

@@ -1,9 +1,9 @@
 // Disabled passes: post effects become copies of their input, overlays are dropped.
 #include <gtest/gtest.h>
 
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/pass_through.hpp"
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_through.hpp"
+#include "graph/pass_graph_parse.hpp"
 
 namespace {
 
@@ -19,14 +19,14 @@ const char* kPipeline = R"({
 })";
 
 TEST(PassThrough, DisabledPostEffectBecomesACopyOfItsInput) {
-    eclat::PipelineDesc desc = eclat::parse_pipeline(kPipeline, "test.json");
+    eclat::PassGraph desc = eclat::parse_pass_graph(kPipeline, "test.json");
     EXPECT_EQ(eclat::apply_pass_throughs(desc), std::vector<std::string>{"fxaa"});
     const eclat::PassDesc& fxaa = desc.passes[3];
     EXPECT_TRUE(fxaa.enabled);
     EXPECT_TRUE(fxaa.pass_through);
     EXPECT_EQ(fxaa.type, "blit");
     EXPECT_TRUE(fxaa.program.empty());
-    eclat::CompiledGraph graph = eclat::compile(desc);
+    eclat::CompiledPassGraph graph = eclat::compile(desc);
     EXPECT_EQ(graph.order, (std::vector<int>{0, 2, 3}));  // scene, tonemap, fxaa (as a copy)
     EXPECT_EQ(graph.passed_through, std::vector<std::string>{"fxaa"});
     EXPECT_EQ(graph.disabled, std::vector<std::string>{"overlay"});
@@ -34,13 +34,13 @@ TEST(PassThrough, DisabledPostEffectBecomesACopyOfItsInput) {
 }
 
 TEST(PassThrough, WithoutTheFallbackTheOutputWouldBeUnwritten) {
-    eclat::PipelineDesc desc = eclat::parse_pipeline(kPipeline, "test.json");
+    eclat::PassGraph desc = eclat::parse_pass_graph(kPipeline, "test.json");
     // compile() alone keeps the rule "disabled = dropped": nothing writes $output then.
     EXPECT_THROW(eclat::compile(desc), eclat::Error);
 }
 
 TEST(PassThrough, OverlaysAndInPlacePassesAreNotCopies) {
-    eclat::PipelineDesc desc = eclat::parse_pipeline(kPipeline, "test.json");
+    eclat::PassGraph desc = eclat::parse_pass_graph(kPipeline, "test.json");
     eclat::apply_pass_throughs(desc);
     EXPECT_FALSE(desc.passes[1].enabled);  // draws on top of hdr: dropped, hdr passes through as it is
     EXPECT_FALSE(desc.passes[1].pass_through);
@@ -61,9 +61,9 @@ std::string chain_pipeline(int length) {
 }
 
 TEST(RelativeToChains, ThirtyTwoStepsAreFineThirtyThreeAreRefused) {
-    EXPECT_NO_THROW(eclat::compile(eclat::parse_pipeline(chain_pipeline(33), "chain.json")));  // r32 is 32 steps from r0
+    EXPECT_NO_THROW(eclat::compile(eclat::parse_pass_graph(chain_pipeline(33), "chain.json")));  // r32 is 32 steps from r0
     try {
-        eclat::compile(eclat::parse_pipeline(chain_pipeline(34), "chain.json"));
+        eclat::compile(eclat::parse_pass_graph(chain_pipeline(34), "chain.json"));
         FAIL() << "expected an error";
     } catch (const eclat::Error& e) {
         EXPECT_NE(std::string(e.what()).find("/resources/r33/relativeTo: resource 'r33' is more than 32 relativeTo steps"),

@@ -1,9 +1,10 @@
-#include "render/graph/graph_compiler.hpp"
+#include "graph/graph_compiler.hpp"
 
 #include <algorithm>
 
-#include "render/graph/graph_order.hpp"
-#include "render/graph/graph_phases.hpp"
+#include "graph/graph_order.hpp"
+#include "graph/pass_types.hpp"
+#include "graph/graph_phases.hpp"
 
 namespace eclat {
 
@@ -12,7 +13,7 @@ using namespace graph_detail;
 namespace {
 
 // Phase 6: first and last use of each transient.
-std::vector<ResourceLifetime> lifetimes_of(const PipelineDesc& desc, const std::vector<int>& order) {
+std::vector<ResourceLifetime> lifetimes_of(const PassGraph& desc, const std::vector<int>& order) {
     std::vector<ResourceLifetime> spans(desc.resources.size());
     auto use = [&](const std::string& name, int step) {
         int r = resource_index(desc, name);
@@ -45,7 +46,7 @@ namespace graph_detail {
 // later one (a read sees only earlier writes), so no cycle can arise today and the order equals
 // declaration order; the check stays so that a future ordering feature (explicit "after", reads
 // of later writes) cannot silently produce a wrong order.
-std::vector<int> execution_order(const PipelineDesc& desc, const VersionedGraph& graph, const std::vector<bool>& live) {
+std::vector<int> execution_order(const PassGraph& desc, const VersionedGraph& graph, const std::vector<bool>& live) {
     std::vector<int> node_of(desc.passes.size(), -1), pass_of;
     for (std::size_t p = 0; p < desc.passes.size(); ++p) {
         if (!live[p]) continue;
@@ -70,18 +71,19 @@ std::vector<int> execution_order(const PipelineDesc& desc, const VersionedGraph&
 
 }  // namespace graph_detail
 
-CompiledGraph compile(const PipelineDesc& desc) {
+CompiledPassGraph compile(const PassGraph& desc) {
     check_names(desc);
     check_bindings(desc);
     VersionedGraph graph = build_versions(desc);
     std::vector<bool> live = live_passes(desc, graph);
 
-    CompiledGraph compiled;
+    CompiledPassGraph compiled;
     compiled.order = execution_order(desc, graph, live);
     compiled.lifetimes = lifetimes_of(desc, compiled.order);
     for (std::size_t p = 0; p < desc.passes.size(); ++p) {
         const PassDesc& pass = desc.passes[p];
         compiled.pass_names.push_back(pass.name);
+        compiled.kinds.push_back(find_pass_type(pass.type)->kind);  // check_bindings() refused unknown types
         if (pass.pass_through) compiled.passed_through.push_back(pass.name);
         if (!pass.enabled) compiled.disabled.push_back(pass.name);
         else if (!live[p]) compiled.culled.push_back(pass.name);

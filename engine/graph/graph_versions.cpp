@@ -1,6 +1,6 @@
 // Phases 3 and 4: resource versions (who uses whose contents) and culling.
-#include "render/graph/graph_phases.hpp"
-#include "render/graph/graph_text.hpp"
+#include "graph/graph_phases.hpp"
+#include "graph/graph_text.hpp"
 
 namespace eclat::graph_detail {
 
@@ -16,7 +16,7 @@ bool writes(const PassDesc& pass, const std::string& resource) {
 }
 
 // Why nothing before `reader` wrote `resource`, to point at the likely fix.
-std::string read_before_write_hint(const PipelineDesc& desc, std::size_t reader, const std::string& resource) {
+std::string read_before_write_hint(const PassGraph& desc, std::size_t reader, const std::string& resource) {
     for (std::size_t p = reader; p-- > 0;)
         if (writes(desc.passes[p], resource))
             return " (" + quoted(desc.passes[p].name) + " writes it but is disabled)";
@@ -29,7 +29,7 @@ std::string read_before_write_hint(const PipelineDesc& desc, std::size_t reader,
 
 class VersionBuilder {
 public:
-    explicit VersionBuilder(const PipelineDesc& desc)
+    explicit VersionBuilder(const PassGraph& desc)
         : desc_(desc), latest_(output_index(desc) + 1, -1) {
         graph_.produces.resize(desc.passes.size());
         graph_.consumes.resize(desc.passes.size());
@@ -107,19 +107,19 @@ private:
                  "linearOutput " + quoted(desc_.linear_output) + " is never written by an enabled pass");
     }
 
-    const PipelineDesc& desc_;
+    const PassGraph& desc_;
     std::vector<int> latest_;  // per resource: its current version, -1 before the first write
     VersionedGraph graph_;
 };
 
 }  // namespace
 
-VersionedGraph build_versions(const PipelineDesc& desc) { return VersionBuilder(desc).build(); }
+VersionedGraph build_versions(const PassGraph& desc) { return VersionBuilder(desc).build(); }
 
 // Filament-style reference counting: a version is referenced by its consumers (and by the
 // world, if it is a root); a pass by the versions it produces. Unreferenced versions release
 // their writer; a writer left with no references is culled and releases what it consumed.
-std::vector<bool> live_passes(const PipelineDesc& desc, const VersionedGraph& graph) {
+std::vector<bool> live_passes(const PassGraph& desc, const VersionedGraph& graph) {
     std::vector<int> version_refs(graph.versions.size());
     std::vector<int> stack;
     for (std::size_t v = 0; v < graph.versions.size(); ++v) {

@@ -1,4 +1,4 @@
-#include "render/graph/pass_types.hpp"
+#include "graph/pass_types.hpp"
 
 #include <array>
 
@@ -18,6 +18,7 @@ constexpr int kManyReads = 64;
 const std::array<PassType, 4> kPassTypes{{
     // Draws the scene's meshes; reads are sampled (shadow maps are depth, so any format).
     {.name = "scene",
+     .kind = PassKind::scene,
      .needs_program = true,
      .uses_view = true,
      .draws_meshes = true,
@@ -27,6 +28,7 @@ const std::array<PassType, 4> kPassTypes{{
      .default_state = kSceneState},
     // One triangle over the target, sampling its reads (tonemap, post effects).
     {.name = "fullscreen",
+     .kind = PassKind::fullscreen,
      .needs_program = true,
      .max_color = kMaxColorAttachments,
      .max_reads = kManyReads,
@@ -34,6 +36,7 @@ const std::array<PassType, 4> kPassTypes{{
     // Copies one colour image into another (glBlitFramebuffer, scaled if the sizes differ): no
     // program, so both ends must be colour; a depth copy would need its own rules.
     {.name = "blit",
+     .kind = PassKind::blit,
      .min_color = 1,
      .max_color = 1,
      .min_reads = 1,
@@ -44,6 +47,7 @@ const std::array<PassType, 4> kPassTypes{{
     // usually expands each vertex in a geometry shader; it needs a colour target to draw into,
     // and may test against the scene's depth.
     {.name = "debug",
+     .kind = PassKind::debug,
      .needs_program = true,
      .uses_view = true,
      .draws_meshes = true,

@@ -1,10 +1,10 @@
-#include "render/graph/graph_alias.hpp"
+#include "graph/graph_alias.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 
-#include "render/graph/resource_size.hpp"
+#include "graph/resource_size.hpp"
 
 namespace eclat {
 
@@ -20,7 +20,7 @@ struct TextureShape {
     bool operator==(const TextureShape&) const = default;
 };
 
-TextureShape shape_of(const PipelineDesc& desc, int resource, glm::ivec2 output_size) {
+TextureShape shape_of(const PassGraph& desc, int resource, glm::ivec2 output_size) {
     const ResourceDesc& r = desc.resources[static_cast<std::size_t>(resource)];
     return {r.format, resolved_size(desc, resource, output_size), r.mips, r.layers};
 }
@@ -49,16 +49,16 @@ std::size_t texture_bytes(Format format, glm::ivec2 size, int mips, int layers) 
     return texels * static_cast<std::size_t>(std::max(1, layers)) * static_cast<std::size_t>(bytes_per_pixel(format));
 }
 
-std::size_t resource_bytes(const PipelineDesc& desc, int resource, glm::ivec2 output_size) {
+std::size_t resource_bytes(const PassGraph& desc, int resource, glm::ivec2 output_size) {
     TextureShape shape = shape_of(desc, resource, output_size);
     return texture_bytes(shape.format, shape.size, shape.mips, shape.layers);
 }
 
-AliasPlan plan_aliases(const PipelineDesc& desc, const CompiledGraph& graph, glm::ivec2 output_size) {
+AliasPlan plan_aliases(const PassGraph& desc, const CompiledPassGraph& graph, glm::ivec2 output_size) {
     AliasPlan plan;
     plan.slot_of_resource.assign(desc.resources.size(), -1);
     std::vector<Slot> slots;
-    // CompiledGraph::lifetimes holds exactly the live transients, sorted by first use with ties
+    // CompiledPassGraph::lifetimes holds exactly the live transients, sorted by first use with ties
     // in declaration order: the greedy order.
     for (const ResourceLifetime& span : graph.lifetimes) {
         const TextureShape shape = shape_of(desc, span.resource, output_size);
@@ -81,7 +81,7 @@ AliasPlan plan_aliases(const PipelineDesc& desc, const CompiledGraph& graph, glm
     return plan;
 }
 
-std::string describe_aliases(const PipelineDesc& desc, const AliasPlan& plan, glm::ivec2 output_size) {
+std::string describe_aliases(const PassGraph& desc, const AliasPlan& plan, glm::ivec2 output_size) {
     std::ostringstream out;
     std::size_t transients = 0;
     for (const auto& members : plan.slots) transients += members.size();

@@ -1,9 +1,9 @@
-#include "render/graph/graph_dot.hpp"
+#include "graph/graph_dot.hpp"
 
 #include <filesystem>
 #include <sstream>
 
-#include "render/graph/resource_size.hpp"
+#include "graph/resource_size.hpp"
 
 namespace eclat {
 
@@ -29,7 +29,7 @@ constexpr const char* kSlotColors[] = {"lightblue", "palegreen", "khaki", "light
 
 class DotWriter {
 public:
-    DotWriter(const PipelineDesc& desc, const CompiledGraph& graph, const AliasPlan& plan, glm::ivec2 output_size)
+    DotWriter(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan, glm::ivec2 output_size)
         : desc_(desc), plan_(plan), output_size_(output_size),
           step_of_(desc.passes.size(), -1) {
         for (std::size_t step = 0; step < graph.order.size(); ++step)
@@ -118,7 +118,7 @@ private:
         if (!pass.depth.empty()) edge(node, node_of(pass.depth), "depth", runs(p));
     }
 
-    const PipelineDesc& desc_;
+    const PassGraph& desc_;
     const AliasPlan& plan_;
     glm::ivec2 output_size_;
     std::vector<int> step_of_;  // per pass: its position in graph.order, -1 if it does not run
@@ -127,7 +127,7 @@ private:
 
 }  // namespace
 
-std::string graph_to_dot(const PipelineDesc& desc, const CompiledGraph& graph, const AliasPlan& plan,
+std::string graph_to_dot(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan,
                          glm::ivec2 output_size) {
     return DotWriter(desc, graph, plan, output_size).write();
 }

@@ -1,10 +1,10 @@
-#include "render/graph/pipeline_parse.hpp"
+#include "graph/pass_graph_parse.hpp"
 
 #include <set>
 
 #include "core/json.hpp"
-#include "render/graph/graph_text.hpp"
-#include "render/graph/pipeline_items.hpp"
+#include "graph/graph_text.hpp"
+#include "graph/pass_graph_items.hpp"
 
 namespace eclat {
 
@@ -23,7 +23,7 @@ std::string file_key(const fs::path& path) {
 
 class PipelineReader {
 public:
-    PipelineDesc read_root(const JsonDocument& doc) {
+    PassGraph read_root(const JsonDocument& doc) {
         desc_.file = doc.file();
         read(doc);
         return std::move(desc_);
@@ -107,18 +107,18 @@ private:
         std::string key;   // canonical path, to recognise a file however it is named
         std::string file;  // as named, for messages
     };
-    PipelineDesc desc_;
+    PassGraph desc_;
     std::vector<Link> chain_;       // the include chain being read, root first
     std::set<std::string> merged_;  // every file read so far
 };
 
 }  // namespace
 
-PipelineDesc load_pipeline(const std::filesystem::path& path) {
+PassGraph load_pass_graph(const std::filesystem::path& path) {
     return PipelineReader().read_root(JsonDocument::load(path));
 }
 
-PipelineDesc parse_pipeline(std::string text, std::string file_name) {
+PassGraph parse_pass_graph(std::string text, std::string file_name) {
     return PipelineReader().read_root(JsonDocument::parse(std::move(text), std::move(file_name)));
 }
 

@@ -1,13 +1,13 @@
 #pragma once
 // Parsers for the entries of a pipeline file (one resource, program or pass) and the JSON
-// helpers they share with the file-level reader. Internal to engine/render/graph; passes are
-// parsed in pipeline_pass.cpp, everything else in pipeline_items.cpp.
+// helpers they share with the file-level reader. Internal to engine/graph; passes are
+// parsed in pass_graph_pass.cpp, everything else in pass_graph_items.cpp.
 #include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "core/json.hpp"
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/pass_graph.hpp"
 
 namespace eclat::graph_detail {
 

@@ -1,17 +1,22 @@
 #pragma once
 // The kinds of pass a pipeline may declare, as one table: each entry says which slots the type
 // has and which formats each slot accepts, so the compiler checks bindings without knowing the
-// types, and adding a type (blit, debug, ...) is one row in pass_types.cpp plus its executor.
+// types, and adding a type (blit, debug, ...) is one PassKind, one row in pass_types.cpp and one
+// executor under engine/render/passes/.
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "render/graph/formats.hpp"
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/formats.hpp"
+#include "graph/pass_graph.hpp"
 
 namespace eclat {
 
 enum class FormatClass { color, depth, any };
+
+// What the executor dispatches on: compile() resolves each pass's "type" name to its kind, so
+// nothing after the compiler compares type names.
+enum class PassKind { scene, fullscreen, blit, debug };
 
 bool accepts(FormatClass accepted, Format format);
 // "color formats", "depth formats", "any format" — for messages.
@@ -19,6 +24,7 @@ std::string_view format_class_name(FormatClass accepted);
 
 struct PassType {
     std::string_view name;
+    PassKind kind = PassKind::scene;
     bool needs_program = false;  // draws with a program from "programs"
     bool uses_view = false;      // renders the scene from a camera or a light ("view")
     bool draws_meshes = false;   // submits the scene's meshes, so "draw" and "filter" apply

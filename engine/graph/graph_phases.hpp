@@ -1,5 +1,5 @@
 #pragma once
-// The compiler's phases, in the order compile() runs them. Internal to engine/render/graph.
+// The compiler's phases, in the order compile() runs them. Internal to engine/graph.
 // Each phase may assume the earlier ones passed, so an error is reported once, by the phase
 // that owns it (an unknown resource is never also a format mismatch or a read-before-write).
 #include <string>
@@ -7,26 +7,26 @@
 #include <utility>
 #include <vector>
 
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/pass_graph.hpp"
 
 namespace eclat::graph_detail {
 
-// Resources are numbered as in PipelineDesc::resources, with $output last.
-int output_index(const PipelineDesc& desc);
-int resource_index(const PipelineDesc& desc, std::string_view name);  // -1 if unknown
-const std::string& resource_name(const PipelineDesc& desc, int resource);
-bool is_imported(const PipelineDesc& desc, int resource);
+// Resources are numbered as in PassGraph::resources, with $output last.
+int output_index(const PassGraph& desc);
+int resource_index(const PassGraph& desc, std::string_view name);  // -1 if unknown
+const std::string& resource_name(const PassGraph& desc, int resource);
+bool is_imported(const PassGraph& desc, int resource);
 
 // Phase 1: pass names unique, pass types and programs known, every slot names a resource,
 // "relativeTo" chains name resources and end (check_relative_sizes, in resource_size.cpp).
-void check_names(const PipelineDesc& desc);
-void check_relative_sizes(const PipelineDesc& desc);
+void check_names(const PassGraph& desc);
+void check_relative_sizes(const PassGraph& desc);
 // Phase 2: slots the pass type has, formats each slot accepts, one size per pass, clears.
-void check_bindings(const PipelineDesc& desc);
+void check_bindings(const PassGraph& desc);
 // What attachments of one framebuffer must share: "WxH" for sizes known now, otherwise
 // "scale s" (or "scale s1 * s2" along a relativeTo chain, since each step rounds) of the output.
 // Equal text means equal size at every output size.
-std::string size_class(const PipelineDesc& desc, int resource);
+std::string size_class(const PassGraph& desc, int resource);
 
 // Phase 3: versions. Every write makes a version; a pass consumes the versions it reads and,
 // when it draws on top without clearing, the version it overwrites.
@@ -44,13 +44,13 @@ struct VersionedGraph {
     std::vector<std::pair<int, int>> hazards;    // (before, after) passes: read/write ordering
 };
 
-VersionedGraph build_versions(const PipelineDesc& desc);
+VersionedGraph build_versions(const PassGraph& desc);
 
 // Phase 4: which enabled passes contribute to an output.
-std::vector<bool> live_passes(const PipelineDesc& desc, const VersionedGraph& graph);
+std::vector<bool> live_passes(const PassGraph& desc, const VersionedGraph& graph);
 
 // Phase 5: the live passes in a stable topological order of the hazards; a cycle is an Error
 // at its first pass that prints the cycle ('a' -> 'b' -> 'a').
-std::vector<int> execution_order(const PipelineDesc& desc, const VersionedGraph& graph, const std::vector<bool>& live);
+std::vector<int> execution_order(const PassGraph& desc, const VersionedGraph& graph, const std::vector<bool>& live);
 
 }  // namespace eclat::graph_detail

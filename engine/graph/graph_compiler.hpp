@@ -1,5 +1,5 @@
 #pragma once
-// PipelineDesc → CompiledGraph: the passes to run, in order, and how long each transient
+// PassGraph → CompiledPassGraph: the passes to run, in order, and how long each transient
 // resource must live. Pure C++ so every rule is unit-tested on JSON alone.
 //
 // Rules:
@@ -21,40 +21,42 @@
 #include <string>
 #include <vector>
 
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/pass_graph.hpp"
+#include "graph/pass_types.hpp"
 
 namespace eclat {
 
-// The positions in CompiledGraph::order of the first and last live pass using a transient (not
+// The positions in CompiledPassGraph::order of the first and last live pass using a transient (not
 // imported) resource. linearOutput lives to the end, since it is read back after the frame.
 struct ResourceLifetime {
-    int resource = -1;  // index into PipelineDesc::resources
+    int resource = -1;  // index into PassGraph::resources
     std::string name;
     int first = 0;
     int last = 0;
 };
 
-// `to` uses what `from` wrote to `resource` (indices into PipelineDesc::passes).
+// `to` uses what `from` wrote to `resource` (indices into PassGraph::passes).
 struct GraphEdge {
     int from = -1;
     int to = -1;
     std::string resource;
 };
 
-struct CompiledGraph {
-    std::vector<int> order;                  // live passes in execution order (indices into PipelineDesc::passes)
+struct CompiledPassGraph {
+    std::vector<int> order;                  // live passes in execution order (indices into PassGraph::passes)
     std::vector<std::string> culled;         // enabled passes whose results never reach an output, declaration order
     std::vector<std::string> disabled;       // passes with "enabled": false, declaration order
     std::vector<std::string> passed_through; // disabled passes running as copies (apply_pass_throughs)
     std::vector<ResourceLifetime> lifetimes; // transients used by live passes, by first use
     std::vector<GraphEdge> edges;            // data dependencies between live passes, in order of `to`
-    std::vector<std::string> pass_names;     // PipelineDesc::passes[i].name, so describe() needs no desc
+    std::vector<std::string> pass_names;     // PassGraph::passes[i].name, so describe() needs no desc
+    std::vector<PassKind> kinds;             // PassGraph::passes[i]'s kind, from its "type"
 
     // The plan for people: order with each pass's inputs, culled and disabled passes, lifetimes.
     std::string describe() const;
 };
 
 // Throws Error naming file:line:col, the JSON pointer and (where relevant) the pass and slot.
-CompiledGraph compile(const PipelineDesc& desc);
+CompiledPassGraph compile(const PassGraph& desc);
 
 }  // namespace eclat

@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include "core/suggest.hpp"
-#include "render/graph/graph_phases.hpp"
-#include "render/graph/graph_text.hpp"
-#include "render/graph/pass_types.hpp"
+#include "graph/graph_phases.hpp"
+#include "graph/graph_text.hpp"
+#include "graph/pass_types.hpp"
 
 namespace eclat::graph_detail {
 
@@ -13,7 +13,7 @@ namespace {
 
 [[noreturn]] void fail(const SourceLocation& where, const std::string& message) { throw Error(where, message); }
 
-std::vector<std::string> declared_names(const PipelineDesc& desc, bool with_output) {
+std::vector<std::string> declared_names(const PassGraph& desc, bool with_output) {
     std::vector<std::string> names;
     for (const auto& r : desc.resources) names.push_back(r.name);
     if (with_output) names.emplace_back(kOutputResource);
@@ -64,11 +64,11 @@ std::vector<Slot> slots_of(const PassDesc& pass) {
     return slots;
 }
 
-Format format_of(const PipelineDesc& desc, int resource) {
+Format format_of(const PassGraph& desc, int resource) {
     return resource == output_index(desc) ? kOutputFormat : desc.resources[resource].format;
 }
 
-void check_program(const PipelineDesc& desc, const PassDesc& pass, const PassType& type) {
+void check_program(const PassGraph& desc, const PassDesc& pass, const PassType& type) {
     if (type.needs_program && pass.program.empty())
         fail(pass.where.pass, "pass " + quoted(pass.name) + " (type '" + pass.type + "') needs a 'program'");
     if (!type.needs_program && !pass.program.empty())
@@ -81,7 +81,7 @@ void check_program(const PipelineDesc& desc, const PassDesc& pass, const PassTyp
     }
 }
 
-void check_slot_names(const PipelineDesc& desc, const PassDesc& pass) {
+void check_slot_names(const PassGraph& desc, const PassDesc& pass) {
     for (const Slot& slot : slots_of(pass)) {
         if (!slot.is_write() && slot.resource() == kOutputResource)
             fail(*slot.where, "pass " + quoted(pass.name) + " reads '$output', the final image, which passes can only write");
@@ -147,7 +147,7 @@ void check_slot_overlap(const PassDesc& pass, const std::vector<Slot>& slots) {
     }
 }
 
-void check_slot_formats(const PipelineDesc& desc, const PassDesc& pass, const PassType& type,
+void check_slot_formats(const PassGraph& desc, const PassDesc& pass, const PassType& type,
                         const std::vector<Slot>& slots) {
     int first_attachment = -1;
     for (const Slot& slot : slots) {
@@ -171,25 +171,25 @@ void check_slot_formats(const PipelineDesc& desc, const PassDesc& pass, const Pa
 
 }  // namespace
 
-int output_index(const PipelineDesc& desc) { return static_cast<int>(desc.resources.size()); }
+int output_index(const PassGraph& desc) { return static_cast<int>(desc.resources.size()); }
 
-int resource_index(const PipelineDesc& desc, std::string_view name) {
+int resource_index(const PassGraph& desc, std::string_view name) {
     if (name == kOutputResource) return output_index(desc);
     for (std::size_t i = 0; i < desc.resources.size(); ++i)
         if (desc.resources[i].name == name) return static_cast<int>(i);
     return -1;
 }
 
-const std::string& resource_name(const PipelineDesc& desc, int resource) {
+const std::string& resource_name(const PassGraph& desc, int resource) {
     static const std::string output(kOutputResource);
     return resource == output_index(desc) ? output : desc.resources[resource].name;
 }
 
-bool is_imported(const PipelineDesc& desc, int resource) {
+bool is_imported(const PassGraph& desc, int resource) {
     return resource != output_index(desc) && desc.resources[resource].imported;
 }
 
-void check_names(const PipelineDesc& desc) {
+void check_names(const PassGraph& desc) {
     for (std::size_t i = 0; i < desc.passes.size(); ++i) {
         const PassDesc& pass = desc.passes[i];
         if (pass.name.empty()) fail(pass.where.pass, "a pass needs a non-empty 'name'");
@@ -210,7 +210,7 @@ void check_names(const PipelineDesc& desc) {
                                            did_you_mean(desc.linear_output, declared_names(desc, false)));
 }
 
-void check_bindings(const PipelineDesc& desc) {
+void check_bindings(const PassGraph& desc) {
     for (const PassDesc& pass : desc.passes) {
         const PassType& type = *find_pass_type(pass.type);
         std::vector<Slot> slots = slots_of(pass);

@@ -7,13 +7,13 @@
 
 #include <glm/vec2.hpp>
 
-#include "render/graph/graph_alias.hpp"
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/graph_alias.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_graph.hpp"
 
 namespace eclat {
 
-std::string graph_to_dot(const PipelineDesc& desc, const CompiledGraph& graph, const AliasPlan& plan,
+std::string graph_to_dot(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan,
                          glm::ivec2 output_size);
 
 }  // namespace eclat

@@ -1,4 +1,4 @@
-#include "scene/view_mode.hpp"
+#include "graph/view_mode.hpp"
 
 namespace eclat {
 

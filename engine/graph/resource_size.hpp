@@ -4,7 +4,7 @@
 // to the output or to an absolute size.
 #include <glm/vec2.hpp>
 
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/pass_graph.hpp"
 
 namespace eclat {
 
@@ -19,6 +19,6 @@ namespace eclat {
 //
 // Throws Error for an index out of range, an unknown "relativeTo" or a cycle; compile() reports
 // the last two first, with the JSON pointer.
-glm::ivec2 resolved_size(const PipelineDesc& desc, int resource, glm::ivec2 output_size);
+glm::ivec2 resolved_size(const PassGraph& desc, int resource, glm::ivec2 output_size);
 
 }  // namespace eclat

@@ -13,7 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/error.hpp"
-#include "render/graph/formats.hpp"
+#include "graph/formats.hpp"
 
 namespace eclat {
 
@@ -113,7 +113,7 @@ struct PassDesc {
     PassLocations where;
 };
 
-struct PipelineDesc {
+struct PassGraph {
     std::string file;                     // the file that was loaded (includes are merged in)
     std::vector<ResourceDesc> resources;  // included files first; within a file sorted by name
     std::vector<ProgramDesc> programs;    // likewise

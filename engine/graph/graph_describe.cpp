@@ -1,15 +1,15 @@
-// CompiledGraph::describe: the plan as `eclat graph` prints it.
+// CompiledPassGraph::describe: the plan as `eclat graph` prints it.
 #include <algorithm>
 #include <sstream>
 
-#include "render/graph/graph_compiler.hpp"
-#include "render/graph/graph_text.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/graph_text.hpp"
 
 namespace eclat {
 
 using graph_detail::join;
 
-std::string CompiledGraph::describe() const {
+std::string CompiledPassGraph::describe() const {
     std::ostringstream out;
     out << "order (" << order.size() << " pass" << (order.size() == 1 ? "" : "es") << "):\n";
     for (std::size_t step = 0; step < order.size(); ++step) {

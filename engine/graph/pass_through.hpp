@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/pass_graph.hpp"
 
 namespace eclat {
 
 // Turns each disabled fullscreen or blit pass with exactly one read, one colour attachment
 // (another resource) and no depth into an enabled "blit" with pass_through set. Returns the
 // names of the passes changed, in declaration order. Call before compile().
-std::vector<std::string> apply_pass_throughs(PipelineDesc& desc);
+std::vector<std::string> apply_pass_throughs(PassGraph& desc);
 
 }  // namespace eclat

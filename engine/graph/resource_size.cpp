@@ -1,5 +1,5 @@
 // resolved_size and the compiler's checks of "relativeTo" chains, which share one walk.
-#include "render/graph/resource_size.hpp"
+#include "graph/resource_size.hpp"
 
 #include <algorithm>
 
@@ -7,8 +7,8 @@
 
 #include "core/json.hpp"
 #include "core/suggest.hpp"
-#include "render/graph/graph_phases.hpp"
-#include "render/graph/graph_text.hpp"
+#include "graph/graph_phases.hpp"
+#include "graph/graph_text.hpp"
 
 namespace eclat {
 
@@ -25,7 +25,7 @@ bool relative_to_output(const ResourceDesc& r) { return r.relative_to.empty() ||
 
 // `resource` first, then what it is relative to, up to the root: an absolute resource or one
 // relative to the output.
-std::vector<int> size_chain(const PipelineDesc& desc, int resource) {
+std::vector<int> size_chain(const PassGraph& desc, int resource) {
     std::vector<int> chain{resource};
     for (;;) {
         const ResourceDesc& r = desc.resources[chain.back()];
@@ -61,7 +61,7 @@ glm::ivec2 scaled(glm::ivec2 base, float scale) {
 
 }  // namespace
 
-glm::ivec2 resolved_size(const PipelineDesc& desc, int resource, glm::ivec2 output_size) {
+glm::ivec2 resolved_size(const PassGraph& desc, int resource, glm::ivec2 output_size) {
     const int count = static_cast<int>(desc.resources.size());
     if (resource == count) return output_size;
     if (resource < 0 || resource > count)
@@ -76,11 +76,11 @@ glm::ivec2 resolved_size(const PipelineDesc& desc, int resource, glm::ivec2 outp
 
 namespace graph_detail {
 
-void check_relative_sizes(const PipelineDesc& desc) {
+void check_relative_sizes(const PassGraph& desc) {
     for (std::size_t r = 0; r < desc.resources.size(); ++r) size_chain(desc, static_cast<int>(r));
 }
 
-std::string size_class(const PipelineDesc& desc, int resource) {
+std::string size_class(const PassGraph& desc, int resource) {
     const std::string unit_scale = "scale " + Json(1.0f).dump();
     if (resource == output_index(desc)) return unit_scale;
     std::vector<int> chain = size_chain(desc, resource);

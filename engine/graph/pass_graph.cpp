@@ -1,4 +1,4 @@
-#include "render/graph/pipeline_desc.hpp"
+#include "graph/pass_graph.hpp"
 
 #include <array>
 
@@ -16,13 +16,13 @@ std::string_view draw_filter_name(DrawFilter filter) { return kDrawFilterNames[s
 
 std::vector<std::string> draw_filter_names() { return {kDrawFilterNames.begin(), kDrawFilterNames.end()}; }
 
-const ResourceDesc* PipelineDesc::find_resource(std::string_view name) const {
+const ResourceDesc* PassGraph::find_resource(std::string_view name) const {
     for (const auto& resource : resources)
         if (resource.name == name) return &resource;
     return nullptr;
 }
 
-const ProgramDesc* PipelineDesc::find_program(std::string_view name) const {
+const ProgramDesc* PassGraph::find_program(std::string_view name) const {
     for (const auto& program : programs)
         if (program.name == name) return &program;
     return nullptr;

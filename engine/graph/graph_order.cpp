@@ -1,4 +1,4 @@
-#include "render/graph/graph_order.hpp"
+#include "graph/graph_order.hpp"
 
 #include <algorithm>
 #include <functional>

@@ -1,4 +1,4 @@
-#include "render/graph/formats.hpp"
+#include "graph/formats.hpp"
 
 #include <array>
 

@@ -1,9 +1,9 @@
-#include "render/graph/pipeline_items.hpp"
+#include "graph/pass_graph_items.hpp"
 
 #include <cctype>
 
 #include "core/suggest.hpp"
-#include "render/graph/graph_text.hpp"
+#include "graph/graph_text.hpp"
 
 namespace eclat::graph_detail {
 

@@ -1,8 +1,8 @@
-#include "render/graph/pass_through.hpp"
+#include "graph/pass_through.hpp"
 
 namespace eclat {
 
-std::vector<std::string> apply_pass_throughs(PipelineDesc& desc) {
+std::vector<std::string> apply_pass_throughs(PassGraph& desc) {
     std::vector<std::string> changed;
     for (PassDesc& pass : desc.passes) {
         if (pass.enabled || (pass.type != "fullscreen" && pass.type != "blit")) continue;

@@ -3,9 +3,9 @@
 #include <cctype>
 
 #include "core/suggest.hpp"
-#include "render/graph/graph_text.hpp"
-#include "render/graph/pass_types.hpp"
-#include "render/graph/pipeline_items.hpp"
+#include "graph/graph_text.hpp"
+#include "graph/pass_types.hpp"
+#include "graph/pass_graph_items.hpp"
 
 namespace eclat::graph_detail {
 
