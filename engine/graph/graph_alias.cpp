@@ -31,6 +31,22 @@ struct Slot {
     bool shared = true;    // false for linearOutput's slot
 };
 
+// Resolved sizes grow with the output ("scale" up to 16, chains of them), so this is checked per
+// output size, before any texture is planned or allocated.
+void check_texture_sizes(const PassGraph& desc, const CompiledPassGraph& graph, glm::ivec2 output_size) {
+    auto check = [&](int resource) {
+        glm::ivec2 size = resolved_size(desc, resource, output_size);
+        if (size.x <= kMaxTextureDimension && size.y <= kMaxTextureDimension) return;
+        const ResourceDesc& r = desc.resources[static_cast<std::size_t>(resource)];
+        throw Error(r.where, "resource '" + r.name + "' is " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                                 " at output size " + std::to_string(output_size.x) + "x" + std::to_string(output_size.y) +
+                                 ", above the largest texture edge, " + std::to_string(kMaxTextureDimension));
+    };
+    for (const ResourceLifetime& span : graph.lifetimes) check(span.resource);
+    for (std::size_t r = 0; r < desc.resources.size(); ++r)
+        if (desc.resources[r].imported) check(static_cast<int>(r));
+}
+
 std::string mebibytes(std::size_t bytes) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
@@ -55,6 +71,7 @@ std::size_t resource_bytes(const PassGraph& desc, int resource, glm::ivec2 outpu
 }
 
 AliasPlan plan_aliases(const PassGraph& desc, const CompiledPassGraph& graph, glm::ivec2 output_size) {
+    check_texture_sizes(desc, graph, output_size);
     AliasPlan plan;
     plan.slot_of_resource.assign(desc.resources.size(), -1);
     std::vector<Slot> slots;

@@ -33,6 +33,8 @@ struct AliasPlan {
     std::vector<std::vector<int>> slots;   // per slot: its resources (indices), in order of first use
 };
 
+// Throws Error, at the resource, when a texture the renderer allocates at this output size (a live
+// transient or an imported resource) has an edge above kMaxTextureDimension.
 AliasPlan plan_aliases(const PassGraph& desc, const CompiledPassGraph& graph, glm::ivec2 output_size);
 
 // Bytes of one texture: bytes_per_pixel × width × height × layers, summed over `mips` levels

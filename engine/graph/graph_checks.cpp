@@ -1,11 +1,13 @@
 // Phases 1 and 2: names, then bindings. They look at disabled passes too, so a pass that is
-// switched off today is still valid when someone switches it on.
+// switched off today is still valid when someone switches it on. Phase 6 (check_light_passes)
+// looks at the passes that run.
 #include <algorithm>
 
 #include "core/suggest.hpp"
 #include "graph/graph_phases.hpp"
 #include "graph/graph_text.hpp"
 #include "graph/pass_types.hpp"
+#include "graph/view_mode.hpp"
 
 namespace eclat::graph_detail {
 
@@ -169,6 +171,40 @@ void check_slot_formats(const PassGraph& desc, const PassDesc& pass, const PassT
     }
 }
 
+// "views" lists view modes (--view) by name; a typo would make the pass never run.
+void check_pass_views(const PassDesc& pass) {
+    for (std::size_t i = 0; i < pass.only_in_views.size(); ++i)
+        if (!parse_view_mode(pass.only_in_views[i]))
+            fail(location(pass.where.views, i), "pass " + quoted(pass.name) + ": unknown view " +
+                                                    quoted(pass.only_in_views[i]) +
+                                                    did_you_mean(pass.only_in_views[i], view_mode_names()));
+}
+
+// $output is the window's (or the headless target's) default framebuffer, not a texture: it has
+// no depth buffer, and no framebuffer can hold it together with textures.
+void check_output_attachment(const PassDesc& pass) {
+    auto output = std::find(pass.color.begin(), pass.color.end(), kOutputResource);
+    if (output == pass.color.end()) return;
+    if (!pass.depth.empty())
+        fail(pass.where.depth, "pass " + quoted(pass.name) +
+                                   " writes $output, which has no depth buffer; draw into a resource and copy it to "
+                                   "$output in a fullscreen pass");
+    if (pass.color.size() > 1) {
+        const std::string& other = pass.color[output == pass.color.begin() ? 1 : 0];
+        fail(location(pass.where.color, static_cast<std::size_t>(output - pass.color.begin())),
+             "pass " + quoted(pass.name) + " writes $output together with " + quoted(other) +
+                 "; $output is the final image, not a texture, so it must be a pass's only attachment: draw into "
+                 "resources and copy one to $output in a fullscreen pass");
+    }
+}
+
+// A pass with "view": "light:N" renders a shadow map, which is its depth attachment.
+void check_light_view(const PassDesc& pass) {
+    if (pass.view.kind == ViewRef::Kind::light && pass.depth.empty())
+        fail(pass.where.pass, "pass " + quoted(pass.name) +
+                                  " renders from a light (a shadow map) but has no \"depth\" attachment to render into");
+}
+
 }  // namespace
 
 int output_index(const PassGraph& desc) { return static_cast<int>(desc.resources.size()); }
@@ -203,7 +239,12 @@ void check_names(const PassGraph& desc) {
                                       did_you_mean(pass.type, pass_type_names()));
         check_program(desc, pass, *type);
         check_slot_names(desc, pass);
+        check_pass_views(pass);
     }
+    for (std::size_t i = 0; i < desc.views.size(); ++i)
+        if (!parse_view_mode(desc.views[i]))
+            fail(location(desc.views_where, i),
+                 "unknown view " + quoted(desc.views[i]) + did_you_mean(desc.views[i], view_mode_names()));
     check_relative_sizes(desc);
     if (!desc.linear_output.empty() && (desc.linear_output == kOutputResource || !desc.find_resource(desc.linear_output)))
         fail(desc.linear_output_where, "linearOutput names unknown resource " + quoted(desc.linear_output) +
@@ -217,10 +258,24 @@ void check_bindings(const PassGraph& desc) {
         check_slot_counts(pass, type);
         check_slot_overlap(pass, slots);
         check_slot_formats(desc, pass, type, slots);
+        check_output_attachment(pass);
+        check_light_view(pass);
     }
     if (const ResourceDesc* linear = desc.find_resource(desc.linear_output); linear && is_depth(linear->format))
         fail(desc.linear_output_where, "linearOutput " + quoted(linear->name) + " has depth format " +
                                            std::string(format_name(linear->format)) + "; it must hold a color image");
+}
+
+void check_light_passes(const PassGraph& desc, const std::vector<int>& order) {
+    const PassDesc* first = nullptr;
+    for (int index : order) {
+        const PassDesc& pass = desc.passes[static_cast<std::size_t>(index)];
+        if (pass.view.kind != ViewRef::Kind::light) continue;
+        if (first)
+            fail(pass.where.pass, "pass " + quoted(pass.name) + ": a pipeline has one shadow-map pass for now, and " +
+                                      quoted(first->name) + " already renders from a light");
+        first = &pass;
+    }
 }
 
 }  // namespace eclat::graph_detail

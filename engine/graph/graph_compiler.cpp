@@ -12,7 +12,7 @@ using namespace graph_detail;
 
 namespace {
 
-// Phase 6: first and last use of each transient.
+// Phase 7: first and last use of each transient.
 std::vector<ResourceLifetime> lifetimes_of(const PassGraph& desc, const std::vector<int>& order) {
     std::vector<ResourceLifetime> spans(desc.resources.size());
     auto use = [&](const std::string& name, int step) {
@@ -79,6 +79,7 @@ CompiledPassGraph compile(const PassGraph& desc) {
 
     CompiledPassGraph compiled;
     compiled.order = execution_order(desc, graph, live);
+    check_light_passes(desc, compiled.order);
     compiled.lifetimes = lifetimes_of(desc, compiled.order);
     for (std::size_t p = 0; p < desc.passes.size(); ++p) {
         const PassDesc& pass = desc.passes[p];

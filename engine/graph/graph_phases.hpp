@@ -17,11 +17,13 @@ int resource_index(const PassGraph& desc, std::string_view name);  // -1 if unkn
 const std::string& resource_name(const PassGraph& desc, int resource);
 bool is_imported(const PassGraph& desc, int resource);
 
-// Phase 1: pass names unique, pass types and programs known, every slot names a resource,
-// "relativeTo" chains name resources and end (check_relative_sizes, in resource_size.cpp).
+// Phase 1: pass names unique, pass types and programs known, every slot names a resource, view
+// names (a pass's and the graph's "views") known, "relativeTo" chains name resources and end
+// (check_relative_sizes, in resource_size.cpp).
 void check_names(const PassGraph& desc);
 void check_relative_sizes(const PassGraph& desc);
-// Phase 2: slots the pass type has, formats each slot accepts, one size per pass, clears.
+// Phase 2: slots the pass type has, formats each slot accepts, one size per pass, clears,
+// $output alone and without depth, a depth attachment for a light-view pass.
 void check_bindings(const PassGraph& desc);
 // What attachments of one framebuffer must share: "WxH" for sizes known now, otherwise
 // "scale s" (or "scale s1 * s2" along a relativeTo chain, since each step rounds) of the output.
@@ -52,5 +54,9 @@ std::vector<bool> live_passes(const PassGraph& desc, const VersionedGraph& graph
 // Phase 5: the live passes in a stable topological order of the hazards; a cycle is an Error
 // at its first pass that prints the cycle ('a' -> 'b' -> 'a').
 std::vector<int> execution_order(const PassGraph& desc, const VersionedGraph& graph, const std::vector<bool>& live);
+
+// Phase 6: what the passes that run (`order`) may do together: one light-view (shadow-map) pass
+// at most, since the frame has one shadow map. A second one that is disabled or culled is fine.
+void check_light_passes(const PassGraph& desc, const std::vector<int>& order);
 
 }  // namespace eclat::graph_detail

@@ -22,6 +22,9 @@ inline constexpr std::string_view kOutputResource = "$output";
 // $output counts as this format when checking slots.
 inline constexpr Format kOutputFormat = Format::rgba8;
 inline constexpr int kMaxColorAttachments = 8;
+// The largest texture edge a resource may have, absolute or resolved at an output size; the same
+// bound as the output's (kMaxOutputDimension, engine/platform), which this layer cannot include.
+inline constexpr int kMaxTextureDimension = 16384;
 
 struct ResourceDesc {
     std::string name;

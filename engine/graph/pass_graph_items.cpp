@@ -36,7 +36,6 @@ std::vector<std::string> name_list(JsonObject& obj, const std::string& key, std:
 namespace {
 
 glm::ivec2 pixel_size(JsonObject& obj, const std::string& key) {
-    constexpr int kMaxSize = 16384;
     const Json& v = obj.at(key);
     if (!v.is_array() || v.size() != 2)
         obj.fail(key, "expected [width, height], found " +
@@ -47,8 +46,8 @@ glm::ivec2 pixel_size(JsonObject& obj, const std::string& key) {
         if (!v[k].is_number_integer())
             obj.doc().fail(pointer, "expected an integer, found " + (v[k].is_number() ? v[k].dump() : json_type_name(v[k])));
         long long n = v[k].get<long long>();
-        if (n < 1 || n > kMaxSize)
-            obj.doc().fail(pointer, "value " + v[k].dump() + " is out of range [1, " + std::to_string(kMaxSize) + "]");
+        if (n < 1 || n > kMaxTextureDimension)
+            obj.doc().fail(pointer, "value " + v[k].dump() + " is out of range [1, " + std::to_string(kMaxTextureDimension) + "]");
         size[k] = static_cast<int>(n);
     }
     return size;

@@ -157,7 +157,7 @@ PassDesc parse_pass(const JsonDocument& doc, const Json& value, const std::strin
     p.state = parse_state(obj, type->default_state);
     p.enabled = obj.boolean("enabled", true);
     parse_mesh_options(obj, *type, p);
-    // View modes are a scene-layer notion: the names are kept here and checked by the renderer.
+    // The names are checked by compile() (check_names), so code-built descriptions are checked too.
     p.only_in_views = name_list(obj, "views", p.where.views);
     if (obj.has("views") && p.only_in_views.empty()) obj.fail("views", "list at least one view, or leave 'views' out");
     if (!p.only_in_views.empty() && (p.clear_color || p.clear_depth))
