@@ -69,3 +69,11 @@ foreach(variant forward-fxaa deferred-fxaa)
                    --pipeline "${PROJECT_SOURCE_DIR}/scenes/pipelines/${variant}.json" --out "${CMAKE_BINARY_DIR}/snapshot-out-${variant}")
   set_tests_properties(snapshot.${variant} PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
 endforeach()
+
+# Graph-only rules through the CLI: `eclat graph` and `eclat render` refuse each broken pipeline
+# with the same one-line error (the compiler's), exit 2, and no image.
+add_test(NAME cli.graph_rules
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/graph_rules.sh" $<TARGET_FILE:eclat>
+                 "${CMAKE_CURRENT_SOURCE_DIR}/data/bad-pipelines" "${PROJECT_SOURCE_DIR}/scenes/lab/phong.json"
+                 "${CMAKE_BINARY_DIR}/graph-rules-out")
+set_tests_properties(cli.graph_rules PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
