@@ -126,6 +126,38 @@ TEST(PassGraphError, RelativeToWithAbsoluteSize) {
                           "a resource with an absolute 'size' takes neither"));
 }
 
+TEST(PassGraphError, TextureAboveTheLimitAtThisOutputSize) {
+    // Sizes grow with the output, so plan_aliases (which the renderer runs per output size, before
+    // allocating) refuses a texture above 16384, at the resource.
+    const std::string resources = R"("big": {"format": "rgba8", "scale": 4})";
+    PassGraph desc = parse_pass_graph(pipeline(resources, {pass("A", "", R"("big")"), pass("B", R"("big")", R"("$output")")}),
+                                      "test.json");
+    CompiledPassGraph graph = compile(desc);
+    EXPECT_NO_THROW(plan_aliases(desc, graph, {4096, 4096}));  // 16384 is the largest edge allowed
+    try {
+        plan_aliases(desc, graph, {4097, 64});
+        ADD_FAILURE() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("test.json:2:24: /resources/big: resource 'big' is 16388x256 at output size "
+                                        "4097x64, above the largest texture edge, 16384"));
+    }
+}
+
+TEST(PassGraphError, ImportedTextureAboveTheLimitIsRefusedToo) {
+    // The renderer allocates every imported resource, used or not; unused transients get nothing.
+    const std::string resources =
+        R"("env": {"format": "rgba8", "scale": 8, "imported": true}, "unused": {"format": "rgba8", "scale": 16})";
+    PassGraph desc = parse_pass_graph(pipeline(resources, {pass("out", "", R"("$output")")}), "test.json");
+    CompiledPassGraph graph = compile(desc);
+    try {
+        plan_aliases(desc, graph, {4096, 1024});
+        ADD_FAILURE() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("/resources/env: resource 'env' is 32768x8192 at output size 4096x1024"));
+    }
+    EXPECT_NO_THROW(plan_aliases(desc, graph, {2048, 1024}));  // env 16384 wide; unused (32768) is not allocated
+}
+
 // --- aliasing --------------------------------------------------------------------------------
 
 // a → b → c → $output, each written by one pass and read by the next: lifetimes a 0..1,

@@ -12,6 +12,7 @@
 #include "graph/graph_order.hpp"
 #include "graph/graph_phases.hpp"
 #include "graph/pass_graph_parse.hpp"
+#include "graph/view_mode.hpp"
 
 namespace eclat {
 namespace {
@@ -225,8 +226,7 @@ TEST(PassGraphCompile, LifetimesSpanFirstToLastUse) {
 
 TEST(PassGraphCompile, LinearOutputIsKeptAndLivesToTheEnd) {
     // Nothing reads "hdr" but it is the linearOutput: its writer stays, and it lives to the end.
-    std::string forward =
-        R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr", "$output"], "depth": "depth"})";
+    std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "depth": "depth"})";
     std::string overlay = R"({"name": "overlay", "type": "fullscreen", "program": "p", "color": ["$output"]})";
     CompiledPassGraph graph = compile_text(pipeline({forward, overlay}, R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
                                                 ",\n  \"linearOutput\": \"hdr\""));
@@ -487,6 +487,92 @@ TEST(PassGraphError, FirstErrorInAnEarlierPhaseWins) {
     std::string bad_program =
         R"({"name": "tonemap", "type": "fullscreen", "program": "q", "read": ["hdr"], "color": ["$output"]})";
     EXPECT_THAT(error_of(pipeline({bad_format, bad_program})), HasSubstr("unknown program 'q'"));
+}
+
+// --- errors the renderer used to find: views, $output, light-view passes ------------------------
+
+TEST(PassGraphError, UnknownViewInAPassSuggestsTheNearestName) {
+    std::string lines = R"({"name": "lines", "type": "debug", "program": "p", "views": ["lit", "tbnn"], "color": ["hdr"]})";
+    EXPECT_THAT(error_of(pipeline({kForwardPass, lines, kTonemapPass})),
+                HasSubstr("test.json:6:73: /passes/1/views/1: pass 'lines': unknown view 'tbnn' (did you mean 'tbn'?)"));
+}
+
+TEST(PassGraphError, UnknownViewInADisabledPassIsRefusedToo) {
+    // Switching the pass on must not reveal the typo.
+    std::string lines = R"({"name": "lines", "type": "debug", "program": "p", "views": ["normals"], "color": ["hdr"], "enabled": false})";
+    EXPECT_THAT(error_of(pipeline({kForwardPass, lines, kTonemapPass})),
+                HasSubstr("test.json:6:66: /passes/1/views/0: pass 'lines': unknown view 'normals' (did you mean 'normal'?)"));
+}
+
+TEST(PassGraphError, UnknownViewOfTheGraphSuggestsTheNearestName) {
+    EXPECT_THAT(error_of(pipeline({kForwardPass, kTonemapPass}, R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
+                                  ",\n  \"views\": [\"lit\", \"base-colour\"]")),
+                HasSubstr("test.json:8:20: /views/1: unknown view 'base-colour' (did you mean 'base-color'?)"));
+}
+
+TEST(PassGraphCompile, EveryViewNameIsAccepted) {
+    std::string lines = R"({"name": "lines", "type": "debug", "program": "p", "views": [)";
+    for (const auto& name : view_mode_names()) lines += (lines.back() == '[' ? "\"" : ", \"") + name + "\"";
+    lines += R"(], "color": ["hdr"]})";
+    EXPECT_NO_THROW(compile_text(pipeline({kForwardPass, lines, kTonemapPass}, R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
+                                          ",\n  \"views\": [\"lit\", \"tbn\"]")));
+}
+
+TEST(PassGraphError, OutputHasNoDepthBuffer) {
+    std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["$output"], "depth": "depth"})";
+    EXPECT_THAT(error_of(pipeline({forward})),
+                HasSubstr("test.json:5:89: /passes/0/depth: pass 'forward' writes $output, which has no depth buffer; "
+                          "draw into a resource and copy it to $output in a fullscreen pass"));
+}
+
+TEST(PassGraphError, OutputMustBeThePassOnlyAttachment) {
+    // $output is the default framebuffer: no framebuffer object can hold it beside a texture.
+    std::string after = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr", "$output"]})";
+    EXPECT_THAT(error_of(pipeline({after})),
+                HasSubstr("test.json:5:75: /passes/0/color/1: pass 'forward' writes $output together with 'hdr'; "
+                          "$output is the final image, not a texture, so it must be a pass's only attachment: draw "
+                          "into resources and copy one to $output in a fullscreen pass"));
+    std::string before = R"({"name": "forward", "type": "scene", "program": "p", "color": ["$output", "hdr"]})";
+    EXPECT_THAT(error_of(pipeline({before})),
+                HasSubstr("test.json:5:68: /passes/0/color/0: pass 'forward' writes $output together with 'hdr';"));
+}
+
+TEST(PassGraphError, LightViewPassNeedsADepthAttachment) {
+    std::string shadow = R"({"name": "shadow", "type": "scene", "program": "p", "view": "light:0", "color": ["hdr"]})";
+    EXPECT_THAT(error_of(pipeline({shadow, kTonemapPass})),
+                HasSubstr("test.json:5:5: /passes/0: pass 'shadow' renders from a light (a shadow map) but has no "
+                          "\"depth\" attachment to render into"));
+    std::string disabled =
+        R"({"name": "shadow", "type": "scene", "program": "p", "view": "light:0", "color": ["hdr"], "enabled": false})";
+    EXPECT_THAT(error_of(pipeline({kForwardPass, disabled, kTonemapPass})),
+                HasSubstr("test.json:6:5: /passes/1: pass 'shadow' renders from a light"));
+}
+
+const char* const kShadowResources =
+    R"("s0": {"format": "depth32f", "size": [256, 256]}, "s1": {"format": "depth32f", "size": [256, 256]})";
+
+std::string shadow_pass(const std::string& name, int light, const std::string& depth, const std::string& extra = "") {
+    return R"({"name": ")" + name + R"(", "type": "scene", "program": "p", "view": "light:)" + std::to_string(light) +
+           R"(", "depth": ")" + depth + "\"" + extra + "}";
+}
+
+TEST(PassGraphError, OneLightViewPassRunsAtATime) {
+    std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "read": ["s0", "s1"], "color": ["$output"]})";
+    EXPECT_THAT(error_of(pipeline({shadow_pass("sun", 0, "s0"), shadow_pass("spot", 1, "s1"), forward}, kShadowResources)),
+                HasSubstr("test.json:6:5: /passes/1: pass 'spot': a pipeline has one shadow-map pass for now, and 'sun' "
+                          "already renders from a light"));
+}
+
+TEST(PassGraphCompile, ASecondLightViewPassThatDoesNotRunIsFine) {
+    // The limit is on what runs: a disabled or culled second shadow pass renders nothing.
+    std::string reads_s0 = R"({"name": "forward", "type": "scene", "program": "p", "read": ["s0"], "color": ["$output"]})";
+    CompiledPassGraph disabled = compile_text(pipeline(
+        {shadow_pass("sun", 0, "s0"), shadow_pass("spot", 1, "s1", R"(, "enabled": false)"), reads_s0}, kShadowResources));
+    EXPECT_THAT(disabled.disabled, ElementsAre("spot"));
+    CompiledPassGraph culled = compile_text(pipeline({shadow_pass("sun", 0, "s0"), shadow_pass("spot", 1, "s1"), reads_s0},
+                                                     kShadowResources));
+    EXPECT_THAT(culled.culled, ElementsAre("spot"));
+    EXPECT_THAT(names_in_order(culled), ElementsAre("sun", "forward"));
 }
 
 // --- ordering primitive ----------------------------------------------------------------------

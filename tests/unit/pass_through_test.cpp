@@ -66,7 +66,8 @@ TEST(RelativeToChains, ThirtyTwoStepsAreFineThirtyThreeAreRefused) {
         eclat::compile(eclat::parse_pass_graph(chain_pipeline(34), "chain.json"));
         FAIL() << "expected an error";
     } catch (const eclat::Error& e) {
-        EXPECT_NE(std::string(e.what()).find("/resources/r33/relativeTo: resource 'r33' is more than 32 relativeTo steps"),
+        EXPECT_NE(std::string(e.what()).find("chain.json:34:56: /resources/r33/relativeTo: resource 'r33' is more than 32 "
+                                             "relativeTo steps from an absolute or output-sized resource"),
                   std::string::npos)
             << e.what();
     }
