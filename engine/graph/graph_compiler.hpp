@@ -16,8 +16,11 @@
 // - Order: stable topological order (ties keep declaration order).
 // - Two passes writing one resource are ordered by declaration (each write is a new version);
 //   one pass writing a resource through two slots is the "unordered writers" error.
-// docs/pass-graph.md has the whole set of rules; aliasing is in graph_alias.hpp, sizes in
-// resource_size.hpp.
+// - Every rule that needs only the graph (and --pass) is checked here, so `eclat graph` refuses
+//   what the renderer would: view names, $output alone and without depth, a depth attachment for
+//   each light-view pass, one light-view pass among those that run.
+// docs/pass-graph.md has the whole set of rules, and which ones the executor keeps; aliasing
+// (and the texture limit at an output size) is in graph_alias.hpp, sizes in resource_size.hpp.
 #include <string>
 #include <vector>
 
