@@ -21,7 +21,7 @@
 #include "bench_common.hpp"
 #include "render/gl_object.hpp"
 #include "render/program.hpp"
-#include "render/shader_interface.hpp"
+#include "render/frame/shader_interface.hpp"
 
 namespace eclat::bench {
 namespace {

@@ -22,5 +22,11 @@ eclat_layer(assets DEPS eclat_core PkgConfig::OIIO draco::draco)
 eclat_layer(graph DEPS eclat_core)
 eclat_layer(scene DEPS eclat_assets eclat_graph)
 eclat_layer(platform DEPS eclat_core PkgConfig::EPOXY OpenGL::EGL glfw)
-eclat_layer(render DEPS eclat_scene eclat_platform eclat_graph PkgConfig::EPOXY)
+# The frame builder (camera, lights, shadow fit, draw lists, material blocks) is CPU only, so it
+# is unit-tested without a GL context; the renderer uploads and draws what it builds.
+eclat_layer(render/frame DEPS eclat_scene eclat_graph)
+eclat_layer(render DEPS eclat_render_frame eclat_scene eclat_platform eclat_graph PkgConfig::EPOXY)
+# One executor per pass kind (render/passes/pass_executors.hpp) belongs to the render layer.
+file(GLOB render_pass_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/render/passes/*.cpp")
+target_sources(eclat_render PRIVATE ${render_pass_sources})
 target_compile_definitions(eclat_core PRIVATE ECLAT_DATA_DIR="${PROJECT_SOURCE_DIR}")

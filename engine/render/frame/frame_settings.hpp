@@ -1,0 +1,20 @@
+#pragma once
+// What the caller chooses per frame, on top of the scene: the view, map switches, a displacement
+// override and the debug views' sizes.
+#include <optional>
+
+#include "assets/material.hpp"
+#include "graph/view_mode.hpp"
+#include "scene/scene.hpp"
+
+namespace eclat {
+
+struct FrameSettings {
+    ViewMode view = ViewMode::lit;
+    MapToggles maps;                            // ANDed with the scene's toggles
+    std::optional<Displacement> displacement;   // overrides scene and materials when set
+    float tessellation_edge_pixels = 8.0f;      // target on-screen edge length when tessellating
+    float tbn_line_length = 0.06f;              // view-space length of the TBN debug lines
+};
+
+}  // namespace eclat

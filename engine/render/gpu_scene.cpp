@@ -1,0 +1,155 @@
+#include "render/gpu_scene.hpp"
+
+#include <algorithm>
+#include <set>
+#include <string>
+
+#include "core/error.hpp"
+#include "render/gpu_texture.hpp"
+
+namespace eclat {
+
+namespace {
+
+GLenum gl_wrap(TextureWrap w) {
+    return w == TextureWrap::clamp ? GL_CLAMP_TO_EDGE : w == TextureWrap::mirror ? GL_MIRRORED_REPEAT : GL_REPEAT;
+}
+
+SamplerSettings sampler_for(const TextureSlot& slot) {
+    SamplerSettings s;
+    s.wrap_s = gl_wrap(slot.wrap);
+    s.wrap_t = gl_wrap(slot.wrap_t);
+    s.mipmaps = slot.mipmaps;
+    bool nearest = slot.filter == TextureFilter::nearest;
+    s.mag_filter = nearest ? GL_NEAREST : GL_LINEAR;
+    s.min_filter = slot.mipmaps ? (nearest ? GL_NEAREST_MIPMAP_NEAREST : GL_LINEAR_MIPMAP_LINEAR)
+                                : (nearest ? GL_NEAREST : GL_LINEAR);
+    return s;
+}
+
+std::size_t buffer_bytes(GLuint buffer) {
+    GLint64 size = 0;
+    glGetNamedBufferParameteri64v(buffer, GL_BUFFER_SIZE, &size);
+    return static_cast<std::size_t>(size);
+}
+
+std::string image_name(const Scene& scene, std::size_t index) {
+    return index < scene.image_files.size() ? scene.image_files[index] : std::to_string(index);
+}
+
+}  // namespace
+
+GpuScene::GpuScene() : identity_instance_(upload_instance_matrices({glm::mat4(1.0f)})) {}
+
+void GpuScene::release() {
+    meshes_.clear();
+    textures_.clear();
+    instance_buffers_.clear();
+    bytes_ = 0;
+}
+
+GLuint GpuScene::instance_buffer(Entity entity) const {
+    auto found = instance_buffers_.find(entity.bits());
+    return found == instance_buffers_.end() ? 0 : found->second.get();
+}
+
+void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& options) {
+    auto drop = [](auto& vector) { release_buffer(vector); };  // its pages too, so RSS falls now
+    auto freed_before = [&](const std::string& what) {
+        return Error({scene.file.string()}, what + " was freed by an earlier upload (UploadOptions::release_cpu_copies); "
+                                                   "load the scene again to upload it again");
+    };
+    this->release();
+
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+        const MeshData& mesh = scene.meshes[i];
+        // compute_bounds() leaves an empty mesh at zero bounds; a released one keeps its own.
+        if (mesh.positions.empty() && (mesh.bounds_min != glm::vec3(0.0f) || mesh.bounds_max != glm::vec3(0.0f)))
+            throw freed_before("mesh " + std::to_string(i));
+        meshes_.push_back(upload_mesh(mesh));
+        bytes_ += buffer_bytes(meshes_.back().vertices.get()) + buffer_bytes(meshes_.back().indices.get());
+        if (release) {
+            // Drawing reads bounds_min/max only (depth sorting, world_bounds()); they stay.
+            MeshData& m = release->meshes[i];
+            drop(m.positions), drop(m.normals), drop(m.tangents), drop(m.uv0), drop(m.uv1), drop(m.colors), drop(m.indices);
+        }
+    }
+    scene.world.view<Instances>().each([&](Entity e, const Instances& instances) {
+        if (instances.matrices.empty()) return;
+        GlBuffer& buffer = instance_buffers_.emplace(e.bits(), upload_instance_matrices(instances.matrices)).first->second;
+        bytes_ += buffer_bytes(buffer.get());
+    });
+
+    // Every map of every material, once per (image, colour space); every texture gets its full
+    // mip chain and the sampler object decides whether to use it.
+    std::vector<std::pair<int, bool>> keys;
+    std::set<std::pair<int, bool>> queued;
+    for (const auto& material : scene.materials)
+        for (int k = 0; k < kMapCount; ++k) {
+            const TextureSlot& slot = material.maps[k];
+            auto key = std::make_pair(slot.image, is_color_map(static_cast<MapKind>(k)));
+            if (slot.image < 0 || !queued.insert(key).second) continue;
+            const ImageData& image = scene.images.at(static_cast<std::size_t>(slot.image));
+            if (image.pixels.empty() && image.width > 0)
+                throw freed_before("image " + image_name(scene, static_cast<std::size_t>(slot.image)));
+            keys.push_back(key);
+        }
+    // Largest first: the peak of CPU + GPU bytes comes with the last upload, when every other
+    // texture is already on the GPU and only the last image is still in memory as well.
+    const SamplerSettings sampler;
+    auto bytes_of = [&](const std::pair<int, bool>& key) {
+        return texture_bytes(scene.images[static_cast<std::size_t>(key.first)], sampler.mipmaps);
+    };
+    std::stable_sort(keys.begin(), keys.end(), [&](const auto& a, const auto& b) { return bytes_of(a) > bytes_of(b); });
+    std::map<int, std::size_t> last_use;  // image → its last texture in `keys`
+    std::vector<TextureUpload> uploads;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        last_use[keys[i].first] = i;
+        uploads.push_back({&scene.images[static_cast<std::size_t>(keys[i].first)],
+                           keys[i].second ? ColorSpace::srgb : ColorSpace::linear, sampler});
+    }
+    upload_textures(uploads, options.mip_chains_ahead, [&](std::size_t i, GlTexture texture) {
+        bytes_ += texture_bytes(*uploads[i].image, uploads[i].sampler.mipmaps);
+        textures_.emplace(keys[i], std::move(texture));
+        if (release && last_use.at(keys[i].first) == i) drop(release->images[static_cast<std::size_t>(keys[i].first)].pixels);
+    });
+    // Images no map samples (a metallic-roughness texture stands in through its mean) are never
+    // uploaded and nothing reads them after loading.
+    if (release)
+        for (auto& image : release->images) drop(image.pixels);
+}
+
+GLuint GpuScene::texture(const Scene& scene, const TextureSlot& slot, bool srgb) {
+    auto key = std::make_pair(slot.image, srgb);
+    auto it = textures_.find(key);
+    if (it == textures_.end()) {
+        const auto index = static_cast<std::size_t>(slot.image);
+        const ImageData& image = scene.images.at(index);
+        if (image.pixels.empty() && image.width > 0)
+            throw Error({scene.file.string()}, "image " + image_name(scene, index) +
+                                                   " was freed after upload (UploadOptions::release_cpu_copies) and is "
+                                                   "not on the GPU; upload the scene again after changing its materials");
+        const SamplerSettings sampler;
+        it = textures_.emplace(key, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, sampler)).first;
+        bytes_ += texture_bytes(image, sampler.mipmaps);
+    }
+    return it->second.get();
+}
+
+GLuint GpuScene::sampler(const TextureSlot& slot) {
+    SamplerSettings s = sampler_for(slot);
+    auto key = std::make_tuple(s.wrap_s, s.wrap_t, s.min_filter, s.mag_filter);
+    auto it = samplers_.find(key);
+    if (it == samplers_.end()) {
+        GLuint name = 0;
+        glCreateSamplers(1, &name);
+        glSamplerParameteri(name, GL_TEXTURE_WRAP_S, static_cast<GLint>(s.wrap_s));
+        glSamplerParameteri(name, GL_TEXTURE_WRAP_T, static_cast<GLint>(s.wrap_t));
+        glSamplerParameteri(name, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(s.min_filter));
+        glSamplerParameteri(name, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(s.mag_filter));
+        it = samplers_.emplace(key, GlSampler(name)).first;
+    }
+    return it->second.get();
+}
+
+}  // namespace eclat

@@ -1,0 +1,65 @@
+#pragma once
+// A scene's assets on the GPU: meshes, material textures (one per image and colour space, full
+// mip chain), sampler objects and instance buffers. Uploaded once, drawn every frame.
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "render/gl_object.hpp"
+#include "render/gpu_mesh.hpp"
+#include "scene/scene.hpp"
+
+namespace eclat {
+
+struct UploadOptions {
+    // Frees each image's pixels right after its last texture is uploaded and each mesh's vertex
+    // and index arrays after its buffers, keeping what is read later (image sizes and type,
+    // mesh bounds). For one-shot renders (`eclat render`): uploading the scene again throws.
+    bool release_cpu_copies = false;
+    // Mip chains built ahead of the texture being uploaded, on worker threads; more keeps the
+    // cores busy, fewer keeps fewer CPU bytes alive. 0 = one per hardware thread.
+    unsigned mip_chains_ahead = 0;
+};
+
+class GpuScene {
+public:
+    GpuScene();
+
+    // Replaces what is on the GPU with `scene`'s meshes, instance buffers and every map of every
+    // material. `release` is the scene itself when its CPU copies may go as they reach the GPU
+    // (UploadOptions::release_cpu_copies); uploading a scene whose copies went throws.
+    void upload(const Scene& scene, Scene* release, const UploadOptions& options);
+    // Frees every mesh, texture and instance buffer (sampler objects stay: they hold no data).
+    void release();
+
+    // Bytes of what upload() and lazily uploaded textures put on the GPU: textures with their
+    // mip chains, vertex, index and instance buffers.
+    std::size_t bytes() const { return bytes_; }
+
+    std::size_t mesh_count() const { return meshes_.size(); }
+    const GpuMesh& mesh(std::size_t index) const { return meshes_[index]; }
+    // The entity's EXT_mesh_gpu_instancing matrices, or 0 when it has none.
+    GLuint instance_buffer(Entity entity) const;
+    // One identity matrix, bound for uninstanced draws.
+    GLuint identity_instance() const { return identity_instance_.get(); }
+
+    // `slot`'s image as an sRGB or linear texture; a map upload() did not see (the materials
+    // changed since) is uploaded now.
+    GLuint texture(const Scene& scene, const TextureSlot& slot, bool srgb);
+    // Sampling state lives in sampler objects, not in textures: one image may be sampled
+    // several ways (glTF samplers are per texture, images are shared).
+    GLuint sampler(const TextureSlot& slot);
+
+private:
+    std::vector<GpuMesh> meshes_;
+    std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture, full mip chain
+    std::map<std::tuple<GLenum, GLenum, GLenum, GLenum>, GlSampler> samplers_;  // wrap s, wrap t, min, mag
+    std::map<std::uint32_t, GlBuffer> instance_buffers_;  // by entity bits
+    GlBuffer identity_instance_;
+    std::size_t bytes_ = 0;
+};
+
+}  // namespace eclat

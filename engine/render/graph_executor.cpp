@@ -1,0 +1,232 @@
+#include "render/graph_executor.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "core/suggest.hpp"
+#include "render/frame/shader_interface.hpp"
+#include "render/passes/pass_executors.hpp"
+#include "render/raster_state.hpp"
+
+namespace eclat {
+
+namespace {
+
+// Rules that depend on the pass graph alone. They belong in the graph compiler (so `eclat
+// graph` refuses what `eclat render` refuses) and are moving there; until then the executor
+// checks them before it builds anything, and afterwards this becomes asserts.
+void check_graph_rules_until_compiler_has_them(const PassGraph& graph, const CompiledPassGraph& compiled) {
+    const PassDesc* light_pass = nullptr;
+    for (int index : compiled.order) {
+        const PassDesc& pass = graph.passes[static_cast<std::size_t>(index)];
+        for (const auto& c : pass.color) {
+            if (c == kOutputResource && !pass.depth.empty())
+                throw Error(pass.where.depth, "pass '" + pass.name +
+                                                  "' writes $output, which has no depth buffer; draw into a resource "
+                                                  "and copy it to $output in a fullscreen pass");
+        }
+        if (pass.view.kind == ViewRef::Kind::light) {
+            if (pass.depth.empty())
+                throw Error(pass.where.pass, "pass '" + pass.name + "' renders from a light (a shadow map) but has no "
+                                             "\"depth\" attachment to render into");
+            if (light_pass)
+                throw Error(pass.where.pass, "pass '" + pass.name + "': a pipeline has one shadow-map pass for now, "
+                                             "and '" + light_pass->name + "' already renders from a light");
+            light_pass = &pass;
+        }
+        for (std::size_t i = 0; i < pass.only_in_views.size(); ++i)
+            if (!parse_view_mode(pass.only_in_views[i]))
+                throw Error(pass.where.views[i], "pass '" + pass.name + "': unknown view '" + pass.only_in_views[i] + "'" +
+                                                     did_you_mean(pass.only_in_views[i], view_mode_names()));
+    }
+    for (std::size_t i = 0; i < graph.views.size(); ++i)
+        if (!parse_view_mode(graph.views[i]))
+            throw Error(graph.views_where[i], "unknown view '" + graph.views[i] + "'" +
+                                                  did_you_mean(graph.views[i], view_mode_names()));
+}
+
+GlBuffer make_uniform_buffer(std::size_t bytes) {
+    GLuint name = 0;
+    glCreateBuffers(1, &name);
+    glNamedBufferStorage(name, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    return GlBuffer(name);
+}
+
+FrameObjects make_frame_objects() {
+    FrameObjects objects;
+    objects.frame_ubo = make_uniform_buffer(sizeof(FrameBlock));
+    objects.light_frame_ubo = make_uniform_buffer(sizeof(FrameBlock));
+    objects.object_ubo = make_uniform_buffer(sizeof(ObjectBlock));
+    GLuint sampler = 0;
+    glCreateSamplers(1, &sampler);
+    objects.shadow_sampler = GlSampler(sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    objects.empty_vao = GlVertexArray(vao);
+    return objects;
+}
+
+bool shown_in(const PassRuntime& runtime, ViewMode view) {
+    return runtime.only_in_views.empty() ||
+           std::find(runtime.only_in_views.begin(), runtime.only_in_views.end(), view) != runtime.only_in_views.end();
+}
+
+}  // namespace
+
+GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& compiled)
+    : graph_(graph), compiled_(compiled), programs_(graph) {
+    check_graph_rules_until_compiler_has_them(graph_, compiled_);
+    for (int index : compiled_.order) {
+        const PassDesc& pass = graph_.passes[static_cast<std::size_t>(index)];
+        auto runtime = std::make_unique<PassRuntime>();
+        runtime->desc = &pass;
+        runtime->index = index;
+        runtime->kind = compiled_.kinds[static_cast<std::size_t>(index)];
+        runtime->execute = pass_executor(runtime->kind);
+        runtime->program = pass.program;
+        if (pass.view.kind == ViewRef::Kind::light) runtime->light = pass.view.light;
+        for (const GraphEdge& edge : compiled_.edges) {
+            if (edge.to != index) continue;
+            const PassDesc& from = graph_.passes[static_cast<std::size_t>(edge.from)];
+            const ResourceDesc* r = graph_.find_resource(edge.resource);
+            if (from.view.kind != ViewRef::Kind::light || !r || !is_depth(r->format)) continue;
+            for (std::size_t i = 0; i < pass.read.size(); ++i)
+                if (pass.read[i] == edge.resource) runtime->shadow_read = static_cast<int>(i);
+        }
+        if (!pass.program.empty() && pass.only_in_views.empty()) programs_.get(pass.program, false);
+        for (const auto& name : pass.only_in_views) runtime->only_in_views.push_back(*parse_view_mode(name));
+        passes_.push_back(std::move(runtime));
+    }
+    for (const auto& name : graph_.views) views_.push_back(*parse_view_mode(name));
+    objects_ = make_frame_objects();
+}
+
+GraphExecutor::~GraphExecutor() = default;
+
+void GraphExecutor::check_view(ViewMode view) const {
+    if (views_.empty() || std::find(views_.begin(), views_.end(), view) != views_.end()) return;
+    std::string list;
+    for (const auto& v : graph_.views) list += (list.empty() ? "" : ", ") + v;
+    throw Error(SourceLocation(graph_.file), "this pipeline cannot show the view '" + view_mode_name(view) +
+                                                 "' (it shows " + list + "); forward.json and debug.json show every view");
+}
+
+void GraphExecutor::prepare(glm::ivec2 output_size) {
+    if (targets_.allocate(graph_, compiled_, output_size)) build_framebuffers(output_size);
+}
+
+std::optional<ShadowPassRequest> GraphExecutor::shadow_pass() const {
+    for (const auto& runtime : passes_)
+        if (runtime->light >= 0) return ShadowPassRequest{runtime->light, targets_.at(runtime->desc->depth).size};
+    return std::nullopt;
+}
+
+void GraphExecutor::build_framebuffers(glm::ivec2 output_size) {
+    for (auto& runtime : passes_) {
+        const PassDesc& pass = *runtime->desc;
+        runtime->framebuffer.reset();
+        runtime->to_output = false;
+        runtime->size = output_size;
+        if (runtime->kind == PassKind::blit) {
+            GLuint source = 0;
+            glCreateFramebuffers(1, &source);
+            runtime->blit_source = GlFramebuffer(source);
+            glNamedFramebufferTexture(source, GL_COLOR_ATTACHMENT0, targets_.at(pass.read[0]).texture.get(), 0);
+            glNamedFramebufferReadBuffer(source, GL_COLOR_ATTACHMENT0);
+        }
+        if (pass.color.size() == 1 && pass.color[0] == kOutputResource) {
+            runtime->to_output = true;
+            continue;
+        }
+        GLuint fbo = 0;
+        glCreateFramebuffers(1, &fbo);
+        runtime->framebuffer = GlFramebuffer(fbo);
+        std::vector<GLenum> draw_buffers;
+        for (std::size_t i = 0; i < pass.color.size(); ++i) {
+            const RenderTarget& t = targets_.at(pass.color[i]);
+            glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), t.texture.get(), 0);
+            draw_buffers.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
+            runtime->size = t.size;
+        }
+        if (!pass.depth.empty()) {
+            const RenderTarget& t = targets_.at(pass.depth);
+            GLenum attachment = t.desc->format == Format::depth24_stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+            glNamedFramebufferTexture(fbo, attachment, t.texture.get(), 0);
+            if (pass.color.empty()) runtime->size = t.size;
+        }
+        if (draw_buffers.empty()) glNamedFramebufferDrawBuffer(fbo, GL_NONE);
+        else glNamedFramebufferDrawBuffers(fbo, static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
+        if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw Error(pass.where.pass, "pass '" + pass.name + "': its attachments do not form a complete framebuffer "
+                                         "(sizes or formats disagree, or out of memory)");
+    }
+}
+
+void GraphExecutor::bind_reads(PassRuntime& runtime) {
+    const PassDesc& pass = *runtime.desc;
+    if (!runtime.read_units_known) {
+        // A named sampler binds where the program's layout(binding) puts it; a sampler2DShadow
+        // also gets the depth-compare sampler object.
+        GLuint program = runtime.program.empty() ? 0 : programs_.get(runtime.program, false);
+        for (std::size_t i = 0; i < pass.read.size(); ++i) {
+            int unit = -1;
+            const std::string& name = i < pass.read_samplers.size() ? pass.read_samplers[i] : std::string();
+            if (!name.empty()) {
+                GLint location = program ? glGetUniformLocation(program, name.c_str()) : -1;
+                if (location < 0)
+                    throw Error(pass.where.read_samplers[i], "pass '" + pass.name + "' binds '" + pass.read[i] +
+                                                                 "' to sampler '" + name + "', which program '" + pass.program +
+                                                                 "' does not declare (or never uses)");
+                glGetUniformiv(program, location, &unit);
+            }
+            runtime.read_units.push_back(unit);
+        }
+        runtime.read_units_known = true;
+    }
+    for (std::size_t i = 0; i < pass.read.size(); ++i) {
+        GLuint texture = targets_.at(pass.read[i]).texture.get();
+        int unit = runtime.read_units[i];
+        GLuint target_unit = unit >= 0 ? static_cast<GLuint>(unit) : kUnitPassInput0 + static_cast<GLuint>(i);
+        glBindTextureUnit(target_unit, texture);
+        glBindSampler(target_unit, target_unit == kUnitShadowMap ? objects_.shadow_sampler.get() : 0);
+    }
+    if (runtime.shadow_read >= 0) {
+        const RenderTarget& map = targets_.at(pass.read[static_cast<std::size_t>(runtime.shadow_read)]);
+        glBindTextureUnit(kUnitShadowMap, map.texture.get());
+        glBindSampler(kUnitShadowMap, objects_.shadow_sampler.get());
+    }
+}
+
+void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, const Frame& frame, GpuScene& gpu,
+                            const OutputTarget& output) {
+    glNamedBufferSubData(objects_.frame_ubo.get(), 0, sizeof(FrameBlock), &frame.camera);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects_.frame_ubo.get());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, objects_.object_ubo.get());
+
+    for (auto& runtime : passes_) {
+        if (!shown_in(*runtime, settings.view)) continue;
+        // A shadow pass for a light that casts none this frame draws nothing; its readers are
+        // told (params.z) not to look at the map.
+        if (runtime->light >= 0 && !frame.shadow) continue;
+        const GLuint framebuffer = runtime->to_output ? output.framebuffer : runtime->framebuffer.get();
+        const glm::ivec2 size = runtime->to_output ? output.size : runtime->size;
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glViewport(0, 0, size.x, size.y);
+        apply_raster_state(runtime->desc->state);
+        clear_pass_targets(*runtime->desc);
+        if (!runtime->program.empty()) glUseProgram(programs_.get(runtime->program, false));
+        bind_reads(*runtime);
+
+        PassContext context{*runtime, framebuffer, size, scene, settings, frame, gpu, programs_, targets_, objects_};
+        runtime->execute(context);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace eclat

@@ -1,0 +1,57 @@
+#pragma once
+// Runs a compiled pass graph with GL: its render targets (allocated with the alias plan),
+// framebuffers, per-pass raster state and read bindings, then each live pass through the
+// executor of its PassKind (render/passes/pass_executors.hpp).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_graph.hpp"
+#include "platform/graphics_context.hpp"
+#include "render/frame/frame_builder.hpp"
+#include "render/gpu_scene.hpp"
+#include "render/passes/pass_context.hpp"
+#include "render/program_cache.hpp"
+#include "render/render_targets.hpp"
+
+namespace eclat {
+
+class GraphExecutor {
+public:
+    // `graph` must outlive the executor, `compiled` is compile(graph). Builds the programs of
+    // the passes that always run; a shader error throws with file:line.
+    GraphExecutor(const PassGraph& graph, const CompiledPassGraph& compiled);
+    ~GraphExecutor();
+    GraphExecutor(const GraphExecutor&) = delete;
+    GraphExecutor& operator=(const GraphExecutor&) = delete;
+
+    // Throws when the graph's "views" do not include `view` (a deferred graph has no UVs, say).
+    void check_view(ViewMode view) const;
+    // Allocates targets and framebuffers for `output_size` (nothing when it is unchanged).
+    void prepare(glm::ivec2 output_size);
+    // What the frame builder must fit a shadow view for: the light-view pass's light and map
+    // size (after prepare()); nullopt when the graph has none.
+    std::optional<ShadowPassRequest> shadow_pass() const;
+    // Draws `frame` into `output` (prepared at its size).
+    void execute(const Scene& scene, const FrameSettings& settings, const Frame& frame, GpuScene& gpu,
+                 const OutputTarget& output);
+
+    const RenderTargets& targets() const { return targets_; }
+
+private:
+    void build_framebuffers(glm::ivec2 output_size);
+    void bind_reads(PassRuntime& runtime);
+
+    const PassGraph& graph_;
+    const CompiledPassGraph& compiled_;
+    ProgramCache programs_;
+    std::vector<ViewMode> views_;  // the graph's "views"; empty = every view
+    std::vector<std::unique_ptr<PassRuntime>> passes_;  // same order as compiled_.order
+    RenderTargets targets_;
+    FrameObjects objects_;
+};
+
+}  // namespace eclat

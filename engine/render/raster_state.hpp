@@ -1,0 +1,13 @@
+#pragma once
+// A pass's fixed-function state and clears, set before its executor runs.
+#include "graph/pass_graph.hpp"
+
+namespace eclat {
+
+// Depth test and write, culling and blending as `state` says.
+void apply_raster_state(const RasterState& state);
+// The pass's "clearColor" and "clearDepth" on the bound framebuffer; the depth mask is restored
+// to what `pass.state` asks for.
+void clear_pass_targets(const PassDesc& pass);
+
+}  // namespace eclat

@@ -1,0 +1,38 @@
+#pragma once
+// The pass graph's textures at one output size: transients share a texture where the alias plan
+// says their lifetimes do not overlap; imported resources get their own.
+#include <map>
+#include <memory>
+#include <string>
+
+#include <glm/vec2.hpp>
+
+#include "graph/graph_alias.hpp"
+#include "graph/graph_compiler.hpp"
+#include "graph/pass_graph.hpp"
+#include "render/gl_object.hpp"
+
+namespace eclat {
+
+struct RenderTarget {
+    const ResourceDesc* desc = nullptr;  // the first resource allocated into it
+    GlTexture texture;
+    glm::ivec2 size{0};
+};
+
+class RenderTargets {
+public:
+    // Allocates every live resource for `output_size` (nothing when the size is unchanged).
+    // Returns whether it allocated, so framebuffers attached to the old textures are rebuilt.
+    bool allocate(const PassGraph& graph, const CompiledPassGraph& compiled, glm::ivec2 output_size);
+    // The texture resource `name` lives in; aliased resources return the same one.
+    const RenderTarget& at(const std::string& name) const { return *targets_.at(name); }
+    const AliasPlan& alias_plan() const { return alias_plan_; }
+
+private:
+    std::map<std::string, std::shared_ptr<RenderTarget>> targets_;  // by resource name
+    AliasPlan alias_plan_;
+    glm::ivec2 allocated_size_{0};
+};
+
+}  // namespace eclat
