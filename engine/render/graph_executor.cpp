@@ -1,9 +1,9 @@
 #include "render/graph_executor.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 #include "core/error.hpp"
-#include "core/suggest.hpp"
 #include "render/frame/shader_interface.hpp"
 #include "render/passes/pass_executors.hpp"
 #include "render/raster_state.hpp"
@@ -12,37 +12,22 @@ namespace eclat {
 
 namespace {
 
-// Rules that depend on the pass graph alone. They belong in the graph compiler (so `eclat
-// graph` refuses what `eclat render` refuses) and are moving there; until then the executor
-// checks them before it builds anything, and afterwards this becomes asserts.
-void check_graph_rules_until_compiler_has_them(const PassGraph& graph, const CompiledPassGraph& compiled) {
-    const PassDesc* light_pass = nullptr;
+// What compile() guarantees (graph_checks.cpp: check_output_attachment, check_light_view,
+// check_light_passes, check_pass_views and the graph's "views"): the executor asserts it and
+// never validates it, so `eclat graph` and `eclat render` refuse the same graphs.
+[[maybe_unused]] bool graph_rules_hold(const PassGraph& graph, const CompiledPassGraph& compiled) {
+    int light_passes = 0;
     for (int index : compiled.order) {
         const PassDesc& pass = graph.passes[static_cast<std::size_t>(index)];
-        for (const auto& c : pass.color) {
-            if (c == kOutputResource && !pass.depth.empty())
-                throw Error(pass.where.depth, "pass '" + pass.name +
-                                                  "' writes $output, which has no depth buffer; draw into a resource "
-                                                  "and copy it to $output in a fullscreen pass");
-        }
-        if (pass.view.kind == ViewRef::Kind::light) {
-            if (pass.depth.empty())
-                throw Error(pass.where.pass, "pass '" + pass.name + "' renders from a light (a shadow map) but has no "
-                                             "\"depth\" attachment to render into");
-            if (light_pass)
-                throw Error(pass.where.pass, "pass '" + pass.name + "': a pipeline has one shadow-map pass for now, "
-                                             "and '" + light_pass->name + "' already renders from a light");
-            light_pass = &pass;
-        }
-        for (std::size_t i = 0; i < pass.only_in_views.size(); ++i)
-            if (!parse_view_mode(pass.only_in_views[i]))
-                throw Error(pass.where.views[i], "pass '" + pass.name + "': unknown view '" + pass.only_in_views[i] + "'" +
-                                                     did_you_mean(pass.only_in_views[i], view_mode_names()));
+        const bool writes_output = std::find(pass.color.begin(), pass.color.end(), kOutputResource) != pass.color.end();
+        if (writes_output && (!pass.depth.empty() || pass.color.size() != 1)) return false;
+        if (pass.view.kind == ViewRef::Kind::light && (pass.depth.empty() || ++light_passes > 1)) return false;
+        for (const auto& name : pass.only_in_views)
+            if (!parse_view_mode(name)) return false;
     }
-    for (std::size_t i = 0; i < graph.views.size(); ++i)
-        if (!parse_view_mode(graph.views[i]))
-            throw Error(graph.views_where[i], "unknown view '" + graph.views[i] + "'" +
-                                                  did_you_mean(graph.views[i], view_mode_names()));
+    for (const auto& name : graph.views)
+        if (!parse_view_mode(name)) return false;
+    return true;
 }
 
 GlBuffer make_uniform_buffer(std::size_t bytes) {
@@ -81,7 +66,7 @@ bool shown_in(const PassRuntime& runtime, ViewMode view) {
 
 GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& compiled)
     : graph_(graph), compiled_(compiled), programs_(graph) {
-    check_graph_rules_until_compiler_has_them(graph_, compiled_);
+    assert(graph_rules_hold(graph_, compiled_) && "compile() checks these rules");
     for (int index : compiled_.order) {
         const PassDesc& pass = graph_.passes[static_cast<std::size_t>(index)];
         auto runtime = std::make_unique<PassRuntime>();
