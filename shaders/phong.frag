@@ -65,19 +65,19 @@ void main() {
     vec2 uv_height = map_uv(MAP_HEIGHT, v_uv0, v_uv1);
 
     vec4 base = u_base_color_factor * v_color;  // vertex colour is white unless the mesh has COLOR_0
-    if (u_maps.x != 0) base *= texture(u_base_color_texture, uv_base);
+    if (map_on(MAP_BASE_COLOR)) base *= texture(u_base_color_texture, uv_base);
     if (u_mode.y == ALPHA_MASK && base.a < u_emissive.a) discard;
     if (u_mode.y == ALPHA_OPAQUE) base.a = 1.0;
     vec3 c_mat = base.rgb;
-    float ao = u_maps.y != 0 ? texture(u_occlusion_texture, uv_ao).r : 1.0;
-    float height = u_maps.w != 0 ? height_at(uv_height) : 0.0;  // data for the height view
+    float ao = map_on(MAP_OCCLUSION) ? texture(u_occlusion_texture, uv_ao).r : 1.0;
+    float height = map_on(MAP_HEIGHT) ? height_at(uv_height) : 0.0;  // data for the height view
     vec3 emission = u_emissive.rgb;
-    if (u_mode.w != 0) emission *= texture(u_emissive_texture, map_uv(MAP_EMISSIVE, v_uv0, v_uv1)).rgb;
+    if (map_on(MAP_EMISSIVE)) emission *= texture(u_emissive_texture, map_uv(MAP_EMISSIVE, v_uv0, v_uv1)).rgb;
 
     vec3 geometric_n = normalize(cross(dFdx(v_position), dFdy(v_position)));
     Frame3 f = tangent_frame(geometric_n);
     vec3 N = f.N;
-    if (u_maps.z != 0) {
+    if (map_on(MAP_NORMAL)) {
         vec3 n_ts = texture(u_normal_texture, uv_normal).xyz * 2.0 - 1.0;  // OpenGL convention: +Y up
         n_ts.xy *= u_map_params.y;
         N = normalize(mat3(f.T, f.B, f.N) * n_ts);

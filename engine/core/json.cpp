@@ -304,13 +304,36 @@ std::string JsonObject::string(const std::string& key, const std::string& fallba
     return has(key) ? string(key) : fallback;
 }
 
+std::string number_problem(const Json& value, double min, double max) {
+    if (!value.is_number()) return "expected a number, found " + json_type_name(value);
+    double d = value.get<double>();
+    if (!std::isfinite(d) || d < min || d > max)
+        return "value " + value.dump() + " is out of range [" + Json(min).dump() + ", " + Json(max).dump() + "]";
+    return "";
+}
+
+std::string boolean_problem(const Json& value) {
+    return value.is_boolean() ? "" : "expected true or false, found " + json_type_name(value);
+}
+
+std::string choice_problem(const Json& value, const std::vector<std::string>& choices, int& index) {
+    if (!value.is_string()) return "expected a string, found " + json_type_name(value);
+    const std::string& text = value.get_ref<const std::string&>();
+    for (std::size_t i = 0; i < choices.size(); ++i)
+        if (choices[i] == text) {
+            index = static_cast<int>(i);
+            return "";
+        }
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    return "unknown value '" + text + "'" + did_you_mean(text, choices) + "; expected one of: " + list;
+}
+
 double JsonObject::number(const std::string& key, double min, double max) {
     const Json& v = at(key);
-    if (!v.is_number()) fail(key, "expected a number, found " + json_type_name(v));
-    double d = v.get<double>();
-    if (!std::isfinite(d) || d < min || d > max)
-        fail(key, "value " + v.dump() + " is out of range [" + Json(min).dump() + ", " + Json(max).dump() + "]");
-    return d;
+    std::string problem = number_problem(v, min, max);
+    if (!problem.empty()) fail(key, problem);
+    return v.get<double>();
 }
 
 double JsonObject::number(const std::string& key, double fallback, double min, double max) {
@@ -333,7 +356,8 @@ bool JsonObject::boolean(const std::string& key, bool fallback) {
     known_.insert(key);
     if (!has(key)) return fallback;
     const Json& v = at(key);
-    if (!v.is_boolean()) fail(key, "expected true or false, found " + json_type_name(v));
+    std::string problem = boolean_problem(v);
+    if (!problem.empty()) fail(key, problem);
     return v.get<bool>();
 }
 
@@ -371,11 +395,20 @@ glm::vec4 JsonObject::vec4(const std::string& key, glm::vec4 fallback) {
 std::string JsonObject::choice(const std::string& key, const std::string& fallback,
                                const std::vector<std::string>& choices) {
     std::string value = string(key, fallback);
-    for (const auto& c : choices)
-        if (c == value) return value;
-    std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-    fail(key, "unknown value '" + value + "'" + did_you_mean(value, choices) + "; expected one of: " + list);
+    int index = -1;
+    std::string problem = choice_problem(Json(value), choices, index);
+    if (!problem.empty()) fail(key, problem);
+    return value;
+}
+
+int JsonObject::choice_index(const std::string& key, int fallback, const std::vector<std::string>& choices) {
+    known_.insert(key);
+    if (!has(key)) return fallback;
+    const Json& v = at(key);
+    int index = -1;
+    std::string problem = choice_problem(v, choices, index);
+    if (!problem.empty()) fail(key, problem);
+    return index;
 }
 
 void JsonObject::finish() const {

@@ -74,6 +74,9 @@ public:
     // A string that must be one of `choices`.
     std::string choice(const std::string& key, const std::string& fallback,
                        const std::vector<std::string>& choices);
+    // The same check, answering with the chosen string's index in `choices` (`fallback` when the
+    // key is absent), so callers map it to their enum without comparing strings again.
+    int choice_index(const std::string& key, int fallback, const std::vector<std::string>& choices);
 
     [[noreturn]] void fail(const std::string& key, const std::string& message) const;
     // Throws on the first key that was never read or allowed.
@@ -92,5 +95,13 @@ private:
 
 // A JSON type name for messages ("number", "string", "array", ...).
 std::string json_type_name(const Json& value);
+
+// The checks behind JsonObject's readers, for values that do not come from a JsonDocument (a
+// glTF extension read through tinygltf): each returns "" when `value` passes, else the message
+// JsonObject would give, so every door into a parameter words its errors alike.
+std::string number_problem(const Json& value, double min, double max);
+std::string boolean_problem(const Json& value);
+// `index` is set to the position of `value` in `choices` when it is one of them.
+std::string choice_problem(const Json& value, const std::vector<std::string>& choices, int& index);
 
 }  // namespace eclat

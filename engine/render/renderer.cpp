@@ -695,23 +695,18 @@ void Renderer::draw_scene(const Scene& scene, const PassRuntime& pass, const Fra
         for (int k = 0; k < kMapCount; ++k) {
             const TextureSlot& slot = material.maps[k];
             on[k] = material.uses(static_cast<MapKind>(k)) && toggles[k];
-            if (k < 4) {
-                object.maps[k] = on[k] ? 1 : 0;
-                object.uv_sets[k] = slot.uv_set;
-            }
-            object.uv_transform[2 * k] = glm::vec4(slot.uv_transform[0], 0.0f);
-            object.uv_transform[2 * k + 1] = glm::vec4(slot.uv_transform[1], 0.0f);
+            object.maps[k].state = glm::ivec4(on[k] ? 1 : 0, slot.uv_set, 0, 0);
+            object.maps[k].uv_transform[0] = glm::vec4(slot.uv_transform[0], 0.0f);
+            object.maps[k].uv_transform[1] = glm::vec4(slot.uv_transform[1], 0.0f);
             if (on[k]) {
                 GLuint unit = kUnitBaseColor + static_cast<GLuint>(k);
                 glBindTextureUnit(unit, texture_for(scene, slot, is_color_map(static_cast<MapKind>(k))));
                 glBindSampler(unit, sampler_object(slot));
             }
         }
-        const TextureSlot& emissive = material.map(MapKind::emissive);
         Displacement mode = settings.displacement.value_or(scene.displacement.value_or(material.displacement));
-        if (object.maps[static_cast<int>(MapKind::height)] == 0) mode = Displacement::off;
-        object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), instanced ? 1 : 0,
-                                 on[static_cast<int>(MapKind::emissive)] ? 1 + emissive.uv_set : 0);
+        if (!on[static_cast<int>(MapKind::height)]) mode = Displacement::off;
+        object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), instanced ? 1 : 0, 0);
         object.emissive = glm::vec4(material.emissive, material.alpha_cutoff);
         object.specular = glm::vec4(material.specular_tint, 0.0f, 0.0f, 0.0f);
         glNamedBufferSubData(object_ubo_.get(), 0, sizeof(ObjectBlock), &object);

@@ -1,7 +1,11 @@
 #pragma once
 // C++ mirror of the std140 uniform blocks in shaders/include/interface.glsl.
+#include <cstddef>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
+
+#include "assets/material.hpp"
 
 namespace eclat {
 
@@ -31,22 +35,44 @@ struct FrameBlock {
     LightBlock lights[kMaxLights];
 };
 
+// One material map (GLSL struct MaterialMap), in u_material_maps[MapKind].
+struct MapBlock {
+    glm::ivec4 state{0};   // x = 1 where the map is bound and on; y = its UV set
+    glm::vec4 uv_transform[2];  // two rows of an affine UV transform
+};
+
 struct ObjectBlock {
     glm::mat4 model_view;
     glm::mat4 normal_matrix;
     glm::vec4 base_color_factor;
     glm::vec4 phong;       // k_a, k_d, k_s, shininess
-    glm::ivec4 maps;       // 1 where the map is bound and on: x base colour, y occlusion, z normal, w height
-    glm::ivec4 uv_sets;    // UV set of each map, same order
     glm::vec4 map_params;  // x occlusionStrength, y normalScale, z heightScale, w heightOffset
     glm::ivec4 mode;       // x displacement: 0 off, 1 vertex, 2 tessellated; y alpha: 0 opaque, 1 mask, 2 blend;
-                           // z 1 = instanced; w emissive map: 0 off, 1 + its UV set
+                           // z 1 = instanced; w unused (0)
     glm::vec4 specular;    // x specular tint (0 white … 1 base colour)
     glm::vec4 emissive;    // rgb linear emission, a = alpha cutoff
-    glm::vec4 uv_transform[10];  // per map (same order as MapKind), two rows of an affine UV transform
+    MapBlock maps[kMapCount];  // same order as MapKind
 };
 
-static_assert(sizeof(FrameBlock) == 3 * 64 + 4 * 16 + kMaxLights * 64, "std140 layout of Frame");
-static_assert(sizeof(ObjectBlock) == 2 * 64 + 18 * 16, "std140 layout of Object");
+// std140 by hand: every member here starts where GLSL puts it. tests/render/
+// shader_interface_test.cpp asks the compiled phong program for each offset and compares.
+static_assert(offsetof(LightBlock, position) == 0 && offsetof(LightBlock, color) == 16 &&
+                  offsetof(LightBlock, spot) == 32 && offsetof(LightBlock, params) == 48 && sizeof(LightBlock) == 64,
+              "std140 layout of Light");
+static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64 &&
+                  offsetof(FrameBlock, ambient) == 128 && offsetof(FrameBlock, params) == 144 &&
+                  offsetof(FrameBlock, viewport) == 160 && offsetof(FrameBlock, shadow_matrix) == 176 &&
+                  offsetof(FrameBlock, shadow_params) == 240 && offsetof(FrameBlock, lights) == 256,
+              "std140 layout of Frame");
+static_assert(sizeof(FrameBlock) == 3 * 64 + 4 * 16 + kMaxLights * 64, "std140 size of Frame");
+static_assert(offsetof(MapBlock, state) == 0 && offsetof(MapBlock, uv_transform) == 16 && sizeof(MapBlock) == 48,
+              "std140 layout of MaterialMap");
+static_assert(offsetof(ObjectBlock, model_view) == 0 && offsetof(ObjectBlock, normal_matrix) == 64 &&
+                  offsetof(ObjectBlock, base_color_factor) == 128 && offsetof(ObjectBlock, phong) == 144 &&
+                  offsetof(ObjectBlock, map_params) == 160 && offsetof(ObjectBlock, mode) == 176 &&
+                  offsetof(ObjectBlock, specular) == 192 && offsetof(ObjectBlock, emissive) == 208 &&
+                  offsetof(ObjectBlock, maps) == 224,
+              "std140 layout of Object");
+static_assert(sizeof(ObjectBlock) == 2 * 64 + 6 * 16 + kMapCount * sizeof(MapBlock), "std140 size of Object");
 
 }  // namespace eclat

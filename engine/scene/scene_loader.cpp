@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "assets/gltf_asset.hpp"
+#include "assets/material_params.hpp"
 #include "assets/shapes.hpp"
 #include "core/json.hpp"
 #include "core/paths.hpp"
@@ -59,7 +60,7 @@ public:
             scene_.view = *parse_view_mode(name);
         }
         if (root.has("maps")) read_map_toggles(root.object("maps"));
-        if (root.has("displacement")) scene_.displacement = read_displacement(root, "displacement");
+        if (root.has("displacement")) scene_.displacement = read_displacement(root);
         if (root.has("materials")) read_materials(root.object("materials"));
         if (root.has("entities")) {
             const Json& list = root.at("entities");
@@ -104,12 +105,12 @@ private:
             materials.allow(name);
             Material mat;
             mat.name = name;
-            mat.base_color = m.vec4("baseColor", mat.base_color);
             // A texture alone should glow as painted (glTF's factor defaults to 0 instead).
-            mat.emissive = m.vec3("emissive", m.has("emissiveTexture") ? glm::vec3(1.0f) : mat.emissive);
+            if (m.has("emissiveTexture")) mat.emissive = glm::vec3(1.0f);
+            read_params(m, mat, false);
             for (int k = 0; k < kMapCount; ++k)
                 if (m.has(kMapKeys[k])) mat.maps[k] = read_texture(m, kMapKeys[k], static_cast<MapKind>(k));
-            read_phong_and_strengths(m, mat);
+            read_params(m, mat, true);
             m.finish();
             material_index_[name] = static_cast<std::uint32_t>(scene_.materials.size());
             material_pointer_.push_back(m.pointer());
@@ -118,26 +119,54 @@ private:
         materials.finish();
     }
 
-    // The keys a scene material and a glTF override share; absent keys keep the current value.
-    static void read_phong_and_strengths(JsonObject& m, Material& mat) {
-        if (m.has("phong")) {
-            JsonObject p = m.object("phong");
-            mat.phong.ka = static_cast<float>(p.number("ka", mat.phong.ka, 0.0, 1e3));
-            mat.phong.kd = static_cast<float>(p.number("kd", mat.phong.kd, 0.0, 1e3));
-            mat.phong.ks = static_cast<float>(p.number("ks", mat.phong.ks, 0.0, 1e3));
-            mat.phong.shininess = static_cast<float>(p.number("shininess", mat.phong.shininess, 0.0, 1e4));
-            p.finish();
+    // The material parameters (assets/material_params.hpp) with a scene key: those a glTF
+    // override may also set (`overridable`), or those only a scene material sets. Absent keys
+    // keep the current value; rows of one scene_group are read from that sub-object ("phong").
+    static void read_params(JsonObject& m, Material& mat, bool overridable) {
+        std::string_view group_done;
+        for (const MaterialParam& row : material_params()) {
+            if (row.scene_key.empty() || row.scene_override != overridable) continue;
+            if (row.scene_group.empty()) {
+                read_param(m, row, mat);
+                continue;
+            }
+            if (row.scene_group == group_done) continue;
+            group_done = row.scene_group;
+            const std::string group(row.scene_group);
+            if (!m.has(group)) continue;
+            JsonObject sub = m.object(group);
+            for (const MaterialParam& member : material_params())
+                if (member.scene_group == row.scene_group && !member.scene_key.empty()) read_param(sub, member, mat);
+            sub.finish();
         }
-        mat.occlusion_strength = static_cast<float>(m.number("occlusionStrength", mat.occlusion_strength, 0.0, 1.0));
-        mat.normal_scale = static_cast<float>(m.number("normalScale", mat.normal_scale, -100.0, 100.0));
-        mat.height_scale = static_cast<float>(m.number("heightScale", mat.height_scale, -1e3, 1e3));
-        mat.height_offset = static_cast<float>(m.number("heightOffset", mat.height_offset, -1e3, 1e3));
-        if (m.has("displacement")) mat.displacement = read_displacement(m, "displacement");
     }
 
-    static Displacement read_displacement(JsonObject& o, const std::string& key) {
-        std::string mode = o.choice(key, "vertex", {"vertex", "tessellated", "off"});
-        return mode == "off" ? Displacement::off : mode == "tessellated" ? Displacement::tessellated : Displacement::vertex;
+    // One row at its scene key, through JsonObject's checked readers (their messages are the
+    // scene file's, and the glTF door words its own errors alike).
+    static void read_param(JsonObject& o, const MaterialParam& row, Material& mat) {
+        const std::string key(row.scene_key);
+        const ParamValue current = row.get(mat);
+        switch (row.type) {
+            case ParamType::number:
+                row.set(mat, static_cast<float>(o.number(key, std::get<float>(current), row.min, row.max)));
+                break;
+            case ParamType::choice:
+                if (o.has(key)) {
+                    int index = o.choice_index(key, 0, choice_names(row));
+                    row.set(mat, ParamValue(std::in_place_type<int>, row.choices[static_cast<std::size_t>(index)].value));
+                }
+                break;
+            case ParamType::boolean: row.set(mat, o.boolean(key, std::get<bool>(current))); break;
+            case ParamType::rgb: row.set(mat, o.vec3(key, std::get<glm::vec3>(current))); break;
+            case ParamType::rgba: row.set(mat, o.vec4(key, std::get<glm::vec4>(current))); break;
+        }
+    }
+
+    // The scene-wide displacement mode: the material row's choices, parsed straight to the enum.
+    static Displacement read_displacement(JsonObject& o) {
+        const MaterialParam& row = material_param("displacement");
+        int index = o.choice_index("displacement", 0, choice_names(row));
+        return static_cast<Displacement>(row.choices[static_cast<std::size_t>(index)].value);
     }
 
     void read_map_toggles(JsonObject maps) {
@@ -162,11 +191,11 @@ private:
             pointer = t.pointer_of("file");
             slot.uv_set = t.integer("uvSet", 0, 0, 1);
             slot.enabled = t.boolean("enabled", true);
-            std::string wrap = t.choice("wrap", "repeat", {"repeat", "clamp", "mirror"});
-            slot.wrap = wrap == "clamp" ? TextureWrap::clamp : wrap == "mirror" ? TextureWrap::mirror : TextureWrap::repeat;
+            constexpr TextureWrap kWraps[] = {TextureWrap::repeat, TextureWrap::clamp, TextureWrap::mirror};
+            constexpr TextureFilter kFilters[] = {TextureFilter::linear, TextureFilter::nearest};
+            slot.wrap = kWraps[t.choice_index("wrap", 0, {"repeat", "clamp", "mirror"})];
             slot.wrap_t = slot.wrap;
-            slot.filter = t.choice("filter", "linear", {"linear", "nearest"}) == "nearest" ? TextureFilter::nearest
-                                                                                           : TextureFilter::linear;
+            slot.filter = kFilters[t.choice_index("filter", 0, {"linear", "nearest"})];
             slot.mipmaps = t.boolean("mipmaps", true);
             t.finish();
         } else {
@@ -311,7 +340,7 @@ private:
             by_name.allow(name);
             Material& m = scene_.materials[copies + static_cast<std::uint32_t>(found - names.begin())];
             JsonObject mo(doc_, value, by_name.pointer_of(name));
-            read_phong_and_strengths(mo, m);
+            read_params(mo, m, true);
             if (mo.has("maps")) {
                 JsonObject maps = mo.object("maps");
                 m.map(MapKind::base_color).enabled = maps.boolean("baseColor", m.map(MapKind::base_color).enabled);

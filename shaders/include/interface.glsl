@@ -42,19 +42,34 @@ layout(std140, binding = 0) uniform Frame {
     Light u_lights[MAX_LIGHTS];
 };
 
+// The material maps, in eclat::MapKind order; each has its own slot in u_material_maps.
+#define MAP_BASE_COLOR 0
+#define MAP_OCCLUSION 1
+#define MAP_NORMAL 2
+#define MAP_HEIGHT 3
+#define MAP_EMISSIVE 4
+#define MAP_COUNT 5
+
+// One material map as the shaders see it (eclat::MapBlock).
+struct MaterialMap {
+    ivec4 state;           // x = 1 where bound and on; y = UV set (0 or 1)
+    vec4 uv_transform[2];  // two rows of an affine UV transform (identity unless the glTF says so)
+};
+
 layout(std140, binding = 1) uniform Object {
     mat4 u_model_view;
     mat4 u_normal_matrix;     // inverse-transpose of model-view (upper 3×3 used)
     vec4 u_base_color_factor; // linear RGBA
     vec4 u_phong;             // x = k_a, y = k_d, z = k_s, w = shininess
-    ivec4 u_maps;             // 1 where bound and on: x base colour, y occlusion, z normal, w height
-    ivec4 u_uv_sets;          // UV set (0 or 1) of each map, same order
     vec4 u_map_params;        // x occlusionStrength, y normalScale, z heightScale, w heightOffset
-    ivec4 u_mode;             // x displacement mode, y alpha mode, z 1 = instanced, w emissive map: 0 off, 1 + UV set
+    ivec4 u_mode;             // x displacement mode, y alpha mode, z 1 = instanced, w unused (0)
     vec4 u_specular;          // x specular tint: specular colour = mix(white, C_mat, tint)
     vec4 u_emissive;          // rgb linear emission (factor × map), a = alpha cutoff
-    vec4 u_uv_transform[10];  // per map (base, occlusion, normal, height, emissive), two rows of an affine UV transform
+    MaterialMap u_material_maps[MAP_COUNT];
 };
+
+bool map_on(int map) { return u_material_maps[map].state.x != 0; }
+int map_uv_set(int map) { return u_material_maps[map].state.y; }
 
 #define ALPHA_OPAQUE 0
 #define ALPHA_MASK 1

@@ -8,19 +8,12 @@ layout(binding = UNIT_NORMAL) uniform sampler2D u_normal_texture;
 layout(binding = UNIT_HEIGHT) uniform sampler2D u_height_texture;
 layout(binding = UNIT_EMISSIVE) uniform sampler2D u_emissive_texture;
 
-#define MAP_BASE_COLOR 0
-#define MAP_OCCLUSION 1
-#define MAP_NORMAL 2
-#define MAP_HEIGHT 3
-#define MAP_EMISSIVE 4
-
-bool displacement_on() { return u_maps.w != 0 && u_mode.x != DISPLACEMENT_OFF; }
+bool displacement_on() { return map_on(MAP_HEIGHT) && u_mode.x != DISPLACEMENT_OFF; }
 
 // The UV set a map samples, through its texture transform (identity unless the glTF says so).
 vec2 map_uv(int map, vec2 uv0, vec2 uv1) {
-    int uv_set = map == MAP_EMISSIVE ? u_mode.w - 1 : u_uv_sets[map];
-    vec3 uv = vec3(uv_set == 1 ? uv1 : uv0, 1.0);
-    return vec2(dot(u_uv_transform[2 * map].xyz, uv), dot(u_uv_transform[2 * map + 1].xyz, uv));
+    vec3 uv = vec3(map_uv_set(map) == 1 ? uv1 : uv0, 1.0);
+    return vec2(dot(u_material_maps[map].uv_transform[0].xyz, uv), dot(u_material_maps[map].uv_transform[1].xyz, uv));
 }
 
 

@@ -1,0 +1,153 @@
+// The C++ mirror of the uniform blocks (render/shader_interface.hpp) against what the driver
+// made of shaders/include/interface.glsl: the engine's phong program (plain and tessellated) is
+// asked for every member of the Frame and Object blocks, its offset, type and array size, and
+// each block's size and binding. A member added on one side only, a reordering, or an ivec4
+// mirrored as a vec4 fails here instead of drawing garbage.
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "graph/pass_graph_parse.hpp"
+#include "render/gl_object.hpp"
+#include "render/program.hpp"
+#include "render/renderer.hpp"
+#include "render/shader_interface.hpp"
+#include "render_fixture.hpp"
+
+namespace eclat::test {
+namespace {
+
+template <typename T>
+constexpr GLenum gl_type();
+template <>
+constexpr GLenum gl_type<glm::mat4>() { return GL_FLOAT_MAT4; }
+template <>
+constexpr GLenum gl_type<glm::vec4>() { return GL_FLOAT_VEC4; }
+template <>
+constexpr GLenum gl_type<glm::ivec4>() { return GL_INT_VEC4; }
+
+// One active uniform of a block as C++ lays it out.
+struct Field {
+    std::string name;   // as GL names it: "u_lights[2].spot", "u_material_maps[0].uv_transform[0]"
+    std::size_t offset;
+    GLenum type;
+    int array_size;
+};
+
+template <typename T>
+Field field(std::string name, std::size_t offset) {
+    return {std::move(name), offset, gl_type<T>(), 1};
+}
+template <typename T, std::size_t N>
+Field array_field(std::string name, std::size_t offset, const T (&)[N]) {
+    return {std::move(name), offset, gl_type<T>(), static_cast<int>(N)};
+}
+
+std::vector<Field> frame_fields() {
+    const FrameBlock b{};
+    std::vector<Field> f = {
+        field<glm::mat4>("u_view", offsetof(FrameBlock, view)),
+        field<glm::mat4>("u_projection", offsetof(FrameBlock, projection)),
+        field<glm::vec4>("u_ambient", offsetof(FrameBlock, ambient)),
+        field<glm::ivec4>("u_frame_params", offsetof(FrameBlock, params)),
+        field<glm::vec4>("u_viewport", offsetof(FrameBlock, viewport)),
+        field<glm::mat4>("u_shadow_matrix", offsetof(FrameBlock, shadow_matrix)),
+        field<glm::vec4>("u_shadow_params", offsetof(FrameBlock, shadow_params)),
+    };
+    for (int i = 0; i < kMaxLights; ++i) {
+        const std::string light = "u_lights[" + std::to_string(i) + "].";
+        const std::size_t base = offsetof(FrameBlock, lights) + static_cast<std::size_t>(i) * sizeof(LightBlock);
+        f.push_back(field<decltype(b.lights[0].position)>(light + "position", base + offsetof(LightBlock, position)));
+        f.push_back(field<decltype(b.lights[0].color)>(light + "color", base + offsetof(LightBlock, color)));
+        f.push_back(field<decltype(b.lights[0].spot)>(light + "spot", base + offsetof(LightBlock, spot)));
+        f.push_back(field<decltype(b.lights[0].params)>(light + "params", base + offsetof(LightBlock, params)));
+    }
+    return f;
+}
+
+std::vector<Field> object_fields() {
+    const ObjectBlock b{};
+    std::vector<Field> f = {
+        field<glm::mat4>("u_model_view", offsetof(ObjectBlock, model_view)),
+        field<glm::mat4>("u_normal_matrix", offsetof(ObjectBlock, normal_matrix)),
+        field<glm::vec4>("u_base_color_factor", offsetof(ObjectBlock, base_color_factor)),
+        field<glm::vec4>("u_phong", offsetof(ObjectBlock, phong)),
+        field<glm::vec4>("u_map_params", offsetof(ObjectBlock, map_params)),
+        field<glm::ivec4>("u_mode", offsetof(ObjectBlock, mode)),
+        field<glm::vec4>("u_specular", offsetof(ObjectBlock, specular)),
+        field<glm::vec4>("u_emissive", offsetof(ObjectBlock, emissive)),
+    };
+    for (int k = 0; k < kMapCount; ++k) {
+        const std::string map = "u_material_maps[" + std::to_string(k) + "].";
+        const std::size_t base = offsetof(ObjectBlock, maps) + static_cast<std::size_t>(k) * sizeof(MapBlock);
+        f.push_back(field<decltype(b.maps[0].state)>(map + "state", base + offsetof(MapBlock, state)));
+        f.push_back(array_field(map + "uv_transform[0]", base + offsetof(MapBlock, uv_transform), b.maps[0].uv_transform));
+    }
+    return f;
+}
+
+void expect_block(GLuint program, const char* block, GLuint binding, std::size_t size, const std::vector<Field>& fields) {
+    SCOPED_TRACE(block);
+    const GLuint index = glGetUniformBlockIndex(program, block);
+    ASSERT_NE(index, GL_INVALID_INDEX);
+    GLint data_size = 0, active = 0, bound = -1;
+    glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_DATA_SIZE, &data_size);
+    glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS, &active);
+    glGetActiveUniformBlockiv(program, index, GL_UNIFORM_BLOCK_BINDING, &bound);
+    EXPECT_EQ(static_cast<std::size_t>(data_size), size);
+    EXPECT_EQ(static_cast<GLuint>(bound), binding);
+    // std140 keeps every member active, so the count says no GLSL member is missing here.
+    EXPECT_EQ(static_cast<std::size_t>(active), fields.size());
+
+    std::vector<const GLchar*> names;
+    for (const Field& f : fields) names.push_back(f.name.c_str());
+    std::vector<GLuint> indices(fields.size(), GL_INVALID_INDEX);
+    glGetUniformIndices(program, static_cast<GLsizei>(names.size()), names.data(), indices.data());
+    for (std::size_t i = 0; i < fields.size(); ++i) ASSERT_NE(indices[i], GL_INVALID_INDEX) << fields[i].name;
+    auto query = [&](GLenum what) {
+        std::vector<GLint> out(fields.size(), -1);
+        glGetActiveUniformsiv(program, static_cast<GLsizei>(indices.size()), indices.data(), what, out.data());
+        return out;
+    };
+    const std::vector<GLint> offsets = query(GL_UNIFORM_OFFSET), types = query(GL_UNIFORM_TYPE),
+                             sizes = query(GL_UNIFORM_SIZE), blocks = query(GL_UNIFORM_BLOCK_INDEX),
+                             strides = query(GL_UNIFORM_ARRAY_STRIDE);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        SCOPED_TRACE(fields[i].name);
+        EXPECT_EQ(static_cast<GLuint>(blocks[i]), index);
+        EXPECT_EQ(static_cast<std::size_t>(offsets[i]), fields[i].offset);
+        EXPECT_EQ(static_cast<GLenum>(types[i]), fields[i].type);
+        EXPECT_EQ(sizes[i], fields[i].array_size);
+        // C++ arrays of vec4 are tight as well.
+        if (fields[i].array_size > 1) {
+            EXPECT_EQ(strides[i], 16);
+        }
+    }
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(ShaderInterface, PhongProgramBlocksMatchTheCppMirror) {
+    shared_renderer();  // makes the headless context current
+    const PassGraph graph = load_pass_graph(default_pipeline_path());
+    const ProgramDesc* phong = graph.find_program("phong");
+    ASSERT_NE(phong, nullptr);
+    auto locate = [&](const std::string& f) { return f.empty() ? f : resolve_shader_path(f, graph.file); };
+    for (bool tessellated : {false, true}) {
+        SCOPED_TRACE(tessellated ? "tessellated" : "plain");
+        ProgramFiles files{phong->name, locate(phong->vertex), "", "", locate(phong->geometry), locate(phong->fragment),
+                           phong->defines};
+        if (tessellated) {
+            files.tess_control = locate(phong->tess_control);
+            files.tess_eval = locate(phong->tess_eval);
+            files.defines["ECLAT_TESSELLATION"] = "1";
+        }
+        GlProgram program = build_program(files);
+        expect_block(program.get(), "Frame", kFrameBlockBinding, sizeof(FrameBlock), frame_fields());
+        expect_block(program.get(), "Object", kObjectBlockBinding, sizeof(ObjectBlock), object_fields());
+    }
+}
+
+}  // namespace
+}  // namespace eclat::test
