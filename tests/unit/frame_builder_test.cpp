@@ -312,14 +312,15 @@ TEST(ObjectBlock, MaterialFieldsAndMatrices) {
     EXPECT_EQ(b.base_color_factor, m.base_color);
     EXPECT_EQ(b.phong, glm::vec4(0.2f, 0.7f, 0.3f, 16.0f));
     EXPECT_EQ(b.map_params, glm::vec4(0.5f, 2.0f, 0.1f, 0.4f));
-    EXPECT_EQ(b.maps, glm::ivec4(1, 1, 1, 1));
-    EXPECT_EQ(b.uv_sets, glm::ivec4(0, 1, 0, 1));
-    EXPECT_EQ(b.mode, glm::ivec4(static_cast<int>(Displacement::tessellated), static_cast<int>(AlphaMode::mask), 0, 1));
+    // Every map its own slot: x = on, y = UV set.
+    const int uv_sets[kMapCount] = {0, 1, 0, 1, 0};
+    for (int k = 0; k < kMapCount; ++k) EXPECT_EQ(b.maps[k].state, glm::ivec4(1, uv_sets[k], 0, 0)) << k;
+    EXPECT_EQ(b.mode, glm::ivec4(static_cast<int>(Displacement::tessellated), static_cast<int>(AlphaMode::mask), 0, 0));
     EXPECT_EQ(b.emissive, glm::vec4(1.0f, 0.5f, 0.0f, 0.3f));
     EXPECT_EQ(b.specular, glm::vec4(0.8f, 0, 0, 0));
     for (int k = 0; k < kMapCount; ++k) {
-        EXPECT_EQ(b.uv_transform[2 * k], glm::vec4(2.0f, 0.0f, 0.25f * static_cast<float>(k), 0.0f)) << k;
-        EXPECT_EQ(b.uv_transform[2 * k + 1], glm::vec4(0, 1, 0, 0)) << k;
+        EXPECT_EQ(b.maps[k].uv_transform[0], glm::vec4(2.0f, 0.0f, 0.25f * static_cast<float>(k), 0.0f)) << k;
+        EXPECT_EQ(b.maps[k].uv_transform[1], glm::vec4(0, 1, 0, 0)) << k;
     }
     EXPECT_EQ(d.bound, kAllOn);
     EXPECT_EQ(d.displacement, Displacement::tessellated);
@@ -336,13 +337,15 @@ TEST(ObjectBlock, SwitchesAndDisabledMapsTurnMapsOff) {
     EXPECT_EQ(switches, (MapSwitches{true, false, false, true, true}));
     m.map(MapKind::emissive).enabled = false;  // the material's own switch
     ObjectDraw d = pack_object_block(m, glm::mat4(1.0f), switches, std::nullopt, false);
-    EXPECT_EQ(d.block.maps, glm::ivec4(1, 0, 0, 1));
-    EXPECT_EQ(d.block.mode.w, 0);  // emissive map off
+    const int on[kMapCount] = {1, 0, 0, 1, 0};
+    for (int k = 0; k < kMapCount; ++k) EXPECT_EQ(d.block.maps[k].state.x, on[k]) << k;
     EXPECT_EQ(d.bound, (MapSwitches{true, false, false, true, false}));
-    // Emissive on: 1 + its UV set.
+    // Emissive on, in its own slot with its own UV set.
     m.map(MapKind::emissive).enabled = true;
     m.map(MapKind::emissive).uv_set = 1;
-    EXPECT_EQ(pack_object_block(m, glm::mat4(1.0f), switches, std::nullopt, false).block.mode.w, 2);
+    const ObjectBlock b = pack_object_block(m, glm::mat4(1.0f), switches, std::nullopt, false).block;
+    EXPECT_EQ(b.maps[static_cast<int>(MapKind::emissive)].state, glm::ivec4(1, 1, 0, 0));
+    EXPECT_EQ(b.mode.w, 0);
 }
 
 TEST(ObjectBlock, DisplacementOverrideNeedsAHeightMap) {

@@ -22,20 +22,14 @@ ObjectDraw pack_object_block(const Material& material, const glm::mat4& model_vi
         const TextureSlot& slot = material.maps[k];
         const bool on = material.uses(static_cast<MapKind>(k)) && switches[static_cast<std::size_t>(k)];
         draw.bound[static_cast<std::size_t>(k)] = on;
-        // ivec4 maps has room for four maps; the emissive one rides in mode.w below.
-        if (k < 4) {
-            object.maps[k] = on ? 1 : 0;
-            object.uv_sets[k] = slot.uv_set;
-        }
-        object.uv_transform[2 * k] = glm::vec4(slot.uv_transform[0], 0.0f);
-        object.uv_transform[2 * k + 1] = glm::vec4(slot.uv_transform[1], 0.0f);
+        object.maps[k].state = glm::ivec4(on ? 1 : 0, slot.uv_set, 0, 0);
+        object.maps[k].uv_transform[0] = glm::vec4(slot.uv_transform[0], 0.0f);
+        object.maps[k].uv_transform[1] = glm::vec4(slot.uv_transform[1], 0.0f);
     }
-    const TextureSlot& emissive = material.map(MapKind::emissive);
     Displacement mode = displacement.value_or(material.displacement);
-    if (object.maps[static_cast<int>(MapKind::height)] == 0) mode = Displacement::off;
+    if (!draw.bound[static_cast<std::size_t>(MapKind::height)]) mode = Displacement::off;
     draw.displacement = mode;
-    object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), instanced ? 1 : 0,
-                             draw.bound[static_cast<std::size_t>(MapKind::emissive)] ? 1 + emissive.uv_set : 0);
+    object.mode = glm::ivec4(static_cast<int>(mode), static_cast<int>(material.alpha_mode), instanced ? 1 : 0, 0);
     object.emissive = glm::vec4(material.emissive, material.alpha_cutoff);
     object.specular = glm::vec4(material.specular_tint, 0.0f, 0.0f, 0.0f);
     return draw;
