@@ -18,8 +18,9 @@
 #pragma GCC diagnostic pop
 #endif
 
-namespace tinygltf {
-// Defined in tinygltf's implementation section (tinygltf_impl.cpp) but declared only there: the
-// loader decodes a data: URI buffer with it to check Draco data before tinygltf does.
-std::string base64_decode(std::string const& s);
-}  // namespace tinygltf
+namespace eclat::gltf_detail {
+// tinygltf's own base64 decoder, so a data: URI buffer decodes to the bytes tinygltf will see
+// (the guard checks Draco data before tinygltf does). Its header declares the decoder only in
+// the implementation section, so the call lives in tinygltf_impl.cpp.
+std::string decode_base64(const std::string& text);
+}  // namespace eclat::gltf_detail

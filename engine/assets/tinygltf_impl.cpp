@@ -4,3 +4,7 @@
 // the rest of the engine.
 #define TINYGLTF_IMPLEMENTATION
 #include "assets/gltf_tinygltf.hpp"
+
+namespace eclat::gltf_detail {
+std::string decode_base64(const std::string& text) { return tinygltf::base64_decode(text); }
+}  // namespace eclat::gltf_detail

@@ -1,0 +1,111 @@
+#include "assets/gltf_images.hpp"
+
+#include <system_error>
+
+#include "assets/gltf_materials.hpp"
+#include "core/error.hpp"
+
+namespace eclat::gltf_detail {
+
+// Decoded on worker threads, one task per image; a metallic-roughness texture's mean (all its
+// material needs of it) is taken there too, while the pixels are still in cache.
+template <typename Decode>
+std::future<ImageDecoder::DecodedImage> ImageDecoder::decode_async(bool mean, Decode decode) {
+    try {
+        return std::async(std::launch::async, [this, mean, decode] {
+            decode_slots_.acquire();
+            struct Release {
+                std::counting_semaphore<64>& s;
+                ~Release() { s.release(); }
+            } release{decode_slots_};
+            DecodedImage d{decode(), std::nullopt};
+            if (mean) d.mean = mean_texel(d.image);
+            return d;
+        });
+    } catch (const std::system_error& e) {
+        throw Error({source_.file.string()}, std::string("cannot start an image-decoding thread: ") + e.what());
+    }
+}
+
+void ImageDecoder::start_external() {
+    const Json& root = source_.json.root();
+    const Json* images = member_array(root, "images");
+    if (!images) return;
+    if (images->size() > options_.max_images)
+        source_.fail("/images", std::to_string(images->size()) + " images, more than the " + std::to_string(options_.max_images) +
+                                    " a file may have");
+    // Sources of metallicRoughnessTexture, found as far as the JSON is well formed; what this
+    // misses is averaged later, on the loader's thread (apply_texture_means()).
+    wants_mean_.assign(images->size(), 0);
+    const Json* textures = member_array(root, "textures");
+    if (const Json* materials = member_array(root, "materials"))
+        for (const Json& m : *materials) {
+            if (!m.is_object() || !m.contains("pbrMetallicRoughness")) continue;
+            const Json& pbr = m.at("pbrMetallicRoughness");
+            if (!pbr.is_object() || !pbr.contains("metallicRoughnessTexture")) continue;
+            auto texture = member_unsigned(pbr.at("metallicRoughnessTexture"), "index");
+            if (!texture || !textures || *texture >= textures->size()) continue;
+            auto source = member_unsigned((*textures)[*texture], "source");
+            if (source && *source < images->size()) wants_mean_[*source] = 1;
+        }
+    image_jobs_.resize(images->size());
+    for (std::size_t i = 0; i < images->size(); ++i) {
+        const Json& img = (*images)[i];
+        if (!img.is_object() || img.contains("bufferView")) continue;
+        auto uri = img.find("uri");
+        if (uri == img.end() || !uri->is_string()) continue;
+        const std::string text = uri->get<std::string>();
+        if (text.empty() || text.rfind("data:", 0) == 0) continue;
+        std::filesystem::path path = source_.file.parent_path() / url_decode(text);
+        image_jobs_[i] = decode_async(wants_mean_[i] != 0, [path] { return load_image(path); });
+    }
+}
+
+void ImageDecoder::start(const GltfContext& ctx) {
+    const tinygltf::Model& model = ctx.model;
+    GltfAsset& asset = ctx.asset;
+    image_jobs_.resize(model.images.size());
+    wants_mean_.resize(model.images.size(), 0);
+    asset.image_names.resize(model.images.size());
+    asset.images.resize(model.images.size());  // filled by finish(); height maps from extras go after
+    for (std::size_t i = 0; i < model.images.size(); ++i) {
+        const tinygltf::Image& img = model.images[i];
+        std::string pointer = "/images/" + std::to_string(i);
+        const bool mean = wants_mean_[i] != 0;
+        if (!img.image.empty()) {
+            std::string hint = img.mimeType == "image/jpeg" ? ".jpg" : img.mimeType == "image/png" ? ".png" : "";
+            if (hint.empty() && !img.uri.empty()) hint = std::filesystem::path(img.uri).extension().string();
+            if (hint.empty()) hint = ".png";
+            std::string name = source_.file.string() + " image " + std::to_string(i) + hint;
+            asset.image_names[i] = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "image " + std::to_string(i) + " (embedded)" : img.uri;
+            // The encoded bytes stay in the model, which outlives the task: no copy.
+            const std::vector<std::uint8_t>* bytes = &img.image;
+            if (!image_jobs_[i].valid())
+                image_jobs_[i] = decode_async(mean, [bytes, name] { return load_image_from_memory(*bytes, name); });
+        } else if (!img.uri.empty()) {
+            asset.image_names[i] = img.uri;
+            std::filesystem::path path = source_.file.parent_path() / url_decode(img.uri);
+            if (!image_jobs_[i].valid()) image_jobs_[i] = decode_async(mean, [path] { return load_image(path); });
+        } else {
+            ctx.fail(pointer, "image has neither a uri nor a bufferView");
+        }
+    }
+}
+
+void ImageDecoder::finish(GltfAsset& asset) {
+    for (std::size_t i = 0; i < image_jobs_.size(); ++i) {
+        if (!image_jobs_[i].valid()) continue;
+        try {
+            DecodedImage d = image_jobs_[i].get();
+            asset.images[i] = std::move(d.image);
+            if (d.mean) image_means_[static_cast<int>(i)] = *d.mean;
+        } catch (const Error& e) {
+            for (std::size_t k = i + 1; k < image_jobs_.size(); ++k)
+                if (image_jobs_[k].valid()) image_jobs_[k].wait();
+            source_.fail("/images/" + std::to_string(i), e.what());
+        }
+    }
+    image_jobs_.clear();
+}
+
+}  // namespace eclat::gltf_detail

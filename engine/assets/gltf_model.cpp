@@ -1,0 +1,88 @@
+#include "assets/gltf_model.hpp"
+
+#include <fstream>
+#include <set>
+
+#include "assets/buffer_memory.hpp"
+#include "assets/gltf_guard.hpp"
+#include "core/error.hpp"
+
+namespace eclat::gltf_detail {
+
+namespace {
+
+const std::set<std::string>& supported_extensions() {
+    static const std::set<std::string> s = {"KHR_draco_mesh_compression", "KHR_lights_punctual", "KHR_texture_transform",
+                                            "KHR_mesh_quantization",      "KHR_materials_emissive_strength",
+                                            "EXT_mesh_gpu_instancing",    "ECLAT_materials_height"};
+    return s;
+}
+
+// Keeps encoded image bytes for our own (parallel, OpenImageIO) decoding.
+bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                      int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    return true;
+}
+
+// tinygltf's ReadWholeFile (same messages), with the buffer from allocate_bytes(): a .bin of a
+// few MiB is then not faulted in page by page.
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& filepath, void*) {
+    std::ifstream f(filepath.c_str(), std::ifstream::binary);
+    if (!f) {
+        if (err) *err += "File open error : " + filepath + "\n";
+        return false;
+    }
+    f.seekg(0, f.end);
+    const std::streamoff size = f.tellg();
+    f.seekg(0, f.beg);
+    if (size < 0) {
+        if (err) *err += "Invalid file size : " + filepath + " (does the path point to a directory?)";
+        return false;
+    }
+    if (size == 0) {
+        if (err) *err += "File is empty : " + filepath + "\n";
+        return false;
+    }
+    allocate_bytes(*out, static_cast<std::size_t>(size));
+    f.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+    return true;
+}
+
+}  // namespace
+
+void parse_model(const GltfSource& source, tinygltf::Model& model, GltfAsset& asset) {
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(keep_image_bytes, nullptr);
+    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file, &tinygltf::WriteWholeFile, nullptr});
+    std::string err, warn_text;
+    const std::string base = source.file.parent_path().string();
+    const std::string& bytes = source.bytes;
+    bool ok = source.glb ? loader.LoadBinaryFromMemory(&model, &err, &warn_text, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                       static_cast<unsigned>(bytes.size()), base)
+                         : loader.LoadASCIIFromString(&model, &err, &warn_text, bytes.data(), static_cast<unsigned>(bytes.size()), base);
+    if (!ok) {
+        explain_refusal(source);
+        while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+        if (err.size() > 300) err = err.substr(0, 300) + "...";  // it can quote a whole data: URI
+        for (auto& c : err)
+            if (c == '\n') c = ';';
+        throw Error({source.file.string()}, "invalid glTF: " + (err.empty() ? std::string("tinygltf could not parse it") : err));
+    }
+    if (!warn_text.empty()) asset.warnings.push_back(": " + warn_text.substr(0, warn_text.find_last_not_of('\n') + 1));
+}
+
+void check_extensions(GltfContext& ctx) {
+    const tinygltf::Model& model = ctx.model;
+    ctx.asset.extensions_used = model.extensionsUsed;
+    for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i) {
+        const std::string& e = model.extensionsRequired[i];
+        if (!supported_extensions().count(e))
+            ctx.fail("/extensionsRequired/" + std::to_string(i), "required extension '" + e + "' is not supported");
+    }
+    for (const auto& e : model.extensionsUsed)
+        if (!supported_extensions().count(e)) ctx.warn("/extensionsUsed", "extension '" + e + "' is not supported; ignored");
+}
+
+}  // namespace eclat::gltf_detail
