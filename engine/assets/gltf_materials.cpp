@@ -1,5 +1,7 @@
 #include "assets/gltf_materials.hpp"
 
+#include "assets/gltf_material_params.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -32,17 +34,14 @@ void apply_texture_transform(GltfContext& ctx, TextureSlot& slot, const tinygltf
 }
 
 // Explicit Phong parameters in extras override the metallic/roughness mapping.
+Fail fail_with(const GltfContext& ctx) {
+    return [&ctx](const std::string& pointer, const std::string& message) { ctx.fail(pointer, message); };
+}
+
+// Blender custom properties ka/kd/ks/shininess override the metallic/roughness mapping; checked
+// as a scene file's keys are (material_params.hpp).
 void read_phong_extras(GltfContext& ctx, const tinygltf::Value& x, Material& out, const std::string& p) {
-    if (!x.IsObject()) return;
-    auto read = [&](const char* key, float& target) {
-        if (!x.Has(key)) return;
-        if (!x.Get(key).IsNumber()) ctx.fail(p + "/" + key, std::string("expected a number for '") + key + "'");
-        target = static_cast<float>(x.Get(key).GetNumberAsDouble());
-    };
-    read("ka", out.phong.ka);
-    read("kd", out.phong.kd);
-    read("ks", out.phong.ks);
-    read("shininess", out.phong.shininess);
+    read_extras_params(x, p, ExtrasParams::phong, out, fail_with(ctx));
 }
 
 }  // namespace
@@ -132,12 +131,13 @@ void read_height_parameters(GltfContext& ctx, const tinygltf::Material& m, Mater
         const tinygltf::Value& t = e.Get("heightTexture");
         int tex_coord = t.Has("texCoord") ? t.Get("texCoord").GetNumberAsInt() : 0;
         out.map(MapKind::height) = texture_slot(ctx, t.Get("index").GetNumberAsInt(), tex_coord, {}, ep + "/heightTexture");
-        if (e.Has("scale")) out.height_scale = static_cast<float>(e.Get("scale").GetNumberAsDouble());
-        if (e.Has("offset")) out.height_offset = static_cast<float>(e.Get("offset").GetNumberAsDouble());
+        read_height_extension_params(e, ep, out, fail_with(ctx));
         return;
     }
     const tinygltf::Value& x = m.extras;
     if (x.IsObject() && x.Has("height_texture")) {
+        // Parameters first: a bad value is reported before any file is opened.
+        read_extras_params(x, p + "/extras", ExtrasParams::height, out, fail_with(ctx));
         const tinygltf::Value& v = x.Get("height_texture");
         if (!v.IsString()) ctx.fail(p + "/extras/height_texture", "expected a path relative to the glTF file");
         std::filesystem::path path = (ctx.source.file.parent_path() / v.Get<std::string>()).lexically_normal();
@@ -152,10 +152,6 @@ void read_height_parameters(GltfContext& ctx, const tinygltf::Material& m, Mater
             known = extra_images.emplace(path.string(), static_cast<int>(ctx.asset.images.size() - 1)).first;
         }
         out.map(MapKind::height).image = known->second;
-        if (x.Has("height_scale") && x.Get("height_scale").IsNumber())
-            out.height_scale = static_cast<float>(x.Get("height_scale").GetNumberAsDouble());
-        if (x.Has("height_offset") && x.Get("height_offset").IsNumber())
-            out.height_offset = static_cast<float>(x.Get("height_offset").GetNumberAsDouble());
     }
 }
 

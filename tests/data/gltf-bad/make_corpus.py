@@ -371,6 +371,24 @@ def _():
     return _SYNTAX[0]
 
 
+def with_height_extension(g, **params):
+    g["materials"][0]["extensions"] = {"ECLAT_materials_height": dict(heightTexture={"index": 0}, **params)}
+    g.setdefault("extensionsUsed", []).append("ECLAT_materials_height")
+
+
+# Our extension's parameters are checked as a scene file's heightScale is (material_params).
+@case("height-extension-scale-string.gltf",
+      ["/materials/0/extensions/ECLAT_materials_height/scale: ", "expected a number, found string"])
+def _():
+    return edit(lambda g: with_height_extension(g, scale="x"))
+
+
+@case("height-extras-scale-out-of-range.gltf", ["/materials/0/extras/height_scale: ", "out of range"])
+def _():
+    # Checked before the height texture is read: the file need not exist for the error.
+    return edit(lambda g: g["materials"][0].update(extras={"height_texture": "not-read.png", "height_scale": 5000}))
+
+
 @case("extras-deeply-nested.gltf", ["nested too deeply"])
 def _():
     # A megabyte of '[' is valid JSON to a streaming parser but overflows recursive converters.
