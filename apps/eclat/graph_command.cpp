@@ -7,6 +7,7 @@
 #include "graph/graph_dot.hpp"
 #include "graph/pass_through.hpp"
 #include "graph/pass_graph_parse.hpp"
+#include "graph/pass_switches.hpp"
 
 namespace eclat::cli {
 

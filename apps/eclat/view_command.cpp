@@ -6,6 +6,7 @@
 #include "orbit_camera.hpp"
 #include "platform/window.hpp"
 #include "graph/pass_graph_parse.hpp"
+#include "graph/pass_switches.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_scene.hpp"
 

@@ -7,22 +7,10 @@
 #include <epoxy/gl.h>
 
 #include "core/error.hpp"
-#include "core/suggest.hpp"
 #include "graph/pass_graph_parse.hpp"
+#include "graph/pass_switches.hpp"
 
 namespace eclat {
-
-void set_passes_enabled(PassGraph& pipeline, const std::map<std::string, bool>& enabled) {
-    for (const auto& [name, on] : enabled) {
-        auto pass = std::find_if(pipeline.passes.begin(), pipeline.passes.end(), [&](const PassDesc& p) { return p.name == name; });
-        if (pass == pipeline.passes.end()) {
-            std::vector<std::string> names;
-            for (const auto& p : pipeline.passes) names.push_back(p.name);
-            throw Error(SourceLocation(pipeline.file), "--pass: the pipeline has no pass '" + name + "'" + did_you_mean(name, names));
-        }
-        pass->enabled = on;
-    }
-}
 
 namespace {
 using Clock = std::chrono::steady_clock;

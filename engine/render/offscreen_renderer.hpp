@@ -37,8 +37,6 @@ struct OffscreenRequest {
     bool release_cpu_copies = false;
 };
 
-// Sets PassDesc::enabled of the named passes; an unknown name throws with a suggestion.
-void set_passes_enabled(PassGraph& pipeline, const std::map<std::string, bool>& enabled);
 
 class OffscreenRenderer {
 public:

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "graph/graph_compiler.hpp"
+#include "graph/pass_switches.hpp"
 #include "graph/pass_through.hpp"
 #include "graph/pass_graph_parse.hpp"
 
@@ -74,3 +75,27 @@ TEST(RelativeToChains, ThirtyTwoStepsAreFineThirtyThreeAreRefused) {
 }
 
 }  // namespace
+
+namespace eclat {
+namespace {
+
+TEST(PassSwitches, SetsEnabledAndRefusesUnknownNamesWithASuggestion) {
+    PassGraph graph;
+    graph.file = "p.json";
+    graph.passes.resize(2);
+    graph.passes[0].name = "shadow";
+    graph.passes[1].name = "fxaa";
+    set_passes_enabled(graph, {{"fxaa", false}, {"shadow", true}});
+    EXPECT_TRUE(graph.passes[0].enabled);
+    EXPECT_FALSE(graph.passes[1].enabled);
+    try {
+        set_passes_enabled(graph, {{"fxa", true}});
+        FAIL() << "an unknown pass name was accepted";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "p.json: --pass: the pipeline has no pass 'fxa' (did you mean 'fxaa'?)");
+    }
+    EXPECT_FALSE(graph.passes[1].enabled);
+}
+
+}  // namespace
+}  // namespace eclat
