@@ -9,17 +9,17 @@
 namespace eclat {
 
 namespace {
-PassGraph with_pass_throughs(PassGraph pipeline) {
-    apply_pass_throughs(pipeline);
-    return pipeline;
+PassGraph with_pass_throughs(PassGraph graph) {
+    apply_pass_throughs(graph);
+    return graph;
 }
 }  // namespace
 
-Renderer::Renderer(GraphicsContext& context, PassGraph pipeline)
+Renderer::Renderer(GraphicsContext& context, PassGraph graph)
     : context_(context),
-      pipeline_(with_pass_throughs(std::move(pipeline))),
-      graph_(compile(pipeline_)),
-      executor_(std::make_unique<GraphExecutor>(pipeline_, graph_)) {}
+      graph_(with_pass_throughs(std::move(graph))),
+      compiled_(compile(graph_)),
+      executor_(std::make_unique<GraphExecutor>(graph_, compiled_)) {}
 
 Renderer::~Renderer() = default;
 
@@ -40,10 +40,10 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
 std::vector<std::uint8_t> Renderer::read_output() const { return read_output_rgba8(context_.output()); }
 
 std::vector<float> Renderer::read_linear_output() const {
-    if (pipeline_.linear_output.empty())
-        throw Error(SourceLocation(pipeline_.file), "this pipeline declares no \"linearOutput\" resource, so there is "
+    if (graph_.linear_output.empty())
+        throw Error(SourceLocation(graph_.file), "this pipeline declares no \"linearOutput\" resource, so there is "
                                                     "no linear HDR image to save");
-    return read_target_rgba32f(executor_->targets().at(pipeline_.linear_output));
+    return read_target_rgba32f(executor_->targets().at(graph_.linear_output));
 }
 
 const AliasPlan& Renderer::alias_plan() const { return executor_->targets().alias_plan(); }

@@ -25,7 +25,7 @@ class GraphExecutor;
 class Renderer {
 public:
     // Builds every program of the live passes; a shader error throws with file:line.
-    Renderer(GraphicsContext& context, PassGraph pipeline);
+    Renderer(GraphicsContext& context, PassGraph graph);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -38,27 +38,27 @@ public:
     // scene: a const Scene can never lose its pixels by accident.
     void upload(Scene& scene, const UploadOptions& options);
     // Bytes of what upload() and lazily uploaded textures put on the GPU: textures with their
-    // mip chains, vertex, index and instance buffers (not the pipeline's render targets).
+    // mip chains, vertex, index and instance buffers (not the pass graph's render targets).
     std::size_t gpu_bytes() const { return gpu_.bytes(); }
     // Draws one frame into the context's output.
     void render(const Scene& scene, const FrameSettings& settings);
 
     // The output image as RGBA8, top row first. Waits for the GPU.
     std::vector<std::uint8_t> read_output() const;
-    // The pipeline's linearOutput resource as RGBA float, top row first.
+    // The pass graph's linearOutput resource as RGBA float, top row first.
     std::vector<float> read_linear_output() const;
     glm::ivec2 output_size() const { return context_.output().size; }
 
-    const PassGraph& pipeline() const { return pipeline_; }
-    const CompiledPassGraph& graph() const { return graph_; }
+    const PassGraph& graph() const { return graph_; }
+    const CompiledPassGraph& compiled() const { return compiled_; }
     // Which transients share a texture at the current output size, and the bytes saved.
     const AliasPlan& alias_plan() const;
 
 private:
     GraphicsContext& context_;
-    PassGraph pipeline_;
-    CompiledPassGraph graph_;
-    std::unique_ptr<GraphExecutor> executor_;  // refers to pipeline_ and graph_
+    PassGraph graph_;
+    CompiledPassGraph compiled_;
+    std::unique_ptr<GraphExecutor> executor_;  // refers to graph_ and compiled_
     GpuScene gpu_;
 };
 
