@@ -1,6 +1,20 @@
 # Warnings are errors in our code only; third-party headers come in as SYSTEM includes.
-function(eclat_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wshadow=local -Wnon-virtual-dtor
+# The same intent under both compilers the project builds with (g++-12, clang++-16), each in
+# its own spelling: a flag one compiler does not know is itself an error under -Werror.
+set(eclat_warning_flags -Wall -Wextra -Werror -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND eclat_warning_flags
+    # A local shadowing a local or a parameter; GCC's plain -Wshadow also flags members and
+    # globals, which the code does on purpose (constructor parameters named as their fields).
+    -Wshadow=local
     # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
     -Wno-restrict)
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Clang's -Wshadow is the local-vs-local/parameter check (fields and uncaptured locals are the
+  # separate -Wshadow-field / -Wshadow-uncaptured-local groups, left off as for GCC).
+  list(APPEND eclat_warning_flags -Wshadow)
+endif()
+
+function(eclat_warnings target)
+  target_compile_options(${target} PRIVATE ${eclat_warning_flags})
 endfunction()

@@ -1,4 +1,7 @@
-# One static library per layer; each links only the layers below it.
+# One static library per layer; each links only the layers below it, and includes only their
+# headers: the build refuses an include upward or sideways, or two files including each other
+# (cmake/EclatLayers.cmake). A new layer is one eclat_layer() line, nothing else.
+include(EclatLayers)
 function(eclat_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   string(REPLACE "/" "_" target "${name}")
@@ -13,6 +16,7 @@ function(eclat_layer name)
     target_include_directories(eclat_${target} INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
     target_link_libraries(eclat_${target} INTERFACE ${L_DEPS})
   endif()
+  eclat_layer_register("${CMAKE_CURRENT_SOURCE_DIR}" "${name}" eclat_${target} ${L_DEPS})
 endfunction()
 
 eclat_layer(core DEPS glm::glm nlohmann_json::nlohmann_json Threads::Threads)

@@ -69,3 +69,18 @@ foreach(variant forward-fxaa deferred-fxaa)
                    --pipeline "${PROJECT_SOURCE_DIR}/scenes/pipelines/${variant}.json" --out "${CMAKE_BINARY_DIR}/snapshot-out-${variant}")
   set_tests_properties(snapshot.${variant} PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
 endforeach()
+
+# The layering check every build runs (cmake/check_layers.cmake), on fixture trees: it must refuse
+# each bad include (upward, sideways, through "../", between a nested layer and its parent, a
+# mutual pair, a three-file cycle) with its file:line and rule, and pass a well-layered tree.
+set(layer_fixtures "${CMAKE_CURRENT_SOURCE_DIR}/data/layer-check")
+foreach(fixture bad good)
+  set(expected "")
+  if(fixture STREQUAL "bad")
+    set(expected "-DEXPECTED=${layer_fixtures}/bad/expected-errors.txt")
+  endif()
+  add_test(NAME build.layer_check_${fixture}
+           COMMAND "${CMAKE_COMMAND}" "-DCHECKER=${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake"
+                   "-DFIXTURE=${layer_fixtures}/${fixture}" "-DFIXTURE_NAME=${fixture}" "-DLAYERS=${layer_fixtures}/layers.txt"
+                   ${expected} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake")
+endforeach()

@@ -191,7 +191,7 @@ class View {
 
 public:
     explicit View(detail::PoolPtr<T>... pools) : pools_(pools...) {
-        if (((pools == nullptr) || ...)) return;  // a type nobody ever stored: empty view
+        if ((!pools || ...)) return;  // a type nobody ever stored: empty view
         driver_ = std::get<0>(pools_);
         ((driver_ = pools->size() < driver_->size() ? pools : driver_), ...);
     }

@@ -41,4 +41,7 @@ float phong_intensity_from_gltf(const GltfLight& light);
 // A camera that frames the world-space bounds of every mesh (for files without a camera).
 CameraSettings frame_bounds(const Scene& scene);
 
+// Sets the scene camera from a glTF camera node's world transform (−Z forward, +Y up).
+void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera);
+
 }  // namespace eclat

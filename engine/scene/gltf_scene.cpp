@@ -12,19 +12,6 @@
 
 namespace eclat {
 
-void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera) {
-    const glm::mat4& m = scene.world.get<WorldTransform>(node).matrix;
-    CameraSettings& c = scene.camera;
-    c.position = glm::vec3(m[3]);
-    c.target = c.position + glm::normalize(glm::vec3(m * glm::vec4(0, 0, -1, 0)));
-    c.up = glm::normalize(glm::vec3(m * glm::vec4(0, 1, 0, 0)));
-    c.near_plane = camera.znear > 0 ? camera.znear : 0.05f;
-    c.far_plane = camera.zfar > c.near_plane ? camera.zfar : c.near_plane * 1e5f;
-    c.orthographic = camera.orthographic;
-    if (camera.orthographic) c.ortho_half_height = camera.ymag;
-    else c.fov_y_degrees = glm::degrees(camera.yfov);
-}
-
 Scene scene_from_gltf(const std::filesystem::path& file) {
     GltfAsset asset = load_gltf(file);
     Scene scene;

@@ -13,7 +13,4 @@ Scene scene_from_gltf(const std::filesystem::path& file);
 // .json → load_scene, .gltf / .glb → scene_from_gltf.
 Scene load_any_scene(const std::filesystem::path& file);
 
-// Sets the scene camera from a glTF camera node's world transform (−Z forward, +Y up).
-void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera);
-
 }  // namespace eclat

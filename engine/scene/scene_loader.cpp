@@ -14,7 +14,6 @@
 #include "core/suggest.hpp"
 #include "core/transform.hpp"
 #include "scene/gltf_instance.hpp"
-#include "scene/gltf_scene.hpp"
 
 namespace eclat {
 

@@ -1,0 +1,3 @@
+#pragma once
+#include "core/a.hpp"
+#include "graph/p.hpp"

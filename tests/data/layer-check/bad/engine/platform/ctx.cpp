@@ -1,0 +1,3 @@
+#include "platform/ctx.hpp"
+#include "core/a.hpp"
+#  include "assets/img.hpp"

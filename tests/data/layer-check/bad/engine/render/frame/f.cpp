@@ -1,0 +1,2 @@
+#include "render/frame/f.hpp"
+#include "render/r.hpp"

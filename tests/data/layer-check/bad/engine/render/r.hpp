@@ -1,0 +1,4 @@
+#pragma once
+#include "render/frame/f.hpp"
+#include "platform/ctx.hpp"
+#include "assets/img.hpp"

@@ -1,0 +1,3 @@
+#include "scene/gltf.hpp"
+
+#include "scene/loader.hpp"

@@ -1,0 +1,2 @@
+#include "scene/s.hpp"
+#include "../platform/ctx.hpp"

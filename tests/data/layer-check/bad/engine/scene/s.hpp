@@ -1,0 +1,3 @@
+#pragma once
+#include "assets/img.hpp"
+#include "graph/p.hpp"

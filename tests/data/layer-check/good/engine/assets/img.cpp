@@ -1,0 +1,2 @@
+// Includes beside the file resolve there first, as the compiler does.
+#include "img.hpp"

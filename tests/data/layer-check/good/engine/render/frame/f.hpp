@@ -1,0 +1,3 @@
+#pragma once
+#include "scene/s.hpp"
+#include "core/a.hpp"

@@ -1,0 +1,2 @@
+#include "scene/loader.hpp"
+#include "scene/gltf.hpp"
