@@ -15,6 +15,7 @@ option(ECLAT_BUILD_FUZZ "Build the libFuzzer targets (Clang, instrumented build 
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(EclatWarnings)
+include(EclatSanitizers)
 include(EclatDependencies)
 
 add_subdirectory(engine)

@@ -10,8 +10,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
     -Wno-restrict)
 elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  # Clang's -Wshadow is the local-vs-local/parameter check (fields and uncaptured locals are the
-  # separate -Wshadow-field / -Wshadow-uncaptured-local groups, left off as for GCC).
+  # Clang's -Wshadow: a local shadowing a local, a parameter or a global (its field shadowing,
+  # -Wshadow-field*, stays off as GCC's does). A lambda parameter shadowing an uncaptured local,
+  # which GCC's -Wshadow=local also flags, is Clang's -Wshadow-uncaptured-local: left to GCC.
   list(APPEND eclat_warning_flags -Wshadow)
 endif()
 

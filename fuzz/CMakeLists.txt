@@ -44,34 +44,10 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
                       "(fuzz/README.md)")
 endif()
 
-# Warnings under -Werror that only Clang gives, switched off for this build alone:
-# - eclat_warnings passes GCC-only flags (-Wshadow=local, -Wno-restrict) that Clang does not
-#   know (-Wunknown-warning-option), and gltf_tinygltf.hpp names -Wshadow=local in a pragma;
-# - engine/core/ecs.hpp:194 `((pools == nullptr) || ...)`, a fold expression whose parentheses
-#   Clang takes for a redundant pair (-Wparentheses-equality).
-function(eclat_fuzz_collect_targets dir out)
-  get_property(targets DIRECTORY "${dir}" PROPERTY BUILDSYSTEM_TARGETS)
-  get_property(subdirs DIRECTORY "${dir}" PROPERTY SUBDIRECTORIES)
-  foreach(sub IN LISTS subdirs)
-    eclat_fuzz_collect_targets("${sub}" sub_targets)
-    list(APPEND targets ${sub_targets})
-  endforeach()
-  set(${out} ${targets} PARENT_SCOPE)
-endfunction()
-set(eclat_fuzz_no_warnings -Wno-unknown-warning-option -Wno-parentheses-equality)
-eclat_fuzz_collect_targets("${PROJECT_SOURCE_DIR}" eclat_all_targets)
-foreach(target IN LISTS eclat_all_targets)
-  get_target_property(type ${target} TYPE)
-  if(type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY)$")
-    target_compile_options(${target} PRIVATE ${eclat_fuzz_no_warnings})
-  endif()
-endforeach()
-
 foreach(name gltf pipeline)
   add_executable(eclat_fuzz_${name} ${name}_fuzz.cpp)
   target_link_libraries(eclat_fuzz_${name} PRIVATE eclat_assets eclat_graph)
   target_compile_definitions(eclat_fuzz_${name} PRIVATE ECLAT_LIBFUZZER ${eclat_fuzz_definitions})
   target_link_options(eclat_fuzz_${name} PRIVATE -fsanitize=fuzzer)
   eclat_warnings(eclat_fuzz_${name})
-  target_compile_options(eclat_fuzz_${name} PRIVATE ${eclat_fuzz_no_warnings})
 endforeach()
