@@ -77,3 +77,18 @@ add_test(NAME cli.graph_rules
                  "${CMAKE_CURRENT_SOURCE_DIR}/data/bad-pipelines" "${PROJECT_SOURCE_DIR}/scenes/lab/phong.json"
                  "${CMAKE_BINARY_DIR}/graph-rules-out")
 set_tests_properties(cli.graph_rules PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
+
+# The layering check every build runs (cmake/check_layers.cmake), on fixture trees: it must refuse
+# each bad include (upward, sideways, through "../", between a nested layer and its parent, a
+# mutual pair, a three-file cycle) with its file:line and rule, and pass a well-layered tree.
+set(layer_fixtures "${CMAKE_CURRENT_SOURCE_DIR}/data/layer-check")
+foreach(fixture bad good)
+  set(expected "")
+  if(fixture STREQUAL "bad")
+    set(expected "-DEXPECTED=${layer_fixtures}/bad/expected-errors.txt")
+  endif()
+  add_test(NAME build.layer_check_${fixture}
+           COMMAND "${CMAKE_COMMAND}" "-DCHECKER=${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake"
+                   "-DFIXTURE=${layer_fixtures}/${fixture}" "-DFIXTURE_NAME=${fixture}" "-DLAYERS=${layer_fixtures}/layers.txt"
+                   ${expected} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake")
+endforeach()
