@@ -123,11 +123,11 @@ struct MinimalGl {
         object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
         object.base_color_factor = glm::vec4(1.0f);
         object.phong = {0.08f, 0.9f, 0.4f, 32.0f};
-        object.maps = glm::ivec4(1, 0, 0, 0);  // base colour only; uv sets 0, displacement off
-        for (int k = 0; k < 4; ++k) {  // identity UV transforms (no KHR_texture_transform)
-            object.uv_transform[2 * k] = glm::vec4(1, 0, 0, 0);
-            object.uv_transform[2 * k + 1] = glm::vec4(0, 1, 0, 0);
+        for (int k = 0; k < kMapCount; ++k) {  // identity UV transforms (no KHR_texture_transform)
+            object.maps[k].uv_transform[0] = glm::vec4(1, 0, 0, 0);
+            object.maps[k].uv_transform[1] = glm::vec4(0, 1, 0, 0);
         }
+        object.maps[0].state = glm::ivec4(1, 0, 0, 0);  // base colour only, UV set 0; displacement off
         glNamedBufferSubData(frame_ubo.get(), 0, sizeof frame, &frame);
         glNamedBufferSubData(object_ubo.get(), 0, sizeof object, &object);
         glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo.get());
