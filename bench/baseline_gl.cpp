@@ -117,7 +117,8 @@ struct MinimalGl {
         frame.params = glm::ivec4(0, 1, 0, 0);  // lit, one light, colour (not data) view
         frame.viewport = glm::vec4(kFrameSize, 8.0f, 0.06f);
         // White, w = 0: scene-file point lights do not fall off.
-        frame.lights[0] = {glm::vec4(glm::vec3(frame.view * glm::vec4(2.5f, 2.0f, 3.0f, 1.0f)), 1.0f), glm::vec4(1.0f, 1.0f, 1.0f, 0.0f)};
+        frame.lights[0] = {glm::vec4(glm::vec3(frame.view * glm::vec4(2.5f, 2.0f, 3.0f, 1.0f)), 1.0f),
+                           glm::vec4(1.0f, 1.0f, 1.0f, 0.0f)};
         ObjectBlock object{};
         object.model_view = frame.view;
         object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
@@ -194,7 +195,11 @@ void BM_SteadyFrameMinimalGL(benchmark::State& state) {
     }
     state.counters["bytes_differing_from_engine"] = static_cast<double>(differ);
 }
-BENCHMARK(BM_SteadyFrameMinimalGL)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5)->Repetitions(5)
+BENCHMARK(BM_SteadyFrameMinimalGL)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(0.5)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 // The ratio itself, measured paired: engine frame and baseline frame alternate, so a neighbour
@@ -225,7 +230,11 @@ void BM_EngineOverMinimalGL(benchmark::State& state) {
     state.counters["baseline_ms"] = baseline_s * 1e3 / n;
     state.counters["ratio"] = engine_s / baseline_s;
 }
-BENCHMARK(BM_EngineOverMinimalGL)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)->Repetitions(5)
+BENCHMARK(BM_EngineOverMinimalGL)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 }  // namespace

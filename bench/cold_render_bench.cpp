@@ -45,8 +45,8 @@ RunResult run_eclat(const std::vector<std::string>& extra_env, bool timings) {
     const fs::path png = scratch_dir() / "out.png";
     const fs::path err = scratch_dir() / "stderr.txt";
     fs::remove(png);
-    std::vector<std::string> args = {ECLAT_BINARY, "render", ECLAT_SOURCE_DIR "/scenes/lab/phong.json",
-                                     "-o", png.string(), "--size", "1280x720"};
+    std::vector<std::string> args = {ECLAT_BINARY, "render",  ECLAT_SOURCE_DIR "/scenes/lab/phong.json", "-o", png.string(),
+                                     "--size",     "1280x720"};
     if (timings) args.push_back("--timings");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -119,8 +119,15 @@ void BM_ColdRenderPhong(benchmark::State& state) {
     }
 }
 // One render per repetition, 7 repetitions: the median is the number to quote.
-BENCHMARK(BM_ColdRenderPhong)->ArgName("no_cache")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ColdRenderPhong)
+    ->ArgName("no_cache")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(7)
+    ->ReportAggregatesOnly(true);
 
 // "eclat: timings (ms): scene load + image decode 12.3 | context 4.5 | ... | total 99.9"
 // → {"scene_load_image_decode_ms": 12.3, "context_ms": 4.5, ..., "total_ms": 99.9}
@@ -165,8 +172,15 @@ void BM_ColdRenderPhases(benchmark::State& state) {
     }
     for (const auto& [k, v] : sum) state.counters[k] = benchmark::Counter(v, benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(BM_ColdRenderPhases)->ArgName("no_cache")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ColdRenderPhases)
+    ->ArgName("no_cache")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

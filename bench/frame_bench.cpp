@@ -63,9 +63,8 @@ void BM_SteadyFramePhongReadback(benchmark::State& state) { run_frames(state, "s
 void BM_SteadyFrameShowcase(benchmark::State& state) { run_frames(state, "scenes/showcase.json", false); }
 
 // 5 repetitions of >= 0.5 s each: the median is what we report, the spread says how noisy.
-#define ECLAT_FRAME_BENCH(fn)                                                                  \
-    BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5)->Repetitions(5) \
-        ->ReportAggregatesOnly(true)
+#define ECLAT_FRAME_BENCH(fn) \
+    BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true)
 ECLAT_FRAME_BENCH(BM_SteadyFramePhong);
 ECLAT_FRAME_BENCH(BM_SteadyFramePhongReadback);
 ECLAT_FRAME_BENCH(BM_SteadyFrameShowcase);

@@ -143,7 +143,8 @@ FreshRender eclat_render_memory(const std::filesystem::path& file) {
     const std::string text((std::istreambuf_iterator<char>(in)), {});
     std::filesystem::remove(out);
     std::filesystem::remove(err);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("eclat render " + file.string() + " failed: " + text);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw std::runtime_error("eclat render " + file.string() + " failed: " + text);
     // "eclat: memory (MiB): RSS at start 130.1 | after scene load 200.2 | peak 300.3 | on the GPU 85.6"
     auto value = [&](const std::string& label) {
         const std::size_t at = text.find(label, text.find("memory (MiB):"));
@@ -169,7 +170,8 @@ void BM_GltfPeakRss(benchmark::State& state, const char* relative) {
     const bool release = state.range(0) != 0;
     HeadlessContext& ctx = context();
     ctx.resize(kFrameSize);
-    double fresh_peak = 0, fresh_fixed = 0, fresh_start = 0, fresh_gpu = 0, after_upload = 0, baseline = 0, peak = 0, load_peak = 0, upload_peak = 0, frame_peak = 0, gpu = 0;
+    double fresh_peak = 0, fresh_fixed = 0, fresh_start = 0, fresh_gpu = 0, after_upload = 0, baseline = 0, peak = 0,
+           load_peak = 0, upload_peak = 0, frame_peak = 0, gpu = 0;
     for (auto _ : state) {
         fresh_fixed = eclat_render_memory(sample(kBox)).peak;
         const FreshRender fresh = eclat_render_memory(file);
@@ -225,15 +227,33 @@ void BM_GltfPeakRss(benchmark::State& state, const char* relative) {
 
 BENCHMARK_CAPTURE(BM_GltfLoad, WaterBottle, kWaterBottle)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK_CAPTURE(BM_GltfImagesOnly, WaterBottle, kWaterBottle)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
-BENCHMARK_CAPTURE(BM_GltfLoadToFirstFrame, WaterBottle, kWaterBottle)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_GltfLoadToFirstFrame, WaterBottle, kWaterBottle)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 BENCHMARK_CAPTURE(BM_GltfLoad, FlightHelmet, kFlightHelmet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_GltfImagesOnly, FlightHelmet, kFlightHelmet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK_CAPTURE(BM_GltfLoadToFirstFrame, FlightHelmet, kFlightHelmet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK_CAPTURE(BM_GltfLoadToFirstFrame, FlightHelmet, kFlightHelmet)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 BENCHMARK_CAPTURE(BM_GltfLoad, DamagedHelmet, kDamagedHelmet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 // release:1 is what `eclat render` does (UploadOptions::release_cpu_copies); release:0 keeps the
 // CPU copies, as tests and snapshot batches must.
-BENCHMARK_CAPTURE(BM_GltfPeakRss, WaterBottle, kWaterBottle)->ArgName("release")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK_CAPTURE(BM_GltfPeakRss, FlightHelmet, kFlightHelmet)->ArgName("release")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_GltfPeakRss, WaterBottle, kWaterBottle)
+    ->ArgName("release")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_GltfPeakRss, FlightHelmet, kFlightHelmet)
+    ->ArgName("release")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace eclat::bench

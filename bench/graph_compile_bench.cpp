@@ -22,8 +22,7 @@ std::string generated_pipeline() {
     std::string passes = R"({"name": "scene", "type": "scene", "program": "p", "color": ["r0"], "depth": "depth",)"
                          R"( "clear": {"color": [0, 0, 0, 1], "depth": 1}})";
     for (int i = 0; i < kPasses - 1; ++i) {
-        resources += ", \"r" + std::to_string(i) + "\": {\"format\": \"rgba16f\"" +
-                     (i % 3 == 2 ? ", \"scale\": 0.5" : "") + "}";
+        resources += ", \"r" + std::to_string(i) + "\": {\"format\": \"rgba16f\"" + (i % 3 == 2 ? ", \"scale\": 0.5" : "") + "}";
     }
     int previous = 0, before_previous = -1;
     for (int i = 1; i < kPasses - 1; ++i) {

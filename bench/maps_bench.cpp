@@ -31,9 +31,13 @@ void BM_AllMaps(benchmark::State& state, Variant v) {
     }
 }
 
-#define ECLAT_MAPS_BENCH(name, variant)                                                                      \
-    BENCHMARK_CAPTURE(BM_AllMaps, name, variant)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5) \
-        ->Repetitions(3)->ReportAggregatesOnly(true)
+#define ECLAT_MAPS_BENCH(name, variant)          \
+    BENCHMARK_CAPTURE(BM_AllMaps, name, variant) \
+        ->Unit(benchmark::kMillisecond)          \
+        ->UseRealTime()                          \
+        ->MinTime(0.5)                           \
+        ->Repetitions(3)                         \
+        ->ReportAggregatesOnly(true)
 ECLAT_MAPS_BENCH(vertex, Variant::all_vertex);
 ECLAT_MAPS_BENCH(tessellated, Variant::all_tessellated);
 ECLAT_MAPS_BENCH(no_ao, Variant::no_ao);

@@ -25,7 +25,8 @@ PipelineScene* pipeline_scene(const std::filesystem::path& scene_file, const std
         auto s = std::make_unique<PipelineScene>();
         s->scene = load_any_scene(scene_file);
         update_world_transforms(s->scene.world);
-        s->renderer = std::make_unique<Renderer>(context(), load_pass_graph(source_path("scenes/pipelines/" + pipeline + ".json")));
+        s->renderer = std::make_unique<Renderer>(context(),
+                                                 load_pass_graph(source_path("scenes/pipelines/" + pipeline + ".json")));
         s->renderer->upload(s->scene);
         s->renderer->render(s->scene, frame_settings(s->scene));
         glFinish();
@@ -45,16 +46,21 @@ void run(benchmark::State& state, const std::filesystem::path& scene_file, const
         s->renderer->render(s->scene, settings);
         glFinish();
     }
-    state.counters["alias_saved_MiB"] =
-        double(s->renderer->alias_plan().bytes_unaliased - s->renderer->alias_plan().bytes_aliased) / (1024.0 * 1024.0);
+    state.counters["alias_saved_MiB"] = double(s->renderer->alias_plan().bytes_unaliased -
+                                               s->renderer->alias_plan().bytes_aliased) /
+                                        (1024.0 * 1024.0);
     state.counters["targets_MiB"] = double(s->renderer->alias_plan().bytes_aliased) / (1024.0 * 1024.0);
 }
 
 const std::filesystem::path kSamples = source_path("../shared/gltf-samples");
 
-#define ECLAT_PIPELINE_BENCH(name, scene, pipeline)                                                         \
-    BENCHMARK_CAPTURE(run, name, scene, pipeline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5) \
-        ->Repetitions(3)->ReportAggregatesOnly(true)
+#define ECLAT_PIPELINE_BENCH(name, scene, pipeline) \
+    BENCHMARK_CAPTURE(run, name, scene, pipeline)   \
+        ->Unit(benchmark::kMillisecond)             \
+        ->UseRealTime()                             \
+        ->MinTime(0.5)                              \
+        ->Repetitions(3)                            \
+        ->ReportAggregatesOnly(true)
 
 ECLAT_PIPELINE_BENCH(shadows_forward, source_path("scenes/lab/shadows.json"), "forward");
 ECLAT_PIPELINE_BENCH(shadows_deferred, source_path("scenes/lab/shadows.json"), "deferred");

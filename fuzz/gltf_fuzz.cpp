@@ -69,8 +69,8 @@ Scratch& scratch() {
 template <typename T>
 void check_stream(const std::vector<T>& stream, const char* name, std::size_t vertices, std::size_t mesh) {
     if (!stream.empty() && stream.size() != vertices)
-        broken("mesh_data " + std::to_string(mesh) + ": " + name + " has " + std::to_string(stream.size()) +
-               " entries for " + std::to_string(vertices) + " positions");
+        broken("mesh_data " + std::to_string(mesh) + ": " + name + " has " + std::to_string(stream.size()) + " entries for " +
+               std::to_string(vertices) + " positions");
 }
 
 bool valid_index(int index, std::size_t size) { return index >= 0 && static_cast<std::size_t>(index) < size; }
@@ -85,7 +85,8 @@ void check_asset(const GltfAsset& a) {
             broken("image " + std::to_string(i) + " is " + std::to_string(img.width) + "x" + std::to_string(img.height));
         std::size_t want = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4 * img.component_bytes();
         if (img.pixels.size() != want)
-            broken("image " + std::to_string(i) + " has " + std::to_string(img.pixels.size()) + " bytes, not " + std::to_string(want));
+            broken("image " + std::to_string(i) + " has " + std::to_string(img.pixels.size()) + " bytes, not " +
+                   std::to_string(want));
     }
     for (std::size_t m = 0; m < a.materials.size(); ++m) {
         for (int k = 0; k < kMapCount; ++k) {
@@ -93,7 +94,8 @@ void check_asset(const GltfAsset& a) {
             if (s.image != -1 && !valid_index(s.image, a.images.size()))
                 broken("material " + std::to_string(m) + " map " + std::to_string(k) + " uses image " + std::to_string(s.image));
             if (s.uv_set != 0 && s.uv_set != 1)
-                broken("material " + std::to_string(m) + " map " + std::to_string(k) + " uses UV set " + std::to_string(s.uv_set));
+                broken("material " + std::to_string(m) + " map " + std::to_string(k) + " uses UV set " +
+                       std::to_string(s.uv_set));
         }
     }
     std::size_t triangles = 0;
@@ -134,8 +136,10 @@ void check_asset(const GltfAsset& a) {
         const GltfNode& node = a.nodes[i];
         const std::string n = "node " + std::to_string(i);
         if (node.mesh != -1 && !valid_index(node.mesh, a.meshes.size())) broken(n + " uses mesh " + std::to_string(node.mesh));
-        if (node.camera != -1 && !valid_index(node.camera, a.cameras.size())) broken(n + " uses camera " + std::to_string(node.camera));
-        if (node.light != -1 && !valid_index(node.light, a.lights.size())) broken(n + " uses light " + std::to_string(node.light));
+        if (node.camera != -1 && !valid_index(node.camera, a.cameras.size()))
+            broken(n + " uses camera " + std::to_string(node.camera));
+        if (node.light != -1 && !valid_index(node.light, a.lights.size()))
+            broken(n + " uses light " + std::to_string(node.light));
         if (node.parent != -1 && !valid_index(node.parent, nodes)) broken(n + " has parent " + std::to_string(node.parent));
         for (int c : node.children)
             if (!valid_index(c, nodes) || a.nodes[static_cast<std::size_t>(c)].parent != static_cast<int>(i))

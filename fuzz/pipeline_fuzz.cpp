@@ -61,7 +61,8 @@ public:
         write("broken.json", R"({"resources": {"hdr": )");
 #ifdef ECLAT_FUZZ_PIPELINE_PARTS
         fs::create_directories(dir_ / "parts", ec);
-        for (auto it = fs::directory_iterator(ECLAT_FUZZ_PIPELINE_PARTS, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+        for (auto it = fs::directory_iterator(ECLAT_FUZZ_PIPELINE_PARTS, ec); !ec && it != fs::directory_iterator();
+             it.increment(ec))
             if (it->path().extension() == ".json") fs::copy_file(it->path(), dir_ / "parts" / it->path().filename(), ec);
 #endif
         input_ = (dir_ / "input.json").string();
@@ -114,8 +115,8 @@ void check_graph(const PassGraph& desc, const CompiledPassGraph& g) {
         if (l.resource < 0 || static_cast<std::size_t>(l.resource) >= desc.resources.size())
             broken("lifetime of resource " + std::to_string(l.resource));
         if (l.first < 0 || l.first > l.last || static_cast<std::size_t>(l.last) >= g.order.size())
-            broken("lifetime of '" + l.name + "' is " + std::to_string(l.first) + ".." + std::to_string(l.last) + " in an order of " +
-                   std::to_string(g.order.size()));
+            broken("lifetime of '" + l.name + "' is " + std::to_string(l.first) + ".." + std::to_string(l.last) +
+                   " in an order of " + std::to_string(g.order.size()));
     }
     for (const GraphEdge& e : g.edges) {
         if (!seen.count(e.from) || !seen.count(e.to))
@@ -129,14 +130,16 @@ void check_graph(const PassGraph& desc, const CompiledPassGraph& g) {
 #ifdef ECLAT_FUZZ_ALIASES
 void check_aliases(const PassGraph& desc, const CompiledPassGraph& g, const AliasPlan& plan) {
     if (plan.slot_of_resource.size() != desc.resources.size())
-        broken(std::to_string(plan.slot_of_resource.size()) + " alias slots for " + std::to_string(desc.resources.size()) + " resources");
+        broken(std::to_string(plan.slot_of_resource.size()) + " alias slots for " + std::to_string(desc.resources.size()) +
+               " resources");
     if (plan.slot_count < 0 || static_cast<std::size_t>(plan.slot_count) != plan.slots.size())
         broken("slot_count " + std::to_string(plan.slot_count) + " for " + std::to_string(plan.slots.size()) + " slots");
     std::size_t members = 0;
     for (std::size_t s = 0; s < plan.slots.size(); ++s) {
         if (plan.slots[s].empty()) broken("alias slot " + std::to_string(s) + " is empty");
         for (int r : plan.slots[s]) {
-            if (r < 0 || static_cast<std::size_t>(r) >= desc.resources.size()) broken("alias slot holds resource " + std::to_string(r));
+            if (r < 0 || static_cast<std::size_t>(r) >= desc.resources.size())
+                broken("alias slot holds resource " + std::to_string(r));
             if (plan.slot_of_resource[static_cast<std::size_t>(r)] != static_cast<int>(s))
                 broken("resource " + std::to_string(r) + " is in slot " + std::to_string(s) + " but maps to another");
             ++members;

@@ -24,8 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 int usage() {
-    std::fprintf(stderr, "usage: eclat_fuzz_replay gltf|pipeline PATH...\n"
-                         "  runs the harness over every file under each PATH (a folder, recursively, or a file)\n");
+    std::fprintf(stderr,
+                 "usage: eclat_fuzz_replay gltf|pipeline PATH...\n"
+                 "  runs the harness over every file under each PATH (a folder, recursively, or a file)\n");
     return 1;
 }
 

@@ -79,8 +79,7 @@ int run_contact_sheet(const SheetOptions& o) {
     }
     std::filesystem::path out(o.output);
     write_atomically(out, [&](const std::filesystem::path& tmp) {
-        if (!sheet.write(tmp.string(), OIIO::TypeDesc::UINT8))
-            throw Error({o.output}, "cannot write: " + sheet.geterror());
+        if (!sheet.write(tmp.string(), OIIO::TypeDesc::UINT8)) throw Error({o.output}, "cannot write: " + sheet.geterror());
     });
     std::printf("%s: %zu files, %d failed to load\n", out.string().c_str(), files.size(), failed);
     return failed == 0 ? kExitOk : kExitBadInput;

@@ -28,8 +28,7 @@ Action add_graph_command(CLI::App& app) {
     cmd->add_option("pipeline", options->file, "Pipeline file (.json)")->required();
     cmd->add_option("--pass", options->passes, "Switch a pass on or off first: NAME=on or NAME=off (repeatable)");
     cmd->add_flag("--dot", options->dot, "Print the plan as Graphviz (dot -Tsvg) instead of text");
-    cmd->add_option("--size", options->size, "Output size the aliasing plan is computed for (WxH)")
-        ->capture_default_str();
+    cmd->add_option("--size", options->size, "Output size the aliasing plan is computed for (WxH)")->capture_default_str();
     return [options] {
         // The size is checked first so a bad --size costs no pipeline load.
         glm::ivec2 size = parse_size(options->size);

@@ -43,12 +43,13 @@ int run_info(const std::string& file) {
     for (const auto& l : a.lights) {
         static const char* types[] = {"directional", "point", "spot"};
         bool directional = l.type == GltfLight::Type::directional;
-        std::printf("    %s: %s, %.1f %s → Phong intensity %.3f%s\n", l.name.c_str(), types[static_cast<int>(l.type)], l.intensity,
-                    directional ? "lx" : "cd", l.intensity / 683.0f, directional ? "" : " at 1 m (inverse square)");
+        std::printf("    %s: %s, %.1f %s → Phong intensity %.3f%s\n", l.name.c_str(), types[static_cast<int>(l.type)],
+                    l.intensity, directional ? "lx" : "cd", l.intensity / 683.0f, directional ? "" : " at 1 m (inverse square)");
     }
     std::printf("  cameras %zu\n", a.cameras.size());
     for (const auto& c : a.cameras)
-        std::printf("    %s: %s\n", c.name.c_str(), c.orthographic ? "orthographic" : ("perspective, yfov " + std::to_string(c.yfov) + " rad").c_str());
+        std::printf("    %s: %s\n", c.name.c_str(),
+                    c.orthographic ? "orthographic" : ("perspective, yfov " + std::to_string(c.yfov) + " rad").c_str());
     std::string ext;
     for (const auto& e : a.extensions_used) ext += (ext.empty() ? "" : ", ") + e;
     std::printf("  extensions used: %s\n", ext.empty() ? "none" : ext.c_str());

@@ -43,7 +43,8 @@ std::vector<SceneEntry> collect(const std::vector<std::string>& inputs) {
         }
         if (!std::filesystem::is_directory(root, ec)) throw Error({input}, "no such scene file or folder");
         std::vector<SceneEntry> found;
-        for (auto it = std::filesystem::recursive_directory_iterator(root); it != std::filesystem::recursive_directory_iterator(); ++it) {
+        for (auto it = std::filesystem::recursive_directory_iterator(root); it != std::filesystem::recursive_directory_iterator();
+             ++it) {
             std::string leaf = it->path().filename().string();
             if (it->is_directory() && (leaf == "pipelines" || leaf == "schema")) {
                 it.disable_recursion_pending();
@@ -103,7 +104,8 @@ int run_snapshot(const SnapshotOptions& o) {
     glm::ivec2 size = parse_size(o.size);
     std::filesystem::path goldens(o.goldens);
     std::filesystem::path out(o.out);
-    Tolerances tolerances = load_tolerances(o.tolerance.empty() ? goldens / "tolerance.json" : std::filesystem::path(o.tolerance));
+    Tolerances tolerances = load_tolerances(o.tolerance.empty() ? goldens / "tolerance.json"
+                                                                : std::filesystem::path(o.tolerance));
     std::vector<SceneEntry> scenes = collect(o.inputs);
     if (scenes.empty()) throw Error({o.inputs.empty() ? "" : o.inputs.front()}, "no scene files found");
 
@@ -153,7 +155,8 @@ int run_snapshot(const SnapshotOptions& o) {
 Action add_snapshot_command(CLI::App& app) {
     auto o = std::make_shared<SnapshotOptions>();
     CLI::App* cmd = app.add_subcommand("snapshot", "Render scenes headless and compare them with reviewed golden images");
-    cmd->add_option("scenes", o->inputs, "Scene files or folders (searched recursively; pipelines/ and schema/ skipped)")->required();
+    cmd->add_option("scenes", o->inputs, "Scene files or folders (searched recursively; pipelines/ and schema/ skipped)")
+        ->required();
     cmd->add_option("--goldens", o->goldens, "Folder of golden PNGs, one per scene (name relative to its folder)")->required();
     cmd->add_option("--out", o->out, "Where rendered images and diffs go")->capture_default_str();
     cmd->add_option("--size", o->size, "Render size WIDTHxHEIGHT")->capture_default_str();

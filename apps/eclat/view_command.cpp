@@ -66,12 +66,14 @@ int run_view(const ViewOptions& o) {
 
 Action add_view_command(CLI::App& app) {
     auto o = std::make_shared<ViewOptions>();
-    CLI::App* cmd = app.add_subcommand("view", "Open a scene in a window (left drag orbits, right drag pans, wheel zooms, Esc quits)");
+    CLI::App* cmd = app.add_subcommand("view",
+                                       "Open a scene in a window (left drag orbits, right drag pans, wheel zooms, Esc quits)");
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
     cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
-    cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")->check(CLI::Range(1, 1000000));
+    cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")
+        ->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");
     return [o] { return run_view(*o); };
 }

@@ -117,11 +117,11 @@ void validate_buffers(const tinygltf::Model& model, std::size_t max_elements, co
         std::size_t size = model.buffers[static_cast<std::size_t>(bv.buffer)].data.size();
         if (bv.byteOffset + bv.byteLength > size || bv.byteOffset + bv.byteLength < bv.byteOffset)
             fail(at("bufferViews", i), "byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
-                                           std::to_string(bv.byteLength) + " runs past buffer " +
-                                           std::to_string(bv.buffer) + " (" + std::to_string(size) + " bytes)");
+                                           std::to_string(bv.byteLength) + " runs past buffer " + std::to_string(bv.buffer) +
+                                           " (" + std::to_string(size) + " bytes)");
         if (bv.byteStride != 0 && (bv.byteStride < 4 || bv.byteStride > 252 || bv.byteStride % 4 != 0))
-            fail(at("bufferViews", i) + "/byteStride", "byteStride " + std::to_string(bv.byteStride) +
-                                                           " must be a multiple of 4 in 4..252");
+            fail(at("bufferViews", i) + "/byteStride",
+                 "byteStride " + std::to_string(bv.byteStride) + " must be a multiple of 4 in 4..252");
     }
     for (std::size_t i = 0; i < model.accessors.size(); ++i) {
         const auto& a = model.accessors[i];
@@ -148,7 +148,8 @@ void validate_buffers(const tinygltf::Model& model, std::size_t max_elements, co
                 fail(p, "bufferView " + std::to_string(a.bufferView) + " byteStride " + std::to_string(stride) +
                             " is smaller than one element (" + std::to_string(elem) + " bytes)");
             if (a.byteOffset % static_cast<std::size_t>(csize) != 0)
-                fail(p + "/byteOffset", "byteOffset " + std::to_string(a.byteOffset) + " is not a multiple of the component size");
+                fail(p + "/byteOffset",
+                     "byteOffset " + std::to_string(a.byteOffset) + " is not a multiple of the component size");
             check_range(model, a.bufferView, a.byteOffset, stride, a.count, elem, p, fail);
         }
         if (a.sparse.isSparse) {
@@ -161,8 +162,8 @@ void validate_buffers(const tinygltf::Model& model, std::size_t max_elements, co
                 fail(p + "/sparse/indices/componentType", "sparse indices must be unsigned byte, short or int");
             check_range(model, a.sparse.indices.bufferView, static_cast<std::size_t>(a.sparse.indices.byteOffset),
                         static_cast<std::size_t>(isize), n, static_cast<std::size_t>(isize), p + "/sparse/indices", fail);
-            check_range(model, a.sparse.values.bufferView, static_cast<std::size_t>(a.sparse.values.byteOffset), elem, n,
-                        elem, p + "/sparse/values", fail);
+            check_range(model, a.sparse.values.bufferView, static_cast<std::size_t>(a.sparse.values.byteOffset), elem, n, elem,
+                        p + "/sparse/values", fail);
             const std::uint8_t* idx = view_data(model, a.sparse.indices.bufferView,
                                                 static_cast<std::size_t>(a.sparse.indices.byteOffset));
             for (std::size_t k = 0; k < n; ++k) {
@@ -192,8 +193,10 @@ std::vector<glm::vec4> read_floats(const tinygltf::Model& model, int index, cons
     }
     if (a.sparse.isSparse) {
         int isize = component_size(a.sparse.indices.componentType);
-        const std::uint8_t* idx = view_data(model, a.sparse.indices.bufferView, static_cast<std::size_t>(a.sparse.indices.byteOffset));
-        const std::uint8_t* val = view_data(model, a.sparse.values.bufferView, static_cast<std::size_t>(a.sparse.values.byteOffset));
+        const std::uint8_t* idx = view_data(model, a.sparse.indices.bufferView,
+                                            static_cast<std::size_t>(a.sparse.indices.byteOffset));
+        const std::uint8_t* val = view_data(model, a.sparse.values.bufferView,
+                                            static_cast<std::size_t>(a.sparse.values.byteOffset));
         for (std::size_t k = 0; k < static_cast<std::size_t>(a.sparse.count); ++k) {
             std::uint32_t target = decode_index(idx + k * static_cast<std::size_t>(isize), a.sparse.indices.componentType);
             for (int c = 0; c < comps; ++c)
@@ -209,8 +212,7 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int index,
         fail("", "index accessor " + std::to_string(index) + " does not exist");
     const auto& a = model.accessors[static_cast<std::size_t>(index)];
     if (a.type != TINYGLTF_TYPE_SCALAR ||
-        (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
          a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         fail(p, "indices must be SCALAR unsigned byte, short or int");
     // Decoded as integers, dense part and sparse substitutions alike: a float holds integers
@@ -225,8 +227,10 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int index,
     }
     if (a.sparse.isSparse) {
         const std::size_t isize = static_cast<std::size_t>(component_size(a.sparse.indices.componentType));
-        const std::uint8_t* idx = view_data(model, a.sparse.indices.bufferView, static_cast<std::size_t>(a.sparse.indices.byteOffset));
-        const std::uint8_t* val = view_data(model, a.sparse.values.bufferView, static_cast<std::size_t>(a.sparse.values.byteOffset));
+        const std::uint8_t* idx = view_data(model, a.sparse.indices.bufferView,
+                                            static_cast<std::size_t>(a.sparse.indices.byteOffset));
+        const std::uint8_t* val = view_data(model, a.sparse.values.bufferView,
+                                            static_cast<std::size_t>(a.sparse.values.byteOffset));
         for (std::size_t k = 0; k < static_cast<std::size_t>(a.sparse.count); ++k)
             out[decode_index(idx + k * isize, a.sparse.indices.componentType)] = decode_index(val + k * csize, a.componentType);
     }

@@ -17,7 +17,9 @@ struct GltfContext {
     // Throws Error naming the file, line:col and `pointer`.
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const { source.fail(pointer, message); }
     // Records what was skipped or assumed: "/pointer: message" in GltfAsset::warnings.
-    void warn(const std::string& pointer, const std::string& message) const { asset.warnings.push_back(pointer + ": " + message); }
+    void warn(const std::string& pointer, const std::string& message) const {
+        asset.warnings.push_back(pointer + ": " + message);
+    }
 };
 
 }  // namespace eclat::gltf_detail

@@ -27,7 +27,8 @@ void check_image_views(const GltfSource& source) {
         auto view = member_unsigned((*images)[i], "bufferView");
         if (!view) continue;
         if (!views || *view >= views->size())
-            source.fail("/images/" + std::to_string(i) + "/bufferView", "bufferView " + std::to_string(*view) + " does not exist");
+            source.fail("/images/" + std::to_string(i) + "/bufferView",
+                        "bufferView " + std::to_string(*view) + " does not exist");
         const Json& bv = (*views)[*view];
         const std::string vp = "/bufferViews/" + std::to_string(*view);
         auto buffer = member_unsigned(bv, "buffer");
@@ -61,7 +62,8 @@ void check_extension_indices(const GltfSource& source) {
     if (const Json* nodes = member_array(root, "nodes"))
         for (std::size_t i = 0; i < nodes->size(); ++i) {
             const std::string p = "/nodes/" + std::to_string(i) + "/extensions";
-            if (const Json* light = extension((*nodes)[i], "KHR_lights_punctual")) require_index(*light, "light", p + "/KHR_lights_punctual");
+            if (const Json* light = extension((*nodes)[i], "KHR_lights_punctual"))
+                require_index(*light, "light", p + "/KHR_lights_punctual");
             if (const Json* inst = extension((*nodes)[i], "EXT_mesh_gpu_instancing"))
                 if (inst->contains("attributes") && inst->at("attributes").is_object())
                     for (const auto& [name, value] : inst->at("attributes").items())
@@ -139,15 +141,18 @@ void check_draco_extensions(const GltfSource& source) {
                 auto indices = member_unsigned(prim, "indices");
                 if (!indices || *indices >= accessor_count) source.fail(pp + "/indices", "accessor does not exist");
             }
-            const Json* attributes = draco.contains("attributes") && draco.at("attributes").is_object() ? &draco.at("attributes") : nullptr;
-            const Json* prim_attributes =
-                prim.contains("attributes") && prim.at("attributes").is_object() ? &prim.at("attributes") : nullptr;
+            const Json* attributes = draco.contains("attributes") && draco.at("attributes").is_object() ? &draco.at("attributes")
+                                                                                                        : nullptr;
+            const Json* prim_attributes = prim.contains("attributes") && prim.at("attributes").is_object()
+                                              ? &prim.at("attributes")
+                                              : nullptr;
             if (!attributes) source.fail(dp + "/attributes", "expected an object mapping attribute names to Draco ids");
             for (const auto& [name, id] : attributes->items()) {
                 if (!id.is_number_unsigned() || id.get<std::uint64_t>() > static_cast<std::uint64_t>(INT32_MAX))
                     source.fail(dp + "/attributes/" + pointer_token(name), "expected a Draco attribute id (a whole number)");
                 if (!prim_attributes || !prim_attributes->contains(name))
-                    source.fail(dp + "/attributes/" + pointer_token(name), "the primitive has no attribute '" + name + "' for it");
+                    source.fail(dp + "/attributes/" + pointer_token(name),
+                                "the primitive has no attribute '" + name + "' for it");
                 auto accessor = member_unsigned(*prim_attributes, name.c_str());
                 if (!accessor || *accessor >= accessor_count)
                     source.fail(pp + "/attributes/" + pointer_token(name), "accessor does not exist");
@@ -206,8 +211,12 @@ void explain_refusal(const GltfSource& source) {
                 if (comma == std::string::npos || head.size() < 7 || head.compare(head.size() - 7, 7, ";base64") != 0)
                     source.fail(p + "/uri", "data: URI is not base64");
                 // The media types tinygltf decodes.
-                static const std::set<std::string> readable = {"application/octet-stream", "application/gltf-buffer",
-                                                               "image/jpeg", "image/png", "image/bmp", "image/gif",
+                static const std::set<std::string> readable = {"application/octet-stream",
+                                                               "application/gltf-buffer",
+                                                               "image/jpeg",
+                                                               "image/png",
+                                                               "image/bmp",
+                                                               "image/gif",
                                                                "text/plain"};
                 const std::string mime = head.substr(0, head.size() - 7);
                 if (!readable.count(mime))
@@ -217,7 +226,8 @@ void explain_refusal(const GltfSource& source) {
                 while (pad < 2 && pad < chars && uri[uri.size() - 1 - pad] == '=') ++pad;
                 const std::size_t have = (chars - pad) * 3 / 4;
                 if (have != *want)
-                    source.fail(p + "/byteLength", "its data: URI holds " + std::to_string(have) + " bytes but byteLength is " + w);
+                    source.fail(p + "/byteLength",
+                                "its data: URI holds " + std::to_string(have) + " bytes but byteLength is " + w);
             } else {
                 const std::filesystem::path path = source.file.parent_path() / url_decode(uri);
                 std::error_code ec;

@@ -77,7 +77,9 @@ void ImageDecoder::start(const GltfContext& ctx) {
             if (hint.empty() && !img.uri.empty()) hint = std::filesystem::path(img.uri).extension().string();
             if (hint.empty()) hint = ".png";
             std::string name = source_.file.string() + " image " + std::to_string(i) + hint;
-            asset.image_names[i] = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "image " + std::to_string(i) + " (embedded)" : img.uri;
+            asset.image_names[i] = img.uri.empty() || img.uri.rfind("data:", 0) == 0
+                                       ? "image " + std::to_string(i) + " (embedded)"
+                                       : img.uri;
             // The encoded bytes stay in the model, which outlives the task: no copy.
             const std::vector<std::uint8_t>* bytes = &img.image;
             if (!image_jobs_[i].valid())

@@ -53,7 +53,8 @@ private:
     // faults, so a second decode per core fills the gaps). Declared before image_jobs_ so that
     // it outlives them: a job's future waits for its task when destroyed, and the task releases
     // its slot.
-    std::counting_semaphore<64> decode_slots_{static_cast<std::ptrdiff_t>(std::clamp(2 * std::thread::hardware_concurrency(), 4u, 64u))};
+    std::counting_semaphore<64> decode_slots_{
+        static_cast<std::ptrdiff_t>(std::clamp(2 * std::thread::hardware_concurrency(), 4u, 64u))};
     std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
     std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
     std::map<int, glm::vec4> image_means_;               // by image, computed while decoding

@@ -30,7 +30,8 @@ GltfAsset load_gltf(const std::filesystem::path& file, const GltfLoadOptions& op
     asset.file = file;
     GltfContext ctx{source, model, asset};
     check_extensions(ctx);
-    validate_buffers(model, options.max_elements, [&](const std::string& pointer, const std::string& message) { ctx.fail(pointer, message); });
+    validate_buffers(model, options.max_elements,
+                     [&](const std::string& pointer, const std::string& message) { ctx.fail(pointer, message); });
     images.start(ctx);
     // Materials and meshes are converted while the images decode: on two cores this hides them
     // (and the tinygltf parse, which started after the external images) behind the decode

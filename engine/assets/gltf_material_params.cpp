@@ -44,8 +44,7 @@ Json value_to_json(const tinygltf::Value& value) {
     }
 }
 
-void read_height_extension_params(const tinygltf::Value& extension, const std::string& pointer, Material& out,
-                                  const Fail& fail) {
+void read_height_extension_params(const tinygltf::Value& extension, const std::string& pointer, Material& out, const Fail& fail) {
     if (!extension.IsObject()) return;
     for (const MaterialParam& row : material_params())
         if (!row.height_extension_key.empty()) read_row(row, row.height_extension_key, extension, pointer, out, fail);

@@ -15,8 +15,7 @@ namespace eclat::gltf_detail {
 // Sets every parameter whose ECLAT_materials_height key is present in `extension` (the
 // extension's object; its heightTexture stays the loader's). `pointer` is the extension's, e.g.
 // "/materials/3/extensions/ECLAT_materials_height". Unknown keys are left alone, as before.
-void read_height_extension_params(const tinygltf::Value& extension, const std::string& pointer, Material& out,
-                                  const Fail& fail);
+void read_height_extension_params(const tinygltf::Value& extension, const std::string& pointer, Material& out, const Fail& fail);
 
 // The extras parameters come in two groups because the loader applies them at different times:
 // the height map's (height_scale, height_offset: rows that also have an ECLAT_materials_height

@@ -99,7 +99,7 @@ TextureSlot texture_slot(GltfContext& ctx, int texture, int tex_coord, const tin
             ctx.fail(tp + "/sampler", "sampler " + std::to_string(t.sampler) + " does not exist");
         const tinygltf::Sampler& s = model.samplers[static_cast<std::size_t>(t.sampler)];
         auto wrap = [](int w) {
-            return w == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE ? TextureWrap::clamp
+            return w == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? TextureWrap::clamp
                    : w == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? TextureWrap::mirror
                                                                 : TextureWrap::repeat;
         };
@@ -166,18 +166,20 @@ PendingMeans convert_materials(GltfContext& ctx) {
         out.name = m.name.empty() ? "material " + std::to_string(i) : m.name;
         const auto& pbr = m.pbrMetallicRoughness;
         if (pbr.baseColorFactor.size() == 4)
-            out.base_color = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
+            out.base_color = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
+                                       pbr.baseColorFactor[3]);
         if (pbr.baseColorTexture.index >= 0)
             out.map(MapKind::base_color) = texture_slot(ctx, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                                        pbr.baseColorTexture.extensions, p + "/pbrMetallicRoughness/baseColorTexture");
+                                                        pbr.baseColorTexture.extensions,
+                                                        p + "/pbrMetallicRoughness/baseColorTexture");
         if (m.occlusionTexture.index >= 0) {
             out.map(MapKind::occlusion) = texture_slot(ctx, m.occlusionTexture.index, m.occlusionTexture.texCoord,
                                                        m.occlusionTexture.extensions, p + "/occlusionTexture");
             out.occlusion_strength = static_cast<float>(std::clamp(m.occlusionTexture.strength, 0.0, 1.0));
         }
         if (m.normalTexture.index >= 0) {
-            out.map(MapKind::normal) =
-                texture_slot(ctx, m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions, p + "/normalTexture");
+            out.map(MapKind::normal) = texture_slot(ctx, m.normalTexture.index, m.normalTexture.texCoord,
+                                                    m.normalTexture.extensions, p + "/normalTexture");
             out.normal_scale = static_cast<float>(m.normalTexture.scale);
         }
         float metallic = static_cast<float>(pbr.metallicFactor), roughness = static_cast<float>(pbr.roughnessFactor);
@@ -186,7 +188,8 @@ PendingMeans convert_materials(GltfContext& ctx) {
             // (glTF: green = roughness, blue = metallic, both scaled by the factors).
             // Its image may still be decoding: apply_texture_means() finishes the job.
             TextureSlot mr = texture_slot(ctx, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                                          pbr.metallicRoughnessTexture.extensions, p + "/pbrMetallicRoughness/metallicRoughnessTexture");
+                                          pbr.metallicRoughnessTexture.extensions,
+                                          p + "/pbrMetallicRoughness/metallicRoughnessTexture");
             pending.push_back({i, mr.image});
         }
         out.phong = phong_from_metallic_roughness(metallic, roughness);
@@ -214,7 +217,8 @@ void apply_texture_means(GltfContext& ctx, const PendingMeans& pending, const st
         const tinygltf::Material& m = ctx.model.materials[index];
         Material& out = ctx.asset.materials[index];
         auto known = means.find(image);
-        const glm::vec4 mean = known != means.end() ? known->second : mean_texel(ctx.asset.images[static_cast<std::size_t>(image)]);
+        const glm::vec4 mean = known != means.end() ? known->second
+                                                    : mean_texel(ctx.asset.images[static_cast<std::size_t>(image)]);
         const float roughness = static_cast<float>(m.pbrMetallicRoughness.roughnessFactor) * mean.g;
         const float metallic = static_cast<float>(m.pbrMetallicRoughness.metallicFactor) * mean.b;
         out.phong = phong_from_metallic_roughness(metallic, roughness);

@@ -19,7 +19,8 @@ std::vector<glm::vec4> attribute(GltfContext& ctx, const tinygltf::Primitive& pr
         ctx.fail(ap, "accessor " + std::to_string(it->second) + " does not exist");
     auto values = read_floats(ctx.model, it->second, [&](const std::string&, const std::string& m) { ctx.fail(ap, m); });
     if (expected_count && values.size() != expected_count)
-        ctx.fail(ap, name + " has " + std::to_string(values.size()) + " elements but POSITION has " + std::to_string(expected_count));
+        ctx.fail(ap,
+                 name + " has " + std::to_string(values.size()) + " elements but POSITION has " + std::to_string(expected_count));
     return values;
 }
 

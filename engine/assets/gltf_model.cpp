@@ -12,9 +12,10 @@ namespace eclat::gltf_detail {
 namespace {
 
 const std::set<std::string>& supported_extensions() {
-    static const std::set<std::string> s = {"KHR_draco_mesh_compression", "KHR_lights_punctual", "KHR_texture_transform",
-                                            "KHR_mesh_quantization",      "KHR_materials_emissive_strength",
-                                            "EXT_mesh_gpu_instancing",    "ECLAT_materials_height"};
+    static const std::set<std::string> s = {"KHR_draco_mesh_compression",      "KHR_lights_punctual",
+                                            "KHR_texture_transform",           "KHR_mesh_quantization",
+                                            "KHR_materials_emissive_strength", "EXT_mesh_gpu_instancing",
+                                            "ECLAT_materials_height"};
     return s;
 }
 
@@ -55,13 +56,15 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
 void parse_model(const GltfSource& source, tinygltf::Model& model, GltfAsset& asset) {
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keep_image_bytes, nullptr);
-    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file, &tinygltf::WriteWholeFile, nullptr});
+    loader.SetFsCallbacks(
+        {&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file, &tinygltf::WriteWholeFile, nullptr});
     std::string err, warn_text;
     const std::string base = source.file.parent_path().string();
     const std::string& bytes = source.bytes;
-    bool ok = source.glb ? loader.LoadBinaryFromMemory(&model, &err, &warn_text, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                       static_cast<unsigned>(bytes.size()), base)
-                         : loader.LoadASCIIFromString(&model, &err, &warn_text, bytes.data(), static_cast<unsigned>(bytes.size()), base);
+    bool ok = source.glb
+                  ? loader.LoadBinaryFromMemory(&model, &err, &warn_text, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                static_cast<unsigned>(bytes.size()), base)
+                  : loader.LoadASCIIFromString(&model, &err, &warn_text, bytes.data(), static_cast<unsigned>(bytes.size()), base);
     if (!ok) {
         explain_refusal(source);
         while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();

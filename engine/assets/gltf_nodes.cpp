@@ -17,7 +17,8 @@ void read_instances(GltfContext& ctx, const tinygltf::Value& ext, GltfNode& out,
     auto read = [&](const char* name) -> std::vector<glm::vec4> {
         if (!attrs.Has(name)) return {};
         std::string ap = p + "/attributes/" + name;
-        return read_floats(ctx.model, attrs.Get(name).GetNumberAsInt(), [&](const std::string&, const std::string& m) { ctx.fail(ap, m); });
+        return read_floats(ctx.model, attrs.Get(name).GetNumberAsInt(),
+                           [&](const std::string&, const std::string& m) { ctx.fail(ap, m); });
     };
     auto t = read("TRANSLATION"), r = read("ROTATION"), s = read("SCALE");
     std::size_t count = std::max({t.size(), r.size(), s.size()});
@@ -85,12 +86,14 @@ void convert_nodes(GltfContext& ctx) {
             if (node.translation.size() == 3)
                 out.local.translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
             if (node.rotation.size() == 4)
-                out.local.rotation = glm::normalize(glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
-                                                              static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
+                out.local.rotation = glm::normalize(
+                    glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                              static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
             if (node.scale.size() == 3) out.local.scale = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
         }
         if (node.mesh >= 0) {
-            if (static_cast<std::size_t>(node.mesh) >= model.meshes.size()) ctx.fail(p + "/mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
+            if (static_cast<std::size_t>(node.mesh) >= model.meshes.size())
+                ctx.fail(p + "/mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
             out.mesh = node.mesh;
         }
         if (node.camera >= 0) {
@@ -111,11 +114,13 @@ void convert_nodes(GltfContext& ctx) {
         for (std::size_t c = 0; c < node.children.size(); ++c) {
             int child = node.children[c];
             std::string cp = p + "/children/" + std::to_string(c);
-            if (child < 0 || static_cast<std::size_t>(child) >= n) ctx.fail(cp, "node " + std::to_string(child) + " does not exist");
+            if (child < 0 || static_cast<std::size_t>(child) >= n)
+                ctx.fail(cp, "node " + std::to_string(child) + " does not exist");
             if (static_cast<std::size_t>(child) == i) ctx.fail(cp, "a node cannot be its own child");
             if (nodes[static_cast<std::size_t>(child)].parent >= 0)
                 ctx.fail(cp, "node " + std::to_string(child) + " already has parent " +
-                                 std::to_string(nodes[static_cast<std::size_t>(child)].parent) + " (the node graph must be a tree)");
+                                 std::to_string(nodes[static_cast<std::size_t>(child)].parent) +
+                                 " (the node graph must be a tree)");
             nodes[static_cast<std::size_t>(child)].parent = static_cast<int>(i);
             out.children.push_back(child);
         }
@@ -128,14 +133,16 @@ void convert_nodes(GltfContext& ctx) {
     for (std::size_t i = 0; i < n; ++i) {
         int at = static_cast<int>(i);
         for (; at >= 0 && state[static_cast<std::size_t>(at)] == 0; at = parent_of(at)) state[static_cast<std::size_t>(at)] = 1;
-        if (at >= 0 && state[static_cast<std::size_t>(at)] == 1) ctx.fail("/nodes/" + std::to_string(i), "node hierarchy has a cycle");
+        if (at >= 0 && state[static_cast<std::size_t>(at)] == 1)
+            ctx.fail("/nodes/" + std::to_string(i), "node hierarchy has a cycle");
         for (at = static_cast<int>(i); at >= 0 && state[static_cast<std::size_t>(at)] == 1; at = parent_of(at))
             state[static_cast<std::size_t>(at)] = 2;
     }
     std::vector<int>& roots = ctx.asset.roots;
     int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
     if (!model.scenes.empty()) {
-        if (static_cast<std::size_t>(scene) >= model.scenes.size()) ctx.fail("/scene", "scene " + std::to_string(scene) + " does not exist");
+        if (static_cast<std::size_t>(scene) >= model.scenes.size())
+            ctx.fail("/scene", "scene " + std::to_string(scene) + " does not exist");
         const auto& scene_roots = model.scenes[static_cast<std::size_t>(scene)].nodes;
         for (std::size_t r = 0; r < scene_roots.size(); ++r) {
             const std::string rp = "/scenes/" + std::to_string(scene) + "/nodes/" + std::to_string(r);

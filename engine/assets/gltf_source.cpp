@@ -20,11 +20,13 @@ GlbLayout read_glb_layout(const std::string& bytes, const std::string& file) {
     };
     auto refuse = [&](const std::string& message) { throw Error({file}, message); };
     if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) refuse("not a binary glTF (the file does not start with 'glTF')");
-    if (bytes.size() < 20) refuse("truncated: " + std::to_string(bytes.size()) + " bytes cannot hold the GLB and JSON chunk headers");
+    if (bytes.size() < 20)
+        refuse("truncated: " + std::to_string(bytes.size()) + " bytes cannot hold the GLB and JSON chunk headers");
     if (u32(4) != 2) refuse("GLB version " + std::to_string(u32(4)) + " is not supported (only 2)");
     const std::size_t length = u32(8);
     if (length > bytes.size())
-        refuse("truncated: the header says " + std::to_string(length) + " bytes but the file has " + std::to_string(bytes.size()));
+        refuse("truncated: the header says " + std::to_string(length) + " bytes but the file has " +
+               std::to_string(bytes.size()));
     if (u32(16) != 0x4E4F534Au) refuse("the first chunk is not the JSON chunk");
     GlbLayout out;
     out.json_length = u32(12);

@@ -92,8 +92,8 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
-        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                                " is outside 1.." + std::to_string(kMaxImageDimension));
+        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is outside 1.." +
+                                std::to_string(kMaxImageDimension));
     if (spec.nchannels < 1) throw Error({name}, "image has no channels");
     {
         // Bounded before anything is allocated: a 600-byte PNG header can claim 16384² × 16 bits.
@@ -127,8 +127,8 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     // is in cache. Through read_image(), OpenImageIO would first read the whole image into a
     // buffer of its own (12 MiB for a 2048² RGB PNG) and copy it over: one more big allocation
     // to fault in and one more pass over memory.
-    const bool native = spec.tile_width == 0 && spec.depth <= 1 && spec.channelformats.empty() &&
-                        spec.format == read_type && spec.nchannels == c;
+    const bool native = spec.tile_width == 0 && spec.depth <= 1 && spec.channelformats.empty() && spec.format == read_type &&
+                        spec.nchannels == c;
     if (native) {
         // Small enough to come from malloc's arena (below its 128 KiB mmap threshold), so it is
         // not faulted in afresh for every image.

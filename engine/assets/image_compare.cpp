@@ -43,10 +43,9 @@ CompareResult compare_images(const std::filesystem::path& actual, const std::fil
     }
     // failthresh = threshold: pixels above it count as failures; warnthresh unused.
     auto cmp = OIIO::ImageBufAlgo::compare(a, b, static_cast<float>(tolerance.threshold),
-                                          static_cast<float>(tolerance.threshold));
+                                           static_cast<float>(tolerance.threshold));
     // CompareResults::error is also set when pixels fail, so ask the buffers about real errors.
-    if (a.has_error() || b.has_error())
-        throw Error({actual.string()}, "image comparison failed: " + a.geterror() + b.geterror());
+    if (a.has_error() || b.has_error()) throw Error({actual.string()}, "image comparison failed: " + a.geterror() + b.geterror());
     result.max_error = cmp.maxerror;
     result.mean_error = cmp.meanerror;
     result.failing_pixels = static_cast<long long>(cmp.nfail);

@@ -24,8 +24,8 @@ namespace {
 template <typename T>
 void check_stream(const std::vector<T>& stream, const char* name, std::size_t vertex_count) {
     if (!stream.empty() && stream.size() != vertex_count)
-        throw Error("mesh: " + std::string(name) + " has " + std::to_string(stream.size()) +
-                    " entries but there are " + std::to_string(vertex_count) + " positions");
+        throw Error("mesh: " + std::string(name) + " has " + std::to_string(stream.size()) + " entries but there are " +
+                    std::to_string(vertex_count) + " positions");
 }
 }  // namespace
 
@@ -37,12 +37,11 @@ void validate(const MeshData& mesh) {
     check_stream(mesh.uv1, "uv1", n);
     check_stream(mesh.colors, "colors", n);
     if (mesh.indices.size() % 3 != 0)
-        throw Error("mesh: index count " + std::to_string(mesh.indices.size()) +
-                    " is not a multiple of 3 (triangle list)");
+        throw Error("mesh: index count " + std::to_string(mesh.indices.size()) + " is not a multiple of 3 (triangle list)");
     for (std::size_t i = 0; i < mesh.indices.size(); ++i)
         if (mesh.indices[i] >= n)
-            throw Error("mesh: index " + std::to_string(i) + " is " + std::to_string(mesh.indices[i]) +
-                        " but there are only " + std::to_string(n) + " vertices");
+            throw Error("mesh: index " + std::to_string(i) + " is " + std::to_string(mesh.indices[i]) + " but there are only " +
+                        std::to_string(n) + " vertices");
 }
 
 }  // namespace eclat

@@ -22,8 +22,7 @@ void require_divisions(const char* shape, const char* name, int value, int minim
 
 void require_size(const char* shape, const char* name, float value) {
     if (!std::isfinite(value) || value <= 0.0f)
-        throw Error(std::string(shape) + ": " + name + " must be positive and finite, got " +
-                    std::to_string(value));
+        throw Error(std::string(shape) + ": " + name + " must be positive and finite, got " + std::to_string(value));
 }
 
 void push_vertex(MeshData& mesh, glm::vec3 position, glm::vec3 normal, glm::vec4 tangent, glm::vec2 uv) {
@@ -41,8 +40,7 @@ void push_triangle(MeshData& mesh, std::uint32_t a, std::uint32_t b, std::uint32
 // left to right and t top to bottom *as seen from the front*, so the fixed index pattern below
 // is CCW from the front whatever the UVs do.
 template <typename Place, typename Uv>
-void append_grid(MeshData& mesh, int cols, int rows, glm::vec3 normal, glm::vec4 tangent, Place place,
-                 Uv uv_at) {
+void append_grid(MeshData& mesh, int cols, int rows, glm::vec3 normal, glm::vec4 tangent, Place place, Uv uv_at) {
     const auto first = static_cast<std::uint32_t>(mesh.positions.size());
     for (int r = 0; r <= rows; ++r) {
         for (int c = 0; c <= cols; ++c) {
@@ -54,8 +52,7 @@ void append_grid(MeshData& mesh, int cols, int rows, glm::vec3 normal, glm::vec4
     const auto stride = static_cast<std::uint32_t>(cols + 1);
     for (int r = 0; r < rows; ++r) {
         for (int c = 0; c < cols; ++c) {
-            const std::uint32_t top_left =
-                first + static_cast<std::uint32_t>(r) * stride + static_cast<std::uint32_t>(c);
+            const std::uint32_t top_left = first + static_cast<std::uint32_t>(r) * stride + static_cast<std::uint32_t>(c);
             const std::uint32_t bottom_left = top_left + stride;
             push_triangle(mesh, top_left, bottom_left, bottom_left + 1);
             push_triangle(mesh, top_left, bottom_left + 1, top_left + 1);
@@ -104,8 +101,7 @@ MeshData make_uv_sphere(int segments, int rings, float radius) {
                                    static_cast<float>(-sin_theta * sin_phi));
             // dP/dphi without its sin(theta) factor: still defined at the poles.
             const glm::vec4 tangent(static_cast<float>(-sin_phi), 0.0f, static_cast<float>(-cos_phi), 1.0f);
-            push_vertex(mesh, normal * radius, normal, tangent,
-                        glm::vec2(static_cast<float>(u), static_cast<float>(v)));
+            push_vertex(mesh, normal * radius, normal, tangent, glm::vec2(static_cast<float>(u), static_cast<float>(v)));
         }
     }
 
@@ -157,9 +153,7 @@ MeshData make_cube(float size) {
         const glm::vec3 up = glm::cross(face.normal, face.right);
         append_grid(
             mesh, 1, 1, face.normal, glm::vec4(face.right, 1.0f),
-            [&](float s, float t) {
-                return face.normal * half + face.right * ((s - 0.5f) * size) + up * ((0.5f - t) * size);
-            },
+            [&](float s, float t) { return face.normal * half + face.right * ((s - 0.5f) * size) + up * ((0.5f - t) * size); },
             [](float s, float t) { return glm::vec2(s, t); });
     }
     compute_bounds(mesh);

@@ -112,9 +112,7 @@ struct Group {
     std::vector<std::uint32_t> triangles;
 };
 
-int corner_of(const Triangle& t, std::uint32_t vertex) {
-    return t.v[0] == vertex ? 0 : t.v[1] == vertex ? 1 : 2;
-}
+int corner_of(const Triangle& t, std::uint32_t vertex) { return t.v[0] == vertex ? 0 : t.v[1] == vertex ? 1 : 2; }
 
 // MikkTSpace's InitTriInfo: eq. 18/19 of Mikkelsen's thesis, signed by the UV orientation.
 void init_triangle(Triangle& t, const MeshData& mesh, const std::vector<glm::vec2>& uv) {
@@ -148,15 +146,13 @@ void find_neighbours(std::vector<Triangle>& tris) {
             const std::uint32_t a = tris[f].v[i], b = tris[f].v[(i + 1) % 3];
             edges.push_back({std::min(a, b), std::max(a, b), f, i});
         }
-    std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
-        return std::tie(x.lo, x.hi, x.tri) < std::tie(y.lo, y.hi, y.tri);
-    });
+    std::sort(edges.begin(), edges.end(),
+              [](const Edge& x, const Edge& y) { return std::tie(x.lo, x.hi, x.tri) < std::tie(y.lo, y.hi, y.tri); });
     for (std::size_t i = 0; i < edges.size(); ++i) {
         Triangle& a = tris[edges[i].tri];
         if (a.neighbour[edges[i].edge] != -1) continue;
         const std::uint32_t from = a.v[edges[i].edge];
-        for (std::size_t j = i + 1; j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi;
-             ++j) {
+        for (std::size_t j = i + 1; j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi; ++j) {
             Triangle& b = tris[edges[j].tri];
             if (b.v[(edges[j].edge + 1) % 3] == from && b.neighbour[edges[j].edge] == -1) {
                 a.neighbour[edges[i].edge] = static_cast<std::int32_t>(edges[j].tri);
@@ -203,8 +199,7 @@ std::vector<Group> build_groups(std::vector<Triangle>& tris) {
 
 // MikkTSpace's EvalTspace: the group's dP/ds, each triangle's projected onto the vertex's
 // normal plane and weighted by the triangle's angle at the vertex (also measured in that plane).
-glm::vec3 group_tangent(const Group& group, const std::vector<Triangle>& tris, const MeshData& mesh,
-                        glm::vec3 n) {
+glm::vec3 group_tangent(const Group& group, const std::vector<Triangle>& tris, const MeshData& mesh, glm::vec3 n) {
     glm::vec3 sum(0.0f);
     for (std::uint32_t f : group.triangles) {
         const Triangle& t = tris[f];
@@ -305,19 +300,17 @@ void generate_flat_normals(MeshData& mesh) {
 }
 
 void generate_tangents(MeshData& mesh, int uv_set) {
-    if (uv_set != 0 && uv_set != 1)
-        throw Error("generate_tangents: uv_set must be 0 or 1, got " + std::to_string(uv_set));
+    if (uv_set != 0 && uv_set != 1) throw Error("generate_tangents: uv_set must be 0 or 1, got " + std::to_string(uv_set));
     validate(mesh);
     if (mesh.vertex_count() == 0) {
         mesh.tangents.clear();
         return;
     }
     const std::vector<glm::vec2>& uv = uv_set == 0 ? mesh.uv0 : mesh.uv1;
-    if (mesh.normals.empty())
-        throw Error("generate_tangents: mesh has no normals (generate_flat_normals makes them)");
+    if (mesh.normals.empty()) throw Error("generate_tangents: mesh has no normals (generate_flat_normals makes them)");
     if (uv.empty())
-        throw Error("generate_tangents: mesh has no uv" + std::to_string(uv_set) + " (TEXCOORD_" +
-                    std::to_string(uv_set) + ") to derive tangents from");
+        throw Error("generate_tangents: mesh has no uv" + std::to_string(uv_set) + " (TEXCOORD_" + std::to_string(uv_set) +
+                    ") to derive tangents from");
     const std::vector<glm::vec4> corners = corner_tangents(mesh, uv);
     // Unreferenced vertices still get a valid frame.
     mesh.tangents.resize(mesh.vertex_count());

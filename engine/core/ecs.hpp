@@ -178,8 +178,7 @@ private:
 };
 
 template <class T>
-using PoolPtr = std::conditional_t<std::is_const_v<T>, const Pool<std::remove_const_t<T>>*,
-                                   Pool<std::remove_const_t<T>>*>;
+using PoolPtr = std::conditional_t<std::is_const_v<T>, const Pool<std::remove_const_t<T>>*, Pool<std::remove_const_t<T>>*>;
 
 }  // namespace detail
 
@@ -264,15 +263,12 @@ public:
         return Range{*this};
     }
 
-    bool contains(Entity e) const noexcept {
-        return driver_ && (std::get<detail::PoolPtr<T>>(pools_)->contains(e) && ...);
-    }
+    bool contains(Entity e) const noexcept { return driver_ && (std::get<detail::PoolPtr<T>>(pools_)->contains(e) && ...); }
     // U must be one of T... with the same constness; e must be in the view.
     template <class U>
     U& get(Entity e) const {
         if (!contains(e))
-            throw Error("View::get<" + std::string(detail::type_name<U>()) + ">: " +
-                        to_string(e) + " is not in the view");
+            throw Error("View::get<" + std::string(detail::type_name<U>()) + ">: " + to_string(e) + " is not in the view");
         return fetch<U>(e);
     }
     // Upper bound on the number of entities visited: the driver's size.
@@ -334,8 +330,7 @@ public:
     }
 
     bool valid(Entity e) const noexcept {
-        return e && e.index() < slots_.size() && slots_[e.index()].alive &&
-               slots_[e.index()].generation == e.generation();
+        return e && e.index() < slots_.size() && slots_[e.index()].alive && slots_[e.index()].generation == e.generation();
     }
     std::size_t alive() const noexcept { return alive_; }
 
@@ -345,8 +340,7 @@ public:
         check_valid(e, "World::emplace");
         auto& pool = pool_for<T>();
         if (pool.contains(e))
-            throw Error("World::emplace<" + std::string(detail::type_name<T>()) + ">: " +
-                        to_string(e) + " already has one");
+            throw Error("World::emplace<" + std::string(detail::type_name<T>()) + ">: " + to_string(e) + " already has one");
         return pool.add(e, std::forward<A>(args)...);
     }
 
@@ -373,8 +367,8 @@ public:
         check_valid(e, "World::get<" + std::string(detail::type_name<T>()) + ">");
         const auto* pool = find_pool<T>();
         if (!pool || !pool->contains(e))
-            throw Error("World::get<" + std::string(detail::type_name<T>()) + ">: " +
-                        to_string(e) + " has no " + std::string(detail::type_name<T>()));
+            throw Error("World::get<" + std::string(detail::type_name<T>()) + ">: " + to_string(e) + " has no " +
+                        std::string(detail::type_name<T>()));
         return pool->get(e);
     }
 
@@ -430,16 +424,13 @@ private:
 
     template <class T>
     static constexpr void static_assert_component() {
-        static_assert(std::is_same_v<T, std::remove_cvref_t<T>>,
-                      "component types are plain (non-const, non-reference) types");
+        static_assert(std::is_same_v<T, std::remove_cvref_t<T>>, "component types are plain (non-const, non-reference) types");
         static_assert(std::is_move_constructible_v<T> && std::is_move_assignable_v<T>,
                       "components must be movable (packed arrays move them on removal)");
     }
 
     void check_valid(Entity e, const std::string& where) const {
-        if (!valid(e))
-            throw Error(where + ": " + to_string(e) +
-                        (e ? " is stale (destroyed, or its slot was recycled)" : ""));
+        if (!valid(e)) throw Error(where + ": " + to_string(e) + (e ? " is stale (destroyed, or its slot was recycled)" : ""));
     }
 
     template <class T>
@@ -465,7 +456,5 @@ private:
 
 template <>
 struct std::hash<eclat::Entity> {
-    std::size_t operator()(eclat::Entity e) const noexcept {
-        return std::hash<std::uint32_t>{}(e.bits());
-    }
+    std::size_t operator()(eclat::Entity e) const noexcept { return std::hash<std::uint32_t>{}(e.bits()); }
 };

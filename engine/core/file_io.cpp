@@ -32,13 +32,12 @@ std::string lowercase_extension(const std::filesystem::path& path) {
 
 std::filesystem::path temporary_sibling(const std::filesystem::path& target) {
     static std::atomic<unsigned> counter{0};
-    std::string name = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                       std::to_string(counter++) + target.extension().string();
+    std::string name = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+                       target.extension().string();
     return target.parent_path() / name;
 }
 
-void write_atomically(const std::filesystem::path& target,
-                      const std::function<void(const std::filesystem::path& tmp)>& write) {
+void write_atomically(const std::filesystem::path& target, const std::function<void(const std::filesystem::path& tmp)>& write) {
     std::filesystem::path dir = target.parent_path();
     std::error_code ec;
     if (!dir.empty() && !std::filesystem::is_directory(dir, ec))

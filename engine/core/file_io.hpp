@@ -17,8 +17,7 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& target);
 
 // Calls write(tmp) with a temporary path next to `target`, then renames it over `target`.
 // If write throws, the temporary is removed and `target` is left untouched.
-void write_atomically(const std::filesystem::path& target,
-                      const std::function<void(const std::filesystem::path& tmp)>& write);
+void write_atomically(const std::filesystem::path& target, const std::function<void(const std::filesystem::path& tmp)>& write);
 
 void write_text_file_atomically(const std::filesystem::path& target, const std::string& text);
 

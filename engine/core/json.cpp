@@ -76,8 +76,8 @@ public:
                 ++i_;
             }
         } else {
-            while (i_ < t_.size() && t_[i_] != ',' && t_[i_] != '}' && t_[i_] != ']' && t_[i_] != ' ' &&
-                   t_[i_] != '\n' && t_[i_] != '\r' && t_[i_] != '\t')
+            while (i_ < t_.size() && t_[i_] != ',' && t_[i_] != '}' && t_[i_] != ']' && t_[i_] != ' ' && t_[i_] != '\n' &&
+                   t_[i_] != '\r' && t_[i_] != '\t')
                 ++i_;
         }
     }
@@ -188,9 +188,7 @@ std::string json_type_name(const Json& value) {
     return value.type_name();
 }
 
-JsonDocument JsonDocument::load(const std::filesystem::path& path) {
-    return parse(read_text_file(path), path.string());
-}
+JsonDocument JsonDocument::load(const std::filesystem::path& path) { return parse(read_text_file(path), path.string()); }
 
 JsonDocument JsonDocument::parse(std::string text, std::string file_name) {
     JsonDocument doc;
@@ -265,14 +263,11 @@ SourceLocation JsonDocument::locate(const std::string& pointer) const {
     return where;
 }
 
-void JsonDocument::fail(const std::string& pointer, const std::string& message) const {
-    throw Error(locate(pointer), message);
-}
+void JsonDocument::fail(const std::string& pointer, const std::string& message) const { throw Error(locate(pointer), message); }
 
 JsonObject::JsonObject(const JsonDocument& doc, const Json& value, std::string pointer)
     : doc_(&doc), value_(&value), pointer_(std::move(pointer)) {
-    if (!value.is_object())
-        doc.fail(pointer_, "expected an object, found " + json_type_name(value));
+    if (!value.is_object()) doc.fail(pointer_, "expected an object, found " + json_type_name(value));
 }
 
 bool JsonObject::has(const std::string& key) const {
@@ -287,9 +282,7 @@ const Json& JsonObject::at(const std::string& key) {
     return *it;
 }
 
-void JsonObject::fail(const std::string& key, const std::string& message) const {
-    doc_->fail(pointer_of(key), message);
-}
+void JsonObject::fail(const std::string& key, const std::string& message) const { doc_->fail(pointer_of(key), message); }
 
 JsonObject JsonObject::object(const std::string& key) { return JsonObject(*doc_, at(key), pointer_of(key)); }
 
@@ -392,8 +385,7 @@ glm::vec4 JsonObject::vec4(const std::string& key, glm::vec4 fallback) {
     return fallback;
 }
 
-std::string JsonObject::choice(const std::string& key, const std::string& fallback,
-                               const std::vector<std::string>& choices) {
+std::string JsonObject::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) {
     std::string value = string(key, fallback);
     int index = -1;
     std::string problem = choice_problem(Json(value), choices, index);
@@ -417,8 +409,7 @@ void JsonObject::finish() const {
     candidates.insert(asked_.begin(), asked_.end());
     std::vector<std::string> known(candidates.begin(), candidates.end());
     for (auto it = value_->begin(); it != value_->end(); ++it) {
-        if (known_.count(it.key()) == 0)
-            fail(it.key(), "unknown key '" + it.key() + "'" + did_you_mean(it.key(), known));
+        if (known_.count(it.key()) == 0) fail(it.key(), "unknown key '" + it.key() + "'" + did_you_mean(it.key(), known));
     }
 }
 

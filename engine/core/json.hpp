@@ -72,8 +72,7 @@ public:
     glm::vec3 vec3(const std::string& key, glm::vec3 fallback);
     glm::vec4 vec4(const std::string& key, glm::vec4 fallback);
     // A string that must be one of `choices`.
-    std::string choice(const std::string& key, const std::string& fallback,
-                       const std::vector<std::string>& choices);
+    std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
     // The same check, answering with the chosen string's index in `choices` (`fallback` when the
     // key is absent), so callers map it to their enum without comparing strings again.
     int choice_index(const std::string& key, int fallback, const std::vector<std::string>& choices);

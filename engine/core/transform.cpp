@@ -55,8 +55,8 @@ void set_parent(World& world, Entity child, Entity parent) {
     if (parent) require_valid(world, parent, "set_parent (parent)");
     for (Entity a = parent; a; a = parent_of(world, a))
         if (a == child)
-            throw Error("set_parent: making " + to_string(parent) + " the parent of " +
-                        to_string(child) + " would create a cycle");
+            throw Error("set_parent: making " + to_string(parent) + " the parent of " + to_string(child) +
+                        " would create a cycle");
     if (parent_of(world, child) == parent) return;
 
     // Emplace both before taking references: emplacing may reallocate the Hierarchy array.
@@ -84,8 +84,7 @@ std::vector<Entity> children_of(const World& world, Entity e) {
     require_valid(world, e, "children_of");
     std::vector<Entity> children;
     if (const auto* h = world.try_get<Hierarchy>(e))
-        for (Entity c = h->first_child; c; c = world.get<Hierarchy>(c).next_sibling)
-            children.push_back(c);
+        for (Entity c = h->first_child; c; c = world.get<Hierarchy>(c).next_sibling) children.push_back(c);
     return children;
 }
 
@@ -103,8 +102,7 @@ void update_world_transforms(World& world) {
     for (Entity e : world.view<Transform>())
         if (!parent_of(world, e)) pending.emplace_back(e, glm::mat4(1.0f));
     for (Entity e : world.view<Hierarchy>())
-        if (!world.get<Hierarchy>(e).parent && !world.has<Transform>(e))
-            pending.emplace_back(e, glm::mat4(1.0f));
+        if (!world.get<Hierarchy>(e).parent && !world.has<Transform>(e)) pending.emplace_back(e, glm::mat4(1.0f));
 
     while (!pending.empty()) {
         auto [e, parent_world] = pending.back();
@@ -115,8 +113,7 @@ void update_world_transforms(World& world) {
             world.emplace_or_replace<WorldTransform>(e, world_matrix);
         }
         if (const auto* h = world.try_get<Hierarchy>(e))
-            for (Entity c = h->first_child; c; c = world.get<Hierarchy>(c).next_sibling)
-                pending.emplace_back(c, world_matrix);
+            for (Entity c = h->first_child; c; c = world.get<Hierarchy>(c).next_sibling) pending.emplace_back(c, world_matrix);
     }
 }
 

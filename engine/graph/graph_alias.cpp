@@ -103,8 +103,7 @@ std::string describe_aliases(const PassGraph& desc, const AliasPlan& plan, glm::
     std::size_t transients = 0;
     for (const auto& members : plan.slots) transients += members.size();
     out << "aliasing at " << output_size.x << "x" << output_size.y << " (" << transients << " transient"
-        << (transients == 1 ? "" : "s") << " in " << plan.slot_count << " slot" << (plan.slot_count == 1 ? "" : "s")
-        << "):\n";
+        << (transients == 1 ? "" : "s") << " in " << plan.slot_count << " slot" << (plan.slot_count == 1 ? "" : "s") << "):\n";
     for (std::size_t s = 0; s < plan.slots.size(); ++s) {
         const int first = plan.slots[s].front();
         const ResourceDesc& r = desc.resources[static_cast<std::size_t>(first)];
@@ -120,12 +119,11 @@ std::string describe_aliases(const PassGraph& desc, const AliasPlan& plan, glm::
         out << "\n";
     }
     const std::size_t saved = plan.bytes_unaliased - plan.bytes_aliased;
-    out << "bytes: " << plan.bytes_unaliased << " unaliased, " << plan.bytes_aliased << " aliased, " << saved
-        << " saved";
+    out << "bytes: " << plan.bytes_unaliased << " unaliased, " << plan.bytes_aliased << " aliased, " << saved << " saved";
     if (plan.bytes_unaliased > 0) {
         char percent[16];
-        std::snprintf(percent, sizeof percent, "%.1f%%", 100.0 * static_cast<double>(saved) /
-                                                            static_cast<double>(plan.bytes_unaliased));
+        std::snprintf(percent, sizeof percent, "%.1f%%",
+                      100.0 * static_cast<double>(saved) / static_cast<double>(plan.bytes_unaliased));
         out << " (" << percent << ")";
     }
     out << "\n";

@@ -73,13 +73,12 @@ Format format_of(const PassGraph& desc, int resource) {
 void check_program(const PassGraph& desc, const PassDesc& pass, const PassType& type) {
     if (type.needs_program && pass.program.empty())
         fail(pass.where.pass, "pass " + quoted(pass.name) + " (type '" + pass.type + "') needs a 'program'");
-    if (!type.needs_program && !pass.program.empty())
-        fail(pass.where.program, "a '" + pass.type + "' pass takes no 'program'");
+    if (!type.needs_program && !pass.program.empty()) fail(pass.where.program, "a '" + pass.type + "' pass takes no 'program'");
     if (!pass.program.empty() && !desc.find_program(pass.program)) {
         std::vector<std::string> names;
         for (const auto& p : desc.programs) names.push_back(p.name);
-        fail(pass.where.program, "pass " + quoted(pass.name) + " uses unknown program " + quoted(pass.program) +
-                                     did_you_mean(pass.program, names));
+        fail(pass.where.program,
+             "pass " + quoted(pass.name) + " uses unknown program " + quoted(pass.program) + did_you_mean(pass.program, names));
     }
 }
 
@@ -112,11 +111,9 @@ void check_slot_counts(const PassDesc& pass, const PassType& type) {
              kind + " reads " + count_rule(type.min_reads, type.max_reads) + " " +
                  plural(static_cast<std::size_t>(type.max_reads), "resource") + ", found " + std::to_string(reads));
     if (colors > static_cast<std::size_t>(type.max_color) || colors < static_cast<std::size_t>(type.min_color))
-        fail(colors > static_cast<std::size_t>(type.max_color) ? location(pass.where.color, type.max_color)
-                                                               : pass.where.pass,
+        fail(colors > static_cast<std::size_t>(type.max_color) ? location(pass.where.color, type.max_color) : pass.where.pass,
              kind + " takes " + count_rule(type.min_color, type.max_color) + " " +
-                 plural(static_cast<std::size_t>(type.max_color), "color attachment") + ", found " +
-                 std::to_string(colors));
+                 plural(static_cast<std::size_t>(type.max_color), "color attachment") + ", found " + std::to_string(colors));
     if (!pass.depth.empty() && !type.has_depth_slot) fail(pass.where.depth, kind + " has no depth slot");
     if (pass.color.empty() && pass.depth.empty())
         fail(pass.where.pass, "pass " + quoted(pass.name) + " writes nothing: give it 'color' or 'depth'");
@@ -137,36 +134,33 @@ void check_slot_overlap(const PassDesc& pass, const std::vector<Slot>& slots) {
             const Slot& read = slots[i].is_write() ? slots[j] : slots[i];
             const Slot& write = slots[i].is_write() ? slots[i] : slots[j];
             if (slots[i].is_write() != slots[j].is_write())
-                fail(*read.where, "pass " + quoted(pass.name) + " reads " + quoted(read.resource()) +
-                                      " while writing it (" + write.label() + "); render into another resource instead");
+                fail(*read.where, "pass " + quoted(pass.name) + " reads " + quoted(read.resource()) + " while writing it (" +
+                                      write.label() + "); render into another resource instead");
             if (slots[i].is_write())
-                fail(*slots[j].where, "unordered writers: pass " + quoted(pass.name) + " writes " +
-                                          quoted(slots[j].resource()) + " through " + slots[i].label() + " and " +
-                                          slots[j].label() + ", two writes of one version with no order between them");
+                fail(*slots[j].where, "unordered writers: pass " + quoted(pass.name) + " writes " + quoted(slots[j].resource()) +
+                                          " through " + slots[i].label() + " and " + slots[j].label() +
+                                          ", two writes of one version with no order between them");
             fail(*slots[j].where, "pass " + quoted(pass.name) + " binds " + quoted(slots[j].resource()) + " twice (" +
                                       slots[i].label() + " and " + slots[j].label() + ")");
         }
     }
 }
 
-void check_slot_formats(const PassGraph& desc, const PassDesc& pass, const PassType& type,
-                        const std::vector<Slot>& slots) {
+void check_slot_formats(const PassGraph& desc, const PassDesc& pass, const PassType& type, const std::vector<Slot>& slots) {
     int first_attachment = -1;
     for (const Slot& slot : slots) {
         int resource = resource_index(desc, slot.resource());
         Format format = format_of(desc, resource);
         if (!accepts(slot.accepted(type), format))
             fail(*slot.where, "format mismatch: pass " + quoted(pass.name) + " binds " + quoted(slot.resource()) + " (" +
-                                  std::string(format_name(format)) + ") as " + slot.label() + ", but " +
-                                  slot.rule(pass, type));
+                                  std::string(format_name(format)) + ") as " + slot.label() + ", but " + slot.rule(pass, type));
         if (!slot.is_write()) continue;
         if (first_attachment < 0) {
             first_attachment = resource;
         } else if (size_class(desc, resource) != size_class(desc, first_attachment)) {
             fail(*slot.where, "pass " + quoted(pass.name) + " attaches " + quoted(slot.resource()) + " (" +
-                                  size_class(desc, resource) + ") with " + quoted(resource_name(desc, first_attachment)) +
-                                  " (" + size_class(desc, first_attachment) +
-                                  "); attachments of a pass must be the same size");
+                                  size_class(desc, resource) + ") with " + quoted(resource_name(desc, first_attachment)) + " (" +
+                                  size_class(desc, first_attachment) + "); attachments of a pass must be the same size");
         }
     }
 }
@@ -175,8 +169,7 @@ void check_slot_formats(const PassGraph& desc, const PassDesc& pass, const PassT
 void check_pass_views(const PassDesc& pass) {
     for (std::size_t i = 0; i < pass.only_in_views.size(); ++i)
         if (!parse_view_mode(pass.only_in_views[i]))
-            fail(location(pass.where.views, i), "pass " + quoted(pass.name) + ": unknown view " +
-                                                    quoted(pass.only_in_views[i]) +
+            fail(location(pass.where.views, i), "pass " + quoted(pass.name) + ": unknown view " + quoted(pass.only_in_views[i]) +
                                                     did_you_mean(pass.only_in_views[i], view_mode_names()));
 }
 
@@ -201,8 +194,8 @@ void check_output_attachment(const PassDesc& pass) {
 // A pass with "view": "light:N" renders a shadow map, which is its depth attachment.
 void check_light_view(const PassDesc& pass) {
     if (pass.view.kind == ViewRef::Kind::light && pass.depth.empty())
-        fail(pass.where.pass, "pass " + quoted(pass.name) +
-                                  " renders from a light (a shadow map) but has no \"depth\" attachment to render into");
+        fail(pass.where.pass,
+             "pass " + quoted(pass.name) + " renders from a light (a shadow map) but has no \"depth\" attachment to render into");
 }
 
 }  // namespace

@@ -91,8 +91,8 @@ CompiledPassGraph compile(const PassGraph& desc) {
     }
     for (int pass : compiled.order)
         for (int version : graph.consumes[pass])
-            compiled.edges.push_back({graph.versions[version].writer, pass,
-                                      resource_name(desc, graph.versions[version].resource)});
+            compiled.edges.push_back(
+                {graph.versions[version].writer, pass, resource_name(desc, graph.versions[version].resource)});
     return compiled;
 }
 

@@ -28,8 +28,8 @@ std::string CompiledPassGraph::describe() const {
         for (const auto& span : lifetimes) width = std::max(width, span.name.size());
         out << "transient lifetimes (steps):\n";
         for (const auto& span : lifetimes)
-            out << "  " << span.name << std::string(width - span.name.size(), ' ') << "  " << span.first << ".."
-                << span.last << "\n";
+            out << "  " << span.name << std::string(width - span.name.size(), ' ') << "  " << span.first << ".." << span.last
+                << "\n";
     }
     return out.str();
 }

@@ -24,23 +24,21 @@ std::string dot_string(const std::string& text) {
 }
 
 // Fill colours for slots shared by several resources (Graphviz X11 names, light enough for text).
-constexpr const char* kSlotColors[] = {"lightblue", "palegreen", "khaki", "lightpink", "plum", "lightsalmon",
-                                       "paleturquoise", "wheat"};
+constexpr const char* kSlotColors[] = {"lightblue", "palegreen",   "khaki",         "lightpink",
+                                       "plum",      "lightsalmon", "paleturquoise", "wheat"};
 
 class DotWriter {
 public:
     DotWriter(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan, glm::ivec2 output_size)
-        : desc_(desc), plan_(plan), output_size_(output_size),
-          step_of_(desc.passes.size(), -1) {
+        : desc_(desc), plan_(plan), output_size_(output_size), step_of_(desc.passes.size(), -1) {
         for (std::size_t step = 0; step < graph.order.size(); ++step)
             step_of_[static_cast<std::size_t>(graph.order[step])] = static_cast<int>(step);
     }
 
     std::string write() {
-        std::string title = std::filesystem::path(desc_.file).filename().string() + " at " + size_text(output_size_) +
-                            ": " + std::to_string(plan_.bytes_aliased) + " bytes aliased, " +
-                            std::to_string(plan_.bytes_unaliased) + " unaliased, " + std::to_string(plan_.slot_count) +
-                            " slots";
+        std::string title = std::filesystem::path(desc_.file).filename().string() + " at " + size_text(output_size_) + ": " +
+                            std::to_string(plan_.bytes_aliased) + " bytes aliased, " + std::to_string(plan_.bytes_unaliased) +
+                            " unaliased, " + std::to_string(plan_.slot_count) + " slots";
         out_ << "digraph pipeline {\n"
              << "  graph [rankdir=LR, labelloc=t, fontname=\"Helvetica\", label=" << dot_string(title) << "];\n"
              << "  node [fontname=\"Helvetica\"];\n"
@@ -127,8 +125,7 @@ private:
 
 }  // namespace
 
-std::string graph_to_dot(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan,
-                         glm::ivec2 output_size) {
+std::string graph_to_dot(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan, glm::ivec2 output_size) {
     return DotWriter(desc, graph, plan, output_size).write();
 }
 

@@ -13,7 +13,6 @@
 
 namespace eclat {
 
-std::string graph_to_dot(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan,
-                         glm::ivec2 output_size);
+std::string graph_to_dot(const PassGraph& desc, const CompiledPassGraph& graph, const AliasPlan& plan, glm::ivec2 output_size);
 
 }  // namespace eclat

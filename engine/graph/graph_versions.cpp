@@ -18,19 +18,16 @@ bool writes(const PassDesc& pass, const std::string& resource) {
 // Why nothing before `reader` wrote `resource`, to point at the likely fix.
 std::string read_before_write_hint(const PassGraph& desc, std::size_t reader, const std::string& resource) {
     for (std::size_t p = reader; p-- > 0;)
-        if (writes(desc.passes[p], resource))
-            return " (" + quoted(desc.passes[p].name) + " writes it but is disabled)";
+        if (writes(desc.passes[p], resource)) return " (" + quoted(desc.passes[p].name) + " writes it but is disabled)";
     for (std::size_t p = reader + 1; p < desc.passes.size(); ++p)
         if (writes(desc.passes[p], resource))
-            return " (" + quoted(desc.passes[p].name) +
-                   " writes it later; a read sees the latest write declared before it)";
+            return " (" + quoted(desc.passes[p].name) + " writes it later; a read sees the latest write declared before it)";
     return " (no pass writes it; mark it \"imported\": true if its contents come from outside the graph)";
 }
 
 class VersionBuilder {
 public:
-    explicit VersionBuilder(const PassGraph& desc)
-        : desc_(desc), latest_(output_index(desc) + 1, -1) {
+    explicit VersionBuilder(const PassGraph& desc) : desc_(desc), latest_(output_index(desc) + 1, -1) {
         graph_.produces.resize(desc.passes.size());
         graph_.consumes.resize(desc.passes.size());
     }

@@ -47,7 +47,8 @@ glm::ivec2 pixel_size(JsonObject& obj, const std::string& key) {
             obj.doc().fail(pointer, "expected an integer, found " + (v[k].is_number() ? v[k].dump() : json_type_name(v[k])));
         long long n = v[k].get<long long>();
         if (n < 1 || n > kMaxTextureDimension)
-            obj.doc().fail(pointer, "value " + v[k].dump() + " is out of range [1, " + std::to_string(kMaxTextureDimension) + "]");
+            obj.doc().fail(pointer,
+                           "value " + v[k].dump() + " is out of range [1, " + std::to_string(kMaxTextureDimension) + "]");
         size[k] = static_cast<int>(n);
     }
     return size;
@@ -60,16 +61,14 @@ std::map<std::string, std::string> parse_defines(JsonObject& obj) {
     if (!list.is_object()) obj.fail("defines", "expected an object, found " + json_type_name(list));
     for (auto it = list.begin(); it != list.end(); ++it) {
         std::string pointer = obj.pointer_of("defines") + "/" + pointer_token(it.key());
-        if (!is_identifier(it.key()))
-            obj.doc().fail(pointer, "define name '" + it.key() + "' is not a GLSL identifier");
+        if (!is_identifier(it.key())) obj.doc().fail(pointer, "define name '" + it.key() + "' is not a GLSL identifier");
         const Json& v = it.value();
         std::string text;
         if (v.is_boolean()) text = v.get<bool>() ? "1" : "0";
         else if (v.is_number()) text = v.dump();
         else if (v.is_string()) text = v.get<std::string>();
         else obj.doc().fail(pointer, "expected a string, number or boolean, found " + json_type_name(v));
-        if (text.find_first_of("\r\n") != std::string::npos)
-            obj.doc().fail(pointer, "a define's value must be one line");
+        if (text.find_first_of("\r\n") != std::string::npos) obj.doc().fail(pointer, "a define's value must be one line");
         defines[it.key()] = text;
     }
     return defines;
@@ -84,12 +83,9 @@ bool is_identifier(const std::string& name) {
     return true;
 }
 
-ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, const Json& value,
-                            const std::string& pointer) {
-    if (name == kOutputResource)
-        doc.fail(pointer, "'$output' is the final image; it is always there and cannot be declared");
-    if (name.empty() || name[0] == '$')
-        doc.fail(pointer, "resource names must be non-empty and not start with '$' (reserved)");
+ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, const Json& value, const std::string& pointer) {
+    if (name == kOutputResource) doc.fail(pointer, "'$output' is the final image; it is always there and cannot be declared");
+    if (name.empty() || name[0] == '$') doc.fail(pointer, "resource names must be non-empty and not start with '$' (reserved)");
     JsonObject obj(doc, value, pointer);
     expect_keys(obj, {"format", "scale", "size", "relativeTo", "mips", "layers", "imported"});
 
@@ -110,8 +106,9 @@ ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, co
     // (code-built descriptions need it too).
     if (obj.has("relativeTo")) {
         if (obj.has("size"))
-            obj.fail("relativeTo", "'relativeTo' gives the size that 'scale' multiplies; a resource with an absolute "
-                                   "'size' takes neither");
+            obj.fail("relativeTo",
+                     "'relativeTo' gives the size that 'scale' multiplies; a resource with an absolute "
+                     "'size' takes neither");
         r.relative_to = obj.string("relativeTo");
         if (r.relative_to.empty()) obj.fail("relativeTo", "name must not be empty");
         r.relative_to_where = doc.locate(obj.pointer_of("relativeTo"));
@@ -124,8 +121,7 @@ ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, co
     return r;
 }
 
-ProgramDesc parse_program(const JsonDocument& doc, const std::string& name, const Json& value,
-                          const std::string& pointer) {
+ProgramDesc parse_program(const JsonDocument& doc, const std::string& name, const Json& value, const std::string& pointer) {
     JsonObject obj(doc, value, pointer);
     expect_keys(obj, {"vertex", "fragment", "tessControl", "tessEval", "geometry", "defines"});
     ProgramDesc p;
@@ -142,8 +138,7 @@ ProgramDesc parse_program(const JsonDocument& doc, const std::string& name, cons
     p.tess_eval = stage("tessEval", false);
     p.geometry = stage("geometry", false);
     if (p.tess_control.empty() != p.tess_eval.empty())
-        obj.fail(p.tess_control.empty() ? "tessEval" : "tessControl",
-                 "tessellation needs both 'tessControl' and 'tessEval'");
+        obj.fail(p.tess_control.empty() ? "tessEval" : "tessControl", "tessellation needs both 'tessControl' and 'tessEval'");
     p.defines = parse_defines(obj);
     p.where = doc.locate(pointer);
     return p;

@@ -22,10 +22,8 @@ std::vector<std::string> name_list(JsonObject& obj, const std::string& key, std:
 // Letters, digits and '_', not starting with a digit (define names, sampler names).
 bool is_identifier(const std::string& name);
 
-ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, const Json& value,
-                            const std::string& pointer);
-ProgramDesc parse_program(const JsonDocument& doc, const std::string& name, const Json& value,
-                          const std::string& pointer);
+ResourceDesc parse_resource(const JsonDocument& doc, const std::string& name, const Json& value, const std::string& pointer);
+ProgramDesc parse_program(const JsonDocument& doc, const std::string& name, const Json& value, const std::string& pointer);
 PassDesc parse_pass(const JsonDocument& doc, const Json& value, const std::string& pointer);
 
 }  // namespace eclat::graph_detail

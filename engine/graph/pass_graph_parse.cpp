@@ -114,9 +114,7 @@ private:
 
 }  // namespace
 
-PassGraph load_pass_graph(const std::filesystem::path& path) {
-    return PipelineReader().read_root(JsonDocument::load(path));
-}
+PassGraph load_pass_graph(const std::filesystem::path& path) { return PipelineReader().read_root(JsonDocument::load(path)); }
 
 PassGraph parse_pass_graph(std::string text, std::string file_name) {
     return PipelineReader().read_root(JsonDocument::parse(std::move(text), std::move(file_name)));

@@ -51,8 +51,7 @@ void parse_reads(JsonObject& obj, PassDesc& p) {
     const JsonDocument& doc = obj.doc();
     const Json& list = obj.at("read");
     if (!list.is_array())
-        obj.fail("read", "expected an array of names or {\"resource\", \"sampler\"} objects, found " +
-                             json_type_name(list));
+        obj.fail("read", "expected an array of names or {\"resource\", \"sampler\"} objects, found " + json_type_name(list));
     for (std::size_t k = 0; k < list.size(); ++k) {
         std::string pointer = obj.pointer_of("read") + "/" + std::to_string(k);
         const Json& entry = list[k];
@@ -65,8 +64,8 @@ void parse_reads(JsonObject& obj, PassDesc& p) {
             continue;
         }
         if (!entry.is_object())
-            doc.fail(pointer, "expected a name (string) or {\"resource\": ..., \"sampler\": ...}, found " +
-                                  json_type_name(entry));
+            doc.fail(pointer,
+                     "expected a name (string) or {\"resource\": ..., \"sampler\": ...}, found " + json_type_name(entry));
         JsonObject read(doc, entry, pointer);
         expect_keys(read, {"resource", "sampler"});
         std::string resource = read.string("resource");
@@ -78,8 +77,8 @@ void parse_reads(JsonObject& obj, PassDesc& p) {
                                      "'gl_' and '__' are reserved)");
         for (std::size_t j = 0; j < p.read_samplers.size(); ++j)
             if (p.read_samplers[j] == sampler)
-                read.fail("sampler", "sampler " + graph_detail::quoted(sampler) + " is already bound to read[" + std::to_string(j) +
-                                         "]; each input needs its own uniform");
+                read.fail("sampler", "sampler " + graph_detail::quoted(sampler) + " is already bound to read[" +
+                                         std::to_string(j) + "]; each input needs its own uniform");
         p.read.push_back(resource);
         p.read_samplers.push_back(sampler);
         p.where.read.push_back(doc.locate(read.pointer_of("resource")));
@@ -96,8 +95,7 @@ void parse_mesh_options(JsonObject& obj, const PassType& type, PassDesc& p) {
     };
     if (obj.has("draw")) {
         only_mesh_passes("draw");
-        p.draw = obj.choice("draw", "triangles", {"triangles", "points"}) == "points" ? DrawMode::points
-                                                                                    : DrawMode::triangles;
+        p.draw = obj.choice("draw", "triangles", {"triangles", "points"}) == "points" ? DrawMode::points : DrawMode::triangles;
     }
     if (obj.has("filter")) {
         only_mesh_passes("filter");
@@ -113,8 +111,8 @@ void parse_mesh_options(JsonObject& obj, const PassType& type, PassDesc& p) {
 
 PassDesc parse_pass(const JsonDocument& doc, const Json& value, const std::string& pointer) {
     JsonObject obj(doc, value, pointer);
-    expect_keys(obj, {"name", "type", "program", "read", "color", "depth", "clear", "state", "enabled", "view", "draw",
-                      "filter", "views"});
+    expect_keys(obj, {"name", "type", "program", "read", "color", "depth", "clear", "state", "enabled", "view", "draw", "filter",
+                      "views"});
     PassDesc p;
     p.where.pass = doc.locate(pointer);
     auto where_of = [&](const char* key) { return doc.locate(obj.pointer_of(key)); };
@@ -161,11 +159,11 @@ PassDesc parse_pass(const JsonDocument& doc, const Json& value, const std::strin
     p.only_in_views = name_list(obj, "views", p.where.views);
     if (obj.has("views") && p.only_in_views.empty()) obj.fail("views", "list at least one view, or leave 'views' out");
     if (!p.only_in_views.empty() && (p.clear_color || p.clear_depth))
-        obj.fail("views", "a pass that runs only in some views must not clear: when skipped, its targets must still "
-                          "hold what earlier passes drew");
+        obj.fail("views",
+                 "a pass that runs only in some views must not clear: when skipped, its targets must still "
+                 "hold what earlier passes drew");
     if (obj.has("view")) {
-        if (!type->uses_view)
-            obj.fail("view", "a '" + p.type + "' pass draws no scene, so it takes no 'view'");
+        if (!type->uses_view) obj.fail("view", "a '" + p.type + "' pass draws no scene, so it takes no 'view'");
         p.view = parse_view(obj);
     }
     return p;

@@ -14,7 +14,8 @@ void set_passes_enabled(PassGraph& graph, const std::map<std::string, bool>& ena
         if (pass == graph.passes.end()) {
             std::vector<std::string> names;
             for (const auto& p : graph.passes) names.push_back(p.name);
-            throw Error(SourceLocation(graph.file), "--pass: the pipeline has no pass '" + name + "'" + did_you_mean(name, names));
+            throw Error(SourceLocation(graph.file),
+                        "--pass: the pipeline has no pass '" + name + "'" + did_you_mean(name, names));
         }
         pass->enabled = on;
     }

@@ -35,8 +35,9 @@ std::vector<int> size_chain(const PassGraph& desc, int resource) {
             std::vector<std::string> names{std::string(kOutputResource)};
             for (const auto& other : desc.resources)
                 if (other.name != r.name) names.push_back(other.name);
-            throw Error(r.relative_to_where, "resource " + graph_detail::quoted(r.name) + " is sized relative to unknown resource " +
-                                                 graph_detail::quoted(r.relative_to) + did_you_mean(r.relative_to, names));
+            throw Error(r.relative_to_where, "resource " + graph_detail::quoted(r.name) +
+                                                 " is sized relative to unknown resource " + graph_detail::quoted(r.relative_to) +
+                                                 did_you_mean(r.relative_to, names));
         }
         if (auto seen = std::find(chain.begin(), chain.end(), next); seen != chain.end()) {
             std::vector<int> cycle(seen, chain.end());

@@ -3,9 +3,9 @@
 namespace eclat {
 
 const std::vector<std::string>& view_mode_names() {
-    static const std::vector<std::string> names = {"lit",     "ambient",          "diffuse", "specular",  "normal", "uv",
-                                                      "base-color", "geometric-normal", "tangent", "bitangent", "ao",     "height",
-                                                      "tbn"};
+    static const std::vector<std::string> names = {"lit",        "ambient",          "diffuse", "specular",  "normal", "uv",
+                                                   "base-color", "geometric-normal", "tangent", "bitangent", "ao",     "height",
+                                                   "tbn"};
     return names;
 }
 

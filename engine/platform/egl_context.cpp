@@ -121,8 +121,7 @@ private:
         return false;
     }
 
-    bool try_display(EGLDisplay d, const std::string& kind, const HeadlessOptions& options,
-                     std::vector<std::string>& attempts) {
+    bool try_display(EGLDisplay d, const std::string& kind, const HeadlessOptions& options, std::vector<std::string>& attempts) {
         if (d == EGL_NO_DISPLAY) {
             attempts.push_back(kind + ": no display (" + egl_error_name(eglGetError()) + ")");
             return false;
@@ -142,15 +141,28 @@ private:
         EGLConfig config = EGL_NO_CONFIG_KHR;
         bool need_pbuffer = !has_extension(d, "EGL_KHR_surfaceless_context");
         if (need_pbuffer || !has_extension(d, "EGL_KHR_no_config_context")) {
-            const EGLint want[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                   EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+            const EGLint want[] = {EGL_SURFACE_TYPE,
+                                   EGL_PBUFFER_BIT,
+                                   EGL_RENDERABLE_TYPE,
+                                   EGL_OPENGL_BIT,
+                                   EGL_RED_SIZE,
+                                   8,
+                                   EGL_GREEN_SIZE,
+                                   8,
+                                   EGL_BLUE_SIZE,
+                                   8,
+                                   EGL_NONE};
             EGLint n = 0;
             if (!eglChooseConfig(d, want, &config, 1, &n) || n == 0) return fail("no OpenGL-capable EGL config");
         }
-        const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                          EGL_CONTEXT_MINOR_VERSION, 5,
-                                          EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                          EGL_CONTEXT_OPENGL_DEBUG, options.debug ? EGL_TRUE : EGL_FALSE,
+        const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                          4,
+                                          EGL_CONTEXT_MINOR_VERSION,
+                                          5,
+                                          EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                          EGL_CONTEXT_OPENGL_DEBUG,
+                                          options.debug ? EGL_TRUE : EGL_FALSE,
                                           EGL_NONE};
         EGLContext ctx = eglCreateContext(d, config, EGL_NO_CONTEXT, context_attribs);
         if (ctx == EGL_NO_CONTEXT) return fail("no OpenGL 4.5 core context");

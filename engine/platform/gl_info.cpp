@@ -15,8 +15,7 @@ std::string current_gl_description() {
 }
 
 namespace {
-void GLAPIENTRY debug_callback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* message,
-                               const void* user) {
+void GLAPIENTRY debug_callback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* message, const void* user) {
     bool verbose = user != nullptr;
     if (!verbose && type != GL_DEBUG_TYPE_ERROR && severity != GL_DEBUG_SEVERITY_HIGH) return;
     std::fprintf(stderr, "eclat: GL: %s\n", message);

@@ -49,8 +49,7 @@ GpuMesh upload_mesh(const MeshData& mesh) {
     }
     glCreateBuffers(1, &name);
     gpu.indices = GlBuffer(name);
-    glNamedBufferStorage(name, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                         mesh.indices.data(), 0);
+    glNamedBufferStorage(name, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(), 0);
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
     gpu.vertex_count = static_cast<GLsizei>(n);
 

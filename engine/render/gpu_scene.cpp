@@ -56,8 +56,9 @@ GLuint GpuScene::instance_buffer(Entity entity) const {
 void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& options) {
     auto drop = [](auto& vector) { release_buffer(vector); };  // its pages too, so RSS falls now
     auto freed_before = [&](const std::string& what) {
-        return Error({scene.file.string()}, what + " was freed by an earlier upload (UploadOptions::release_cpu_copies); "
-                                                   "load the scene again to upload it again");
+        return Error({scene.file.string()}, what +
+                                                " was freed by an earlier upload (UploadOptions::release_cpu_copies); "
+                                                "load the scene again to upload it again");
     };
     this->release();
 

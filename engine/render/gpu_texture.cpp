@@ -22,8 +22,14 @@ GlTexture upload_texture(const ImageData& image, const std::vector<ImageData>& m
     GLenum type = GL_UNSIGNED_BYTE;
     switch (image.type) {
         case PixelType::u8: internal = space == ColorSpace::srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8; break;
-        case PixelType::u16: internal = GL_RGBA16; type = GL_UNSIGNED_SHORT; break;
-        case PixelType::f32: internal = GL_RGBA32F; type = GL_FLOAT; break;
+        case PixelType::u16:
+            internal = GL_RGBA16;
+            type = GL_UNSIGNED_SHORT;
+            break;
+        case PixelType::f32:
+            internal = GL_RGBA32F;
+            type = GL_FLOAT;
+            break;
     }
     const GLsizei levels = 1 + static_cast<GLsizei>(mips.size());
 
@@ -40,8 +46,7 @@ GlTexture upload_texture(const ImageData& image, const std::vector<ImageData>& m
     glTextureParameteri(name, GL_TEXTURE_WRAP_T, static_cast<GLint>(sampler.wrap_t));
     GLenum min_filter = sampler.min_filter;
     if (levels == 1 && (min_filter != GL_NEAREST && min_filter != GL_LINEAR))
-        min_filter = (min_filter == GL_NEAREST_MIPMAP_NEAREST || min_filter == GL_NEAREST_MIPMAP_LINEAR) ? GL_NEAREST
-                                                                                                        : GL_LINEAR;
+        min_filter = (min_filter == GL_NEAREST_MIPMAP_NEAREST || min_filter == GL_NEAREST_MIPMAP_LINEAR) ? GL_NEAREST : GL_LINEAR;
     glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
     glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(sampler.mag_filter));
     return texture;

@@ -98,8 +98,8 @@ void GraphExecutor::check_view(ViewMode view) const {
     if (views_.empty() || std::find(views_.begin(), views_.end(), view) != views_.end()) return;
     std::string list;
     for (const auto& v : graph_.views) list += (list.empty() ? "" : ", ") + v;
-    throw Error(SourceLocation(graph_.file), "this pipeline cannot show the view '" + view_mode_name(view) +
-                                                 "' (it shows " + list + "); forward.json and debug.json show every view");
+    throw Error(SourceLocation(graph_.file), "this pipeline cannot show the view '" + view_mode_name(view) + "' (it shows " +
+                                                 list + "); forward.json and debug.json show every view");
 }
 
 void GraphExecutor::prepare(glm::ivec2 output_size) {
@@ -148,8 +148,9 @@ void GraphExecutor::build_framebuffers(glm::ivec2 output_size) {
         if (draw_buffers.empty()) glNamedFramebufferDrawBuffer(fbo, GL_NONE);
         else glNamedFramebufferDrawBuffers(fbo, static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
         if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw Error(pass.where.pass, "pass '" + pass.name + "': its attachments do not form a complete framebuffer "
-                                         "(sizes or formats disagree, or out of memory)");
+            throw Error(pass.where.pass, "pass '" + pass.name +
+                                             "': its attachments do not form a complete framebuffer "
+                                             "(sizes or formats disagree, or out of memory)");
     }
 }
 

@@ -14,9 +14,7 @@ namespace eclat {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const HeadlessOptions& options) {

@@ -37,7 +37,6 @@ struct OffscreenRequest {
     bool release_cpu_copies = false;
 };
 
-
 class OffscreenRenderer {
 public:
     explicit OffscreenRenderer(const HeadlessOptions& options = {});

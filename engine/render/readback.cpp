@@ -31,8 +31,7 @@ std::vector<std::uint8_t> read_output_rgba8(const OutputTarget& output) {
 std::vector<float> read_target_rgba32f(const RenderTarget& t) {
     std::vector<float> pixels(static_cast<std::size_t>(t.size.x) * t.size.y * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(t.texture.get(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)),
-                      pixels.data());
+    glGetTextureImage(t.texture.get(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)), pixels.data());
     std::vector<std::uint8_t> bytes(pixels.size() * sizeof(float));
     std::memcpy(bytes.data(), pixels.data(), bytes.size());
     bytes = flip_rows(std::move(bytes), static_cast<std::size_t>(t.size.x) * 4 * sizeof(float));

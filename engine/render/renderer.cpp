@@ -41,8 +41,9 @@ std::vector<std::uint8_t> Renderer::read_output() const { return read_output_rgb
 
 std::vector<float> Renderer::read_linear_output() const {
     if (graph_.linear_output.empty())
-        throw Error(SourceLocation(graph_.file), "this pipeline declares no \"linearOutput\" resource, so there is "
-                                                    "no linear HDR image to save");
+        throw Error(SourceLocation(graph_.file),
+                    "this pipeline declares no \"linearOutput\" resource, so there is "
+                    "no linear HDR image to save");
     return read_target_rgba32f(executor_->targets().at(graph_.linear_output));
 }
 

@@ -67,8 +67,7 @@ struct Assembler {
 
 }  // namespace
 
-ShaderSource assemble_shader(const std::filesystem::path& path,
-                             const std::map<std::string, std::string>& defines) {
+ShaderSource assemble_shader(const std::filesystem::path& path, const std::map<std::string, std::string>& defines) {
     Assembler a;
     a.defines = &defines;
     std::filesystem::path full = path.is_absolute() ? path : shader_directory() / path;

@@ -20,8 +20,7 @@ std::filesystem::path shader_directory();
 // Reads `path` (relative paths resolve against shader_directory()), expands #include "x"
 // relative to the including file, and inserts `defines` after the #version line.
 // Throws Error naming file:line for a missing include or an include cycle.
-ShaderSource assemble_shader(const std::filesystem::path& path,
-                             const std::map<std::string, std::string>& defines);
+ShaderSource assemble_shader(const std::filesystem::path& path, const std::map<std::string, std::string>& defines);
 
 // Rewrites a driver info log so every "N:LINE" / "N(LINE)" reference names our file:line.
 std::string translate_shader_log(const std::string& log, const ShaderSource& source);

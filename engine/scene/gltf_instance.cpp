@@ -81,8 +81,8 @@ struct Instancer {
             const GltfLight& gl = asset.lights[static_cast<std::size_t>(n.light)];
             Light light;
             light.type = gl.type == GltfLight::Type::directional ? LightType::directional
-                         : gl.type == GltfLight::Type::spot       ? LightType::spot
-                                                                  : LightType::point;
+                         : gl.type == GltfLight::Type::spot      ? LightType::spot
+                                                                 : LightType::point;
             light.color = gl.color;
             light.intensity = phong_intensity_from_gltf(gl);
             light.direction = {0, 0, -1};  // glTF lights point down their node's −Z

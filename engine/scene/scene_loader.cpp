@@ -64,8 +64,7 @@ public:
         if (root.has("entities")) {
             const Json& list = root.at("entities");
             if (!list.is_array()) root.fail("entities", "expected an array of entities, found " + json_type_name(list));
-            for (std::size_t i = 0; i < list.size(); ++i)
-                read_entity(list[i], "/entities/" + std::to_string(i), Entity::null());
+            for (std::size_t i = 0; i < list.size(); ++i) read_entity(list[i], "/entities/" + std::to_string(i), Entity::null());
         }
         root.finish();
         decode_images();
@@ -222,7 +221,8 @@ private:
     void check_image_use(const ImageData& image, const PendingImage& pending) const {
         for (const auto& use : pending.uses) {
             if (is_color_map(use.kind) && image.type != PixelType::u8)
-                doc_.fail(use.pointer, pending.path.string() + ": a colour texture (base colour, emissive) must be 8-bit sRGB, this one has " +
+                doc_.fail(use.pointer, pending.path.string() +
+                                           ": a colour texture (base colour, emissive) must be 8-bit sRGB, this one has " +
                                            (image.type == PixelType::u16 ? "16-bit" : "floating-point") + " pixels");
             if (use.kind == MapKind::normal && image.source_channels < 3)
                 doc_.fail(use.pointer, pending.path.string() + ": a normal map needs RGB (tangent-space xyz), this image has " +
@@ -234,7 +234,8 @@ private:
     // pointer of the key that named the file.
     void decode_images() {
         std::vector<std::future<ImageData>> jobs;
-        for (const auto& p : pending_) jobs.push_back(std::async(std::launch::async, [path = p.path] { return load_image(path); }));
+        for (const auto& p : pending_)
+            jobs.push_back(std::async(std::launch::async, [path = p.path] { return load_image(path); }));
         for (std::size_t i = 0; i < jobs.size(); ++i) {
             try {
                 ImageData& image = scene_.images[pending_[i].index];
@@ -334,8 +335,7 @@ private:
         for (const auto& m : asset.materials) names.push_back(m.name);
         for (const auto& [name, value] : by_name.json().items()) {
             auto found = std::find(names.begin(), names.end(), name);
-            if (found == names.end())
-                by_name.fail(name, "the glTF has no material '" + name + "'" + did_you_mean(name, names));
+            if (found == names.end()) by_name.fail(name, "the glTF has no material '" + name + "'" + did_you_mean(name, names));
             by_name.allow(name);
             Material& m = scene_.materials[copies + static_cast<std::uint32_t>(found - names.begin())];
             JsonObject mo(doc_, value, by_name.pointer_of(name));

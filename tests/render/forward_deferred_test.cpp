@@ -74,8 +74,8 @@ TEST_P(LabScenes, ForwardEqualsDeferred) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, LabScenes,
-                         ::testing::Values("showcase", "lab/phong", "lab/ao", "lab/height", "lab/normal-mapping",
-                                           "lab/all-maps", "lab/tessellated", "lab/mirror-uv", "lab/shadows", "lab/spot"),
+                         ::testing::Values("showcase", "lab/phong", "lab/ao", "lab/height", "lab/normal-mapping", "lab/all-maps",
+                                           "lab/tessellated", "lab/mirror-uv", "lab/shadows", "lab/spot"),
                          [](const auto& test_info) {
                              std::string name = test_info.param;
                              for (char& ch : name)
@@ -89,7 +89,8 @@ class GltfSamples : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GltfSamples, ForwardEqualsDeferred) {
     std::filesystem::path file = source_path("../shared/gltf-samples/" + GetParam());
-    if (!std::filesystem::exists(file)) GTEST_SKIP() << "no glTF sample at " << file.string() << " (../shared is outside the repo)";
+    if (!std::filesystem::exists(file))
+        GTEST_SKIP() << "no glTF sample at " << file.string() << " (../shared is outside the repo)";
     Scene scene = scene_from_gltf(file);
     expect_pipelines_agree(scene, GetParam());
 }
@@ -98,7 +99,6 @@ INSTANTIATE_TEST_SUITE_P(Samples, GltfSamples,
                          ::testing::Values("NormalTangentMirrorTest/glTF-Binary/NormalTangentMirrorTest.glb",
                                            "AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb"),
                          [](const auto& test_info) { return test_info.param.substr(0, test_info.param.find('/')); });
-
 
 // debug.json draws each data view with its own program (chosen by switching passes on and off);
 // each must show what the forward pipeline's --view shows.
@@ -136,7 +136,6 @@ TEST(DebugPipeline, UnknownPassNameIsAnErrorWithASuggestion) {
         EXPECT_NE(std::string(e.what()).find("no pass 'nromal' (did you mean 'normal'?)"), std::string::npos) << e.what();
     }
 }
-
 
 // The G-buffer holds no UVs or tangents: deferred refuses those views instead of drawing lit.
 TEST(DeferredPipeline, RefusesViewsItsGBufferCannotShow) {

@@ -11,8 +11,8 @@ namespace {
 
 std::filesystem::path samples_root() { return std::filesystem::path(ECLAT_SOURCE_DIR) / ".." / "shared" / "gltf-samples"; }
 
-#define REQUIRE_SAMPLES()                                                                                   \
-    if (!std::filesystem::is_directory(samples_root()))                                                     \
+#define REQUIRE_SAMPLES()                               \
+    if (!std::filesystem::is_directory(samples_root())) \
     GTEST_SKIP() << "no glTF samples at " << samples_root().string() << " (they live in ../shared, outside the repo)"
 
 std::vector<std::filesystem::path> all_sample_files() {
@@ -41,7 +41,8 @@ TEST(GltfSamples, EverySampleLoadsAndRenders) {
         try {
             RenderedImage image = render_file(f, {96, 64});
             std::size_t lit = 0;
-            for (std::size_t i = 0; i < image.rgba8.size(); i += 4) lit += (image.rgba8[i] | image.rgba8[i + 1] | image.rgba8[i + 2]) != 0;
+            for (std::size_t i = 0; i < image.rgba8.size(); i += 4)
+                lit += (image.rgba8[i] | image.rgba8[i + 1] | image.rgba8[i + 2]) != 0;
             if (lit == 0) failures += "\n  " + f.string() + ": rendered an empty image";
         } catch (const std::exception& e) {
             failures += "\n  " + std::string(e.what());

@@ -80,8 +80,8 @@ TEST_P(PipelineParam, SpotConeMatchesTheGltfFalloff) {
         if (degrees > 9.0f && degrees < 11.0f) continue;  // the kink at the inner cone: not a single-valued pixel
         if (degrees > 19.0f && degrees < 21.0f) continue;
         if (degrees > 10.0f && degrees < 20.0f) ++checked_partial;
-        expect_linear_near(image, column, row, expected_at(column), "column " + std::to_string(column) + " at " +
-                                                                        std::to_string(degrees) + "°");
+        expect_linear_near(image, column, row, expected_at(column),
+                           "column " + std::to_string(column) + " at " + std::to_string(degrees) + "°");
     }
     EXPECT_GE(checked_partial, 4) << "too few pixels between the cones to test the falloff";
     expect_linear_near(image, kSize.x - 1, row, ambient_only(), "outside the outer cone");

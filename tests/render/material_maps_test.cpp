@@ -55,8 +55,7 @@ Material plain_material() {
 
 std::size_t covered_pixels(const RenderedImage& image) {
     std::size_t n = 0;
-    for (std::size_t i = 0; i < image.rgba8.size(); i += 4)
-        n += (image.rgba8[i] | image.rgba8[i + 1] | image.rgba8[i + 2]) != 0;
+    for (std::size_t i = 0; i < image.rgba8.size(); i += 4) n += (image.rgba8[i] | image.rgba8[i + 1] | image.rgba8[i + 2]) != 0;
     return n;
 }
 

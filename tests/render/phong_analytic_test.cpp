@@ -65,7 +65,7 @@ TEST_P(PhongPlane, CentrePixelEqualsFormula) {
         glm::vec3 want = to_display_bytes(v.value);
         for (int ch = 0; ch < 3; ++ch)
             EXPECT_NEAR(got[ch], want[ch], 1.0) << c.name << " view " << view_mode_name(v.mode) << " channel " << ch
-                                                 << " (linear expected " << v.value[ch] << ")";
+                                                << " (linear expected " << v.value[ch] << ")";
     }
 }
 

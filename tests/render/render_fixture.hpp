@@ -87,8 +87,8 @@ struct PhongTerms {
 };
 
 // The seed's Phong model on the CPU, the reference for the shader.
-inline PhongTerms phong_reference(glm::vec3 N, glm::vec3 L, glm::vec3 V, glm::vec3 c_mat, glm::vec3 c_light,
-                                  glm::vec3 c_ambient, const PhongParameters& k) {
+inline PhongTerms phong_reference(glm::vec3 N, glm::vec3 L, glm::vec3 V, glm::vec3 c_mat, glm::vec3 c_light, glm::vec3 c_ambient,
+                                  const PhongParameters& k) {
     PhongTerms t;
     t.ambient = k.ka * c_mat * c_ambient;
     float n_dot_l = glm::dot(N, L);

@@ -22,11 +22,17 @@ namespace {
 template <typename T>
 constexpr GLenum gl_type();
 template <>
-constexpr GLenum gl_type<glm::mat4>() { return GL_FLOAT_MAT4; }
+constexpr GLenum gl_type<glm::mat4>() {
+    return GL_FLOAT_MAT4;
+}
 template <>
-constexpr GLenum gl_type<glm::vec4>() { return GL_FLOAT_VEC4; }
+constexpr GLenum gl_type<glm::vec4>() {
+    return GL_FLOAT_VEC4;
+}
 template <>
-constexpr GLenum gl_type<glm::ivec4>() { return GL_INT_VEC4; }
+constexpr GLenum gl_type<glm::ivec4>() {
+    return GL_INT_VEC4;
+}
 
 // One active uniform of a block as C++ lays it out.
 struct Field {
@@ -111,9 +117,8 @@ void expect_block(GLuint program, const char* block, GLuint binding, std::size_t
         glGetActiveUniformsiv(program, static_cast<GLsizei>(indices.size()), indices.data(), what, out.data());
         return out;
     };
-    const std::vector<GLint> offsets = query(GL_UNIFORM_OFFSET), types = query(GL_UNIFORM_TYPE),
-                             sizes = query(GL_UNIFORM_SIZE), blocks = query(GL_UNIFORM_BLOCK_INDEX),
-                             strides = query(GL_UNIFORM_ARRAY_STRIDE);
+    const std::vector<GLint> offsets = query(GL_UNIFORM_OFFSET), types = query(GL_UNIFORM_TYPE), sizes = query(GL_UNIFORM_SIZE),
+                             blocks = query(GL_UNIFORM_BLOCK_INDEX), strides = query(GL_UNIFORM_ARRAY_STRIDE);
     for (std::size_t i = 0; i < fields.size(); ++i) {
         SCOPED_TRACE(fields[i].name);
         EXPECT_EQ(static_cast<GLuint>(blocks[i]), index);
@@ -136,7 +141,7 @@ TEST(ShaderInterface, PhongProgramBlocksMatchTheCppMirror) {
     auto locate = [&](const std::string& f) { return f.empty() ? f : resolve_shader_path(f, graph.file); };
     for (bool tessellated : {false, true}) {
         SCOPED_TRACE(tessellated ? "tessellated" : "plain");
-        ProgramFiles files{phong->name, locate(phong->vertex), "", "", locate(phong->geometry), locate(phong->fragment),
+        ProgramFiles files{phong->name,   locate(phong->vertex), "", "", locate(phong->geometry), locate(phong->fragment),
                            phong->defines};
         if (tessellated) {
             files.tess_control = locate(phong->tess_control);

@@ -247,9 +247,7 @@ TEST(EcsSparseSet, RandomOperationsMatchMapModel) {
     std::map<std::uint32_t, float> model_pos, model_vel;  // by entity bits
     std::vector<Entity> live, dead;
     std::mt19937 rng(1234);
-    auto pick = [&](const std::vector<Entity>& v) {
-        return v[std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng)];
-    };
+    auto pick = [&](const std::vector<Entity>& v) { return v[std::uniform_int_distribution<std::size_t>(0, v.size() - 1)(rng)]; };
     for (int i = 0; i < 32; ++i) live.push_back(world.create());
 
     for (int step = 0; step < 5000; ++step) {

@@ -252,8 +252,8 @@ TEST_F(GltfLoader, NormalizedAttributesReadAsUnitRange) {
     std::vector<std::int8_t> n8 = {0, 0, 127, 0, 0, 127, 0, 0, 0, -128, 0, 0, 0, 127, 0, 0};
     int nrm = b.accessor(b.view(n8, 4), kByte, "VEC3", 4, true);
     int idx = b.indices(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3}, kUByte);
-    b.single_mesh({{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}}},
-                    {"indices", idx}}});
+    b.single_mesh(
+        {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}}}, {"indices", idx}}});
     GltfAsset a = load(b);
     ASSERT_EQ(a.mesh_data.size(), 1u);
     const MeshData& m = a.mesh_data[0];
@@ -431,7 +431,8 @@ TEST_F(GltfLoader, NormalMapWithoutTangentGetsTangents) {
     int nrm = b.vec3s({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
     int uv = b.vec2s(kQuadUv);
     int idx = b.indices(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, kUShort);
-    b.single_mesh({{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}}, {"indices", idx}, {"material", 0}}});
+    b.single_mesh(
+        {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}}, {"indices", idx}, {"material", 0}}});
     GltfAsset a = load(b);
     ASSERT_EQ(a.mesh_data.size(), 1u);
     const MeshData& m = a.mesh_data[0];
@@ -454,9 +455,10 @@ TEST_F(GltfLoader, TextureTransformIsTrsRowsAsInTheSpecExamples) {
     Json first = {{"offset", {0, 1}}, {"rotation", quarter_turn}, {"scale", {0.5, 0.5}}};
     Json second = {{"offset", {0, 1}}, {"scale", {1, -1}}};
     Json general = {{"offset", {0.25, -0.5}}, {"rotation", 0.3}, {"scale", {2, 3}}, {"texCoord", 1}};
-    b.push("materials", {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", first}}}}}}},
-                         {"normalTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", second}}}}},
-                         {"occlusionTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", general}}}}}});
+    b.push("materials",
+           {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", first}}}}}}},
+            {"normalTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", second}}}}},
+            {"occlusionTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", general}}}}}});
     int pos = b.vec3s(kQuad);
     int uv = b.vec2s(kQuadUv);
     int uv1 = b.vec2s(kQuadUv);
@@ -500,7 +502,8 @@ TEST_F(GltfLoader, TwoUvSets) {
     int uv0 = b.vec2s(kQuadUv);
     int uv1 = b.vec2s(second);
     int idx = b.indices(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, kUShort);
-    b.single_mesh({{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}}}, {"indices", idx}, {"material", 0}}});
+    b.single_mesh(
+        {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}}}, {"indices", idx}, {"material", 0}}});
     GltfAsset a = load(b);
     ASSERT_EQ(a.mesh_data.size(), 1u);
     EXPECT_EQ(a.mesh_data[0].uv0, kQuadUv);

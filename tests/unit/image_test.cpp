@@ -307,8 +307,7 @@ TEST(ImageCompare, SizeMismatchIsReportedAndWritesNoDiff) {
 
 TEST(ImageCompare, MissingFileIsAnErrorNamingIt) {
     CompareFiles f;
-    EXPECT_EQ(error_text([&] { eclat::compare_images(f.actual, f.expected, {}); }),
-              f.actual.string() + ": image file not found");
+    EXPECT_EQ(error_text([&] { eclat::compare_images(f.actual, f.expected, {}); }), f.actual.string() + ": image file not found");
 }
 
 }  // namespace

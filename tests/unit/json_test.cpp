@@ -147,11 +147,12 @@ TEST(JsonLocate, KeysWithSlashAndTildeUseRfc6901Escapes) {
 }
 
 TEST(JsonLocate, StringsWithBracesBracketsAndEscapedQuotesAreSkipped) {
-    const std::string text = "{\n"
-                             "  \"decoy\": \"}]{[\\\" \\\\\",\n"          // "}]{[\" \\"
-                             "  \"arr\": [\"]\", {\"k\": \"{\"}, \"\\\"]\"],\n"  // ["]", {"k": "{"}, "\"]"]
-                             "  \"key\\\"q\": {\"t\": 7}\n"               // "key\"q": {"t": 7}
-                             "}";
+    const std::string text =
+        "{\n"
+        "  \"decoy\": \"}]{[\\\" \\\\\",\n"          // "}]{[\" \\"
+        "  \"arr\": [\"]\", {\"k\": \"{\"}, \"\\\"]\"],\n"  // ["]", {"k": "{"}, "\"]"]
+        "  \"key\\\"q\": {\"t\": 7}\n"               // "key\"q": {"t": 7}
+        "}";
     JsonDocument doc = JsonDocument::parse(text, "s.json");
     ASSERT_EQ(doc.root()["arr"].size(), 3u);
     EXPECT_EQ(line_col(doc.locate("/arr")), "3:10");
@@ -255,7 +256,8 @@ TEST(JsonObjectRead, ChoiceRefusesUnknownValuesWithDidYouMeanAndTheList) {
 
 TEST(JsonObjectFinish, NamesTheUnknownKeyWithDidYouMean) {
     JsonDocument doc = JsonDocument::parse(R"({"position": [0, 0, 1],
- "fovy": 45})", "c.json");
+ "fovy": 45})",
+                                           "c.json");
     JsonObject o(doc, doc.root(), "");
     o.vec3("position", {});
     o.number("fovY", 45.0, 1.0, 179.0);
@@ -304,9 +306,10 @@ TEST(JsonObjectRead, ConstructingFromANonObjectNamesThePointer) {
 
 // locate() caches container offsets: asking in any order must give what a fresh document gives.
 TEST(JsonLocate, CachedAnswersEqualFreshOnesInAnyOrder) {
-    const std::string text = "{\n  \"a\": [1, {\"b\": [true, null]}, \"x\"],\n  \"c~d\": {\"e/f\": {\"g\": 2}},\n"
-                             "  \"h\": [[0, [1, 2]], {}]\n}\n";
-    const std::vector<std::string> pointers = {"/h/0/1/1", "/a/1/b/1", "/c~0d/e~1f/g", "/a", "/a/2", "/h/1",
+    const std::string text =
+        "{\n  \"a\": [1, {\"b\": [true, null]}, \"x\"],\n  \"c~d\": {\"e/f\": {\"g\": 2}},\n"
+        "  \"h\": [[0, [1, 2]], {}]\n}\n";
+    const std::vector<std::string> pointers = {"/h/0/1/1", "/a/1/b/1", "/c~0d/e~1f/g", "/a", "/a/2",     "/h/1",
                                                "/a/1/b",   "/h/0",     "/c~0d",        "",   "/missing", "/a/9"};
     eclat::JsonDocument shared = eclat::JsonDocument::parse(text, "t.json");
     for (int round = 0; round < 2; ++round)

@@ -71,8 +71,7 @@ ParamValue test_value(const MaterialParam& row, int salt) {
 
 TEST(MaterialParams, EveryDefaultIsWhatAMaterialStartsWith) {
     const Material fresh;
-    for (const MaterialParam& row : eclat::material_params())
-        EXPECT_EQ(row.get(fresh), row.fallback) << row.field;
+    for (const MaterialParam& row : eclat::material_params()) EXPECT_EQ(row.get(fresh), row.fallback) << row.field;
 }
 
 TEST(MaterialParams, EachRowSetsItsOwnFieldAndNoOther) {
@@ -83,7 +82,8 @@ TEST(MaterialParams, EachRowSetsItsOwnFieldAndNoOther) {
         ASSERT_NE(v, rows[i].fallback) << rows[i].field;
         rows[i].set(m, v);
         for (std::size_t j = 0; j < rows.size(); ++j)
-            EXPECT_EQ(rows[j].get(m), j == i ? v : rows[j].fallback) << "setting " << rows[i].field << " changed " << rows[j].field;
+            EXPECT_EQ(rows[j].get(m), j == i ? v : rows[j].fallback)
+                << "setting " << rows[i].field << " changed " << rows[j].field;
     }
     // Spot checks against the Material members by name, in case get and set agree on the wrong one.
     Material m;
@@ -190,9 +190,8 @@ TEST(MaterialParams, SceneSchemaDescribesEverySceneRow) {
 
 TEST(MaterialParams, DocsListTheTableAsItIs) {
     const std::string docs = eclat::read_text_file(kSource / "docs" / "materials.md");
-    EXPECT_NE(docs.find(eclat::material_params_markdown()), std::string::npos)
-        << "docs/materials.md should contain, verbatim:\n"
-        << eclat::material_params_markdown();
+    EXPECT_NE(docs.find(eclat::material_params_markdown()), std::string::npos) << "docs/materials.md should contain, verbatim:\n"
+                                                                               << eclat::material_params_markdown();
 }
 
 TEST(MaterialParams, ChoicesParseStraightToTheEnum) {
@@ -214,11 +213,10 @@ TEST(MaterialParams, ChoicesParseStraightToTheEnum) {
 
 TEST(GltfMaterialParams, HeightExtensionSetsScaleAndOffset) {
     Material m;
-    eclat::gltf_detail::read_height_extension_params(
-        object({{"heightTexture", object({{"index", tinygltf::Value(0)}})},
-                {"scale", tinygltf::Value(0.05)},
-                {"offset", tinygltf::Value(-2)}}),
-        kExtensionPointer, m, kFail);
+    eclat::gltf_detail::read_height_extension_params(object({{"heightTexture", object({{"index", tinygltf::Value(0)}})},
+                                                             {"scale", tinygltf::Value(0.05)},
+                                                             {"offset", tinygltf::Value(-2)}}),
+                                                     kExtensionPointer, m, kFail);
     EXPECT_FLOAT_EQ(m.height_scale, 0.05f);
     EXPECT_FLOAT_EQ(m.height_offset, -2.0f);
     EXPECT_EQ(m.phong.ka, Material{}.phong.ka);
@@ -242,7 +240,8 @@ TEST(GltfMaterialParams, AStringScaleIsAnErrorAtItsPointer) {
     EXPECT_EQ(pointer, "/materials/0/extensions/ECLAT_materials_height/scale");
     EXPECT_EQ(message, "expected a number, found string");
     auto offset = error_of([&] {
-        eclat::gltf_detail::read_height_extension_params(object({{"offset", tinygltf::Value(true)}}), kExtensionPointer, m, kFail);
+        eclat::gltf_detail::read_height_extension_params(object({{"offset", tinygltf::Value(true)}}), kExtensionPointer, m,
+                                                         kFail);
     });
     EXPECT_EQ(offset.first, "/materials/0/extensions/ECLAT_materials_height/offset");
     EXPECT_EQ(offset.second, "expected a number, found boolean");
@@ -263,8 +262,8 @@ TEST(GltfMaterialParams, OutOfRangeIsAnErrorNamingTheRange) {
     EXPECT_EQ(real.first, "/materials/0/extras/height_offset");
     EXPECT_EQ(real.second, "value -1000.5 is out of range [-1000.0, 1000.0]");
     auto shininess = error_of([&] {
-        eclat::gltf_detail::read_extras_params(object({{"shininess", tinygltf::Value(-1)}}), kExtrasPointer,
-                                               ExtrasParams::phong, m, kFail);
+        eclat::gltf_detail::read_extras_params(object({{"shininess", tinygltf::Value(-1)}}), kExtrasPointer, ExtrasParams::phong,
+                                               m, kFail);
     });
     EXPECT_EQ(shininess.first, "/materials/0/extras/shininess");
     EXPECT_EQ(shininess.second, "value -1 is out of range [0.0, 10000.0]");
@@ -308,8 +307,8 @@ TEST(GltfMaterialParams, WrongTypeInExtrasNamesTheKey) {
     EXPECT_EQ(pointer, "/materials/0/extras/ks");
     EXPECT_EQ(message, "expected a number, found object");
     auto height = error_of([&] {
-        eclat::gltf_detail::read_extras_params(object({{"height_scale", tinygltf::Value(std::string("0.1"))}}),
-                                               kExtrasPointer, ExtrasParams::height, m, kFail);
+        eclat::gltf_detail::read_extras_params(object({{"height_scale", tinygltf::Value(std::string("0.1"))}}), kExtrasPointer,
+                                               ExtrasParams::height, m, kFail);
     });
     EXPECT_EQ(height.first, "/materials/0/extras/height_scale");
     EXPECT_EQ(height.second, "expected a number, found string");
@@ -354,8 +353,8 @@ TEST_F(BothDoors, SameValuesGiveTheSameMaterial) {
     const Material from_scene = scene_material(
         R"({"heightScale": 0.05, "heightOffset": 0.5, "phong": {"ka": 0.25, "kd": 0.7, "ks": 0.125, "shininess": 64}})");
     Material from_extension, from_extras;
-    eclat::gltf_detail::read_height_extension_params(
-        object({{"scale", tinygltf::Value(0.05)}, {"offset", tinygltf::Value(0.5)}}), kExtensionPointer, from_extension, kFail);
+    eclat::gltf_detail::read_height_extension_params(object({{"scale", tinygltf::Value(0.05)}, {"offset", tinygltf::Value(0.5)}}),
+                                                     kExtensionPointer, from_extension, kFail);
     const tinygltf::Value extras = object({{"height_scale", tinygltf::Value(0.05)},
                                            {"height_offset", tinygltf::Value(0.5)},
                                            {"ka", tinygltf::Value(0.25)},
@@ -389,7 +388,8 @@ TEST_F(BothDoors, SameBadValuesGiveTheSameMessage) {
     };
     for (const Case& c : cases) {
         const std::string scene = scene_error(c.scene, "/materials/m/" + c.key);
-        const MaterialParam& row = c.key == "heightScale" ? eclat::material_param("height_scale") : eclat::material_param("height_offset");
+        const MaterialParam& row = c.key == "heightScale" ? eclat::material_param("height_scale")
+                                                          : eclat::material_param("height_offset");
         Material m;
         auto extension = error_of([&] {
             eclat::gltf_detail::read_height_extension_params(object({{std::string(row.height_extension_key), c.value}}),
@@ -409,7 +409,8 @@ TEST_F(BothDoors, SameBadValuesGiveTheSameMessage) {
     const std::string scene = scene_error(R"({"phong": {"ks": -0.5}})", "/materials/m/phong/ks");
     Material m;
     auto extras = error_of([&] {
-        eclat::gltf_detail::read_extras_params(object({{"ks", tinygltf::Value(-0.5)}}), kExtrasPointer, ExtrasParams::phong, m, kFail);
+        eclat::gltf_detail::read_extras_params(object({{"ks", tinygltf::Value(-0.5)}}), kExtrasPointer, ExtrasParams::phong, m,
+                                               kFail);
     });
     EXPECT_EQ(extras.second, scene);
     EXPECT_EQ(scene, "value -0.5 is out of range [0.0, 1000.0]");
@@ -419,7 +420,8 @@ TEST(GltfMaterialParams, ValuesConvertToJsonAsTheyWereWritten) {
     EXPECT_EQ(eclat::gltf_detail::value_to_json(tinygltf::Value(3)).dump(), "3");
     EXPECT_EQ(eclat::gltf_detail::value_to_json(tinygltf::Value(2.5)).dump(), "2.5");
     EXPECT_EQ(eclat::gltf_detail::value_to_json(tinygltf::Value(std::string("x"))).dump(), "\"x\"");
-    EXPECT_EQ(eclat::gltf_detail::value_to_json(object({{"a", tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(false)})}})).dump(),
+    EXPECT_EQ(eclat::gltf_detail::value_to_json(object({{"a", tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(false)})}}))
+                  .dump(),
               "{\"a\":[false]}");
     EXPECT_TRUE(eclat::gltf_detail::value_to_json(tinygltf::Value()).is_null());
 }

@@ -22,8 +22,7 @@ using ::testing::Not;
 
 // Line 2 holds the resources (their text starts at column 17), line 3 the program, and the
 // passes start on line 5, one per line.
-std::string pipeline(const std::string& resources, const std::vector<std::string>& passes,
-                     const std::string& tail = "") {
+std::string pipeline(const std::string& resources, const std::vector<std::string>& passes, const std::string& tail = "") {
     std::string text = "{\n  \"resources\": {" + resources + "},\n";
     text += "  \"programs\": {\"p\": {\"vertex\": \"a.vert\", \"fragment\": \"a.frag\"}},\n";
     text += "  \"passes\": [\n";
@@ -44,8 +43,8 @@ std::string error_of(const std::string& text) {
 
 // A fullscreen pass reading `reads` and writing `color`.
 std::string pass(const std::string& name, const std::string& reads, const std::string& color) {
-    return R"({"name": ")" + name + R"(", "type": "fullscreen", "program": "p", "read": [)" + reads +
-           R"(], "color": [)" + color + "]}";
+    return R"({"name": ")" + name + R"(", "type": "fullscreen", "program": "p", "read": [)" + reads + R"(], "color": [)" + color +
+           "]}";
 }
 
 int index_of(const PassGraph& desc, const std::string& name) {
@@ -83,10 +82,10 @@ TEST(PassGraphSize, ResolvedSizeFollowsRelativeToChains) {
 TEST(PassGraphSize, AttachmentsRelativeToTheSameSizeMatch) {
     // "d" has hdr's size through relativeTo, so hdr and d make one framebuffer.
     std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "depth": "d"})";
-    CompiledPassGraph graph = compile(parse_pass_graph(
-        pipeline(R"("hdr": {"format": "rgba16f"}, "d": {"format": "depth24", "relativeTo": "hdr"})",
-                 {forward, pass("tonemap", R"("hdr")", R"("$output")")}),
-        "test.json"));
+    CompiledPassGraph graph = compile(
+        parse_pass_graph(pipeline(R"("hdr": {"format": "rgba16f"}, "d": {"format": "depth24", "relativeTo": "hdr"})",
+                                  {forward, pass("tonemap", R"("hdr")", R"("$output")")}),
+                         "test.json"));
     EXPECT_EQ(graph.order.size(), 2u);
 }
 
@@ -97,9 +96,10 @@ TEST(PassGraphSize, AttachmentSizeMismatchNamesTheChain) {
                                   {forward, pass("tonemap", R"("hdr")", R"("$output")")})),
                 HasSubstr("test.json:6:85: /passes/0/depth: pass 'forward' attaches 'd' (scale 0.5 * 0.5) with 'hdr' "
                           "(scale 0.25); attachments of a pass must be the same size"));
-    EXPECT_THAT(error_of(pipeline(R"("shadow": {"format": "depth32f", "size": [2048, 2048]},
+    EXPECT_THAT(error_of(
+                    pipeline(R"("shadow": {"format": "depth32f", "size": [2048, 2048]},
                                      "d": {"format": "depth24", "relativeTo": "shadow", "scale": 0.5})",
-                                  {R"({"name": "forward", "type": "scene", "program": "p", "color": ["$output"], "depth": "d"})"})),
+                             {R"({"name": "forward", "type": "scene", "program": "p", "color": ["$output"], "depth": "d"})"})),
                 HasSubstr("/passes/0/depth: pass 'forward' attaches 'd' (1024x1024) with '$output' (scale 1.0)"));
 }
 
@@ -199,8 +199,7 @@ TEST(PassGraphAlias, OverlappingLifetimesDoNotShare) {
     // D also reads a, so a lives 0..3 and overlaps c.
     std::vector<std::string> passes = chain_passes();
     passes[3] = pass("D", R"("c", "a")", R"("$output")");
-    AliasPlan plan = plan_for(R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, "c": {"format": "rgba16f"})",
-                              passes);
+    AliasPlan plan = plan_for(R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, "c": {"format": "rgba16f"})", passes);
     EXPECT_THAT(plan.slot_of_resource, ElementsAre(0, 1, 2));
     EXPECT_EQ(plan.bytes_aliased, plan.bytes_unaliased);
 }
@@ -208,13 +207,11 @@ TEST(PassGraphAlias, OverlappingLifetimesDoNotShare) {
 TEST(PassGraphAlias, DifferentFormatSizeMipsOrLayersDoNotShare) {
     for (const char* c : {R"("c": {"format": "r8"})", R"("c": {"format": "rgba16f", "scale": 0.5})",
                           R"("c": {"format": "rgba16f", "mips": 2})", R"("c": {"format": "rgba16f", "layers": 2})"}) {
-        AliasPlan plan = plan_for(std::string(R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, )") + c,
-                                  chain_passes());
+        AliasPlan plan = plan_for(std::string(R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, )") + c, chain_passes());
         EXPECT_THAT(plan.slot_of_resource, ElementsAre(0, 1, 2)) << c;
     }
     // r8 c: two rgba16f textures and one r8, nothing saved.
-    AliasPlan plan = plan_for(R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, "c": {"format": "r8"})",
-                              chain_passes());
+    AliasPlan plan = plan_for(R"("a": {"format": "rgba16f"}, "b": {"format": "rgba16f"}, "c": {"format": "r8"})", chain_passes());
     EXPECT_EQ(plan.bytes_unaliased, 2 * kRgba16fAt64x32 + 64 * 32);
     EXPECT_EQ(plan.bytes_aliased, plan.bytes_unaliased);
 }
@@ -257,9 +254,8 @@ TEST(PassGraphAlias, ImportedAndUnusedResourcesAreNotAllocated) {
 TEST(PassGraphAlias, GreedyTakesTheLowestFreeSlot) {
     // Five same-shape transients; x0 and x1 overlap, later ones reuse slots 0 then 1 in turn.
     // x0 0..1, x1 1..2, x2 2..3, x3 3..4: x2 → slot 0 (x0 ended at 1), x3 → slot 1 (x1 ended at 2).
-    std::vector<std::string> passes = {pass("A", "", R"("x0")"), pass("B", R"("x0")", R"("x1")"),
-                                       pass("C", R"("x1")", R"("x2")"), pass("D", R"("x2")", R"("x3")"),
-                                       pass("E", R"("x3")", R"("$output")")};
+    std::vector<std::string> passes = {pass("A", "", R"("x0")"), pass("B", R"("x0")", R"("x1")"), pass("C", R"("x1")", R"("x2")"),
+                                       pass("D", R"("x2")", R"("x3")"), pass("E", R"("x3")", R"("$output")")};
     AliasPlan plan = plan_for(R"("x0": {"format": "rgba8"}, "x1": {"format": "rgba8"}, "x2": {"format": "rgba8"},
                                  "x3": {"format": "rgba8"})",
                               passes);

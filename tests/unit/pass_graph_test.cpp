@@ -53,8 +53,7 @@ std::vector<std::string> names_in_order(const CompiledPassGraph& graph) {
     return names;
 }
 
-const char* const kForwardPass =
-    R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "depth": "depth"})";
+const char* const kForwardPass = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "depth": "depth"})";
 const char* const kTonemapPass =
     R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["$output"]})";
 
@@ -79,7 +78,7 @@ TEST(PassGraphParse, ReadsEveryField) {
   ],
   "linearOutput": "hdr"
 })",
-                                       "full.json");
+                                      "full.json");
     ASSERT_EQ(desc.resources.size(), 2u);
     const ResourceDesc& hdr = *desc.find_resource("hdr");
     EXPECT_EQ(hdr.format, Format::rgba16f);
@@ -159,8 +158,7 @@ TEST(PassGraphCompile, ForwardPipelineRunsInDependencyOrder) {
 }
 
 TEST(PassGraphCompile, IndependentPassesKeepDeclarationOrder) {
-    const char* resources =
-        R"("a": {"format": "depth32f", "size": [512, 512]}, "b": {"format": "depth32f", "size": [512, 512]})";
+    const char* resources = R"("a": {"format": "depth32f", "size": [512, 512]}, "b": {"format": "depth32f", "size": [512, 512]})";
     std::string shadow_a = R"({"name": "shadowA", "type": "scene", "program": "p", "depth": "a"})";
     std::string shadow_b = R"({"name": "shadowB", "type": "scene", "program": "p", "depth": "b"})";
     std::string compose =
@@ -195,15 +193,14 @@ TEST(PassGraphCompile, CullingFollowsChainsBackwards) {
 }
 
 TEST(PassGraphCompile, LifetimesSpanFirstToLastUse) {
-    std::string ssao =
-        R"({"name": "ssao", "type": "fullscreen", "program": "p", "read": ["depth"], "color": ["ao"]})";
-    std::string light =
-        R"({"name": "light", "type": "fullscreen", "program": "p", "read": ["ao"], "color": ["lit"]})";
+    std::string ssao = R"({"name": "ssao", "type": "fullscreen", "program": "p", "read": ["depth"], "color": ["ao"]})";
+    std::string light = R"({"name": "light", "type": "fullscreen", "program": "p", "read": ["ao"], "color": ["lit"]})";
     std::string tonemap =
         R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr", "lit"], "color": ["$output"]})";
     PassGraph desc = parse_pass_graph(
-        pipeline({kForwardPass, ssao, light, tonemap},
-                 R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"}, "ao": {"format": "r8"}, "lit": {"format": "rgba16f"})"),
+        pipeline(
+            {kForwardPass, ssao, light, tonemap},
+            R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"}, "ao": {"format": "r8"}, "lit": {"format": "rgba16f"})"),
         "test.json");
     CompiledPassGraph graph = compile(desc);
     ASSERT_THAT(names_in_order(graph), ElementsAre("forward", "ssao", "light", "tonemap"));
@@ -228,8 +225,9 @@ TEST(PassGraphCompile, LinearOutputIsKeptAndLivesToTheEnd) {
     // Nothing reads "hdr" but it is the linearOutput: its writer stays, and it lives to the end.
     std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "depth": "depth"})";
     std::string overlay = R"({"name": "overlay", "type": "fullscreen", "program": "p", "color": ["$output"]})";
-    CompiledPassGraph graph = compile_text(pipeline({forward, overlay}, R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
-                                                ",\n  \"linearOutput\": \"hdr\""));
+    CompiledPassGraph graph = compile_text(pipeline({forward, overlay},
+                                                    R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
+                                                    ",\n  \"linearOutput\": \"hdr\""));
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "overlay"));
     ASSERT_EQ(graph.lifetimes.size(), 2u);
     EXPECT_EQ(graph.lifetimes[1].name, "hdr");
@@ -269,8 +267,7 @@ TEST(PassGraphCompile, DisabledPassIsDroppedAndReadersSeeTheEarlierVersion) {
 }
 
 TEST(PassGraphCompile, ImportedResourceMayBeReadFirstAndIsNotTransient) {
-    std::string taa =
-        R"({"name": "taa", "type": "fullscreen", "program": "p", "read": ["history"], "color": ["$output"]})";
+    std::string taa = R"({"name": "taa", "type": "fullscreen", "program": "p", "read": ["history"], "color": ["$output"]})";
     CompiledPassGraph graph = compile_text(pipeline({taa}, R"("history": {"format": "rgba16f", "imported": true})"));
     EXPECT_THAT(names_in_order(graph), ElementsAre("taa"));
     EXPECT_TRUE(graph.lifetimes.empty());
@@ -285,8 +282,7 @@ TEST(PassGraphCompile, DescribePrintsOrderInputsAndLifetimes) {
 // --- errors: each names file:line:col, the JSON pointer and what is wrong --------------------
 
 TEST(PassGraphError, UnknownResourceSuggestsTheNearestName) {
-    std::string tonemap =
-        R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdrr"], "color": ["$output"]})";
+    std::string tonemap = R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdrr"], "color": ["$output"]})";
     EXPECT_THAT(error_of(pipeline({kForwardPass, tonemap})),
                 HasSubstr("test.json:6:72: /passes/1/read/0: pass 'tonemap' reads unknown resource 'hdrr' "
                           "(did you mean 'hdr'?)"));
@@ -300,8 +296,7 @@ TEST(PassGraphError, UnknownProgram) {
 }
 
 TEST(PassGraphError, UnknownKeySuggestsTheNearestKey) {
-    std::string forward =
-        R"({"name": "forward", "type": "scene", "program": "p", "colour": ["hdr"], "depth": "depth"})";
+    std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "colour": ["hdr"], "depth": "depth"})";
     EXPECT_THAT(error_of(pipeline({forward, kTonemapPass})),
                 HasSubstr("test.json:5:68: /passes/0/colour: unknown key 'colour' (did you mean 'color'?)"));
 }
@@ -329,8 +324,7 @@ TEST(PassGraphError, ReadBeforeWrite) {
 }
 
 TEST(PassGraphError, ReadOfResourceOnlyADisabledPassWrites) {
-    std::string forward =
-        R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "enabled": false})";
+    std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "enabled": false})";
     EXPECT_THAT(error_of(pipeline({forward, kTonemapPass})),
                 HasSubstr("test.json:6:72: /passes/1/read/0: read before write: pass 'tonemap' reads 'hdr' before any "
                           "enabled pass writes it ('forward' writes it but is disabled)"));
@@ -345,15 +339,16 @@ TEST(PassGraphError, DepthFormatBoundAsColor) {
 
 TEST(PassGraphError, ColorFormatBoundAsDepth) {
     std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "depth": "hdr2"})";
-    EXPECT_THAT(error_of(pipeline({forward, kTonemapPass},
-                                  R"("hdr": {"format": "rgba16f"}, "hdr2": {"format": "rgba16f"})")),
+    EXPECT_THAT(error_of(pipeline({forward, kTonemapPass}, R"("hdr": {"format": "rgba16f"}, "hdr2": {"format": "rgba16f"})")),
                 HasSubstr("test.json:5:85: /passes/0/depth: format mismatch: pass 'forward' binds 'hdr2' (rgba16f) as "
                           "depth, but the depth slot of a 'scene' pass takes depth formats"));
 }
 
 TEST(PassGraphError, MissingOutputWriter) {
     std::string tonemap = R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["hdr2"]})";
-    EXPECT_THAT(error_of(pipeline({kForwardPass, tonemap}, R"("hdr": {"format": "rgba16f"}, "hdr2": {"format": "rgba8"}, "depth": {"format": "depth24"})")),
+    EXPECT_THAT(error_of(
+                    pipeline({kForwardPass, tonemap},
+                             R"("hdr": {"format": "rgba16f"}, "hdr2": {"format": "rgba8"}, "depth": {"format": "depth24"})")),
                 HasSubstr("test.json:4:13: /passes: no enabled pass writes '$output', the final image"));
 }
 
@@ -420,8 +415,9 @@ TEST(PassGraphError, DuplicatePassName) {
 }
 
 TEST(PassGraphError, ScaleAndSizeBothGiven) {
-    EXPECT_THAT(error_of(pipeline({kForwardPass, kTonemapPass},
-                                  R"("hdr": {"format": "rgba16f", "scale": 1.0, "size": [64, 64]}, "depth": {"format": "depth24"})")),
+    EXPECT_THAT(error_of(
+                    pipeline({kForwardPass, kTonemapPass},
+                             R"("hdr": {"format": "rgba16f", "scale": 1.0, "size": [64, 64]}, "depth": {"format": "depth24"})")),
                 HasSubstr("test.json:2:68: /resources/hdr/size: give either 'scale' (relative to the output) or "
                           "'size' (pixels), not both"));
 }
@@ -433,37 +429,34 @@ TEST(PassGraphError, ScaleOutOfRange) {
 }
 
 TEST(PassGraphError, UnknownFormat) {
-    EXPECT_THAT(error_of(pipeline({kForwardPass, kTonemapPass},
-                                  R"("hdr": {"format": "rgba16"}, "depth": {"format": "depth24"})")),
-                HasSubstr("test.json:2:35: /resources/hdr/format: unknown format 'rgba16' (did you mean 'rgba16f'?); expected one of: rgba8, srgba8,"));
+    EXPECT_THAT(error_of(
+                    pipeline({kForwardPass, kTonemapPass}, R"("hdr": {"format": "rgba16"}, "depth": {"format": "depth24"})")),
+                HasSubstr("test.json:2:35: /resources/hdr/format: unknown format 'rgba16' (did you mean 'rgba16f'?); expected "
+                          "one of: rgba8, srgba8,"));
 }
 
 TEST(PassGraphError, OutputCannotBeDeclaredOrRead) {
     EXPECT_THAT(error_of(pipeline({kForwardPass, kTonemapPass}, R"("$output": {"format": "rgba8"})")),
                 HasSubstr("test.json:2:28: /resources/$output: '$output' is the final image"));
-    std::string reads_output =
-        R"({"name": "post", "type": "fullscreen", "program": "p", "read": ["$output"], "color": ["hdr"]})";
+    std::string reads_output = R"({"name": "post", "type": "fullscreen", "program": "p", "read": ["$output"], "color": ["hdr"]})";
     EXPECT_THAT(error_of(pipeline({kTonemapPass, reads_output})),
                 HasSubstr("test.json:6:69: /passes/1/read/0: pass 'post' reads '$output', the final image"));
 }
 
 TEST(PassGraphError, ReadingWhileWritingIsRefused) {
-    std::string feedback =
-        R"({"name": "blur", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["hdr"]})";
+    std::string feedback = R"({"name": "blur", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["hdr"]})";
     EXPECT_THAT(error_of(pipeline({kForwardPass, feedback, kTonemapPass})),
                 HasSubstr("test.json:6:69: /passes/1/read/0: pass 'blur' reads 'hdr' while writing it (color[0])"));
 }
 
 TEST(PassGraphError, FullscreenPassHasNoDepthSlot) {
-    std::string tonemap =
-        R"({"name": "tonemap", "type": "fullscreen", "program": "p", "color": ["$output"], "depth": "depth"})";
+    std::string tonemap = R"({"name": "tonemap", "type": "fullscreen", "program": "p", "color": ["$output"], "depth": "depth"})";
     EXPECT_THAT(error_of(pipeline({kForwardPass, tonemap})),
                 HasSubstr("test.json:6:94: /passes/1/depth: a 'fullscreen' pass has no depth slot"));
 }
 
 TEST(PassGraphError, AttachmentsMustBeTheSameSize) {
-    std::string forward =
-        R"({"name": "forward", "type": "scene", "program": "p", "color": ["$output"], "depth": "shadow"})";
+    std::string forward = R"({"name": "forward", "type": "scene", "program": "p", "color": ["$output"], "depth": "shadow"})";
     EXPECT_THAT(error_of(pipeline({forward}, R"("shadow": {"format": "depth32f", "size": [2048, 2048]})")),
                 HasSubstr("test.json:5:89: /passes/0/depth: pass 'forward' attaches 'shadow' (2048x2048) with "
                           "'$output' (scale 1.0); attachments of a pass must be the same size"));
@@ -476,7 +469,8 @@ TEST(PassGraphError, ScenePassNeedsAProgram) {
 }
 
 TEST(PassGraphError, TooManyColorAttachments) {
-    std::string forward = R"({"name": "f", "type": "scene", "program": "p", "color": ["a", "a", "a", "a", "a", "a", "a", "a", "a"]})";
+    std::string forward =
+        R"({"name": "f", "type": "scene", "program": "p", "color": ["a", "a", "a", "a", "a", "a", "a", "a", "a"]})";
     EXPECT_THAT(error_of(pipeline({forward})),
                 HasSubstr("test.json:5:61: /passes/0/color: at most 8 color attachments, found 9"));
 }
@@ -499,7 +493,8 @@ TEST(PassGraphError, UnknownViewInAPassSuggestsTheNearestName) {
 
 TEST(PassGraphError, UnknownViewInADisabledPassIsRefusedToo) {
     // Switching the pass on must not reveal the typo.
-    std::string lines = R"({"name": "lines", "type": "debug", "program": "p", "views": ["normals"], "color": ["hdr"], "enabled": false})";
+    std::string lines =
+        R"({"name": "lines", "type": "debug", "program": "p", "views": ["normals"], "color": ["hdr"], "enabled": false})";
     EXPECT_THAT(error_of(pipeline({kForwardPass, lines, kTonemapPass})),
                 HasSubstr("test.json:6:66: /passes/1/views/0: pass 'lines': unknown view 'normals' (did you mean 'normal'?)"));
 }
@@ -514,7 +509,8 @@ TEST(PassGraphCompile, EveryViewNameIsAccepted) {
     std::string lines = R"({"name": "lines", "type": "debug", "program": "p", "views": [)";
     for (const auto& name : view_mode_names()) lines += (lines.back() == '[' ? "\"" : ", \"") + name + "\"";
     lines += R"(], "color": ["hdr"]})";
-    EXPECT_NO_THROW(compile_text(pipeline({kForwardPass, lines, kTonemapPass}, R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
+    EXPECT_NO_THROW(compile_text(pipeline({kForwardPass, lines, kTonemapPass},
+                                          R"("hdr": {"format": "rgba16f"}, "depth": {"format": "depth24"})",
                                           ",\n  \"views\": [\"lit\", \"tbn\"]")));
 }
 
@@ -566,11 +562,12 @@ TEST(PassGraphError, OneLightViewPassRunsAtATime) {
 TEST(PassGraphCompile, ASecondLightViewPassThatDoesNotRunIsFine) {
     // The limit is on what runs: a disabled or culled second shadow pass renders nothing.
     std::string reads_s0 = R"({"name": "forward", "type": "scene", "program": "p", "read": ["s0"], "color": ["$output"]})";
-    CompiledPassGraph disabled = compile_text(pipeline(
-        {shadow_pass("sun", 0, "s0"), shadow_pass("spot", 1, "s1", R"(, "enabled": false)"), reads_s0}, kShadowResources));
+    CompiledPassGraph disabled = compile_text(
+        pipeline({shadow_pass("sun", 0, "s0"), shadow_pass("spot", 1, "s1", R"(, "enabled": false)"), reads_s0},
+                 kShadowResources));
     EXPECT_THAT(disabled.disabled, ElementsAre("spot"));
-    CompiledPassGraph culled = compile_text(pipeline({shadow_pass("sun", 0, "s0"), shadow_pass("spot", 1, "s1"), reads_s0},
-                                                     kShadowResources));
+    CompiledPassGraph culled = compile_text(
+        pipeline({shadow_pass("sun", 0, "s0"), shadow_pass("spot", 1, "s1"), reads_s0}, kShadowResources));
     EXPECT_THAT(culled.culled, ElementsAre("spot"));
     EXPECT_THAT(names_in_order(culled), ElementsAre("sun", "forward"));
 }

@@ -112,8 +112,7 @@ TEST(PassGraphDebug, DrawsPointsOverTheSceneByDefault) {
     EXPECT_EQ(debug.state.cull, Cull::none);
     CompiledPassGraph graph = compile(desc);
     EXPECT_THAT(names_in_order(graph), ElementsAre("forward", "tbn", "tonemap"));
-    std::string triangles =
-        R"({"name": "tbn", "type": "debug", "program": "p", "color": ["hdr"], "draw": "triangles"})";
+    std::string triangles = R"({"name": "tbn", "type": "debug", "program": "p", "color": ["hdr"], "draw": "triangles"})";
     EXPECT_EQ(parse({kForward, triangles, kTonemap}).passes[1].draw, DrawMode::triangles);
 }
 
@@ -132,15 +131,15 @@ TEST(PassGraphDebug, NeedsAColorAttachment) {
 // --- filters ---------------------------------------------------------------------------------
 
 TEST(PassGraphFilter, ReadsEveryFilterName) {
-    const std::vector<std::pair<const char*, DrawFilter>> cases = {
-        {"all", DrawFilter::all},
-        {"opaque", DrawFilter::opaque},
-        {"masked", DrawFilter::masked},
-        {"blended", DrawFilter::blended},
-        {"opaqueAndMasked", DrawFilter::opaque_and_masked},
-        {"shadowCasters", DrawFilter::shadow_casters}};
+    const std::vector<std::pair<const char*, DrawFilter>> cases = {{"all", DrawFilter::all},
+                                                                   {"opaque", DrawFilter::opaque},
+                                                                   {"masked", DrawFilter::masked},
+                                                                   {"blended", DrawFilter::blended},
+                                                                   {"opaqueAndMasked", DrawFilter::opaque_and_masked},
+                                                                   {"shadowCasters", DrawFilter::shadow_casters}};
     for (const auto& [name, filter] : cases) {
-        std::string forward = std::string(R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "filter": ")") +
+        std::string forward = std::string(
+                                  R"({"name": "forward", "type": "scene", "program": "p", "color": ["hdr"], "filter": ")") +
                               name + "\"}";
         EXPECT_EQ(parse({forward, kTonemap}).passes[0].filter, filter) << name;
         EXPECT_EQ(draw_filter_name(filter), name);
@@ -158,7 +157,8 @@ TEST(PassGraphError, UnknownFilterSuggestsTheNearestName) {
 }
 
 TEST(PassGraphError, FilterAndDrawOnlyOnMeshPasses) {
-    std::string filter = R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["$output"], "filter": "all"})";
+    std::string filter =
+        R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": ["hdr"], "color": ["$output"], "filter": "all"})";
     EXPECT_THAT(error_of({kForward, filter}),
                 HasSubstr("test.json:6:112: /passes/1/filter: only 'scene' and 'debug' passes draw meshes, so only "
                           "they take 'filter'"));
@@ -226,8 +226,7 @@ TEST(PassGraphError, ReadObjectKeysAndTypes) {
                           "\"sampler\": ...}, found number"));
     std::string no_sampler =
         R"({"name": "tonemap", "type": "fullscreen", "program": "p", "read": [{"resource": "hdr"}], "color": ["$output"]})";
-    EXPECT_THAT(error_of({kForward, no_sampler}),
-                HasSubstr("test.json:6:72: /passes/1/read/0: missing required key 'sampler'"));
+    EXPECT_THAT(error_of({kForward, no_sampler}), HasSubstr("test.json:6:72: /passes/1/read/0: missing required key 'sampler'"));
 }
 
 }  // namespace

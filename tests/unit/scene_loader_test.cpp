@@ -21,16 +21,16 @@ namespace fs = std::filesystem;
 namespace OIIO = OIIO_NAMESPACE;
 
 using eclat::Entity;
-using eclat::Material;
 using eclat::MapKind;
+using eclat::Material;
 using eclat::Scene;
 
 namespace {
 
 ::testing::AssertionResult near3(glm::vec3 got, glm::vec3 want, float eps = 1e-5f) {
     if (glm::length(got - want) <= eps) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "got (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x
-                                         << ", " << want.y << ", " << want.z << ")";
+    return ::testing::AssertionFailure() << "got (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x << ", "
+                                         << want.y << ", " << want.z << ")";
 }
 
 // A scratch directory per test, holding the scene file and the images it names.
@@ -106,9 +106,7 @@ Entity named(const Scene& scene, const std::string& name) {
     return Entity::null();
 }
 
-glm::vec3 world_position(const Scene& scene, Entity e) {
-    return glm::vec3(scene.world.get<eclat::WorldTransform>(e).matrix[3]);
-}
+glm::vec3 world_position(const Scene& scene, Entity e) { return glm::vec3(scene.world.get<eclat::WorldTransform>(e).matrix[3]); }
 
 // ---- A scene with every key --------------------------------------------------------------
 
@@ -342,8 +340,7 @@ TEST_F(SceneLoaderErrors, MisspeltOptionalKeysGetDidYouMean) {
     const std::string top = "{\"camrea\": {}}";
     EXPECT_EQ(error(top), at(top, "{}") + ": /camrea: unknown key 'camrea' (did you mean 'camera'?)");
     const std::string entity = "{\"entities\": [{\"mesh\": {\"shape\": \"cube\"}, \"materail\": \"m\"}]}";
-    EXPECT_EQ(error(entity),
-              at(entity, "\"m\"") + ": /entities/0/materail: unknown key 'materail' (did you mean 'material'?)");
+    EXPECT_EQ(error(entity), at(entity, "\"m\"") + ": /entities/0/materail: unknown key 'materail' (did you mean 'material'?)");
     const std::string material = "{\"materials\": {\"m\": {\"phnog\": {\"ka\": 1}}}}";
     EXPECT_EQ(error(material), at(material, "{\"ka") + ": /materials/m/phnog: unknown key 'phnog' (did you mean 'phong'?)");
 }
@@ -366,8 +363,7 @@ TEST_F(SceneLoaderErrors, OutOfRangeNamesTheRange) {
     const std::string text = "{\"camera\": {\"position\": [0, 0, 3], \"fovY\": 500}}";
     EXPECT_EQ(error(text), at(text, "500") + ": /camera/fovY: value 500 is out of range [1.0, 179.0]");
     const std::string strength = "{\"materials\": {\"m\": {\"occlusionStrength\": 1.5}}}";
-    EXPECT_EQ(error(strength).rfind(at(strength, "1.5") + ": /materials/m/occlusionStrength: value 1.5 is out of range", 0),
-              0u)
+    EXPECT_EQ(error(strength).rfind(at(strength, "1.5") + ": /materials/m/occlusionStrength: value 1.5 is out of range", 0), 0u)
         << error(strength);
 }
 
@@ -377,8 +373,9 @@ TEST_F(SceneLoaderErrors, VectorElementOfWrongTypeNamesTheElement) {
 }
 
 TEST_F(SceneLoaderErrors, UnknownMaterialWithDidYouMean) {
-    const std::string text = "{\n  \"materials\": {\"rock\": {}, \"metal\": {}},\n"
-                             "  \"entities\": [{\"mesh\": {\"shape\": \"cube\"}, \"material\": \"rokc\"}]\n}";
+    const std::string text =
+        "{\n  \"materials\": {\"rock\": {}, \"metal\": {}},\n"
+        "  \"entities\": [{\"mesh\": {\"shape\": \"cube\"}, \"material\": \"rokc\"}]\n}";
     EXPECT_EQ(error(text), at(text, "\"rokc\"") + ": /entities/0/material: unknown material 'rokc' (did you mean 'rock'?)");
 }
 
@@ -403,8 +400,7 @@ TEST_F(SceneLoaderErrors, MissingShapeOrLightTypeIsReportedAsMissing) {
 
 TEST_F(SceneLoaderErrors, OddSubdivisionsOfAMirroredPlane) {
     const std::string text = "{\"entities\": [{\"mesh\": {\"shape\": \"mirrored-plane\", \"subdivisions\": 3}}]}";
-    EXPECT_EQ(error(text).rfind(at(text, "3}") + ": /entities/0/mesh/subdivisions: a mirrored plane needs an even number", 0),
-              0u)
+    EXPECT_EQ(error(text).rfind(at(text, "3}") + ": /entities/0/mesh/subdivisions: a mirrored plane needs an even number", 0), 0u)
         << error(text);
 }
 
@@ -417,7 +413,8 @@ TEST_F(SceneLoaderErrors, RotationAndRotationEulerTogether) {
 
 TEST_F(SceneLoaderErrors, ZeroLengthQuaternion) {
     const std::string text = "{\"entities\": [{\"transform\": {\"rotation\": [0, 0, 0, 0]}}]}";
-    EXPECT_EQ(error(text), at(text, "[0, 0, 0, 0]") + ": /entities/0/transform/rotation: quaternion [x, y, z, w] has zero length");
+    EXPECT_EQ(error(text),
+              at(text, "[0, 0, 0, 0]") + ": /entities/0/transform/rotation: quaternion [x, y, z, w] has zero length");
 }
 
 TEST_F(SceneLoaderErrors, ZeroLengthLightDirection) {
@@ -498,8 +495,9 @@ TEST_F(SceneLoaderErrors, FloatBaseColourIsRefused) {
 
 TEST_F(SceneLoaderErrors, UvSetOneOnAProceduralMeshNamesTheEntitysMaterial) {
     image("ao.png", 1);
-    const std::string text = "{\n  \"materials\": {\"m\": {\"occlusionTexture\": {\"file\": \"ao.png\", \"uvSet\": 1}}},\n"
-                             "  \"entities\": [{\"name\": \"a\"}, {\"mesh\": {\"shape\": \"uvsphere\"}, \"material\": \"m\"}]\n}";
+    const std::string text =
+        "{\n  \"materials\": {\"m\": {\"occlusionTexture\": {\"file\": \"ao.png\", \"uvSet\": 1}}},\n"
+        "  \"entities\": [{\"name\": \"a\"}, {\"mesh\": {\"shape\": \"uvsphere\"}, \"material\": \"m\"}]\n}";
     EXPECT_EQ(error(text), at(text, "\"m\"}") +
                                ": /entities/1/material: material 'm' samples its occlusionTexture with uvSet 1, but this "
                                "mesh has only one UV set (see /materials/m)");
@@ -512,8 +510,8 @@ TEST_F(SceneLoaderErrors, UvSetOutOfRange) {
 
 TEST_F(SceneLoaderErrors, PipelineNotFoundNamesPipeline) {
     const std::string text = "{\n  \"pipeline\": \"no-such-pipeline.json\"\n}";
-    EXPECT_EQ(error(text), at(text, "\"no-such") + ": /pipeline: pipeline file not found: " +
-                               (dir_ / "no-such-pipeline.json").string());
+    EXPECT_EQ(error(text),
+              at(text, "\"no-such") + ": /pipeline: pipeline file not found: " + (dir_ / "no-such-pipeline.json").string());
 }
 
 TEST_F(SceneLoaderErrors, MissingSceneFileIsNamed) {
@@ -553,12 +551,11 @@ TEST(SceneLoaderShipped, EveryShippedSceneLoads) {
 
 // The keys the loader accepts in each object, read off scene_loader.cpp. When a key is added to
 // the loader, add it here and to scenes/schema/scene.schema.json.
-const std::set<std::string> kTopLevelKeys = {"$schema", "description", "pipeline", "camera", "ambient",
+const std::set<std::string> kTopLevelKeys = {"$schema", "description", "pipeline",     "camera",    "ambient",
                                              "view",    "maps",        "displacement", "materials", "entities"};
-const std::set<std::string> kMaterialKeys = {"baseColor",     "baseColorTexture",  "occlusionTexture", "normalTexture",
-                                             "heightTexture", "occlusionStrength", "normalScale",      "heightScale",
-                                             "heightOffset",  "displacement",      "phong",            "emissive",
-                                             "emissiveTexture"};
+const std::set<std::string> kMaterialKeys = {
+    "baseColor",   "baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture", "occlusionStrength", "normalScale",
+    "heightScale", "heightOffset",     "displacement",     "phong",         "emissive",      "emissiveTexture"};
 const std::map<std::string, std::set<std::string>> kOtherObjectKeys = {
     {"camera", {"position", "target", "up", "fovY", "near", "far"}},
     {"ambient", {"color", "intensity"}},
@@ -596,9 +593,7 @@ TEST_F(SceneLoaderSchema, IsDraft2020_12AndClosed) {
     EXPECT_EQ(doc_.root().at("additionalProperties"), false);
 }
 
-TEST_F(SceneLoaderSchema, TopLevelPropertiesEqualTheLoadersKeys) {
-    EXPECT_EQ(property_names(doc_.root()), kTopLevelKeys);
-}
+TEST_F(SceneLoaderSchema, TopLevelPropertiesEqualTheLoadersKeys) { EXPECT_EQ(property_names(doc_.root()), kTopLevelKeys); }
 
 TEST_F(SceneLoaderSchema, MaterialPropertiesEqualTheLoadersKeys) {
     EXPECT_EQ(property_names(def("material")), kMaterialKeys);

@@ -74,11 +74,11 @@ DerivativeReport check_uv_derivatives(const MeshData& mesh) {
             report.worst_tangent_cosine = std::min(report.worst_tangent_cosine, cos_t);
             report.worst_bitangent_cosine = std::min(report.worst_bitangent_cosine, cos_b);
             if (!(cos_t > 0.0f))
-                report.failures.push_back("triangle " + std::to_string(tri) + " corner " + std::to_string(k) +
-                                          ": tangent " + describe(t) + " against dP/du " + describe(dpdu));
+                report.failures.push_back("triangle " + std::to_string(tri) + " corner " + std::to_string(k) + ": tangent " +
+                                          describe(t) + " against dP/du " + describe(dpdu));
             if (!(cos_b > 0.0f))
-                report.failures.push_back("triangle " + std::to_string(tri) + " corner " + std::to_string(k) +
-                                          ": bitangent " + describe(b) + " against -dP/dv " + describe(-dpdv));
+                report.failures.push_back("triangle " + std::to_string(tri) + " corner " + std::to_string(k) + ": bitangent " +
+                                          describe(b) + " against -dP/dv " + describe(-dpdv));
         }
     }
     return report;
@@ -97,8 +97,8 @@ std::vector<std::string> winding_problems(const MeshData& mesh) {
         }
         for (int k = 0; k < 3; ++k)
             if (!(glm::dot(geometric, mesh.normals[corner[k]]) > 0.0f))
-                problems.push_back("triangle " + std::to_string(tri) + " faces away from vertex " +
-                                   std::to_string(corner[k]) + "'s normal");
+                problems.push_back("triangle " + std::to_string(tri) + " faces away from vertex " + std::to_string(corner[k]) +
+                                   "'s normal");
     }
     return problems;
 }
@@ -114,8 +114,7 @@ bool is_closed_and_oriented(const MeshData& mesh) {
     }
     std::map<std::pair<int, int>, int> directed;
     for (std::size_t tri = 0; tri < mesh.triangle_count(); ++tri)
-        for (int k = 0; k < 3; ++k)
-            ++directed[{id[mesh.indices[3 * tri + k]], id[mesh.indices[3 * tri + (k + 1) % 3]]}];
+        for (int k = 0; k < 3; ++k) ++directed[{id[mesh.indices[3 * tri + k]], id[mesh.indices[3 * tri + (k + 1) % 3]]}];
     for (const auto& [edge, count] : directed) {
         const auto reverse = directed.find({edge.second, edge.first});
         if (count != 1 || reverse == directed.end() || reverse->second != 1) return false;
@@ -390,8 +389,7 @@ TEST(ShapesMirroredPlane, HandednessFlipsExactlyOnTheLeftHalf) {
         int right = 0;
         for (std::size_t tri = 0; tri < plane.triangle_count(); ++tri) {
             const std::uint32_t* corner = &plane.indices[3 * tri];
-            const float centroid_x =
-                plane.positions[corner[0]].x + plane.positions[corner[1]].x + plane.positions[corner[2]].x;
+            const float centroid_x = plane.positions[corner[0]].x + plane.positions[corner[1]].x + plane.positions[corner[2]].x;
             const float expected_w = centroid_x < 0.0f ? -1.0f : 1.0f;
             (centroid_x < 0.0f ? left : right) += 1;
             for (int k = 0; k < 3; ++k) EXPECT_EQ(plane.tangents[corner[k]].w, expected_w) << tri;

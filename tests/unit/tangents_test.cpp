@@ -79,8 +79,7 @@ Reference read_reference(const nlohmann::json& entry) {
         in.read(reinterpret_cast<char*>(&tangent), sizeof tangent);
         ref.per_corner.at(corner) = tangent;
     }
-    if (!in || in.peek() != std::char_traits<char>::eof())
-        throw Error(path.string() + ": size does not match meshes.json");
+    if (!in || in.peek() != std::char_traits<char>::eof()) throw Error(path.string() + ": size does not match meshes.json");
     return ref;
 }
 
@@ -88,8 +87,7 @@ class TangentsReference : public testing::TestWithParam<const char*> {};
 
 TEST_P(TangentsReference, MatchesMikkTSpace) {
     const fs::path index_path = kDataDir / "meshes.json";
-    if (!fs::exists(index_path))
-        GTEST_SKIP() << index_path << " is absent (see tests/data/tangents/README.md)";
+    if (!fs::exists(index_path)) GTEST_SKIP() << index_path << " is absent (see tests/data/tangents/README.md)";
     const nlohmann::json index = nlohmann::json::parse(std::ifstream(index_path));
     const auto& meshes = index.at("meshes");
     const auto entry = std::find_if(meshes.begin(), meshes.end(),
@@ -126,10 +124,10 @@ TEST_P(TangentsReference, MatchesMikkTSpace) {
     RecordProperty("angle_misses", std::to_string(corners - angle_ok));
     RecordProperty("angle_misses_at_mikktspace_default", std::to_string(default_misses));
     RecordProperty("vertices_added", std::to_string(mesh.vertex_count() - ref.mesh.vertex_count()));
-    std::printf("[ %s ] %zu corners: angle < 1 deg %.2f %% (%zu misses, %zu at MikkTSpace's default), w equal %.2f %%, "
-                "%zu vertices split off\n",
-                GetParam(), corners, angle_pct, corners - angle_ok, default_misses, w_pct,
-                mesh.vertex_count() - ref.mesh.vertex_count());
+    std::printf(
+        "[ %s ] %zu corners: angle < 1 deg %.2f %% (%zu misses, %zu at MikkTSpace's default), w equal %.2f %%, "
+        "%zu vertices split off\n",
+        GetParam(), corners, angle_pct, corners - angle_ok, default_misses, w_pct, mesh.vertex_count() - ref.mesh.vertex_count());
     EXPECT_GE(angle_pct, 99.0);
     EXPECT_GE(w_pct, 99.0);
 }

@@ -19,8 +19,7 @@ namespace {
         for (int r = 0; r < 4; ++r)
             if (std::abs(got[c][r] - want[c][r]) > eps)
                 return ::testing::AssertionFailure()
-                       << "column " << c << " row " << r << ": got " << got[c][r] << ", want "
-                       << want[c][r];
+                       << "column " << c << " row " << r << ": got " << got[c][r] << ", want " << want[c][r];
     return ::testing::AssertionSuccess();
 }
 
@@ -35,12 +34,12 @@ glm::quat quarter_turn(glm::vec3 axis) { return glm::angleAxis(glm::radians(90.0
 const Transform level1{{1, 2, 3}, quarter_turn({0, 0, 1}), {2, 2, 2}, {}};
 const Transform level2{{0, 1, 0}, quarter_turn({1, 0, 0}), {1, 3, 1}, {}};
 const Transform level3{{4, 0, 0}, quarter_turn({0, 1, 0}), {0.5f, 0.5f, 0.5f}, {}};
-const glm::mat4 hand1 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 2, 3}) *
-                        columns({0, 1, 0}, {-1, 0, 0}, {0, 0, 1}) * diag({2, 2, 2});
-const glm::mat4 hand2 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 0}) *
-                        columns({1, 0, 0}, {0, 0, 1}, {0, -1, 0}) * diag({1, 3, 1});
-const glm::mat4 hand3 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {4, 0, 0}) *
-                        columns({0, 0, -1}, {0, 1, 0}, {1, 0, 0}) * diag({0.5f, 0.5f, 0.5f});
+const glm::mat4 hand1 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 2, 3}) * columns({0, 1, 0}, {-1, 0, 0}, {0, 0, 1}) *
+                        diag({2, 2, 2});
+const glm::mat4 hand2 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 0}) * columns({1, 0, 0}, {0, 0, 1}, {0, -1, 0}) *
+                        diag({1, 3, 1});
+const glm::mat4 hand3 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {4, 0, 0}) * columns({0, 0, -1}, {0, 1, 0}, {1, 0, 0}) *
+                        diag({0.5f, 0.5f, 0.5f});
 
 glm::mat4 world_of(World& world, Entity e) { return world.get<WorldTransform>(e).matrix; }
 
@@ -264,7 +263,8 @@ TEST(TransformHierarchy, RandomEditsMatchNaiveWorldMatrices) {
         const glm::vec3 axis = glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)) + 1e-3f);
         world.emplace<Transform>(e, Transform{{unit(rng), unit(rng), unit(rng)},
                                               glm::angleAxis(unit(rng) * 3.0f, axis),
-                                              glm::vec3(1.0f + 0.5f * unit(rng)), {}});
+                                              glm::vec3(1.0f + 0.5f * unit(rng)),
+                                              {}});
         nodes.push_back(e);
     };
     for (int i = 0; i < 40; ++i) add_node();

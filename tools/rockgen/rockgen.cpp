@@ -199,8 +199,8 @@ RockLayers make_height(int size, std::uint32_t seed) {
             const bool has_pit = unit_float(pits.cell_id) < 0.3f;
             const float pit = has_pit ? 1.0f - smoothstep(0.4f * pit_radius, pit_radius, pits.center_distance) : 0.0f;
 
-            const float h = 0.34f * mass + 0.40f * strata + 0.06f * grain + 0.08f * block_offset -
-                            0.30f * joint - 0.12f * fissure - 0.05f * pit;
+            const float h = 0.34f * mass + 0.40f * strata + 0.06f * grain + 0.08f * block_offset - 0.30f * joint -
+                            0.12f * fissure - 0.05f * pit;
             const std::size_t i = static_cast<std::size_t>(y) * size + x;
             layers.height.values[i] = h;
             layers.crack.values[i] = std::max({joint, 0.6f * fissure, 0.5f * pit});
@@ -302,8 +302,7 @@ T quantise(float value) {
 }
 
 template <typename T>
-void write_png(const std::filesystem::path& path, int size, int channels, const std::vector<T>& pixels,
-               bool srgb) {
+void write_png(const std::filesystem::path& path, int size, int channels, const std::vector<T>& pixels, bool srgb) {
     using namespace OIIO;
     auto out = ImageOutput::create(path.string());
     if (!out) throw std::runtime_error(path.string() + ": " + OIIO::geterror());
@@ -342,8 +341,7 @@ Options parse_options(int argc, char** argv) {
             throw std::invalid_argument(std::string(arg) + " needs a value");
         if (arg == "--size") {
             options.size = parse_number<int>(arg, argv[++i]);
-            if (options.size < 16 || options.size > 8192)
-                throw std::invalid_argument("--size must be in [16, 8192]");
+            if (options.size < 16 || options.size > 8192) throw std::invalid_argument("--size must be in [16, 8192]");
         } else if (arg == "--seed") {
             options.seed = parse_number<std::uint32_t>(arg, argv[++i]);
         } else if (!arg.starts_with("-") && !have_dir) {

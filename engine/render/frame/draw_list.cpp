@@ -19,8 +19,7 @@ bool draws(DrawFilter filter, AlphaMode alpha) {
     return true;
 }
 
-std::vector<DrawItem> build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& view,
-                                      std::size_t mesh_count) {
+std::vector<DrawItem> build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& view, std::size_t mesh_count) {
     std::vector<DrawItem> opaque, blended;
     scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity e, const MeshRenderer& r, const WorldTransform& world) {
         if (r.mesh >= mesh_count || r.material >= scene.materials.size()) return;

@@ -26,7 +26,6 @@ bool draws(DrawFilter filter, AlphaMode alpha);
 // first, in world order; blended ones after them, farthest first (stable among equal depths).
 // Entities whose mesh index is not below `mesh_count` (not uploaded) or whose material does not
 // exist are left out.
-std::vector<DrawItem> build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& view,
-                                      std::size_t mesh_count);
+std::vector<DrawItem> build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& view, std::size_t mesh_count);
 
 }  // namespace eclat

@@ -11,8 +11,8 @@ glm::mat4 camera_view(const CameraSettings& camera) { return glm::lookAt(camera.
 
 glm::mat4 camera_projection(const CameraSettings& cam, glm::ivec2 output_size) {
     float aspect = static_cast<float>(output_size.x) / static_cast<float>(output_size.y);
-    return cam.orthographic ? glm::ortho(-cam.ortho_half_height * aspect, cam.ortho_half_height * aspect,
-                                         -cam.ortho_half_height, cam.ortho_half_height, cam.near_plane, cam.far_plane)
+    return cam.orthographic ? glm::ortho(-cam.ortho_half_height * aspect, cam.ortho_half_height * aspect, -cam.ortho_half_height,
+                                         cam.ortho_half_height, cam.near_plane, cam.far_plane)
                             : glm::perspective(glm::radians(cam.fov_y_degrees), aspect, cam.near_plane, cam.far_plane);
 }
 
@@ -42,8 +42,8 @@ Frame build_frame(const Scene& scene, const FrameSettings& settings, glm::ivec2 
         if (f.shadow) {
             f.light.view = f.shadow->view;
             f.light.projection = f.shadow->projection;
-            const glm::mat4 to_texture =
-                glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+            const glm::mat4 to_texture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) *
+                                         glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
             frame.shadow_matrix = to_texture * f.shadow->projection * f.shadow->view * glm::inverse(frame.view);
             frame.shadow_params = glm::vec4(kShadowDepthBias, kShadowNormalOffsetTexels * f.shadow->texel_world,
                                             static_cast<float>(kShadowPcfRadius), 1.0f);

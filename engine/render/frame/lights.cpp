@@ -11,9 +11,8 @@ namespace eclat {
 
 std::vector<SceneLight> collect_lights(const Scene& scene) {
     std::vector<std::tuple<std::uint32_t, const Light*, glm::mat4>> found;
-    scene.world.view<Light, WorldTransform>().each([&](Entity e, const Light& light, const WorldTransform& world) {
-        found.emplace_back(e.index(), &light, world.matrix);
-    });
+    scene.world.view<Light, WorldTransform>().each(
+        [&](Entity e, const Light& light, const WorldTransform& world) { found.emplace_back(e.index(), &light, world.matrix); });
     // Views iterate their smallest set back to front; people count lights in file order.
     std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
     std::vector<SceneLight> lights;

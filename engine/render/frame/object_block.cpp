@@ -16,8 +16,7 @@ ObjectDraw pack_object_block(const Material& material, const glm::mat4& model_vi
     object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
     object.base_color_factor = material.base_color;
     object.phong = {material.phong.ka, material.phong.kd, material.phong.ks, material.phong.shininess};
-    object.map_params = {material.occlusion_strength, material.normal_scale, material.height_scale,
-                         material.height_offset};
+    object.map_params = {material.occlusion_strength, material.normal_scale, material.height_scale, material.height_offset};
     for (int k = 0; k < kMapCount; ++k) {
         const TextureSlot& slot = material.maps[k];
         const bool on = material.uses(static_cast<MapKind>(k)) && switches[static_cast<std::size_t>(k)];

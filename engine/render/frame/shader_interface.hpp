@@ -56,13 +56,13 @@ struct ObjectBlock {
 
 // std140 by hand: every member here starts where GLSL puts it. tests/render/
 // shader_interface_test.cpp asks the compiled phong program for each offset and compares.
-static_assert(offsetof(LightBlock, position) == 0 && offsetof(LightBlock, color) == 16 &&
-                  offsetof(LightBlock, spot) == 32 && offsetof(LightBlock, params) == 48 && sizeof(LightBlock) == 64,
+static_assert(offsetof(LightBlock, position) == 0 && offsetof(LightBlock, color) == 16 && offsetof(LightBlock, spot) == 32 &&
+                  offsetof(LightBlock, params) == 48 && sizeof(LightBlock) == 64,
               "std140 layout of Light");
-static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64 &&
-                  offsetof(FrameBlock, ambient) == 128 && offsetof(FrameBlock, params) == 144 &&
-                  offsetof(FrameBlock, viewport) == 160 && offsetof(FrameBlock, shadow_matrix) == 176 &&
-                  offsetof(FrameBlock, shadow_params) == 240 && offsetof(FrameBlock, lights) == 256,
+static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64 && offsetof(FrameBlock, ambient) == 128 &&
+                  offsetof(FrameBlock, params) == 144 && offsetof(FrameBlock, viewport) == 160 &&
+                  offsetof(FrameBlock, shadow_matrix) == 176 && offsetof(FrameBlock, shadow_params) == 240 &&
+                  offsetof(FrameBlock, lights) == 256,
               "std140 layout of Frame");
 static_assert(sizeof(FrameBlock) == 3 * 64 + 4 * 16 + kMaxLights * 64, "std140 size of Frame");
 static_assert(offsetof(MapBlock, state) == 0 && offsetof(MapBlock, uv_transform) == 16 && sizeof(MapBlock) == 48,

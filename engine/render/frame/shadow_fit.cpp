@@ -9,8 +9,7 @@
 
 namespace eclat {
 
-std::optional<LightView> fit_light_view(const Light& light, const glm::mat4& world, const Bounds& bounds,
-                                        glm::ivec2 map_size) {
+std::optional<LightView> fit_light_view(const Light& light, const glm::mat4& world, const Bounds& bounds, glm::ivec2 map_size) {
     if (!casts_shadow_map(light) || bounds.empty) return std::nullopt;
     glm::vec3 centre = bounds.centre();
     float radius = std::max(bounds.radius(), 1e-3f);

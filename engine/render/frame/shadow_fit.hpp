@@ -27,7 +27,6 @@ struct LightView {
 // (the scene's, world_bounds()): directional lights get an orthographic box around the bounding
 // sphere, spots a perspective frustum with their cone. nullopt for lights that cast no shadow
 // map (casts_shadow_map) and for empty bounds.
-std::optional<LightView> fit_light_view(const Light& light, const glm::mat4& world, const Bounds& bounds,
-                                        glm::ivec2 map_size);
+std::optional<LightView> fit_light_view(const Light& light, const glm::mat4& world, const Bounds& bounds, glm::ivec2 map_size);
 
 }  // namespace eclat

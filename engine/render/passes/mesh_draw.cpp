@@ -39,8 +39,8 @@ void draw_meshes(PassContext& context, const glm::mat4& view) {
         const Material& material = scene.materials[renderer.material];
         const GLuint instances = gpu.instance_buffer(d.entity);
         const bool instanced = instances != 0;
-        const ObjectDraw object = pack_object_block(material, d.model_view, context.frame.maps,
-                                                    context.frame.displacement, instanced);
+        const ObjectDraw object = pack_object_block(material, d.model_view, context.frame.maps, context.frame.displacement,
+                                                    instanced);
         for (int k = 0; k < kMapCount; ++k) {
             if (!object.bound[static_cast<std::size_t>(k)]) continue;
             const TextureSlot& slot = material.maps[k];
@@ -63,8 +63,8 @@ void draw_meshes(PassContext& context, const glm::mat4& view) {
 
         const GpuMesh& mesh = gpu.mesh(renderer.mesh);
         glBindVertexArray(mesh.vao.get());
-        glVertexArrayVertexBuffer(mesh.vao.get(), attribute::instance_binding, instanced ? instances : gpu.identity_instance(),
-                                  0, sizeof(glm::mat4));
+        glVertexArrayVertexBuffer(mesh.vao.get(), attribute::instance_binding, instanced ? instances : gpu.identity_instance(), 0,
+                                  sizeof(glm::mat4));
         const GLsizei count = instanced ? static_cast<GLsizei>(scene.world.get<Instances>(d.entity).matrices.size()) : 1;
         const bool tessellate = !points && object.displacement == Displacement::tessellated &&
                                 context.programs.has_tessellation(context.pass.program);
