@@ -32,7 +32,16 @@ built=$(date +%s)
 
 status=0
 ctest --test-dir "$build" --output-on-failure --no-tests=error --parallel "$(nproc)" --timeout 900 \
-  -R '^(unit\.|cli\.bad_input$|fuzz\.replay_)' || status=$?
+  -R '^(unit\.|fuzz\.replay_)' || status=$?
+# The CLI test makes GL contexts. eglTerminate dlcloses Mesa's driver (swrast_dri.so), and the
+# blocks its globals still pointed to then look leaked, from "<unknown module>", which no
+# suppression can name (see tests/sanitizers/lsan.supp). Preloading the driver keeps it mapped,
+# so LeakSanitizer sees those globals and reports only what is really lost (ASan's runtime must
+# come first in the list).
+mesa_driver=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n1)
+asan_runtime=$(readlink -f "$(g++ -print-file-name=libasan.so)")
+LD_PRELOAD="$asan_runtime${mesa_driver:+:$mesa_driver}" \
+  ctest --test-dir "$build" --output-on-failure --no-tests=error --timeout 900 -R '^cli\.bad_input$' || status=$?
 
 if compgen -G "$reports/*" >/dev/null; then
   echo "test-sanitizers: sanitizer reports (each fails the run):"
