@@ -5,14 +5,22 @@
 // mirrored as a vec4 fails here instead of drawing garbage.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstddef>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "assets/material.hpp"
 #include "graph/pass_graph_parse.hpp"
+#include "graph/view_mode.hpp"
 #include "render/gl_object.hpp"
+#include "render/gpu_mesh.hpp"
 #include "render/program.hpp"
 #include "render/renderer.hpp"
+#include "render/shader_source.hpp"
 #include "render/frame/shader_interface.hpp"
 #include "render_fixture.hpp"
 
@@ -152,6 +160,65 @@ TEST(ShaderInterface, PhongProgramBlocksMatchTheCppMirror) {
         expect_block(program.get(), "Frame", kFrameBlockBinding, sizeof(FrameBlock), frame_fields());
         expect_block(program.get(), "Object", kObjectBlockBinding, sizeof(ObjectBlock), object_fields());
     }
+}
+
+// interface.glsl's integer #defines, by name (VIEW_LIT → 0).
+std::map<std::string, long> glsl_defines() {
+    std::ifstream in(shader_directory() / "include" / "interface.glsl");
+    std::map<std::string, long> defines;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string directive, name, value;
+        if (!(words >> directive >> name >> value) || directive != "#define") continue;
+        if (!std::isdigit(static_cast<unsigned char>(value[0]))) continue;  // not a number: a guard, a macro
+        defines[name] = std::stol(value);
+    }
+    return defines;
+}
+
+// The GLSL constants the C++ side writes into the blocks and binds to units: every view mode
+// (its --view name upper-cased), map kind, texture unit, vertex input, displacement and alpha
+// mode. A value renumbered on one side only draws the wrong thing without any GL error.
+TEST(ShaderInterface, GlslDefinesMatchTheCppConstants) {
+    const auto defines = glsl_defines();
+    auto expect = [&](const std::string& name, long value) {
+        auto found = defines.find(name);
+        ASSERT_NE(found, defines.end()) << name << " is not #defined in interface.glsl";
+        EXPECT_EQ(found->second, value) << name;
+    };
+    const auto& views = view_mode_names();
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        std::string name = "VIEW_";
+        for (char c : views[i]) name += c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        expect(name, static_cast<long>(*parse_view_mode(views[i])));
+    }
+    std::size_t view_defines = 0;
+    for (const auto& [name, value] : defines) view_defines += name.rfind("VIEW_", 0) == 0 ? 1 : 0;
+    EXPECT_EQ(view_defines, views.size()) << "a VIEW_ define without a view mode, or the reverse";
+
+    expect("MAX_LIGHTS", kMaxLights);
+    expect("MAP_COUNT", kMapCount);
+    const char* maps[kMapCount] = {"BASE_COLOR", "OCCLUSION", "NORMAL", "HEIGHT", "EMISSIVE"};
+    for (int k = 0; k < kMapCount; ++k) {
+        expect(std::string("MAP_") + maps[k], k);
+        expect(std::string("UNIT_") + maps[k], static_cast<long>(kUnitBaseColor) + k);
+    }
+    expect("UNIT_PASS_INPUT0", kUnitPassInput0);
+    expect("UNIT_SHADOW_MAP", kUnitShadowMap);
+    expect("DISPLACEMENT_OFF", static_cast<long>(Displacement::off));
+    expect("DISPLACEMENT_VERTEX", static_cast<long>(Displacement::vertex));
+    expect("DISPLACEMENT_TESSELLATED", static_cast<long>(Displacement::tessellated));
+    expect("ALPHA_OPAQUE", static_cast<long>(AlphaMode::opaque));
+    expect("ALPHA_MASK", static_cast<long>(AlphaMode::mask));
+    expect("ALPHA_BLEND", static_cast<long>(AlphaMode::blend));
+    expect("ATTR_POSITION", attribute::position);
+    expect("ATTR_NORMAL", attribute::normal);
+    expect("ATTR_TANGENT", attribute::tangent);
+    expect("ATTR_UV0", attribute::uv0);
+    expect("ATTR_UV1", attribute::uv1);
+    expect("ATTR_COLOR", attribute::color);
+    expect("ATTR_INSTANCE0", attribute::instance0);
 }
 
 }  // namespace
