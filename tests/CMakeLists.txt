@@ -45,6 +45,12 @@ add_test(NAME snapshot.gltf_samples
                  "${CMAKE_BINARY_DIR}/snapshot-out/gltf-samples")
 set_tests_properties(snapshot.gltf_samples PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# eclat render --frames N --timings: the last frame is the image, and the frame-time line.
+add_test(NAME cli.render_frames
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/render_frames.sh" $<TARGET_FILE:eclat>
+                 "${PROJECT_SOURCE_DIR}/scenes/lab/phong.json" "${CMAKE_BINARY_DIR}/render-frames-out")
+set_tests_properties(cli.render_frames PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 120)
+
 add_test(NAME cli.contact_sheet
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/contact_sheet.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/contact-sheet-out")

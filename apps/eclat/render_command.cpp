@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "assets/image.hpp"
 #include "cli_common.hpp"
@@ -30,7 +32,18 @@ struct RenderOptions {
     FrameOptions frame;
     PipelineOptions pipeline;
     bool timings = false;
+    int frames = 1;
 };
+
+// "eclat: frames N | median X ms | min Y ms | max Z ms" over the frames after the first (the
+// first pays for lazy uploads and the JIT, and is the timings line's "draw").
+void print_frame_times(int frames, std::vector<double> ms) {
+    if (ms.empty()) return;
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    const double median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    std::fprintf(stderr, "eclat: frames %d | median %.2f ms | min %.2f ms | max %.2f ms\n", frames, median, ms.front(), ms.back());
+}
 
 int run_render(const RenderOptions& o) {
     using Clock = std::chrono::steady_clock;
@@ -49,6 +62,7 @@ int run_render(const RenderOptions& o) {
     request.want_linear = ext == ".exr";
     // One scene, one frame: its pixels and vertex arrays can go once they are on the GPU.
     request.release_cpu_copies = true;
+    request.frames = o.frames;
 
     Scene scene = load_any_scene(o.scene);
     apply_scene_options(o.frame, scene);
@@ -76,6 +90,7 @@ int run_render(const RenderOptions& o) {
         std::fprintf(stderr, "eclat: memory (MiB): RSS at start %.1f | after scene load %.1f | peak %.1f | on the GPU %.1f\n",
                      rss_start, rss_scene, status_mib("VmHWM"), static_cast<double>(image.gpu_bytes) / (1024.0 * 1024.0));
         std::fprintf(stderr, "eclat: %s\n", renderer.description().c_str());
+        print_frame_times(o.frames, image.frame_ms);
     }
     std::printf("%s\n", out.string().c_str());
     return kExitOk;
@@ -91,6 +106,11 @@ Action add_render_command(CLI::App& app) {
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
+    cmd->add_option("--frames", o->frames,
+                    "Draw N frames and keep the last; with --timings, a line with the median, min and max frame time "
+                    "(the first frame excluded)")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
     return [o] { return run_render(*o); };
 }
 

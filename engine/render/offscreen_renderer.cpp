@@ -66,6 +66,12 @@ RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release
     renderer.render(scene, request.frame);
     glFinish();
     image.times.draw_ms = ms_since(start);
+    for (int f = 1; f < request.frames; ++f) {
+        start = Clock::now();
+        renderer.render(scene, request.frame);
+        glFinish();
+        image.frame_ms.push_back(ms_since(start));
+    }
 
     start = Clock::now();
     image.size = request.size;

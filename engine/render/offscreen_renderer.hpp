@@ -21,6 +21,7 @@ struct RenderedImage {
     std::vector<std::uint8_t> rgba8;  // top row first
     std::vector<float> linear_rgba;   // filled when asked for
     PhaseTimes times;
+    std::vector<double> frame_ms;  // every frame after the first when OffscreenRequest::frames > 1
     std::size_t gpu_bytes = 0;  // what the upload put on the GPU (Renderer::gpu_bytes)
 };
 
@@ -35,6 +36,10 @@ struct OffscreenRequest {
     // (UploadOptions::release_cpu_copies), for a scene drawn once (`eclat render`). Only the
     // render(Scene&) overload can; batches and tests that draw a scene again leave it off.
     bool release_cpu_copies = false;
+    // Frames drawn (each finished with glFinish); the image is the last. The first frame is
+    // PhaseTimes::draw_ms, the others go to RenderedImage::frame_ms, so a user can profile the
+    // steady frame of their own scene (`eclat render --frames N --timings`).
+    int frames = 1;
 };
 
 class OffscreenRenderer {
