@@ -42,7 +42,8 @@ void print_frame_times(int frames, std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     const std::size_t n = ms.size();
     const double median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-    std::fprintf(stderr, "eclat: frames %d | median %.2f ms | min %.2f ms | max %.2f ms\n", frames, median, ms.front(), ms.back());
+    std::fprintf(stderr, "eclat: frames %d | median %.2f ms | min %.2f ms | max %.2f ms\n", frames, median, ms.front(),
+                 ms.back());
 }
 
 int run_render(const RenderOptions& o) {
