@@ -12,6 +12,10 @@ find_package(Threads REQUIRED)
 # its pkg-config module does not, so we use that.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# PNG and JPEG, the formats every start-up decodes, go through libspng and TurboJPEG: small
+# libraries with no dependency tree, where OpenImageIO loads ~260 shared libraries.
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 
 # tiny_gltf.h is header-only in use: we compile it ourselves (with Draco, without stb).
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)

@@ -20,7 +20,7 @@ function(eclat_layer name)
 endfunction()
 
 eclat_layer(core DEPS glm::glm nlohmann_json::nlohmann_json Threads::Threads)
-eclat_layer(assets DEPS eclat_core PkgConfig::OIIO draco::draco)
+eclat_layer(assets DEPS eclat_core PkgConfig::OIIO PkgConfig::SPNG PkgConfig::TURBOJPEG draco::draco)
 # The pass graph (parse, compile, alias, view names) is pure C++ (no GL), so it is unit-tested
 # on JSON alone; the scene names its default view with it, the renderer executes it.
 eclat_layer(graph DEPS eclat_core)

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libtinygltf-dev libglm-dev libglfw3-dev libopenimageio-dev openimageio-tools
+  libspng-dev libturbojpeg0-dev
   libdraco-dev nlohmann-json3-dev libimgui-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libepoxy-dev libgl1-mesa-dri libegl-mesa0

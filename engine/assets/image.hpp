@@ -1,6 +1,7 @@
 #pragma once
-// Images decoded by OpenImageIO into tightly packed RGBA rows, top row first (glTF's UV (0,0) is
-// the image's top-left, so nothing is flipped on upload).
+// Images decoded into tightly packed RGBA rows, top row first (glTF's UV (0,0) is the image's
+// top-left, so nothing is flipped on upload). PNG goes through libspng and JPEG through
+// TurboJPEG (the start-up hot path); other formats through OpenImageIO.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -28,8 +29,9 @@ inline constexpr std::size_t kMaxImageBytes = std::size_t{1} << 30;
 // Decodes `path` to RGBA (grey → RGB replicated, missing alpha = 1). 8-bit files stay u8,
 // 16-bit stay u16, float/half become f32. Throws Error naming the file on any failure.
 ImageData load_image(const std::filesystem::path& path);
-// The same from encoded bytes (a glTF data: URI or bufferView); `name` picks the decoder by
-// its extension (".png", ".jpg") and names the image in errors.
+// The same from encoded bytes (a glTF data: URI or bufferView). PNG and JPEG are recognised by
+// their magic bytes; for other formats `name`'s extension picks the decoder. `name` names the
+// image in errors.
 ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
 // Writes RGBA8 (`.png`, `.jpg`) or float RGBA (`.exr`) atomically: a failed write leaves no file.

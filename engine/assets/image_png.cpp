@@ -1,0 +1,94 @@
+// PNG through libspng: decoded straight into RGBA8 or RGBA16 (tRNS applied), encoded from RGBA8.
+#include <spng.h>
+
+#include <cstring>
+#include <memory>
+
+#include "assets/buffer_memory.hpp"
+#include "assets/image.hpp"
+#include "assets/image_codecs.hpp"
+#include "core/error.hpp"
+
+namespace eclat {
+
+namespace {
+struct ContextDeleter {
+    void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+};
+using Context = std::unique_ptr<spng_ctx, ContextDeleter>;
+
+std::string spng_message(int code) { return spng_strerror(code); }
+
+// The channels OpenImageIO reports for this file (its libpng reader expands palettes to RGB and
+// turns tRNS into an alpha channel), kept as ImageData::source_channels.
+int source_channels(const spng_ihdr& ihdr, bool has_trns) {
+    switch (ihdr.color_type) {
+        case SPNG_COLOR_TYPE_GRAYSCALE: return has_trns ? 2 : 1;
+        case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA: return 2;
+        case SPNG_COLOR_TYPE_TRUECOLOR:
+        case SPNG_COLOR_TYPE_INDEXED: return has_trns ? 4 : 3;
+        default: return 4;
+    }
+}
+}  // namespace
+
+bool has_png_signature(const std::uint8_t* data, std::size_t size) {
+    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    return size >= 8 && std::memcmp(data, kSignature, 8) == 0;
+}
+
+ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::string& name) {
+    Context ctx(spng_ctx_new(0));
+    if (!ctx) throw Error({name}, "cannot read image: out of memory");
+    // A bad CRC in an ancillary chunk drops that chunk (as libpng does); critical chunks still fail.
+    spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_DISCARD);
+    spng_set_png_buffer(ctx.get(), data, size);
+    spng_ihdr ihdr{};
+    if (int rc = spng_get_ihdr(ctx.get(), &ihdr)) throw Error({name}, "cannot read image: " + spng_message(rc));
+    const bool sixteen = ihdr.bit_depth == 16;
+    check_image_size(name, static_cast<int>(ihdr.width), static_cast<int>(ihdr.height), sixteen ? 2 : 1);
+    spng_trns trns{};
+    const bool has_trns = spng_get_trns(ctx.get(), &trns) == 0;
+
+    ImageData image;
+    image.width = static_cast<int>(ihdr.width);
+    image.height = static_cast<int>(ihdr.height);
+    image.source_channels = source_channels(ihdr, has_trns);
+    image.type = sixteen ? PixelType::u16 : PixelType::u8;
+    // Host byte order for 16 bits, grey replicated to RGB, missing alpha = 1, no gamma applied.
+    const int format = sixteen ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8;
+    std::size_t decoded = 0;
+    if (int rc = spng_decoded_image_size(ctx.get(), format, &decoded))
+        throw Error({name}, "cannot read image: " + spng_message(rc));
+    allocate_bytes(image.pixels, decoded);
+    if (int rc = spng_decode_image(ctx.get(), image.pixels.data(), decoded, format, SPNG_DECODE_TRNS))
+        throw Error({name}, "cannot decode image: " + spng_message(rc));
+    return image;
+}
+
+std::string encode_png_rgba8(const std::string& name, int width, int height, const std::uint8_t* rgba) {
+    Context ctx(spng_ctx_new(SPNG_CTX_ENCODER));
+    if (!ctx) throw Error({name}, "cannot write image: out of memory");
+    spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+    // zlib level 6 (the default) costs ~0.25 s for a 1280x720 frame; level 1 is 5x faster and
+    // files are only ~10 % larger. No time or text chunks, so output is deterministic.
+    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1);
+    spng_ihdr ihdr{};
+    ihdr.width = static_cast<std::uint32_t>(width);
+    ihdr.height = static_cast<std::uint32_t>(height);
+    ihdr.bit_depth = 8;
+    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+    if (int rc = spng_set_ihdr(ctx.get(), &ihdr)) throw Error({name}, "cannot write image: " + spng_message(rc));
+    const std::size_t bytes = static_cast<std::size_t>(width) * height * 4;
+    if (int rc = spng_encode_image(ctx.get(), rgba, bytes, SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE))
+        throw Error({name}, "cannot write image: " + spng_message(rc));
+    std::size_t size = 0;
+    int rc = 0;
+    void* png = spng_get_png_buffer(ctx.get(), &size, &rc);
+    if (!png) throw Error({name}, "cannot write image: " + spng_message(rc));
+    std::string out(static_cast<const char*>(png), size);
+    std::free(png);
+    return out;
+}
+
+}  // namespace eclat
