@@ -16,6 +16,7 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy);
+ImageData checked_header(const std::string& name, const OIIO::ImageSpec& spec);
 
 // In place, for `count` RGBA texels whose first `c` (< 4) components are filled:
 // grey → rgb, grey+alpha → rgb+a, rgb → rgb+1.
@@ -71,7 +72,47 @@ ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const s
     return decode(name, &reader);
 }
 
+ImageData load_image_header(const std::filesystem::path& path) {
+    std::string name = path.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
+    // Opening reads the header only; pixels are decoded by read_image(), never called here.
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(name);
+    if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
+    return checked_header(name, in->spec());
+}
+
 namespace {
+// The checks every image passes before a pixel is decoded, and what the header says: size,
+// channels, the pixel type we keep. `pixels` stays empty.
+ImageData checked_header(const std::string& name, const OIIO::ImageSpec& spec) {
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
+        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is outside 1.." +
+                                std::to_string(kMaxImageDimension));
+    if (spec.nchannels < 1) throw Error({name}, "image has no channels");
+    {
+        // Bounded before anything is allocated: a 600-byte PNG header can claim 16384² × 16 bits.
+        const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
+        const std::size_t decoded = static_cast<std::size_t>(spec.width) * spec.height * 4 * component;
+        if (decoded > kMaxImageBytes)
+            throw Error({name}, "image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " would decode to " +
+                                    std::to_string(decoded >> 20) + " MiB, more than the " +
+                                    std::to_string(kMaxImageBytes >> 20) + " MiB an image may take");
+    }
+
+    ImageData image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.source_channels = spec.nchannels;
+    if (spec.format == OIIO::TypeDesc::UINT16) {
+        image.type = PixelType::u16;
+    } else if (spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+               spec.format.basetype == OIIO::TypeDesc::DOUBLE) {
+        image.type = PixelType::f32;
+    }
+    return image;
+}
+
 ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     // Straight (unassociated) alpha as stored, as glTF and our blending expect; by default OIIO
     // would premultiply PNG/TIFF colour by alpha on read.
@@ -91,33 +132,10 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     }
     if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
-        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is outside 1.." +
-                                std::to_string(kMaxImageDimension));
-    if (spec.nchannels < 1) throw Error({name}, "image has no channels");
-    {
-        // Bounded before anything is allocated: a 600-byte PNG header can claim 16384² × 16 bits.
-        const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
-        const std::size_t decoded = static_cast<std::size_t>(spec.width) * spec.height * 4 * component;
-        if (decoded > kMaxImageBytes)
-            throw Error({name}, "image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " would decode to " +
-                                    std::to_string(decoded >> 20) + " MiB, more than the " +
-                                    std::to_string(kMaxImageBytes >> 20) + " MiB an image may take");
-    }
-
-    ImageData image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.source_channels = spec.nchannels;
-    OIIO::TypeDesc read_type = OIIO::TypeDesc::UINT8;
-    if (spec.format == OIIO::TypeDesc::UINT16) {
-        image.type = PixelType::u16;
-        read_type = OIIO::TypeDesc::UINT16;
-    } else if (spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-               spec.format.basetype == OIIO::TypeDesc::DOUBLE) {
-        image.type = PixelType::f32;
-        read_type = OIIO::TypeDesc::FLOAT;
-    }
+    ImageData image = checked_header(name, spec);
+    const OIIO::TypeDesc read_type = image.type == PixelType::u16   ? OIIO::TypeDesc::UINT16
+                                     : image.type == PixelType::f32 ? OIIO::TypeDesc::FLOAT
+                                                                    : OIIO::TypeDesc::UINT8;
     const std::size_t bytes = image.component_bytes();
     const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;
     const int c = std::min(spec.nchannels, 4);

@@ -31,6 +31,9 @@ ImageData load_image(const std::filesystem::path& path);
 // The same from encoded bytes (a glTF data: URI or bufferView); `name` picks the decoder by
 // its extension (".png", ".jpg") and names the image in errors.
 ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name);
+// What decoding `path` would give, from its header alone (eclat check): size, channels and
+// pixel type, after the same checks; `pixels` stays empty. Throws Error as load_image does.
+ImageData load_image_header(const std::filesystem::path& path);
 
 // Writes RGBA8 (`.png`, `.jpg`) or float RGBA (`.exr`) atomically: a failed write leaves no file.
 void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba);

@@ -8,6 +8,7 @@
 #include "core/file_io.hpp"
 #include "core/transform.hpp"
 #include "scene/gltf_instance.hpp"
+#include "scene/scene_cameras.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace eclat {
@@ -19,8 +20,9 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
     scene.pipeline = default_pipeline_path();
     GltfResources resources = append_gltf_resources(scene, asset);
     GltfCameraPlacement camera;
-    instantiate_gltf(scene, asset, resources, Transform{}, Entity::null(), &camera);
+    Entity root = instantiate_gltf(scene, asset, resources, Transform{}, Entity::null(), &camera);
     update_world_transforms(scene.world);
+    add_gltf_cameras(scene, gltf_camera_nodes(scene.world, root, asset));
     if (camera.found) use_gltf_camera(scene, camera.node, camera.camera);
     else scene.camera = frame_bounds(scene);
     if (scene.world.size<Light>() == 0) {

@@ -28,6 +28,14 @@ struct CameraSettings {
     float ortho_half_height = 1.0f;  // orthographic: half the view's height in world units
 };
 
+// A view the user can pick by name (--camera): the scene file's "cameras", then each glTF camera
+// node the scene places (named by its node, also found by its camera's name and its entity path).
+struct NamedCamera {
+    std::string name;
+    std::vector<std::string> aliases;
+    CameraSettings settings;
+};
+
 struct AmbientLight {
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
@@ -48,7 +56,9 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<ImageData> images;
     std::vector<std::string> image_files;  // same index as images
+    std::vector<std::filesystem::path> dependencies;  // every file the load read, for live reload
     CameraSettings camera;
+    std::vector<NamedCamera> cameras;  // named alternatives to `camera` (see NamedCamera)
     AmbientLight ambient;
     ViewMode view = ViewMode::lit;
     MapToggles maps;

@@ -182,9 +182,10 @@ TEST(MaterialParams, SceneSchemaDescribesEverySceneRow) {
         if (!material_keys.count(key)) {
             EXPECT_EQ(key.substr(key.size() - 7), "Texture") << key;
         }
+    // An override takes every key a material takes, and the "maps" switches.
     for (const auto& [key, value] : defs.at("gltfMaterialOverride").at("properties").items())
         if (!override_keys.count(key)) {
-            EXPECT_EQ(key, "maps");
+            EXPECT_TRUE(key == "maps" || defs.at("material").at("properties").contains(key)) << key;
         }
 }
 

@@ -551,8 +551,8 @@ TEST(SceneLoaderShipped, EveryShippedSceneLoads) {
 
 // The keys the loader accepts in each object, read off scene_loader.cpp. When a key is added to
 // the loader, add it here and to scenes/schema/scene.schema.json.
-const std::set<std::string> kTopLevelKeys = {"$schema", "description", "pipeline",     "camera",    "ambient",
-                                             "view",    "maps",        "displacement", "materials", "entities"};
+const std::set<std::string> kTopLevelKeys = {"$schema", "description", "include", "pipeline",     "camera",    "cameras",
+                                             "ambient", "view",        "maps",    "displacement", "materials", "entities"};
 const std::set<std::string> kMaterialKeys = {
     "baseColor",   "baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture", "occlusionStrength", "normalScale",
     "heightScale", "heightOffset",     "displacement",     "phong",         "emissive",      "emissiveTexture"};
@@ -562,7 +562,9 @@ const std::map<std::string, std::set<std::string>> kOtherObjectKeys = {
     {"maps", {"occlusion", "normal", "height"}},
     {"phong", {"ka", "kd", "ks", "shininess"}},
     {"textureObject", {"file", "uvSet", "enabled", "wrap", "filter", "mipmaps"}},
-    {"entity", {"name", "transform", "mesh", "material", "light", "children", "gltf", "overrides"}},
+    {"entity", {"name", "transform", "mesh", "material", "light", "children", "gltf", "scene", "overrides"}},
+    {"overrides", {"materials", "nodes"}},
+    {"nodeOverride", {"transform", "visible", "material"}},
     {"transform", {"translation", "rotation", "rotationEuler", "scale"}},
     {"uvsphereMesh", {"shape", "segments", "rings", "radius"}},
     {"planeMesh", {"shape", "size", "subdivisions"}},
@@ -598,6 +600,10 @@ TEST_F(SceneLoaderSchema, TopLevelPropertiesEqualTheLoadersKeys) { EXPECT_EQ(pro
 TEST_F(SceneLoaderSchema, MaterialPropertiesEqualTheLoadersKeys) {
     EXPECT_EQ(property_names(def("material")), kMaterialKeys);
     EXPECT_EQ(def("material").at("additionalProperties"), false);
+    // An override takes every key a material takes, and the "maps" switches.
+    std::set<std::string> override_keys = kMaterialKeys;
+    override_keys.insert("maps");
+    EXPECT_EQ(property_names(def("gltfMaterialOverride")), override_keys);
 }
 
 TEST_F(SceneLoaderSchema, NestedObjectPropertiesEqualTheLoadersKeys) {

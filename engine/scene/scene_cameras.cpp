@@ -1,0 +1,75 @@
+#include "scene/scene_cameras.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "core/suggest.hpp"
+#include "core/transform.hpp"
+#include "scene/gltf_instance.hpp"
+#include "scene/node_paths.hpp"
+
+namespace eclat {
+
+namespace {
+
+void walk(const World& world, Entity e, const GltfAsset& asset, std::vector<GltfCameraNode>& out) {
+    const SourceRef* ref = world.try_get<SourceRef>(e);
+    if (ref && ref->pointer.rfind("/nodes/", 0) == 0) {
+        const GltfNode& n = asset.nodes[std::stoul(ref->pointer.substr(7))];
+        if (n.camera >= 0) {
+            const GltfCamera& cam = asset.cameras[static_cast<std::size_t>(n.camera)];
+            const std::string path = entity_path(world, e);
+            std::vector<std::string> aliases;
+            if (!cam.name.empty() && cam.name != n.name) aliases.push_back(cam.name);
+            if (path != n.name) aliases.push_back(path);
+            out.push_back({e, cam, n.name.empty() ? path : n.name, aliases});
+        }
+    }
+    for (Entity child : children_of(world, e)) walk(world, child, asset, out);
+}
+
+}  // namespace
+
+std::vector<GltfCameraNode> gltf_camera_nodes(const World& world, Entity root, const GltfAsset& asset) {
+    std::vector<GltfCameraNode> out;
+    walk(world, root, asset, out);
+    return out;
+}
+
+void add_gltf_cameras(Scene& scene, const std::vector<GltfCameraNode>& nodes) {
+    // use_gltf_camera is the one conversion from a node to camera settings and it writes the
+    // scene camera: convert there, move the result out, put the scene's camera back.
+    const CameraSettings own = scene.camera;
+    for (const GltfCameraNode& n : nodes) {
+        use_gltf_camera(scene, n.node, n.camera);
+        scene.cameras.push_back({n.name, n.aliases, scene.camera});
+    }
+    scene.camera = own;
+}
+
+void select_camera(Scene& scene, const std::string& name) {
+    for (const NamedCamera& c : scene.cameras) {
+        if (c.name == name || std::find(c.aliases.begin(), c.aliases.end(), name) != c.aliases.end()) {
+            scene.camera = c.settings;
+            return;
+        }
+    }
+    const bool number = !name.empty() && name.size() < 9 &&
+                        std::all_of(name.begin(), name.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    if (number && std::stoul(name) < scene.cameras.size()) {
+        scene.camera = scene.cameras[std::stoul(name)].settings;
+        return;
+    }
+    std::vector<std::string> names;
+    std::string list;
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+        names.push_back(scene.cameras[i].name);
+        list += (i ? ", " : "") + std::to_string(i) + ": '" + scene.cameras[i].name + "'";
+    }
+    if (names.empty())
+        throw Error({scene.file.string()}, "--camera " + name + ": the scene has no named cameras (add \"cameras\" to it)");
+    throw Error({scene.file.string()},
+                "--camera " + name + ": no camera '" + name + "'" + did_you_mean(name, names) + "; the scene has " + list);
+}
+
+}  // namespace eclat

@@ -1,0 +1,18 @@
+#pragma once
+// How load_scene() reads: stop at the first error or collect them all, decode images or not.
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace eclat {
+
+struct SceneLoadOptions {
+    // Where to collect errors (eclat check): the load then goes on past a failing include,
+    // material, entity, glTF file or image and records each error; null throws the first.
+    std::vector<Error>* errors = nullptr;
+    // false reads only each texture's header (size, channels, pixel type), to check it without
+    // decoding; the scene's image slots then hold no pixels.
+    bool decode_images = true;
+};
+
+}  // namespace eclat
