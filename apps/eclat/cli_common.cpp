@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/suggest.hpp"
 #include "platform/graphics_context.hpp"
+#include "scene/scene_cameras.hpp"
 
 namespace eclat::cli {
 
@@ -69,6 +70,16 @@ FrameSettings frame_settings(const FrameOptions& o, const Scene& scene) {
     if (o.displacement == "tessellated") s.displacement = Displacement::tessellated;
     if (o.displacement == "off") s.displacement = Displacement::off;
     return s;
+}
+
+void add_camera_options(CLI::App& cmd, CameraOptions& o) {
+    cmd.add_option("--camera", o.camera,
+                   "Render from a named camera (the scene's \"cameras\", a glTF camera's node or camera name), or N: the Nth "
+                   "camera (0-based) of a glTF file");
+}
+
+void apply_camera_options(const CameraOptions& o, Scene& scene) {
+    if (!o.camera.empty()) select_camera(scene, o.camera);
 }
 
 }  // namespace eclat::cli

@@ -47,4 +47,13 @@ FrameSettings frame_settings(const FrameOptions& options, const Scene& scene);
 // pipeline's shadow pass then draws its light's map; glTF files carry no shadow flag).
 void apply_scene_options(const FrameOptions& options, Scene& scene);
 
+// --camera NAME: a named camera of the scene ("cameras", a glTF camera's node or camera name)
+// or a number, the Nth camera (0-based) of a glTF file rendered directly.
+struct CameraOptions {
+    std::string camera;
+};
+void add_camera_options(CLI::App& cmd, CameraOptions& options);
+// Sets the scene's camera from --camera; an unknown name throws, listing the scene's cameras.
+void apply_camera_options(const CameraOptions& options, Scene& scene);
+
 }  // namespace eclat::cli

@@ -15,5 +15,6 @@ Action add_snapshot_command(CLI::App& app);
 Action add_graph_command(CLI::App& app);
 Action add_info_command(CLI::App& app);
 Action add_contact_sheet_command(CLI::App& app);
+Action add_check_command(CLI::App& app);
 
 }  // namespace eclat::cli

@@ -27,6 +27,7 @@ struct SheetOptions {
     std::string output;
     std::string cell = "320x240";
     int columns = 0;  // 0 = about square
+    CameraOptions camera;
 };
 
 int run_contact_sheet(const SheetOptions& o) {
@@ -61,6 +62,7 @@ int run_contact_sheet(const SheetOptions& o) {
         if (label_text.size() > fits) label_text = label_text.substr(0, fits - 1) + "…";
         try {
             Scene scene = scene_from_gltf(files[i]);
+            apply_camera_options(o.camera, scene);  // a file without that camera fails its cell
             OffscreenRequest request;
             request.size = cell;
             RenderedImage image = renderer.render(scene, request);
@@ -93,6 +95,7 @@ Action add_contact_sheet_command(CLI::App& app) {
     cmd->add_option("folder", o->folder, "Folder searched recursively for .gltf and .glb")->required();
     cmd->add_option("-o,--output", o->output, "Sheet image (.png)")->required();
     cmd->add_option("--cell", o->cell, "Size of each cell WIDTHxHEIGHT")->capture_default_str();
+    add_camera_options(*cmd, o->camera);
     cmd->add_option("--columns", o->columns, "Cells per row (default: about square)")->check(CLI::Range(1, 1000));
     return [o] { return run_contact_sheet(*o); };
 }

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     add(add_graph_command);
     add(add_info_command);
     add(add_contact_sheet_command);
+    add(add_check_command);
 
     try {
         app.parse(argc, argv);

@@ -18,6 +18,7 @@ struct ViewOptions {
     std::string size = "1280x720";
     FrameOptions frame;
     PipelineOptions pipeline;
+    CameraOptions camera;
     int frames = 0;
     std::string screenshot;
 };
@@ -26,6 +27,7 @@ int run_view(const ViewOptions& o) {
     glm::ivec2 size = parse_size(o.size);
     Scene scene = load_any_scene(o.scene);
     apply_scene_options(o.frame, scene);
+    apply_camera_options(o.camera, scene);
     FrameSettings settings = frame_settings(o.frame, scene);
     OffscreenRequest choice;  // the same --pipeline / --pass handling as render and snapshot
     apply_pipeline_options(o.pipeline, choice);
@@ -72,6 +74,7 @@ Action add_view_command(CLI::App& app) {
     cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
+    add_camera_options(*cmd, o->camera);
     cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");
