@@ -92,3 +92,20 @@ foreach(fixture bad good)
                    "-DFIXTURE=${layer_fixtures}/${fixture}" "-DFIXTURE_NAME=${fixture}" "-DLAYERS=${layer_fixtures}/layers.txt"
                    ${expected} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake")
 endforeach()
+
+# Scene composition through the CLI: includes, prefabs and overrides render as the hand-written
+# scene, --camera, and `eclat check` (every error, one line each, exit codes).
+add_test(NAME cli.compose
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/compose.sh" $<TARGET_FILE:eclat> "${CMAKE_CURRENT_SOURCE_DIR}/data/compose"
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/compose-out")
+set_tests_properties(cli.compose PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
+
+# Every shipped scene and pipeline validates against scenes/schema/ (python3-jsonschema), and
+# the loader agrees with the schema on tests/data/schema-corpus. Skipped without jsonschema.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME schema.validate
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_schemas.py" $<TARGET_FILE:eclat>
+                   "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(schema.validate PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
