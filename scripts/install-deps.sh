@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libepoxy-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth fonts-dejavu-core
+  python3-jsonschema  # schema.validate: scenes and pipelines against scenes/schema/ (skipped without it)
 )
 
 missing=()
