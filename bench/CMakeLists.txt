@@ -21,3 +21,9 @@ eclat_warnings(eclat_bench_frame)
 add_executable(eclat_bench_graph graph_compile_bench.cpp)
 target_link_libraries(eclat_bench_graph PRIVATE eclat_graph benchmark::benchmark)
 eclat_warnings(eclat_bench_graph)
+
+# `eclat check` in process (no GL): scene load in check mode + pipeline compile of showcase.json.
+add_executable(eclat_bench_check check_bench.cpp)
+target_link_libraries(eclat_bench_check PRIVATE eclat_scene eclat_graph benchmark::benchmark)
+target_compile_definitions(eclat_bench_check PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+eclat_warnings(eclat_bench_check)
