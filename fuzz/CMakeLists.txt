@@ -11,8 +11,8 @@
 #     "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1"
 #   cmake --build build-fuzz --target eclat_fuzz_gltf eclat_fuzz_pipeline
 
-add_executable(eclat_fuzz_replay replay_main.cpp gltf_fuzz.cpp pipeline_fuzz.cpp)
-target_link_libraries(eclat_fuzz_replay PRIVATE eclat_assets eclat_graph)
+add_executable(eclat_fuzz_replay replay_main.cpp gltf_fuzz.cpp pipeline_fuzz.cpp scene_fuzz.cpp)
+target_link_libraries(eclat_fuzz_replay PRIVATE eclat_scene eclat_assets eclat_graph)
 eclat_warnings(eclat_fuzz_replay)
 set(eclat_fuzz_definitions ECLAT_FUZZ_PIPELINE_PARTS="${PROJECT_SOURCE_DIR}/scenes/pipelines/parts")
 target_compile_definitions(eclat_fuzz_replay PRIVATE ${eclat_fuzz_definitions})
@@ -23,7 +23,10 @@ if(ECLAT_BUILD_TESTS)
   add_test(NAME fuzz.replay_pipeline
            COMMAND eclat_fuzz_replay pipeline "${CMAKE_CURRENT_SOURCE_DIR}/corpus/pipeline"
                    "${PROJECT_SOURCE_DIR}/scenes/pipelines" "${PROJECT_SOURCE_DIR}/tests/data/pipelines")
-  set_tests_properties(fuzz.replay_gltf fuzz.replay_pipeline PROPERTIES TIMEOUT 300)
+  add_test(NAME fuzz.replay_scene
+           COMMAND eclat_fuzz_replay scene "${CMAKE_CURRENT_SOURCE_DIR}/corpus/scene" "${PROJECT_SOURCE_DIR}/tests/data/bad-scenes"
+                   "${PROJECT_SOURCE_DIR}/tests/data/compose" "${PROJECT_SOURCE_DIR}/tests/data/schema-corpus")
+  set_tests_properties(fuzz.replay_gltf fuzz.replay_pipeline fuzz.replay_scene PROPERTIES TIMEOUT 300)
 endif()
 
 if(NOT ECLAT_BUILD_FUZZ)
@@ -44,9 +47,9 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
                       "(fuzz/README.md)")
 endif()
 
-foreach(name gltf pipeline)
+foreach(name gltf pipeline scene)
   add_executable(eclat_fuzz_${name} ${name}_fuzz.cpp)
-  target_link_libraries(eclat_fuzz_${name} PRIVATE eclat_assets eclat_graph)
+  target_link_libraries(eclat_fuzz_${name} PRIVATE eclat_scene eclat_assets eclat_graph)
   target_compile_definitions(eclat_fuzz_${name} PRIVATE ECLAT_LIBFUZZER ${eclat_fuzz_definitions})
   target_link_options(eclat_fuzz_${name} PRIVATE -fsanitize=fuzzer)
   eclat_warnings(eclat_fuzz_${name})

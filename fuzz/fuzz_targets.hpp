@@ -16,5 +16,6 @@ enum class Outcome { loaded, refused };
 
 Outcome gltf_one_input(const std::uint8_t* data, std::size_t size);
 Outcome pipeline_one_input(const std::uint8_t* data, std::size_t size);
+Outcome scene_one_input(const std::uint8_t* data, std::size_t size);
 
 }  // namespace eclat::fuzz

@@ -2,7 +2,7 @@
 // so the corpora and the repository's bad-input files are a CTest regression test with any
 // compiler, sanitizers or not (fuzz/README.md).
 //
-//   eclat_fuzz_replay gltf|pipeline PATH...
+//   eclat_fuzz_replay gltf|pipeline|scene PATH...
 //
 // Each input's name is printed before it runs, so a crash names its input. Exits 0 when every
 // input loaded or was refused with an eclat::Error, 1 on a usage error or when no input was
@@ -25,7 +25,7 @@ namespace {
 
 int usage() {
     std::fprintf(stderr,
-                 "usage: eclat_fuzz_replay gltf|pipeline PATH...\n"
+                 "usage: eclat_fuzz_replay gltf|pipeline|scene PATH...\n"
                  "  runs the harness over every file under each PATH (a folder, recursively, or a file)\n");
     return 1;
 }
@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     Harness harness = nullptr;
     if (std::strcmp(argv[1], "gltf") == 0) harness = eclat::fuzz::gltf_one_input;
     else if (std::strcmp(argv[1], "pipeline") == 0) harness = eclat::fuzz::pipeline_one_input;
+    else if (std::strcmp(argv[1], "scene") == 0) harness = eclat::fuzz::scene_one_input;
     else return usage();
 
     std::vector<fs::path> inputs;
