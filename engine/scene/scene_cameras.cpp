@@ -21,8 +21,10 @@ void walk(const World& world, Entity e, const GltfAsset& asset, std::vector<Gltf
             const std::string path = entity_path(world, e);
             std::vector<std::string> aliases;
             if (!cam.name.empty() && cam.name != n.name) aliases.push_back(cam.name);
-            if (path != n.name) aliases.push_back(path);
-            out.push_back({e, cam, n.name.empty() ? path : n.name, aliases});
+            if (!n.name.empty() && path != n.name) aliases.push_back(path);
+            // Unnamed (as in many exports): its camera's name, else its number, as --camera takes it.
+            std::string name = !n.name.empty() ? n.name : !cam.name.empty() ? cam.name : "camera " + std::to_string(out.size());
+            out.push_back({e, cam, name, aliases});
         }
     }
     for (Entity child : children_of(world, e)) walk(world, child, asset, out);

@@ -9,8 +9,8 @@
 
 namespace eclat {
 
-// A glTF camera node placed in the world, named by its node (falling back on its path), also
-// found by its camera's name and its entity path.
+// A glTF camera node placed in the world, named by its node (else its camera's name, else
+// "camera N"), also found by its camera's name and its entity path.
 struct GltfCameraNode {
     Entity node;
     GltfCamera camera;

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/transform.hpp"
+#include "scene/gltf_scene.hpp"
 #include "scene/node_paths.hpp"
 #include "scene/scene_cameras.hpp"
 #include "scene/scene_loader.hpp"
@@ -215,6 +216,21 @@ TEST_F(Compose, NamedCamerasAndGltfCamerasAreSelectable) {
         EXPECT_EQ(e.message(),
                   "--camera tpo: no camera 'tpo' (did you mean 'top'?); the scene has 0: 'top', 1: 'Camera', 2: 'Camera'");
     }
+}
+
+TEST_F(Compose, GltfFileCamerasByNumberInFileOrder) {
+    const fs::path file = fs::path(ECLAT_SOURCE_DIR) / "../shared/gltf-samples/Cameras/glTF/Cameras.gltf";
+    if (!fs::exists(file)) GTEST_SKIP() << "no glTF sample at " << file.string() << " (../shared is outside the repo)";
+    Scene scene = eclat::scene_from_gltf(file);
+    ASSERT_EQ(scene.cameras.size(), 2u);  // a perspective and an orthographic camera node, unnamed
+    EXPECT_EQ(scene.cameras[1].name, "node 2");  // the glTF loader names unnamed nodes "node N"
+    EXPECT_FALSE(scene.camera.orthographic);  // the default is camera 0
+    eclat::select_camera(scene, "1");
+    EXPECT_TRUE(scene.camera.orthographic);
+    EXPECT_FLOAT_EQ(scene.camera.ortho_half_height, 1.0f);
+    eclat::select_camera(scene, "0");
+    EXPECT_FALSE(scene.camera.orthographic);
+    EXPECT_THROW(eclat::select_camera(scene, "2"), eclat::Error);
 }
 
 TEST_F(Compose, CheckModeCollectsEveryError) {
