@@ -31,6 +31,7 @@ struct RenderOptions {
     std::string size = "1280x720";
     FrameOptions frame;
     PipelineOptions pipeline;
+    CameraOptions camera;
     bool timings = false;
     int frames = 1;
 };
@@ -67,6 +68,7 @@ int run_render(const RenderOptions& o) {
 
     Scene scene = load_any_scene(o.scene);
     apply_scene_options(o.frame, scene);
+    apply_camera_options(o.camera, scene);
     request.frame = frame_settings(o.frame, scene);
     auto t_scene = Clock::now();
     const double rss_scene = o.timings ? status_mib("VmRSS") : 0;
@@ -106,6 +108,7 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
+    add_camera_options(*cmd, o->camera);
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
     cmd->add_option("--frames", o->frames,
                     "Draw N frames and keep the last; with --timings, a line with the median, min and max frame time "

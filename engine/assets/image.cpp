@@ -59,6 +59,13 @@ ImageData load_image(const std::filesystem::path& path) {
     return oiio_decode_file(name);
 }
 
+ImageData load_image_header(const std::filesystem::path& path) {
+    std::string name = path.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
+    return oiio_read_header(name);
+}
+
 ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) {
     if (bytes.empty()) throw Error({name}, "image data is empty");
     if (auto image = decode_fast(bytes.data(), bytes.size(), name)) return std::move(*image);

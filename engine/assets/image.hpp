@@ -33,6 +33,9 @@ ImageData load_image(const std::filesystem::path& path);
 // their magic bytes; for other formats `name`'s extension picks the decoder. `name` names the
 // image in errors.
 ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name);
+// What decoding `path` would give, from its header alone (eclat check): size, channels and
+// pixel type, after the same checks; `pixels` stays empty. Throws Error as load_image does.
+ImageData load_image_header(const std::filesystem::path& path);
 
 // Writes RGBA8 (`.png`, `.jpg`) or float RGBA (`.exr`) atomically: a failed write leaves no file.
 void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba);

@@ -32,6 +32,8 @@ std::string encode_jpeg_rgba8(const std::string& name, int width, int height, co
 
 // OpenImageIO: decodes a file, or encoded bytes (`name`'s extension picks the decoder).
 ImageData oiio_decode_file(const std::string& name);
+// The header alone (size, channels, pixel type) after the same checks; `pixels` stays empty.
+ImageData oiio_read_header(const std::string& name);
 ImageData oiio_decode_memory(const std::uint8_t* data, std::size_t size, const std::string& name);
 // Writes RGBA (u8 or f32 components) in the format `path`'s extension names, atomically.
 void oiio_save(const std::filesystem::path& path, int width, int height, PixelType type, const void* data);

@@ -63,6 +63,25 @@ void spread_to_rgba(const std::uint8_t* src, std::uint8_t* dst, std::size_t coun
 
 ImageData oiio_decode_file(const std::string& name) { return decode(name, nullptr); }
 
+ImageData oiio_read_header(const std::string& name) {
+    // Opening reads the header only; no pixel is decoded here.
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(name);
+    if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
+    check_image_size(name, spec.width, spec.height, component);
+    if (spec.nchannels < 1) throw Error({name}, "image has no channels");
+    ImageData image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.source_channels = spec.nchannels;
+    if (spec.format == OIIO::TypeDesc::UINT16) image.type = PixelType::u16;
+    else if (spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+             spec.format.basetype == OIIO::TypeDesc::DOUBLE)
+        image.type = PixelType::f32;
+    return image;
+}
+
 ImageData oiio_decode_memory(const std::uint8_t* data, std::size_t size, const std::string& name) {
     OIIO::Filesystem::IOMemReader reader(data, size);
     return decode(name, &reader);
