@@ -206,6 +206,38 @@ std::vector<glm::vec4> read_floats(const tinygltf::Model& model, int index, cons
     return out;
 }
 
+std::vector<float> read_all_components(const tinygltf::Model& model, int index, const Fail& fail) {
+    if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size())
+        fail("", "accessor " + std::to_string(index) + " does not exist");
+    const auto& a = model.accessors[static_cast<std::size_t>(index)];
+    const std::size_t comps = static_cast<std::size_t>(component_count(a.type));
+    const int csize = component_size(a.componentType);
+    const std::size_t elem = comps * static_cast<std::size_t>(csize);
+    std::vector<float> out(a.count * comps, 0.0f);
+    if (a.bufferView >= 0) {
+        const std::uint8_t* base = view_data(model, a.bufferView, a.byteOffset);
+        std::size_t stride = view_stride(model, a.bufferView, elem);
+        for (std::size_t i = 0; i < a.count; ++i)
+            for (std::size_t c = 0; c < comps; ++c)
+                out[i * comps + c] = decode(base + i * stride + c * static_cast<std::size_t>(csize), a.componentType,
+                                            a.normalized);
+    }
+    if (a.sparse.isSparse) {
+        int isize = component_size(a.sparse.indices.componentType);
+        const std::uint8_t* idx = view_data(model, a.sparse.indices.bufferView,
+                                            static_cast<std::size_t>(a.sparse.indices.byteOffset));
+        const std::uint8_t* val = view_data(model, a.sparse.values.bufferView,
+                                            static_cast<std::size_t>(a.sparse.values.byteOffset));
+        for (std::size_t k = 0; k < static_cast<std::size_t>(a.sparse.count); ++k) {
+            std::uint32_t target = decode_index(idx + k * static_cast<std::size_t>(isize), a.sparse.indices.componentType);
+            for (std::size_t c = 0; c < comps; ++c)
+                out[target * comps + c] = decode(val + k * elem + c * static_cast<std::size_t>(csize), a.componentType,
+                                                 a.normalized);
+        }
+    }
+    return out;
+}
+
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int index, const Fail& fail) {
     std::string p = "/accessors/" + std::to_string(index);
     if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size())

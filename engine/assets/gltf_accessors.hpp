@@ -29,6 +29,10 @@ void validate_buffers(const tinygltf::Model& model, std::size_t max_elements, co
 // mapped to [0, 1] / [-1, 1] as the spec says; sparse substitutions applied).
 std::vector<glm::vec4> read_floats(const tinygltf::Model& model, int index, const Fail& fail);
 
+// Reads accessor `index` as floats with every component of every element (MAT4: 16, column
+// major), converted as read_floats() does.
+std::vector<float> read_all_components(const tinygltf::Model& model, int index, const Fail& fail);
+
 // Reads an index accessor (unsigned byte, short or int scalars).
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int index, const Fail& fail);
 

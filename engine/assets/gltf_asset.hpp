@@ -3,12 +3,14 @@
 // already mapped to Phong, decoded images, and the node tree with local transforms. Nothing in
 // here points into tinygltf: the file is fully checked and converted when it loads.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 
+#include "assets/animation_clip.hpp"
 #include "assets/image.hpp"
 #include "assets/material.hpp"
 #include "assets/mesh.hpp"
@@ -24,6 +26,7 @@ struct GltfPrimitive {
 struct GltfMesh {
     std::string name;
     std::vector<GltfPrimitive> primitives;
+    std::vector<float> weights;  // default morph target weights (one per target; zeros unless given)
 };
 
 struct GltfCamera {
@@ -55,6 +58,16 @@ struct GltfNode {
     std::vector<int> children;
     int mesh = -1, camera = -1, light = -1;
     std::vector<glm::mat4> instances;  // EXT_mesh_gpu_instancing: one local matrix per instance
+    int skin = -1;                     // index into GltfAsset::skins
+    std::vector<float> weights;        // morph weights overriding the mesh's (empty = the mesh's)
+};
+
+// A skin: joint i moves vertices by world(joints[i]) × inverse_bind[i] (glTF 2.0 "Skins").
+struct GltfSkin {
+    std::string name;
+    std::vector<int> joints;               // node indices
+    std::vector<glm::mat4> inverse_bind;  // one per joint; identity where the file gives none
+    int skeleton = -1;                     // the file's skeleton root node (informative only)
 };
 
 struct GltfAsset {
@@ -68,6 +81,9 @@ struct GltfAsset {
     std::vector<int> roots;  // nodes of the chosen scene, in file order
     std::vector<GltfCamera> cameras;
     std::vector<GltfLight> lights;
+    std::vector<GltfSkin> skins;
+    // In file order; shared, so every placement of the asset plays the same clips unduplicated.
+    std::shared_ptr<const std::vector<AnimationClip>> animations = std::make_shared<const std::vector<AnimationClip>>();
     std::vector<std::string> extensions_used;
     std::vector<std::string> warnings;  // "/pointer: what was skipped or assumed"
     std::size_t triangle_count = 0;

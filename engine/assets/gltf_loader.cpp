@@ -1,9 +1,10 @@
 // glTF 2.0 → GltfAsset, step by step: read and parse the JSON (gltf_source), check what tinygltf
 // would trip over (gltf_guard), let tinygltf parse (gltf_model), then convert images
-// (gltf_images, decoded in parallel), materials, meshes and nodes. Everything tinygltf hands
+// (gltf_images, decoded in parallel), materials, meshes, nodes, skins and animations. Everything tinygltf hands
 // over is checked before it is trusted, and every error names the file, the JSON pointer and,
 // where the JSON text is at hand, line:col.
 #include "assets/gltf_accessors.hpp"
+#include "assets/gltf_animations.hpp"
 #include "assets/gltf_asset.hpp"
 #include "assets/gltf_guard.hpp"
 #include "assets/gltf_images.hpp"
@@ -49,7 +50,8 @@ GltfAsset load_gltf(const std::filesystem::path& file, const GltfLoadOptions& op
     apply_texture_means(ctx, pending, images.means());
     convert_cameras_and_lights(ctx);
     convert_nodes(ctx);
-    note_skipped_features(ctx);
+    convert_skins(ctx);
+    convert_animations(ctx);
     return asset;
 }
 

@@ -50,6 +50,77 @@ void check_uv_sets(GltfContext& ctx, const Material& material, const MeshData& m
     }
 }
 
+// JOINTS_n must be unsigned byte or short (glTF 2.0 "Skinned Mesh Attributes"); the eight
+// weights are normalised to sum 1 (exporters round them; a vertex with none follows joint 0).
+void read_skin_attributes(GltfContext& ctx, const tinygltf::Primitive& prim, const std::string& p, MeshData& m) {
+    const std::size_t n = m.positions.size();
+    auto joints = [&](const char* name) {
+        std::vector<glm::u16vec4> out;
+        auto it = prim.attributes.find(name);
+        if (it == prim.attributes.end()) return out;
+        std::vector<glm::vec4> values = attribute(ctx, prim, name, p, n);
+        const auto& a = ctx.model.accessors[static_cast<std::size_t>(it->second)];
+        if ((a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) ||
+            a.normalized || a.type != TINYGLTF_TYPE_VEC4)
+            ctx.fail(p + "/attributes/" + name, "joint indices must be VEC4 unsigned byte or unsigned short, not normalized");
+        out.reserve(values.size());
+        for (const auto& v : values) out.emplace_back(glm::u16vec4(v));
+        return out;
+    };
+    m.joints0 = joints("JOINTS_0");
+    m.joints1 = joints("JOINTS_1");
+    m.weights0 = attribute(ctx, prim, "WEIGHTS_0", p, n);
+    m.weights1 = attribute(ctx, prim, "WEIGHTS_1", p, n);
+    if (m.joints0.empty() != m.weights0.empty()) ctx.fail(p + "/attributes", "JOINTS_0 and WEIGHTS_0 must come together");
+    if (m.joints1.empty() != m.weights1.empty()) ctx.fail(p + "/attributes", "JOINTS_1 and WEIGHTS_1 must come together");
+    if (!m.joints1.empty() && m.joints0.empty()) ctx.fail(p + "/attributes", "JOINTS_1 without JOINTS_0");
+    for (std::size_t i = 0; i < m.weights0.size(); ++i) {
+        glm::vec4& w0 = m.weights0[i];
+        glm::vec4 zero(0.0f);
+        glm::vec4& w1 = m.weights1.empty() ? zero : m.weights1[i];
+        w0 = glm::max(w0, glm::vec4(0.0f));
+        w1 = glm::max(w1, glm::vec4(0.0f));
+        const float sum = w0.x + w0.y + w0.z + w0.w + w1.x + w1.y + w1.z + w1.w;
+        if (!std::isfinite(sum)) ctx.fail(p + "/attributes/WEIGHTS_0", "contains a non-finite weight");
+        if (sum > 0.0f) {
+            w0 /= sum;
+            w1 /= sum;
+        } else {
+            w0 = glm::vec4(1, 0, 0, 0);
+        }
+    }
+}
+
+// Morph targets: POSITION, NORMAL and TANGENT deltas (TANGENT deltas are xyz, no handedness).
+void read_morph_targets(GltfContext& ctx, const tinygltf::Primitive& prim, const std::string& p, MeshData& m) {
+    const std::size_t n = m.positions.size();
+    for (std::size_t t = 0; t < prim.targets.size(); ++t) {
+        const std::string tp = p + "/targets/" + std::to_string(t);
+        MorphTarget target;
+        for (const auto& [name, index] : prim.targets[t]) {
+            const std::string ap = tp + "/" + name;
+            if (name != "POSITION" && name != "NORMAL" && name != "TANGENT") {
+                ctx.warn(ap, "only POSITION, NORMAL and TANGENT morph deltas are applied");
+                continue;
+            }
+            std::vector<glm::vec4> values = read_floats(ctx.model, index,
+                                                        [&](const std::string&, const std::string& msg) { ctx.fail(ap, msg); });
+            if (values.size() != n)
+                ctx.fail(ap, name + " has " + std::to_string(values.size()) + " elements but POSITION has " + std::to_string(n));
+            std::vector<glm::vec3>& out = name == "POSITION" ? target.positions
+                                          : name == "NORMAL" ? target.normals
+                                                             : target.tangents;
+            out.reserve(n);
+            for (const auto& v : values) {
+                if (!std::isfinite(v.x + v.y + v.z)) ctx.fail(ap, "contains a non-finite value");
+                out.emplace_back(v);
+            }
+        }
+        m.morph_targets.push_back(std::move(target));
+    }
+}
+
 std::optional<MeshData> convert_primitive(GltfContext& ctx, const tinygltf::Primitive& prim, const std::string& p) {
     const tinygltf::Model& model = ctx.model;
     int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
@@ -83,6 +154,11 @@ std::optional<MeshData> convert_primitive(GltfContext& ctx, const tinygltf::Prim
         m.colors.reserve(colors.size());
         for (auto c : colors) m.colors.push_back(comps == 3 ? glm::vec4(glm::vec3(c), 1.0f) : c);
     }
+    read_skin_attributes(ctx, prim, p, m);
+    read_morph_targets(ctx, prim, p, m);
+    for (const auto& [name, _] : prim.attributes)
+        if ((name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0) && name.back() != '0' && name.back() != '1')
+            ctx.warn(p + "/attributes/" + name, "only eight joint influences (JOINTS_0/1, WEIGHTS_0/1) are used");
     for (const auto& [name, _] : prim.attributes)
         if (name.rfind("TEXCOORD_", 0) == 0 && name != "TEXCOORD_0" && name != "TEXCOORD_1")
             ctx.warn(p + "/attributes/" + name, "only two UV sets are used");
@@ -136,7 +212,19 @@ void convert_meshes(GltfContext& ctx) {
             asset.triangle_count += data->triangle_count();
             asset.mesh_data.push_back(std::move(*data));
             out.primitives.push_back({static_cast<std::uint32_t>(asset.mesh_data.size() - 1), prim.material});
-            if (!prim.targets.empty()) ctx.warn(p + "/targets", "morph targets are not played; drawing the rest pose");
+            if (prim.targets.size() != mesh.primitives.front().targets.size())
+                ctx.fail(p + "/targets", "has " + std::to_string(prim.targets.size()) + " morph targets but primitive 0 has " +
+                                             std::to_string(mesh.primitives.front().targets.size()) +
+                                             " (every primitive of a mesh has the same targets)");
+        }
+        const std::size_t targets = mesh.primitives.empty() ? 0 : mesh.primitives.front().targets.size();
+        out.weights.assign(targets, 0.0f);
+        if (!mesh.weights.empty()) {
+            if (mesh.weights.size() != targets)
+                ctx.fail("/meshes/" + std::to_string(mi) + "/weights", "has " + std::to_string(mesh.weights.size()) +
+                                                                           " weights but the mesh has " +
+                                                                           std::to_string(targets) + " morph targets");
+            for (std::size_t k = 0; k < targets; ++k) out.weights[k] = static_cast<float>(mesh.weights[k]);
         }
         asset.meshes.push_back(std::move(out));
     }

@@ -110,7 +110,13 @@ void convert_nodes(GltfContext& ctx) {
         }
         auto inst = node.extensions.find("EXT_mesh_gpu_instancing");
         if (inst != node.extensions.end()) read_instances(ctx, inst->second, out, p + "/extensions/EXT_mesh_gpu_instancing");
-        if (node.skin >= 0) ctx.warn(p + "/skin", "skins are not played; drawing the rest pose");
+        if (!node.weights.empty()) {
+            const std::size_t targets = out.mesh < 0 ? 0 : ctx.asset.meshes[static_cast<std::size_t>(out.mesh)].weights.size();
+            if (node.weights.size() != targets)
+                ctx.fail(p + "/weights", "has " + std::to_string(node.weights.size()) + " weights but its mesh has " +
+                                             std::to_string(targets) + " morph targets");
+            for (double w : node.weights) out.weights.push_back(static_cast<float>(w));
+        }
         for (std::size_t c = 0; c < node.children.size(); ++c) {
             int child = node.children[c];
             std::string cp = p + "/children/" + std::to_string(c);
@@ -155,12 +161,6 @@ void convert_nodes(GltfContext& ctx) {
         for (std::size_t i = 0; i < n; ++i)
             if (nodes[i].parent < 0) roots.push_back(static_cast<int>(i));
     }
-}
-
-void note_skipped_features(GltfContext& ctx) {
-    if (!ctx.model.animations.empty())
-        ctx.warn("/animations", std::to_string(ctx.model.animations.size()) + " animation(s) not played; drawing the rest pose");
-    if (!ctx.model.skins.empty()) ctx.warn("/skins", std::to_string(ctx.model.skins.size()) + " skin(s) not applied");
 }
 
 }  // namespace eclat::gltf_detail

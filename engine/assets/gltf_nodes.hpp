@@ -13,7 +13,4 @@ void convert_cameras_and_lights(GltfContext& ctx);
 // cameras and lights converted.
 void convert_nodes(GltfContext& ctx);
 
-// Warnings for what is not played: animations and skins.
-void note_skipped_features(GltfContext& ctx);
-
 }  // namespace eclat::gltf_detail

@@ -36,6 +36,17 @@ void validate(const MeshData& mesh) {
     check_stream(mesh.uv0, "uv0", n);
     check_stream(mesh.uv1, "uv1", n);
     check_stream(mesh.colors, "colors", n);
+    check_stream(mesh.joints0, "joints0", n);
+    check_stream(mesh.weights0, "weights0", n);
+    check_stream(mesh.joints1, "joints1", n);
+    check_stream(mesh.weights1, "weights1", n);
+    if (mesh.joints0.size() != mesh.weights0.size() || mesh.joints1.size() != mesh.weights1.size())
+        throw Error("mesh: joints and weights streams differ in size");
+    for (const MorphTarget& t : mesh.morph_targets) {
+        check_stream(t.positions, "morph target positions", n);
+        check_stream(t.normals, "morph target normals", n);
+        check_stream(t.tangents, "morph target tangents", n);
+    }
     if (mesh.indices.size() % 3 != 0)
         throw Error("mesh: index count " + std::to_string(mesh.indices.size()) + " is not a multiple of 3 (triangle list)");
     for (std::size_t i = 0; i < mesh.indices.size(); ++i)

@@ -7,11 +7,19 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/gtc/type_precision.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 namespace eclat {
+
+// One glTF morph target: per-vertex deltas added with its weight (empty stream = no deltas).
+struct MorphTarget {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec3> tangents;
+};
 
 struct MeshData {
     std::vector<glm::vec3> positions;
@@ -24,6 +32,14 @@ struct MeshData {
     glm::vec3 bounds_min{0.0f};
     glm::vec3 bounds_max{0.0f};
 
+    // Skinning (glTF JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1): up to eight influences per
+    // vertex, joint indices into the node's skin, the eight weights normalised to sum 1. Empty
+    // when the mesh is not skinned; joints1/weights1 empty when it has four influences.
+    std::vector<glm::u16vec4> joints0, joints1;
+    std::vector<glm::vec4> weights0, weights1;
+    std::vector<MorphTarget> morph_targets;
+
+    bool skinned() const { return !joints0.empty(); }
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return indices.size() / 3; }
 };

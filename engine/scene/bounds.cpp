@@ -1,10 +1,12 @@
 #include "scene/bounds.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
 #include "core/transform.hpp"
+#include "scene/animation.hpp"
 
 namespace eclat {
 
@@ -12,10 +14,9 @@ float Bounds::radius() const { return empty ? 0.0f : 0.5f * glm::length(hi - lo)
 
 Bounds world_bounds(const Scene& scene) {
     Bounds b;
-    auto add_box = [&](const MeshData& m, const glm::mat4& matrix) {
+    auto add_corners = [&](const glm::vec3& lo, const glm::vec3& hi, const glm::mat4& matrix) {
         for (int c = 0; c < 8; ++c) {
-            glm::vec3 corner((c & 1) ? m.bounds_max.x : m.bounds_min.x, (c & 2) ? m.bounds_max.y : m.bounds_min.y,
-                             (c & 4) ? m.bounds_max.z : m.bounds_min.z);
+            glm::vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
             glm::vec3 p = glm::vec3(matrix * glm::vec4(corner, 1.0f));
             b.lo = b.empty ? p : glm::min(b.lo, p);
             b.hi = b.empty ? p : glm::max(b.hi, p);
@@ -25,10 +26,27 @@ Bounds world_bounds(const Scene& scene) {
     scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity e, const MeshRenderer& r, const WorldTransform& w) {
         if (r.mesh >= scene.meshes.size()) return;
         const MeshData& m = scene.meshes[r.mesh];
+        // The pose drawn: morph targets move a vertex by at most Σ |weight| × the target's largest
+        // delta per axis; a skinned vertex lies in the box of its joints' boxes moved by their
+        // joint matrices (it is a convex combination of those points).
+        glm::vec3 grow(0.0f);
+        if (const MorphWeights* morph = scene.world.try_get<MorphWeights>(e))
+            for (std::size_t k = 0; k < morph->weights.size() && k < morph->extent.size(); ++k)
+                grow += std::abs(morph->weights[k]) * morph->extent[k];
+        const Skin* skin = scene.world.try_get<Skin>(e);
+        auto add_box = [&](const glm::mat4& matrix) {
+            if (!skin) {
+                add_corners(m.bounds_min - grow, m.bounds_max + grow, matrix);
+                return;
+            }
+            for (std::size_t j = 0; j < skin->joint_matrices.size(); ++j)
+                if (skin->joint_lo[j].x <= skin->joint_hi[j].x)
+                    add_corners(skin->joint_lo[j] - grow, skin->joint_hi[j] + grow, matrix * skin->joint_matrices[j]);
+        };
         if (const Instances* inst = scene.world.try_get<Instances>(e)) {
-            for (const glm::mat4& i : inst->matrices) add_box(m, w.matrix * i);
+            for (const glm::mat4& i : inst->matrices) add_box(w.matrix * i);
         } else {
-            add_box(m, w.matrix);
+            add_box(w.matrix);
         }
     });
     return b;

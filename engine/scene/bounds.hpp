@@ -15,7 +15,8 @@ struct Bounds {
     float radius() const;  // of the bounding sphere around the box
 };
 
-// Every MeshRenderer's box corners through its world transform (and each instance matrix).
+// Every MeshRenderer's box corners through its world transform (and each instance matrix), in
+// the pose drawn: grown by its morph weights, through its joint matrices when skinned.
 Bounds world_bounds(const Scene& scene);
 
 }  // namespace eclat

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/transform.hpp"
+#include "scene/animation.hpp"
 #include "scene/bounds.hpp"
 
 namespace eclat {
@@ -45,6 +46,8 @@ struct Instancer {
     const GltfAsset& asset;
     const GltfResources& r;
     GltfCameraPlacement* camera;
+    std::vector<Entity> nodes = std::vector<Entity>(asset.nodes.size());                    // glTF node → entity
+    std::vector<std::vector<Entity>> primitives = std::vector<std::vector<Entity>>(asset.nodes.size());  // → its draws
 
     Entity make(Entity parent, const std::string& name, const Transform& local) {
         World& w = scene.world;
@@ -66,6 +69,7 @@ struct Instancer {
         const GltfNode& n = asset.nodes[static_cast<std::size_t>(index)];
         Entity e = make(parent, n.name, n.local);
         scene.world.get<SourceRef>(e).pointer = "/nodes/" + std::to_string(index);
+        nodes[static_cast<std::size_t>(index)] = e;
         if (n.mesh >= 0) {
             const GltfMesh& mesh = asset.meshes[static_cast<std::size_t>(n.mesh)];
             // The node's own entity takes the first primitive, children the others. Instanced
@@ -74,6 +78,7 @@ struct Instancer {
             for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
                 Entity target = k == 0 ? e : make(e, mesh.name + " #" + std::to_string(k), Transform{});
                 add_mesh(target, mesh.primitives[k]);
+                primitives[static_cast<std::size_t>(index)].push_back(target);
                 if (!n.instances.empty()) scene.world.emplace<Instances>(target, Instances{n.instances});
             }
         }
@@ -108,6 +113,7 @@ Entity instantiate_gltf(Scene& scene, const GltfAsset& asset, const GltfResource
     Instancer inst{scene, asset, resources, camera};
     Entity root = inst.make(parent, asset.file.filename().string(), root_transform);
     for (int r : asset.roots) inst.node(r, root);
+    attach_animation(scene.world, asset, scene.meshes, resources.first_mesh, root, inst.nodes, inst.primitives);
     return root;
 }
 
@@ -128,7 +134,19 @@ CameraSettings frame_bounds(const Scene& scene) {
     return cam;
 }
 
+void refresh_camera(Scene& scene) {
+    bool followed = false;
+    scene.world.view<GltfCameraNode>().each([&](Entity e, const GltfCameraNode& node) {
+        if (followed) return;
+        followed = true;
+        const GltfCamera camera = node.camera;
+        use_gltf_camera(scene, e, camera);
+    });
+    if (!followed && scene.camera_automatic) scene.camera = frame_bounds(scene);
+}
+
 void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera) {
+    scene.world.emplace_or_replace<GltfCameraNode>(node, GltfCameraNode{camera});
     const glm::mat4& m = scene.world.get<WorldTransform>(node).matrix;
     CameraSettings& c = scene.camera;
     c.position = glm::vec3(m[3]);

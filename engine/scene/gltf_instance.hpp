@@ -41,7 +41,17 @@ float phong_intensity_from_gltf(const GltfLight& light);
 // A camera that frames the world-space bounds of every mesh (for files without a camera).
 CameraSettings frame_bounds(const Scene& scene);
 
-// Sets the scene camera from a glTF camera node's world transform (−Z forward, +Y up).
+// Sets the scene camera from a glTF camera node's world transform (−Z forward, +Y up), and
+// marks the node (GltfCameraNode) so the camera follows it when an animation moves it.
 void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera);
+
+// On the glTF camera node the scene camera comes from.
+struct GltfCameraNode {
+    GltfCamera camera;
+};
+
+// After the scene is posed (an animation applied): the camera follows its glTF camera node, or
+// re-frames the pose when it is automatic (Scene::camera_automatic); a scene file's stays.
+void refresh_camera(Scene& scene);
 
 }  // namespace eclat

@@ -7,6 +7,7 @@
 #include "assets/gltf_asset.hpp"
 #include "core/file_io.hpp"
 #include "core/transform.hpp"
+#include "scene/animation.hpp"
 #include "scene/gltf_instance.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -20,9 +21,10 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
     GltfResources resources = append_gltf_resources(scene, asset);
     GltfCameraPlacement camera;
     instantiate_gltf(scene, asset, resources, Transform{}, Entity::null(), &camera);
-    update_world_transforms(scene.world);
+    pose_scene(scene);  // skins follow the rest pose's joints
     if (camera.found) use_gltf_camera(scene, camera.node, camera.camera);
     else scene.camera = frame_bounds(scene);
+    scene.camera_automatic = !camera.found;
     if (scene.world.size<Light>() == 0) {
         // A key light from the upper left behind the camera, so an unlit file still reads.
         glm::vec3 forward = glm::normalize(scene.camera.target - scene.camera.position);

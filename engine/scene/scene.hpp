@@ -53,6 +53,9 @@ struct Scene {
     ViewMode view = ViewMode::lit;
     MapToggles maps;
     std::optional<Displacement> displacement;  // overrides every material's mode when set
+    // The camera frames the scene's bounds (a bare glTF file without a camera): posing an
+    // animation re-frames it around the pose drawn (refresh_camera(), scene/gltf_instance.hpp).
+    bool camera_automatic = false;
 };
 
 }  // namespace eclat

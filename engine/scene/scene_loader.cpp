@@ -14,6 +14,7 @@
 #include "core/paths.hpp"
 #include "core/suggest.hpp"
 #include "core/transform.hpp"
+#include "scene/animation.hpp"
 #include "scene/gltf_instance.hpp"
 
 namespace eclat {
@@ -68,7 +69,7 @@ public:
         }
         root.finish();
         decode_images();
-        update_world_transforms(scene_.world);
+        pose_scene(scene_);  // each placement's "animation" (or its rest pose), skins after
         if (gltf_camera_.found) use_gltf_camera(scene_, gltf_camera_.node, gltf_camera_.camera);
     }
 
@@ -318,7 +319,30 @@ private:
         GltfResources resources = it->second.resources;
         if (o.has("overrides")) resources = apply_overrides(o.object("overrides"), asset, resources);
         GltfCameraPlacement* camera = scene_camera_given_ || gltf_camera_.found ? nullptr : &gltf_camera_;
-        instantiate_gltf(scene_, asset, resources, Transform{}, e, camera);
+        Entity root = instantiate_gltf(scene_, asset, resources, Transform{}, e, camera);
+        if (o.has("animation")) read_animation(o.object("animation"), root);
+    }
+
+    // "animation": {"clip": NAME or 0-based INDEX, "time": SECONDS} on a glTF placement.
+    void read_animation(JsonObject a, Entity root) {
+        AnimationPlayer* player = scene_.world.try_get<AnimationPlayer>(root);
+        if (!player) a.fail("clip", "the glTF file has no animations");
+        AnimationChoice choice;
+        if (a.has("clip")) {
+            const Json& clip = a.at("clip");
+            if (clip.is_string()) choice.clip = clip.get<std::string>();
+            else if (clip.is_number_integer()) choice.clip = std::to_string(clip.get<long long>());
+            else a.fail("clip", "expected an animation name or a 0-based index, found " + json_type_name(clip));
+            if (find_clip(*player->clips, choice.clip) < 0) {
+                std::string names;
+                for (std::size_t i = 0; i < player->clips->size(); ++i)
+                    names += (i ? ", " : "") + std::to_string(i) + " '" + (*player->clips)[i].name + "'";
+                a.fail("clip", "no animation '" + choice.clip + "' in the file (it has " + names + ")");
+            }
+        }
+        choice.time = static_cast<float>(a.number("time", 0.0, -1e9, 1e9));
+        a.finish();
+        choose_animation(*player, choice);
     }
 
     // Per-placement material changes, by material name (names survive a re-export; indices do
