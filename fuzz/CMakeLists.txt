@@ -19,7 +19,8 @@ target_compile_definitions(eclat_fuzz_replay PRIVATE ${eclat_fuzz_definitions})
 
 if(ECLAT_BUILD_TESTS)
   add_test(NAME fuzz.replay_gltf
-           COMMAND eclat_fuzz_replay gltf "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf" "${PROJECT_SOURCE_DIR}/tests/data/gltf-bad")
+           COMMAND eclat_fuzz_replay gltf "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gltf" "${PROJECT_SOURCE_DIR}/tests/data/gltf-bad"
+                   "${PROJECT_SOURCE_DIR}/tests/data/animation")
   add_test(NAME fuzz.replay_pipeline
            COMMAND eclat_fuzz_replay pipeline "${CMAKE_CURRENT_SOURCE_DIR}/corpus/pipeline"
                    "${PROJECT_SOURCE_DIR}/scenes/pipelines" "${PROJECT_SOURCE_DIR}/tests/data/pipelines")

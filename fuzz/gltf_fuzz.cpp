@@ -17,6 +17,7 @@
 #include <fstream>
 #include <string>
 
+#include "assets/animation_clip.hpp"
 #include "assets/gltf_asset.hpp"
 #include "core/error.hpp"
 #include "fuzz_targets.hpp"
@@ -74,6 +75,70 @@ void check_stream(const std::vector<T>& stream, const char* name, std::size_t ve
 }
 
 bool valid_index(int index, std::size_t size) { return index >= 0 && static_cast<std::size_t>(index) < size; }
+
+// Skins, morph targets and clips as scene/animation.cpp indexes them unchecked; every clip is
+// also sampled (before, inside and after its keys), which must stay finite.
+void check_animation(const GltfAsset& a) {
+    for (std::size_t d = 0; d < a.mesh_data.size(); ++d) {
+        const MeshData& md = a.mesh_data[d];
+        const std::size_t n = md.positions.size();
+        check_stream(md.joints0, "joints0", n, d);
+        check_stream(md.weights0, "weights0", n, d);
+        check_stream(md.joints1, "joints1", n, d);
+        check_stream(md.weights1, "weights1", n, d);
+        if (md.joints0.size() != md.weights0.size() || md.joints1.size() != md.weights1.size())
+            broken("mesh_data " + std::to_string(d) + " has joints and weights of different sizes");
+        for (const MorphTarget& t : md.morph_targets) {
+            check_stream(t.positions, "morph positions", n, d);
+            check_stream(t.normals, "morph normals", n, d);
+            check_stream(t.tangents, "morph tangents", n, d);
+        }
+    }
+    for (std::size_t m = 0; m < a.meshes.size(); ++m)
+        for (const GltfPrimitive& p : a.meshes[m].primitives)
+            if (a.mesh_data[p.mesh_data].morph_targets.size() != a.meshes[m].weights.size())
+                broken("mesh " + std::to_string(m) + " has " + std::to_string(a.meshes[m].weights.size()) +
+                       " weights for a primitive of " + std::to_string(a.mesh_data[p.mesh_data].morph_targets.size()) +
+                       " targets");
+    for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+        const GltfNode& node = a.nodes[i];
+        if (node.skin == -1) continue;
+        if (!valid_index(node.skin, a.skins.size()) || node.mesh < 0)
+            broken("node " + std::to_string(i) + " uses skin " + std::to_string(node.skin));
+        const std::size_t joints = a.skins[static_cast<std::size_t>(node.skin)].joints.size();
+        for (const GltfPrimitive& p : a.meshes[static_cast<std::size_t>(node.mesh)].primitives)
+            for (const auto* stream : {&a.mesh_data[p.mesh_data].joints0, &a.mesh_data[p.mesh_data].joints1})
+                for (const auto& j : *stream)
+                    for (int c = 0; c < 4; ++c)
+                        if (j[c] >= joints) broken("node " + std::to_string(i) + " names joint " + std::to_string(j[c]));
+    }
+    for (std::size_t s = 0; s < a.skins.size(); ++s) {
+        const GltfSkin& skin = a.skins[s];
+        if (skin.inverse_bind.size() != skin.joints.size()) broken("skin " + std::to_string(s) + " lacks inverse bind matrices");
+        for (int j : skin.joints)
+            if (!valid_index(j, a.nodes.size())) broken("skin " + std::to_string(s) + " names node " + std::to_string(j));
+    }
+    for (std::size_t c = 0; c < a.animations->size(); ++c) {
+        const AnimationClip& clip = (*a.animations)[c];
+        for (const AnimationChannel& ch : clip.channels) {
+            if (ch.sampler >= clip.samplers.size() || !valid_index(ch.node, a.nodes.size()))
+                broken("clip " + std::to_string(c) + " has a channel on sampler " + std::to_string(ch.sampler) + ", node " +
+                       std::to_string(ch.node));
+            const AnimationSampler& sm = clip.samplers[ch.sampler];
+            const std::size_t stride = static_cast<std::size_t>(sm.width) *
+                                       (sm.interpolation == Interpolation::cubic_spline ? 3 : 1);
+            if (sm.width < 1 || sm.input.empty() || sm.output.size() != sm.input.size() * stride)
+                broken("clip " + std::to_string(c) + " sampler " + std::to_string(ch.sampler) + " has " +
+                       std::to_string(sm.output.size()) + " floats for " + std::to_string(sm.input.size()) + " keys");
+            std::vector<float> value(static_cast<std::size_t>(sm.width));
+            for (float t : {-1.0f, 0.0f, 0.5f * clip.duration, clip.duration, clip.duration + 1.0f}) {
+                sample(sm, t, ch.path == AnimatedPath::rotation, value.data());
+                for (int k = 0; k < sm.width; ++k)
+                    if (!std::isfinite(value[k])) broken("clip " + std::to_string(c) + " samples a non-finite value");
+            }
+        }
+    }
+}
 
 // The rules the scene layer (engine/scene/gltf_instance.cpp) and the renderer rely on.
 void check_asset(const GltfAsset& a) {
@@ -152,6 +217,7 @@ void check_asset(const GltfAsset& a) {
     for (int r : a.roots)
         if (!valid_index(r, nodes) || a.nodes[static_cast<std::size_t>(r)].parent != -1)
             broken("root " + std::to_string(r) + " is not a parentless node");
+    check_animation(a);
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 
     python3 fuzz/make_seeds.py OUT_DIR
 
-OUT_DIR/gltf: every .gltf/.glb under 200 KB in ../shared/gltf-samples (when it is there) and
-assets/, plus, for each .glb, the same file as a .gltf whose buffer is a base64 data: URI — the
+OUT_DIR/gltf: every .gltf/.glb under 200 KB in ../shared/gltf-samples (when it is there), assets/
+and tests/data/animation (STEP, CUBICSPLINE, eight-influence skins), plus, for each .glb, the same file as a .gltf whose buffer is a base64 data: URI — the
 fuzzer mutates JSON text far better than a GLB, whose chunk lengths break with any edit, so this
 is how its mutations reach Draco, bufferView and accessor indices of binary samples.
 OUT_DIR/pipeline: scenes/pipelines/**/*.json and tests/data/pipelines/*.json.
@@ -52,7 +52,7 @@ def main():
     gltf_out.mkdir(parents=True, exist_ok=True)
     pipeline_out.mkdir(parents=True, exist_ok=True)
 
-    sources = [ROOT.parent / "shared" / "gltf-samples", ROOT / "assets"]
+    sources = [ROOT.parent / "shared" / "gltf-samples", ROOT / "assets", ROOT / "tests" / "data" / "animation"]
     count = 0
     for source in sources:
         if not source.is_dir():

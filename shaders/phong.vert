@@ -2,6 +2,7 @@
 #include "include/interface.glsl"
 #include "include/material.glsl"
 #include "include/instancing.glsl"
+#include "include/deform.glsl"
 
 layout(location = ATTR_POSITION) in vec3 a_position;
 layout(location = ATTR_NORMAL) in vec3 a_normal;
@@ -19,15 +20,16 @@ layout(location = 5) out vec4 v_color;
 
 void main() {
     mat4 model_view = instance_model_view();
-    vec3 n = normalize(instance_normal_matrix() * a_normal);
+    Deformed d = deform(a_position, a_normal, a_tangent.xyz);
+    vec3 n = normalize(instance_normal_matrix() * d.normal);
     // A mirroring model matrix flips the UV frame's handedness.
     float mirror = determinant(mat3(model_view)) < 0.0 ? -1.0 : 1.0;
-    v_tangent = vec4(mat3(model_view) * a_tangent.xyz, a_tangent.w * mirror);
+    v_tangent = vec4(mat3(model_view) * d.tangent, a_tangent.w * mirror);
     v_normal = n;
     v_uv0 = a_uv0;
     v_uv1 = a_uv1;
     v_color = a_color;
-    vec3 p = (model_view * vec4(a_position, 1.0)).xyz;
+    vec3 p = (model_view * vec4(d.position, 1.0)).xyz;
 #ifdef ECLAT_TESSELLATION
     // The evaluation stage displaces and projects the refined vertices.
     v_position = p;

@@ -1,10 +1,13 @@
 #include "cli_common.hpp"
 
+#include <cmath>
 #include <regex>
 
 #include "core/error.hpp"
 #include "core/suggest.hpp"
 #include "platform/graphics_context.hpp"
+#include "scene/animation.hpp"
+#include "scene/gltf_instance.hpp"
 
 namespace eclat::cli {
 
@@ -69,6 +72,39 @@ FrameSettings frame_settings(const FrameOptions& o, const Scene& scene) {
     if (o.displacement == "tessellated") s.displacement = Displacement::tessellated;
     if (o.displacement == "off") s.displacement = Displacement::off;
     return s;
+}
+
+}  // namespace eclat::cli
+
+namespace eclat::cli {
+
+void add_animation_options(CLI::App& cmd, AnimationOptions& o) {
+    cmd.add_option("--animation", o.clip, "glTF animation to pose: its name or 0-based index (default: the first, with --time)");
+    cmd.add_option("--time", o.time, "Animation time in seconds (glTF sampler time; loops past the clip's end)");
+}
+
+std::optional<float> animation_time(const AnimationOptions& o) {
+    if (o.time.empty()) return std::nullopt;
+    std::size_t used = 0;
+    double t = 0.0;
+    try {
+        t = std::stod(o.time, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != o.time.size() || !std::isfinite(t) || std::abs(t) > 1e9)
+        throw Error("--time: expected a number of seconds such as 1.25, got '" + o.time + "'");
+    return static_cast<float>(t);
+}
+
+void apply_animation_options(const AnimationOptions& o, Scene& scene, bool lenient) {
+    AnimationChoice choice{o.clip, animation_time(o)};
+    bool has_clip = choice.clip.empty();
+    scene.world.view<AnimationPlayer>().each(
+        [&](Entity, const AnimationPlayer& p) { has_clip = has_clip || find_clip(*p.clips, choice.clip) >= 0; });
+    if ((!choice.clip.empty() || choice.time) && (has_clip || !lenient)) choose_animation(scene.world, choice);
+    pose_scene(scene);
+    refresh_camera(scene);
 }
 
 }  // namespace eclat::cli

@@ -48,3 +48,22 @@ FrameSettings frame_settings(const FrameOptions& options, const Scene& scene);
 void apply_scene_options(const FrameOptions& options, Scene& scene);
 
 }  // namespace eclat::cli
+
+namespace eclat::cli {
+
+// glTF animation on every verb that renders: --animation NAME|INDEX (0-based) and --time
+// SECONDS (glTF sampler time). Neither given: each placement keeps its scene file's
+// "animation", else the file's rest pose.
+struct AnimationOptions {
+    std::string clip;
+    std::string time;  // as typed; empty = not given
+};
+void add_animation_options(CLI::App& cmd, AnimationOptions& options);
+// The --time value (nullopt when not given); throws Error for anything but a finite number.
+std::optional<float> animation_time(const AnimationOptions& options);
+// Sets the clip and time on every AnimationPlayer, poses the scene (scene/animation.hpp) and
+// lets the camera follow (the automatic camera frames the pose drawn). Throws Error for an
+// --animation no placement has, unless `lenient` (contact-sheet: files without it stay at rest).
+void apply_animation_options(const AnimationOptions& options, Scene& scene, bool lenient = false);
+
+}  // namespace eclat::cli

@@ -27,6 +27,7 @@ struct SheetOptions {
     std::string output;
     std::string cell = "320x240";
     int columns = 0;  // 0 = about square
+    AnimationOptions animation;
 };
 
 int run_contact_sheet(const SheetOptions& o) {
@@ -61,6 +62,7 @@ int run_contact_sheet(const SheetOptions& o) {
         if (label_text.size() > fits) label_text = label_text.substr(0, fits - 1) + "…";
         try {
             Scene scene = scene_from_gltf(files[i]);
+            apply_animation_options(o.animation, scene, /*lenient=*/true);
             OffscreenRequest request;
             request.size = cell;
             RenderedImage image = renderer.render(scene, request);
@@ -94,6 +96,7 @@ Action add_contact_sheet_command(CLI::App& app) {
     cmd->add_option("-o,--output", o->output, "Sheet image (.png)")->required();
     cmd->add_option("--cell", o->cell, "Size of each cell WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--columns", o->columns, "Cells per row (default: about square)")->check(CLI::Range(1, 1000));
+    add_animation_options(*cmd, o->animation);
     return [o] { return run_contact_sheet(*o); };
 }
 

@@ -50,6 +50,18 @@ int run_info(const std::string& file) {
     for (const auto& c : a.cameras)
         std::printf("    %s: %s\n", c.name.c_str(),
                     c.orthographic ? "orthographic" : ("perspective, yfov " + std::to_string(c.yfov) + " rad").c_str());
+    std::printf("  animations %zu\n", a.animations->size());
+    for (std::size_t i = 0; i < a.animations->size(); ++i) {
+        const AnimationClip& clip = (*a.animations)[i];
+        std::size_t by_path[4] = {0, 0, 0, 0};
+        for (const auto& ch : clip.channels) ++by_path[static_cast<int>(ch.path)];
+        std::printf(
+            "    %zu: %s: %.3f s, %zu channel(s) (translation %zu, rotation %zu, scale %zu, weights %zu), %zu sampler(s)\n", i,
+            clip.name.c_str(), static_cast<double>(clip.duration), clip.channels.size(), by_path[0], by_path[1], by_path[2],
+            by_path[3], clip.samplers.size());
+    }
+    std::printf("  skins %zu\n", a.skins.size());
+    for (const auto& skin : a.skins) std::printf("    %s: %zu joint(s)\n", skin.name.c_str(), skin.joints.size());
     std::string ext;
     for (const auto& e : a.extensions_used) ext += (ext.empty() ? "" : ", ") + e;
     std::printf("  extensions used: %s\n", ext.empty() ? "none" : ext.c_str());

@@ -29,6 +29,7 @@ struct RenderOptions {
     std::string size = "1280x720";
     FrameOptions frame;
     PipelineOptions pipeline;
+    AnimationOptions animation;
     bool timings = false;
 };
 
@@ -52,6 +53,7 @@ int run_render(const RenderOptions& o) {
 
     Scene scene = load_any_scene(o.scene);
     apply_scene_options(o.frame, scene);
+    apply_animation_options(o.animation, scene);
     request.frame = frame_settings(o.frame, scene);
     auto t_scene = Clock::now();
     const double rss_scene = o.timings ? status_mib("VmRSS") : 0;
@@ -90,6 +92,7 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
+    add_animation_options(*cmd, o->animation);
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
     return [o] { return run_render(*o); };
 }

@@ -23,6 +23,7 @@ struct SnapshotOptions {
     std::string size = "480x270";
     std::string tolerance;
     PipelineOptions pipeline;
+    AnimationOptions animation;
     bool update = false;
 };
 
@@ -120,6 +121,7 @@ int run_snapshot(const SnapshotOptions& o) {
         bool ok = false;
         try {
             Scene scene = load_any_scene(entry.file);
+            apply_animation_options(o.animation, scene);
             OffscreenRequest request;
             request.size = size;
             apply_pipeline_options(o.pipeline, request);
@@ -162,6 +164,7 @@ Action add_snapshot_command(CLI::App& app) {
     cmd->add_option("--size", o->size, "Render size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--tolerance", o->tolerance, "Tolerance JSON (default: GOLDENS/tolerance.json)");
     add_pipeline_options(*cmd, o->pipeline);
+    add_animation_options(*cmd, o->animation);
     cmd->add_flag("--update", o->update, "Write the renders as the new goldens (review them before committing)");
     return [o] { return run_snapshot(*o); };
 }

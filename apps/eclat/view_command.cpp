@@ -1,9 +1,11 @@
+#include <chrono>
 #include <cstdio>
 
 #include "assets/image.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "orbit_camera.hpp"
+#include "view_animation.hpp"
 #include "platform/window.hpp"
 #include "graph/pass_graph_parse.hpp"
 #include "graph/pass_switches.hpp"
@@ -18,6 +20,7 @@ struct ViewOptions {
     std::string size = "1280x720";
     FrameOptions frame;
     PipelineOptions pipeline;
+    AnimationOptions animation;
     int frames = 0;
     std::string screenshot;
 };
@@ -42,12 +45,18 @@ int run_view(const ViewOptions& o) {
     // With --frames or --screenshot the camera stays as the scene says, so the image is
     // reproducible; otherwise the mouse drives it.
     bool scripted = o.frames > 0 || !o.screenshot.empty();
+    ViewAnimation animation(scene, o.animation, scripted);
     OrbitCamera orbit(scene.camera);
     int frame = 0;
     int last_frame = o.frames > 0 ? o.frames : 1;
+    auto last_time = std::chrono::steady_clock::now();
     while (!window->should_close()) {
         InputState input = window->poll();
         if (!scripted) orbit.update(input, window->output().size, scene.camera);
+        const auto now = std::chrono::steady_clock::now();
+        animation.before_frame(frame, input, std::chrono::duration<double>(now - last_time).count());
+        last_time = now;
+        if (!animation.title().empty()) window->set_title(wo.title + animation.title());
         renderer.render(scene, settings);
         ++frame;
         if (scripted && frame >= last_frame) {
@@ -67,12 +76,15 @@ int run_view(const ViewOptions& o) {
 Action add_view_command(CLI::App& app) {
     auto o = std::make_shared<ViewOptions>();
     CLI::App* cmd = app.add_subcommand("view",
-                                       "Open a scene in a window (left drag orbits, right drag pans, wheel zooms, Esc quits)");
+                                       "Open a scene in a window (left drag orbits, right drag pans, wheel zooms, space pauses "
+                                       "an animation, arrows step it, Esc quits)");
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
     cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
-    cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")
+    add_animation_options(*cmd, o->animation);
+    cmd->add_option("--frames", o->frames,
+                    "Quit after this many frames (camera fixed as in the scene; animations advance 1/60 s per frame)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");
     return [o] { return run_view(*o); };

@@ -47,6 +47,7 @@ public:
         });
         glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
             if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
+            static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->animation_key(key, action);
         });
         if (options.debug) install_gl_debug_log(true);
     }
@@ -66,8 +67,18 @@ public:
     bool should_close() const override { return glfwWindowShouldClose(window_); }
     void request_close() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
+    void set_title(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+
+    // Animation playback keys (eclat view): space pauses, arrows step a frame (repeats too).
+    void animation_key(int key, int action) {
+        if (key == GLFW_KEY_SPACE && action == GLFW_PRESS) ++pause_toggles_;
+        if ((key == GLFW_KEY_RIGHT || key == GLFW_KEY_LEFT) && (action == GLFW_PRESS || action == GLFW_REPEAT))
+            frame_steps_ += key == GLFW_KEY_RIGHT ? 1 : -1;
+    }
+
     InputState poll() override {
         scroll_ = 0.0;
+        pause_toggles_ = frame_steps_ = 0;
         glfwPollEvents();
         InputState s;
         glfwGetCursorPos(window_, &s.cursor.x, &s.cursor.y);
@@ -75,12 +86,15 @@ public:
         s.right_button = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
         s.middle_button = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
         s.scroll = scroll_;
+        s.pause_toggles = pause_toggles_;
+        s.frame_steps = frame_steps_;
         return s;
     }
 
 private:
     GLFWwindow* window_ = nullptr;
     double scroll_ = 0.0;
+    int pause_toggles_ = 0, frame_steps_ = 0;
 };
 
 }  // namespace

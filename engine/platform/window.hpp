@@ -24,6 +24,8 @@ struct InputState {
     bool right_button = false;
     bool middle_button = false;
     double scroll = 0.0;  // accumulated since the last poll
+    int pause_toggles = 0;  // space presses since the last poll
+    int frame_steps = 0;    // right arrow presses (and repeats) minus left ones since the last poll
 };
 
 class Window : public GraphicsContext {
@@ -32,6 +34,7 @@ public:
     virtual void request_close() = 0;
     // Processes events; returns the input state after them. Esc requests close.
     virtual InputState poll() = 0;
+    virtual void set_title(const std::string& title) = 0;
 };
 
 // Throws Error if GLFW cannot initialise (no display) or the context cannot be made.

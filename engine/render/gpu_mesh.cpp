@@ -18,6 +18,70 @@ struct Vertex {
     glm::vec2 uv1;
     glm::vec4 color;
 };
+struct SkinVertex {
+    glm::u16vec4 joints0;
+    glm::u16vec4 joints1;
+    glm::vec4 weights0;
+    glm::vec4 weights1;
+};
+
+void upload_deformation(const MeshData& mesh, GpuMesh& gpu) {
+    const std::size_t n = mesh.vertex_count();
+    const GLuint vao = gpu.vao.get();
+    GLuint name = 0;
+    if (mesh.skinned()) {
+        std::vector<SkinVertex> skin(n);
+        gpu.eight_influences = !mesh.joints1.empty();
+        for (std::size_t i = 0; i < n; ++i) {
+            skin[i].joints0 = mesh.joints0[i];
+            skin[i].weights0 = mesh.weights0[i];
+            skin[i].joints1 = gpu.eight_influences ? mesh.joints1[i] : glm::u16vec4(0);
+            skin[i].weights1 = gpu.eight_influences ? mesh.weights1[i] : glm::vec4(0.0f);
+        }
+        glCreateBuffers(1, &name);
+        gpu.skin = GlBuffer(name);
+        glNamedBufferStorage(name, static_cast<GLsizeiptr>(n * sizeof(SkinVertex)), skin.data(), 0);
+        glVertexArrayVertexBuffer(vao, attribute::skin_binding, name, 0, sizeof(SkinVertex));
+        auto joints = [&](GLuint location, std::size_t offset) {
+            glEnableVertexArrayAttrib(vao, location);
+            glVertexArrayAttribIFormat(vao, location, 4, GL_UNSIGNED_SHORT, static_cast<GLuint>(offset));
+            glVertexArrayAttribBinding(vao, location, attribute::skin_binding);
+        };
+        auto weights = [&](GLuint location, std::size_t offset) {
+            glEnableVertexArrayAttrib(vao, location);
+            glVertexArrayAttribFormat(vao, location, 4, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+            glVertexArrayAttribBinding(vao, location, attribute::skin_binding);
+        };
+        joints(attribute::joints0, offsetof(SkinVertex, joints0));
+        joints(attribute::joints1, offsetof(SkinVertex, joints1));
+        weights(attribute::weights0, offsetof(SkinVertex, weights0));
+        weights(attribute::weights1, offsetof(SkinVertex, weights1));
+    }
+    if (!mesh.morph_targets.empty() && n > 0) {
+        const std::size_t targets = mesh.morph_targets.size();
+        GLint max_texels = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
+        if (targets * 3 * n > static_cast<std::size_t>(max_texels))
+            throw Error("a mesh's " + std::to_string(targets) + " morph targets × " + std::to_string(n) +
+                        " vertices exceed the GPU's buffer texture size (" + std::to_string(max_texels) + " texels)");
+        std::vector<glm::vec4> deltas(targets * 3 * n, glm::vec4(0.0f));
+        for (std::size_t t = 0; t < targets; ++t) {
+            const MorphTarget& m = mesh.morph_targets[t];
+            const std::vector<glm::vec3>* streams[3] = {&m.positions, &m.normals, &m.tangents};
+            for (std::size_t k = 0; k < 3; ++k)
+                for (std::size_t v = 0; v < streams[k]->size(); ++v)
+                    deltas[(t * 3 + k) * n + v] = glm::vec4((*streams[k])[v], 0.0f);
+        }
+        glCreateBuffers(1, &name);
+        gpu.morph = GlBuffer(name);
+        glNamedBufferStorage(name, static_cast<GLsizeiptr>(deltas.size() * sizeof(glm::vec4)), deltas.data(), 0);
+        glCreateTextures(GL_TEXTURE_BUFFER, 1, &name);
+        gpu.morph_texture = GlTexture(name);
+        glTextureBuffer(name, GL_RGBA32F, gpu.morph.get());
+        gpu.morph_targets = static_cast<GLsizei>(targets);
+    }
+}
+
 }  // namespace
 
 GpuMesh upload_mesh(const MeshData& mesh) {
@@ -75,6 +139,7 @@ GpuMesh upload_mesh(const MeshData& mesh) {
         glVertexArrayAttribBinding(name, location, attribute::instance_binding);
     }
     glVertexArrayBindingDivisor(name, attribute::instance_binding, 1);
+    upload_deformation(mesh, gpu);
     return gpu;
 }
 

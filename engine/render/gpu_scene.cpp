@@ -5,7 +5,9 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "render/frame/shader_interface.hpp"
 #include "render/gpu_texture.hpp"
+#include "scene/animation.hpp"
 
 namespace eclat {
 
@@ -39,7 +41,41 @@ std::string image_name(const Scene& scene, std::size_t index) {
 
 }  // namespace
 
-GpuScene::GpuScene() : identity_instance_(upload_instance_matrices({glm::mat4(1.0f)})) {}
+GpuScene::GpuScene() : identity_instance_(upload_instance_matrices({glm::mat4(1.0f)})) {
+    GLuint name = 0;
+    glCreateBuffers(1, &name);
+    deform_buffer_ = GlBuffer(name);
+    glNamedBufferData(name, sizeof(glm::vec4), nullptr, GL_STREAM_DRAW);
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &name);
+    deform_texture_ = GlTexture(name);
+    glTextureBuffer(name, GL_RGBA32F, deform_buffer_.get());
+}
+
+glm::ivec4 GpuScene::bind_deformation(const Scene& scene, Entity entity, std::uint32_t mesh_index) {
+    const GpuMesh& mesh = meshes_[mesh_index];
+    const Skin* skin = mesh.skin ? scene.world.try_get<Skin>(entity) : nullptr;
+    const MorphWeights* morph = mesh.morph_targets > 0 ? scene.world.try_get<MorphWeights>(entity) : nullptr;
+    if (!skin && !morph) return glm::ivec4(0);
+    // Joint matrices (four texels each), then the weights, four to a texel; orphaned each draw
+    // so a draw still reading the previous contents never stalls this one.
+    deform_scratch_.clear();
+    const std::size_t joints = skin ? skin->joint_matrices.size() : 0;
+    for (std::size_t j = 0; j < joints; ++j)
+        for (int c = 0; c < 4; ++c) deform_scratch_.push_back(skin->joint_matrices[j][c]);
+    const std::size_t targets = morph ? std::min<std::size_t>(morph->weights.size(), static_cast<std::size_t>(mesh.morph_targets))
+                                      : 0;
+    for (std::size_t t = 0; t < targets; t += 4) {
+        glm::vec4 w(0.0f);
+        for (std::size_t c = 0; c < 4 && t + c < targets; ++c) w[static_cast<int>(c)] = morph->weights[t + c];
+        deform_scratch_.push_back(w);
+    }
+    if (deform_scratch_.empty()) deform_scratch_.emplace_back(0.0f);
+    glNamedBufferData(deform_buffer_.get(), static_cast<GLsizeiptr>(deform_scratch_.size() * sizeof(glm::vec4)),
+                      deform_scratch_.data(), GL_STREAM_DRAW);
+    glBindTextureUnit(kUnitJointMatrices, deform_texture_.get());
+    if (targets > 0) glBindTextureUnit(kUnitMorphTargets, mesh.morph_texture.get());
+    return glm::ivec4(static_cast<int>(joints), mesh.eight_influences ? 1 : 0, static_cast<int>(targets), mesh.vertex_count);
+}
 
 void GpuScene::release() {
     meshes_.clear();
@@ -69,10 +105,14 @@ void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& o
             throw freed_before("mesh " + std::to_string(i));
         meshes_.push_back(upload_mesh(mesh));
         bytes_ += buffer_bytes(meshes_.back().vertices.get()) + buffer_bytes(meshes_.back().indices.get());
+        if (meshes_.back().skin) bytes_ += buffer_bytes(meshes_.back().skin.get());
+        if (meshes_.back().morph) bytes_ += buffer_bytes(meshes_.back().morph.get());
         if (release) {
-            // Drawing reads bounds_min/max only (depth sorting, world_bounds()); they stay.
+            // Drawing reads bounds_min/max only (depth sorting, world_bounds(), which takes a
+            // skinned pose's boxes from the Skin component); they stay.
             MeshData& m = release->meshes[i];
             drop(m.positions), drop(m.normals), drop(m.tangents), drop(m.uv0), drop(m.uv1), drop(m.colors), drop(m.indices);
+            drop(m.joints0), drop(m.joints1), drop(m.weights0), drop(m.weights1), drop(m.morph_targets);
         }
     }
     scene.world.view<Instances>().each([&](Entity e, const Instances& instances) {

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "render/gl_object.hpp"
 #include "render/gpu_mesh.hpp"
 #include "scene/scene.hpp"
@@ -53,12 +55,20 @@ public:
     // several ways (glTF samplers are per texture, images are shared).
     GLuint sampler(const TextureSlot& slot);
 
+    // Uploads the entity's joint matrices (Skin) and morph weights (MorphWeights) for its next
+    // draw of mesh `mesh`, binds them and the mesh's morph deltas at UNIT_JOINT_MATRICES and
+    // UNIT_MORPH_TARGETS, and returns the Object block's u_deform (zero: nothing to deform).
+    glm::ivec4 bind_deformation(const Scene& scene, Entity entity, std::uint32_t mesh);
+
 private:
     std::vector<GpuMesh> meshes_;
     std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture, full mip chain
     std::map<std::tuple<GLenum, GLenum, GLenum, GLenum>, GlSampler> samplers_;  // wrap s, wrap t, min, mag
     std::map<std::uint32_t, GlBuffer> instance_buffers_;  // by entity bits
     GlBuffer identity_instance_;
+    GlBuffer deform_buffer_;     // this draw's joint matrices and morph weights
+    GlTexture deform_texture_;   // deform_buffer_ as an RGBA32F buffer texture
+    std::vector<glm::vec4> deform_scratch_;
     std::size_t bytes_ = 0;
 };
 

@@ -66,6 +66,9 @@ layout(std140, binding = 1) uniform Object {
     vec4 u_specular;          // x specular tint: specular colour = mix(white, C_mat, tint)
     vec4 u_emissive;          // rgb linear emission (factor × map), a = alpha cutoff
     MaterialMap u_material_maps[MAP_COUNT];
+    // Skins and morph targets (include/deform.glsl): x = joint count (0 = not skinned), y = 1
+    // with JOINTS_1/WEIGHTS_1, z = morph target count, w = vertex count (the morph texel stride).
+    ivec4 u_deform;
 };
 
 bool map_on(int map) { return u_material_maps[map].state.x != 0; }
@@ -85,6 +88,10 @@ int map_uv_set(int map) { return u_material_maps[map].state.y; }
 #define UNIT_EMISSIVE 4
 #define UNIT_PASS_INPUT0 5
 #define UNIT_SHADOW_MAP 15
+// Skinning and morphing (include/deform.glsl): the draw's joint matrices (4 RGBA32F texels
+// each) followed by its morph weights (4 per texel); the mesh's morph deltas.
+#define UNIT_JOINT_MATRICES 12
+#define UNIT_MORPH_TARGETS 13
 
 // Vertex inputs.
 #define ATTR_POSITION 0
@@ -94,5 +101,9 @@ int map_uv_set(int map) { return u_material_maps[map].state.y; }
 #define ATTR_UV1 4
 #define ATTR_COLOR 5
 #define ATTR_INSTANCE0 6  // mat4 per instance, columns at 6..9
+#define ATTR_JOINTS0 11   // uvec4 joint indices (glTF JOINTS_0), skinned meshes only
+#define ATTR_WEIGHTS0 12
+#define ATTR_JOINTS1 13
+#define ATTR_WEIGHTS1 14
 
 #endif

@@ -99,6 +99,7 @@ std::vector<Field> object_fields() {
         f.push_back(field<decltype(b.maps[0].state)>(map + "state", base + offsetof(MapBlock, state)));
         f.push_back(array_field(map + "uv_transform[0]", base + offsetof(MapBlock, uv_transform), b.maps[0].uv_transform));
     }
+    f.push_back(field<glm::ivec4>("u_deform", offsetof(ObjectBlock, deform)));
     return f;
 }
 
@@ -219,6 +220,12 @@ TEST(ShaderInterface, GlslDefinesMatchTheCppConstants) {
     expect("ATTR_UV1", attribute::uv1);
     expect("ATTR_COLOR", attribute::color);
     expect("ATTR_INSTANCE0", attribute::instance0);
+    expect("UNIT_JOINT_MATRICES", kUnitJointMatrices);
+    expect("UNIT_MORPH_TARGETS", kUnitMorphTargets);
+    expect("ATTR_JOINTS0", attribute::joints0);
+    expect("ATTR_WEIGHTS0", attribute::weights0);
+    expect("ATTR_JOINTS1", attribute::joints1);
+    expect("ATTR_WEIGHTS1", attribute::weights1);
 }
 
 }  // namespace

@@ -14,6 +14,8 @@
 #include "scene/animation.hpp"
 #include "scene/bounds.hpp"
 #include "scene/gltf_scene.hpp"
+#include "scene/scene_loader.hpp"
+#include "core/file_io.hpp"
 
 namespace eclat {
 namespace {
@@ -203,6 +205,44 @@ TEST(BoxAnimated, NodeAnimationMatchesHandInterpolation) {
     // Looping: 3.708329916 + 0.625 shows the t = 0.625 pose again.
     p.at("0", 3.708329916f + 0.625f);
     EXPECT_NEAR(p.local(0).translation.y, 1.26f, 1e-4f);
+}
+
+// A scene file's "animation" key on a glTF placement poses it at load.
+Scene scene_with_animation(const std::string& animation_json) {
+    const fs::path file = fs::temp_directory_path() /
+                          ("eclat-animation-scene-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                           ".json");
+    write_text_file_atomically(file, R"({"entities": [{"name": "placed", "gltf": ")" + (kData / "interpolation.gltf").string() +
+                                         R"(", "animation": )" + animation_json + "}]}");
+    struct Remove {
+        fs::path f;
+        ~Remove() { fs::remove(f); }
+    } remove{file};
+    return load_scene(file);
+}
+
+TEST(AnimationSceneFile, ClipByNameOrIndexAndTime) {
+    for (const char* clip : {R"("step")", "0"}) {
+        Scene scene = scene_with_animation(std::string(R"({"clip": )") + clip + R"(, "time": 1.5})");
+        Entity mover;
+        scene.world.view<Name>().each([&](Entity e, const Name& n) {
+            if (n.value == "mover") mover = e;
+        });
+        ASSERT_TRUE(mover);
+        expect_vec3(scene.world.get<Transform>(mover).translation, {1, 2, 3}, clip);
+    }
+}
+
+TEST(AnimationSceneFile, UnknownClipNamesThePointerAndTheClips) {
+    try {
+        scene_with_animation(R"({"clip": "walk"})");
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("/entities/0/animation/clip"), std::string::npos) << what;
+        EXPECT_NE(what.find("no animation 'walk'"), std::string::npos) << what;
+        EXPECT_NE(what.find("0 'step', 1 'cubic', 2 'turn'"), std::string::npos) << what;
+    }
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ inline constexpr unsigned kObjectBlockBinding = 1;
 inline constexpr unsigned kUnitBaseColor = 0;  // then 1 occlusion, 2 normal, 3 height, 4 emissive
 inline constexpr unsigned kUnitPassInput0 = 5;
 inline constexpr unsigned kUnitShadowMap = 15;
+inline constexpr unsigned kUnitJointMatrices = 12;  // the draw's joint matrices, then its morph weights
+inline constexpr unsigned kUnitMorphTargets = 13;   // the mesh's morph deltas
 inline constexpr unsigned kMaxTextureUnits = 16;
 
 struct LightBlock {
@@ -52,6 +54,7 @@ struct ObjectBlock {
     glm::vec4 specular;    // x specular tint (0 white … 1 base colour)
     glm::vec4 emissive;    // rgb linear emission, a = alpha cutoff
     MapBlock maps[kMapCount];  // same order as MapKind
+    glm::ivec4 deform{0};      // x joint count (0 = not skinned), y 1 = eight influences, z morph targets, w vertex count
 };
 
 // std140 by hand: every member here starts where GLSL puts it. tests/render/
@@ -71,8 +74,8 @@ static_assert(offsetof(ObjectBlock, model_view) == 0 && offsetof(ObjectBlock, no
                   offsetof(ObjectBlock, base_color_factor) == 128 && offsetof(ObjectBlock, phong) == 144 &&
                   offsetof(ObjectBlock, map_params) == 160 && offsetof(ObjectBlock, mode) == 176 &&
                   offsetof(ObjectBlock, specular) == 192 && offsetof(ObjectBlock, emissive) == 208 &&
-                  offsetof(ObjectBlock, maps) == 224,
+                  offsetof(ObjectBlock, maps) == 224 && offsetof(ObjectBlock, deform) == 224 + kMapCount * sizeof(MapBlock),
               "std140 layout of Object");
-static_assert(sizeof(ObjectBlock) == 2 * 64 + 6 * 16 + kMapCount * sizeof(MapBlock), "std140 size of Object");
+static_assert(sizeof(ObjectBlock) == 2 * 64 + 6 * 16 + kMapCount * sizeof(MapBlock) + 16, "std140 size of Object");
 
 }  // namespace eclat

@@ -39,8 +39,8 @@ void draw_meshes(PassContext& context, const glm::mat4& view) {
         const Material& material = scene.materials[renderer.material];
         const GLuint instances = gpu.instance_buffer(d.entity);
         const bool instanced = instances != 0;
-        const ObjectDraw object = pack_object_block(material, d.model_view, context.frame.maps, context.frame.displacement,
-                                                    instanced);
+        ObjectDraw object = pack_object_block(material, d.model_view, context.frame.maps, context.frame.displacement, instanced);
+        object.block.deform = gpu.bind_deformation(scene, d.entity, renderer.mesh);
         for (int k = 0; k < kMapCount; ++k) {
             if (!object.bound[static_cast<std::size_t>(k)]) continue;
             const TextureSlot& slot = material.maps[k];

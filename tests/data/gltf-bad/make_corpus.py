@@ -441,6 +441,105 @@ def _():
     return glb(g, base_buffer())
 
 
+# --- animation data ---------------------------------------------------------------------------
+
+def animated(times=(0.0, 1.0), values=((0, 0, 0), (1, 0, 0)), interpolation=None, path="translation", node=0,
+             tweak=None):
+    """The base asset with one clip: a sampler (accessors 4 = times, 5 = values) on one channel."""
+    views = base_views() + [(f32([(t,) for t in times]), 0), (f32(values), 0)]
+    g = base_asset(views)
+    g["accessors"] += [
+        {"bufferView": 4, "componentType": 5126, "count": len(times), "type": "SCALAR"},
+        {"bufferView": 5, "componentType": 5126, "count": len(values),
+         "type": {1: "SCALAR", 3: "VEC3", 4: "VEC4"}[len(values[0])]},
+    ]
+    sampler = {"input": 4, "output": 5}
+    if interpolation:
+        sampler["interpolation"] = interpolation
+    g["animations"] = [{"name": "clip", "samplers": [sampler], "channels": [{"sampler": 0, "target": {"node": node, "path": path}}]}]
+    if tweak:
+        tweak(g)
+    return text(g)
+
+
+@case("animation-input-not-increasing.gltf", ["/animations/0/samplers/0/input: ", "key times must increase strictly: key 2"])
+def _():
+    return animated(times=(0.0, 1.0, 1.0), values=((0, 0, 0), (1, 0, 0), (2, 0, 0)))
+
+
+@case("animation-input-negative.gltf", ["/animations/0/samplers/0/input: ", "key time 0 is -1", "must be finite and >= 0"])
+def _():
+    return animated(times=(-1.0, 1.0))
+
+
+@case("animation-linear-count-mismatch.gltf", ["/animations/0/samplers/0/output: ", "has 2 elements but 3 keys", "need 3"])
+def _():
+    return animated(times=(0.0, 1.0, 2.0))
+
+
+@case("animation-cubicspline-count-mismatch.gltf",
+      ["/animations/0/samplers/0/output: ", "CUBICSPLINE (in-tangent, value, out-tangent)", "need 6"])
+def _():
+    return animated(interpolation="CUBICSPLINE")
+
+
+@case("animation-interpolation-unknown.gltf", ["/animations/0/samplers/0/interpolation: ", "unknown interpolation 'SMOOTH'"])
+def _():
+    return animated(interpolation="SMOOTH")
+
+
+@case("animation-node-out-of-range.gltf", ["/animations/0/channels/0/target/node: ", "node 7 does not exist"])
+def _():
+    return animated(node=7)
+
+
+@case("animation-sampler-out-of-range.gltf", ["/animations/0/channels/0/sampler: ", "sampler 3 does not exist"])
+def _():
+    return animated(tweak=lambda g: g["animations"][0]["channels"][0].update(sampler=3))
+
+
+@case("animation-rotation-not-vec4.gltf", ["/animations/0/samplers/0/output: ", "values must be VEC4"])
+def _():
+    return animated(path="rotation")
+
+
+@case("animation-weights-without-targets.gltf", ["/animations/0/channels/0/target/node: ", "has no morph targets"])
+def _():
+    return animated(values=((0,), (1,)), path="weights")
+
+
+@case("animation-target-twice.gltf", ["/animations/0/channels/1/target: ", "animated by two channels"])
+def _():
+    return animated(tweak=lambda g: g["animations"][0]["channels"].append(
+        {"sampler": 0, "target": {"node": 0, "path": "translation"}}))
+
+
+@case("skin-joint-node-out-of-range.gltf", ["/skins/0/joints/0: ", "node 9 does not exist"])
+def _():
+    return edit(lambda g: (g.update(skins=[{"joints": [9]}]), g["nodes"][0].update(skin=0)))
+
+
+@case("skin-joint-index-past-skin.gltf", ["/nodes/0/skin: ", "names joint 3 but skin 0 has 1 joints"])
+def _():
+    views = base_views() + [(struct.pack("<16B", *([3, 0, 0, 0] * 4)), 0), (f32([(1, 0, 0, 0)] * 4), 0)]
+    g = base_asset(views)
+    g["accessors"] += [{"bufferView": 4, "componentType": 5121, "count": 4, "type": "VEC4"},
+                       {"bufferView": 5, "componentType": 5126, "count": 4, "type": "VEC4"}]
+    g["meshes"][0]["primitives"][0]["attributes"].update(JOINTS_0=4, WEIGHTS_0=5)
+    g["nodes"][0]["skin"] = 0
+    g["skins"] = [{"joints": [1]}]
+    return text(g)
+
+
+@case("morph-target-count-mismatch.gltf", ["/meshes/0/primitives/0/targets/0/POSITION: ", "has 1 elements but POSITION has 4"])
+def _():
+    views = base_views() + [(f32([(0, 0, 1)]), 0)]
+    g = base_asset(views)
+    g["accessors"].append({"bufferView": 4, "componentType": 5126, "count": 1, "type": "VEC3"})
+    g["meshes"][0]["primitives"][0]["targets"] = [{"POSITION": 4}]
+    return text(g)
+
+
 # --- writing --------------------------------------------------------------------------------
 
 GENERATED = {"base.gltf": text(base_asset()).encode("utf-8"), "base.glb": BASE_GLB, **EXTRA_FILES}

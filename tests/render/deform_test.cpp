@@ -1,0 +1,233 @@
+// Skinning and morph targets on the GPU against a CPU reference. phong.vert (the program of the
+// forward, deferred and shadow passes) runs with transform feedback capturing its view-space
+// position and normal per vertex, with model-view = identity, so what comes back is the deformed
+// mesh in its own space; the reference applies the glTF formulas to the mesh data here, in the
+// test: morph (v + Σ w_k Δ_k), then skin (Σ weight_i × joint_matrix_i), normals through the
+// inverse transpose. The joint matrices and weights are the ECS's (scene/animation), posed at
+// the given times; what is tested is the shader and the per-draw upload (gpu_scene).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "render/frame/shader_interface.hpp"
+#include "render/gpu_scene.hpp"
+#include "render/shader_source.hpp"
+#include "render_fixture.hpp"
+#include "scene/animation.hpp"
+#include "scene/gltf_scene.hpp"
+
+namespace eclat::test {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kSamples = fs::path(ECLAT_SOURCE_DIR) / ".." / "shared" / "gltf-samples";
+
+struct Captured {
+    std::vector<glm::vec3> positions, normals;
+};
+
+// phong.vert alone, linked with transform feedback of v_position and v_normal.
+GlProgram capture_program() {
+    ShaderSource source = assemble_shader(shader_directory() / "phong.vert", {});
+    GlShader shader(glCreateShader(GL_VERTEX_SHADER));
+    const char* text = source.text.c_str();
+    glShaderSource(shader.get(), 1, &text, nullptr);
+    glCompileShader(shader.get());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
+    EXPECT_EQ(ok, GL_TRUE);
+    GlProgram program(glCreateProgram());
+    glAttachShader(program.get(), shader.get());
+    const char* varyings[] = {"v_position", "v_normal"};
+    glTransformFeedbackVaryings(program.get(), 2, varyings, GL_INTERLEAVED_ATTRIBS);
+    glLinkProgram(program.get());
+    glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+    EXPECT_EQ(ok, GL_TRUE);
+    return program;
+}
+
+// Runs phong.vert over every vertex of `entity`'s mesh as the renderer would bind it.
+Captured run_on_gpu(const Scene& scene, Entity entity) {
+    shared_renderer();  // the headless context
+    static GlProgram program = capture_program();
+    GpuScene gpu;
+    gpu.upload(scene, nullptr, {});
+    const MeshRenderer& r = scene.world.get<MeshRenderer>(entity);
+    const GpuMesh& mesh = gpu.mesh(r.mesh);
+    const std::size_t n = static_cast<std::size_t>(mesh.vertex_count);
+
+    FrameBlock frame{};
+    frame.view = frame.projection = glm::mat4(1.0f);
+    ObjectBlock object{};
+    object.model_view = object.normal_matrix = glm::mat4(1.0f);
+    object.deform = gpu.bind_deformation(scene, entity, r.mesh);
+    GLuint ubo[2];
+    glCreateBuffers(2, ubo);
+    glNamedBufferData(ubo[0], sizeof(frame), &frame, GL_STATIC_DRAW);
+    glNamedBufferData(ubo[1], sizeof(object), &object, GL_STATIC_DRAW);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, ubo[0]);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, ubo[1]);
+    GLuint out = 0;
+    glCreateBuffers(1, &out);
+    glNamedBufferData(out, static_cast<GLsizeiptr>(n * 6 * sizeof(float)), nullptr, GL_STATIC_READ);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out);
+
+    // Drawing needs a complete framebuffer even with rasterisation discarded (a surfaceless
+    // context's default one is not).
+    GLuint fbo = 0, colour = 0;
+    glCreateRenderbuffers(1, &colour);
+    glNamedRenderbufferStorage(colour, GL_RGBA8, 1, 1);
+    glCreateFramebuffers(1, &fbo);
+    glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glUseProgram(program.get());
+    glBindVertexArray(mesh.vao.get());
+    glVertexArrayVertexBuffer(mesh.vao.get(), attribute::instance_binding, gpu.identity_instance(), 0, sizeof(glm::mat4));
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBeginTransformFeedback(GL_POINTS);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+    glEndTransformFeedback();
+    glDisable(GL_RASTERIZER_DISCARD);
+    std::vector<float> data(n * 6);
+    glGetNamedBufferSubData(out, 0, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteRenderbuffers(1, &colour);
+    glDeleteBuffers(1, &out);
+    glDeleteBuffers(2, ubo);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    Captured c;
+    for (std::size_t i = 0; i < n; ++i) {
+        c.positions.emplace_back(data[i * 6], data[i * 6 + 1], data[i * 6 + 2]);
+        c.normals.emplace_back(data[i * 6 + 3], data[i * 6 + 4], data[i * 6 + 5]);
+    }
+    return c;
+}
+
+Captured run_on_cpu(const Scene& scene, Entity entity) {
+    const MeshData& m = scene.meshes[scene.world.get<MeshRenderer>(entity).mesh];
+    const Skin* skin = scene.world.try_get<Skin>(entity);
+    const MorphWeights* morph = scene.world.try_get<MorphWeights>(entity);
+    Captured c;
+    for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+        glm::vec3 p = m.positions[v], n = m.normals[v];
+        if (morph)
+            for (std::size_t t = 0; t < m.morph_targets.size(); ++t) {
+                const MorphTarget& target = m.morph_targets[t];
+                if (!target.positions.empty()) p += morph->weights[t] * target.positions[v];
+                if (!target.normals.empty()) n += morph->weights[t] * target.normals[v];
+            }
+        if (skin) {
+            glm::mat4 s(0.0f);
+            for (int k = 0; k < 4; ++k) {
+                s += m.weights0[v][k] * skin->joint_matrices[m.joints0[v][k]];
+                if (!m.joints1.empty()) s += m.weights1[v][k] * skin->joint_matrices[m.joints1[v][k]];
+            }
+            p = glm::vec3(s * glm::vec4(p, 1.0f));
+            n = glm::transpose(glm::inverse(glm::mat3(s))) * n;
+        }
+        c.positions.push_back(p);
+        c.normals.push_back(glm::normalize(n));
+    }
+    return c;
+}
+
+// Largest distance GPU − CPU over all vertices, as a fraction of the mesh's size; and the
+// largest normal difference.
+void expect_same(const Captured& gpu, const Captured& cpu, float size, const std::string& what) {
+    ASSERT_EQ(gpu.positions.size(), cpu.positions.size()) << what;
+    float worst_p = 0.0f, worst_n = 0.0f;
+    for (std::size_t i = 0; i < gpu.positions.size(); ++i) {
+        worst_p = std::max(worst_p, glm::length(gpu.positions[i] - cpu.positions[i]));
+        worst_n = std::max(worst_n, glm::length(gpu.normals[i] - cpu.normals[i]));
+    }
+    EXPECT_LT(worst_p, 1e-4f * size) << what << ": positions differ by up to " << worst_p << " (mesh size " << size << ")";
+    EXPECT_LT(worst_n, 1e-3f) << what << ": normals differ by up to " << worst_n;
+}
+
+Entity first_with_mesh_of(const Scene& scene, bool skinned) {
+    Entity found;
+    scene.world.view<MeshRenderer>().each([&](Entity e, const MeshRenderer&) {
+        if (found) return;
+        if (skinned ? scene.world.has<Skin>(e) : scene.world.has<MorphWeights>(e)) found = e;
+    });
+    return found;
+}
+
+class SkinnedSample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SkinnedSample, GpuSkinningEqualsCpuReference) {
+    const fs::path file = kSamples / GetParam();
+    if (!fs::exists(file)) GTEST_SKIP() << "no glTF samples at " << kSamples;
+    Scene scene = scene_from_gltf(file);
+    const Entity e = first_with_mesh_of(scene, true);
+    ASSERT_TRUE(e);
+    const MeshData& m = scene.meshes[scene.world.get<MeshRenderer>(e).mesh];
+    const float size = glm::length(m.bounds_max - m.bounds_min);
+    float duration = 0.0f;
+    scene.world.view<AnimationPlayer>().each([&](Entity, const AnimationPlayer& p) { duration = (*p.clips)[0].duration; });
+    ASSERT_GT(duration, 0.0f);
+    Captured rest;
+    for (float fraction : {0.0f, 0.3f, 0.7f}) {
+        const float t = fraction * duration;
+        choose_animation(scene.world, AnimationChoice{"0", t});
+        pose_scene(scene);
+        const Captured gpu = run_on_gpu(scene, e);
+        expect_same(gpu, run_on_cpu(scene, e), size, GetParam() + " at " + std::to_string(t) + " s");
+        if (fraction == 0.0f) rest = gpu;
+    }
+    // The pose moved the mesh: the test would catch a shader that ignored the joints.
+    float moved = 0.0f;
+    const Captured last = run_on_gpu(scene, e);
+    for (std::size_t i = 0; i < last.positions.size(); ++i)
+        moved = std::max(moved, glm::length(last.positions[i] - rest.positions[i]));
+    EXPECT_GT(moved, 0.01f * size);
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, SkinnedSample,
+                         ::testing::Values("RiggedSimple/glTF-Binary/RiggedSimple.glb", "CesiumMan/glTF-Binary/CesiumMan.glb"),
+                         [](const auto& param_info) { return fs::path(param_info.param).stem().string(); });
+
+// AnimatedMorphCube at weights 0, 0.5 and 1 on each target (set directly, no animation).
+TEST(MorphTargets, AnimatedMorphCubeEqualsCpuReference) {
+    const fs::path file = kSamples / "AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb";
+    if (!fs::exists(file)) GTEST_SKIP() << "no glTF samples at " << kSamples;
+    Scene scene = scene_from_gltf(file);
+    const Entity e = first_with_mesh_of(scene, false);
+    ASSERT_TRUE(e);
+    MorphWeights& w = scene.world.get<MorphWeights>(e);
+    ASSERT_GE(w.weights.size(), 2u);
+    const MeshData& m = scene.meshes[scene.world.get<MeshRenderer>(e).mesh];
+    const float size = glm::length(m.bounds_max - m.bounds_min);
+    std::vector<glm::vec3> at_zero;
+    for (float weight : {0.0f, 0.5f, 1.0f}) {
+        for (float& x : w.weights) x = 0.0f;
+        w.weights[0] = weight;
+        w.weights[1] = 1.0f - weight;
+        const Captured gpu = run_on_gpu(scene, e);
+        expect_same(gpu, run_on_cpu(scene, e), size, "weights " + std::to_string(weight) + ", " + std::to_string(1.0f - weight));
+        if (weight == 0.0f) at_zero = gpu.positions;
+        else {
+            float moved = 0.0f;
+            for (std::size_t i = 0; i < at_zero.size(); ++i) moved = std::max(moved, glm::length(gpu.positions[i] - at_zero[i]));
+            EXPECT_GT(moved, 0.01f * size) << "the weights must move the cube";
+        }
+    }
+}
+
+// The eight-influence asset (JOINTS_1/WEIGHTS_1 used, u8 + u16 joints) on the GPU.
+TEST(Skinning, EightInfluencesOnTheGpu) {
+    Scene scene = scene_from_gltf(source_path("tests/data/animation/eight_influences.gltf"));
+    const Entity e = first_with_mesh_of(scene, true);
+    ASSERT_TRUE(e);
+    const Captured gpu = run_on_gpu(scene, e);
+    expect_same(gpu, run_on_cpu(scene, e), 1.0f, "eight influences");
+    // Joint k at x = k, equal weights: +3.5 along x, in the skinned entity's space (its world is
+    // (100, 100, 100), undone by the joint matrices).
+    const glm::mat4 world = scene.world.get<WorldTransform>(e).matrix;
+    EXPECT_NEAR((world * glm::vec4(gpu.positions[1], 1.0f)).x, 4.5f, 1e-4f);
+}
+
+}  // namespace
+}  // namespace eclat::test
