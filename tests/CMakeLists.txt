@@ -29,6 +29,11 @@ if(XVFB_RUN)
            COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/window/view_matches_headless.sh" $<TARGET_FILE:eclat>
                    "${PROJECT_SOURCE_DIR}/scenes/lab/phong.json" "${CMAKE_BINARY_DIR}/window-test")
   set_tests_properties(window.view_matches_headless PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 120)
+  # glTF animation in the viewer: --frames N advances 1/60 s per frame from --time (issue 11).
+  add_test(NAME window.view_animation_steps
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/window/view_animation.sh" $<TARGET_FILE:eclat>
+                   "${CMAKE_CURRENT_SOURCE_DIR}/data/animation/turn_scene.json" "${CMAKE_BINARY_DIR}/window-animation-test")
+  set_tests_properties(window.view_animation_steps PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 120)
 else()
   message(WARNING "xvfb-run not found: the windowed test is not registered (scripts/install-deps.sh installs it)")
 endif()
