@@ -21,3 +21,9 @@ eclat_warnings(eclat_bench_frame)
 add_executable(eclat_bench_graph graph_compile_bench.cpp)
 target_link_libraries(eclat_bench_graph PRIVATE eclat_graph benchmark::benchmark)
 eclat_warnings(eclat_bench_graph)
+
+# glTF animation (issue 11): crowd evaluation per character on one core, skinned vs rest frame.
+add_executable(eclat_bench_animation animation_bench.cpp)
+target_link_libraries(eclat_bench_animation PRIVATE eclat_render benchmark::benchmark)
+target_compile_definitions(eclat_bench_animation PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+eclat_warnings(eclat_bench_animation)

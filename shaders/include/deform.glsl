@@ -49,10 +49,12 @@ Deformed deform(vec3 position, vec3 normal, vec3 tangent) {
             skin += a_weights1.x * joint_matrix(a_joints1.x) + a_weights1.y * joint_matrix(a_joints1.y) +
                     a_weights1.z * joint_matrix(a_joints1.z) + a_weights1.w * joint_matrix(a_joints1.w);
         d.position = (skin * vec4(d.position, 1.0)).xyz;
-        // Joint matrices are rigid up to scale in practice; the inverse-transpose keeps normals
-        // right under non-uniform scale too.
+        // Normals by the inverse transpose, as its cofactor matrix (det × inverse transpose: the
+        // same direction for det > 0, flipped back otherwise; the caller normalises): three cross
+        // products instead of a 3×3 inverse per vertex, right under non-uniform scale too.
         mat3 linear = mat3(skin);
-        d.normal = transpose(inverse(linear)) * d.normal;
+        mat3 cofactor = mat3(cross(linear[1], linear[2]), cross(linear[2], linear[0]), cross(linear[0], linear[1]));
+        d.normal = sign(dot(linear[0], cofactor[0])) * (cofactor * d.normal);
         d.tangent = linear * d.tangent;
     }
     return d;
