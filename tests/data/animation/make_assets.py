@@ -4,7 +4,8 @@
 The Khronos samples' samplers are all LINEAR; these cover what they do not, each with values
 chosen so the test can work out the spec's formulas by hand (tests/unit/animation_test.cpp):
 
-  interpolation.gltf  one node "mover" (a triangle with one morph target) and three clips:
+  interpolation.gltf  one node "mover" (a triangle with one morph target, POSITION and NORMAL
+                      deltas) and three clips:
                       "step"   translation STEP      keys 0, 1, 2 s
                       "cubic"  translation and morph weights CUBICSPLINE (in-tangent, value,
                                out-tangent per key), keys 0, 2 s / 0, 1 s
@@ -66,6 +67,7 @@ def interpolation():
     pos = b.floats([(0, 0, 0), (1, 0, 0), (0, 1, 0)], "VEC3")
     nor = b.floats([(0, 0, 1)] * 3, "VEC3")
     delta = b.floats([(0, 0, 1), (0, 0, 2), (0, 0, 3)], "VEC3")
+    normal_delta = b.floats([(1, 0, 0), (0, 1, 0), (1, 1, 0)], "VEC3")
     step_t = b.floats([0.0, 1.0, 2.0], "SCALAR")
     step_v = b.floats([(0, 0, 0), (1, 2, 3), (4, 5, 6)], "VEC3")
     cubic_t = b.floats([0.0, 2.0], "SCALAR")
@@ -83,7 +85,7 @@ def interpolation():
         "scene": 0, "scenes": [{"nodes": [0]}],
         "nodes": [{"name": "mover", "mesh": 0, "translation": [0.5, 0.25, 0.125]}],
         "meshes": [{"name": "triangle", "weights": [0.25],
-                    "primitives": [{"attributes": {"POSITION": pos, "NORMAL": nor}, "targets": [{"POSITION": delta}]}]}],
+                    "primitives": [{"attributes": {"POSITION": pos, "NORMAL": nor}, "targets": [{"POSITION": delta, "NORMAL": normal_delta}]}]}],
         "animations": [
             {"name": "step", "samplers": [{"input": step_t, "output": step_v, "interpolation": "STEP"}],
              "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}]},
