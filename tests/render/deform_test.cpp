@@ -216,6 +216,24 @@ TEST(MorphTargets, AnimatedMorphCubeEqualsCpuReference) {
     }
 }
 
+// Our own asset's morph target carries NORMAL deltas too (AnimatedMorphCube's are all zero).
+TEST(MorphTargets, NormalDeltasEqualCpuReference) {
+    Scene scene = scene_from_gltf(source_path("tests/data/animation/interpolation.gltf"));
+    const Entity e = first_with_mesh_of(scene, false);
+    ASSERT_TRUE(e);
+    MorphWeights& w = scene.world.get<MorphWeights>(e);
+    ASSERT_EQ(w.weights.size(), 1u);
+    EXPECT_FLOAT_EQ(w.weights[0], 0.25f);  // the mesh's default weights
+    for (float weight : {0.0f, 0.5f, 1.0f}) {
+        w.weights[0] = weight;
+        const Captured gpu = run_on_gpu(scene, e);
+        expect_same(gpu, run_on_cpu(scene, e), 1.0f, "weight " + std::to_string(weight));
+        // vertex 0: normal (0,0,1) + w (1,0,0), normalised
+        EXPECT_NEAR(gpu.normals[0].x, weight / std::sqrt(1.0f + weight * weight), 1e-4f);
+        EXPECT_NEAR(gpu.positions[2].z, 3.0f * weight, 1e-5f);
+    }
+}
+
 // The eight-influence asset (JOINTS_1/WEIGHTS_1 used, u8 + u16 joints) on the GPU.
 TEST(Skinning, EightInfluencesOnTheGpu) {
     Scene scene = scene_from_gltf(source_path("tests/data/animation/eight_influences.gltf"));
