@@ -27,6 +27,7 @@ struct SheetOptions {
     std::string output;
     std::string cell = "320x240";
     int columns = 0;  // 0 = about square
+    AnimationOptions animation;
     CameraOptions camera;
 };
 
@@ -62,6 +63,7 @@ int run_contact_sheet(const SheetOptions& o) {
         if (label_text.size() > fits) label_text = label_text.substr(0, fits - 1) + "…";
         try {
             Scene scene = scene_from_gltf(files[i]);
+            apply_animation_options(o.animation, scene, /*lenient=*/true);
             apply_camera_options(o.camera, scene);  // a file without that camera fails its cell
             OffscreenRequest request;
             request.size = cell;
@@ -97,6 +99,7 @@ Action add_contact_sheet_command(CLI::App& app) {
     cmd->add_option("--cell", o->cell, "Size of each cell WIDTHxHEIGHT")->capture_default_str();
     add_camera_options(*cmd, o->camera);
     cmd->add_option("--columns", o->columns, "Cells per row (default: about square)")->check(CLI::Range(1, 1000));
+    add_animation_options(*cmd, o->animation);
     return [o] { return run_contact_sheet(*o); };
 }
 

@@ -31,6 +31,7 @@ struct RenderOptions {
     std::string size = "1280x720";
     FrameOptions frame;
     PipelineOptions pipeline;
+    AnimationOptions animation;
     CameraOptions camera;
     bool timings = false;
     int frames = 1;
@@ -68,6 +69,7 @@ int run_render(const RenderOptions& o) {
 
     Scene scene = load_any_scene(o.scene);
     apply_scene_options(o.frame, scene);
+    apply_animation_options(o.animation, scene);
     apply_camera_options(o.camera, scene);
     request.frame = frame_settings(o.frame, scene);
     auto t_scene = Clock::now();
@@ -108,6 +110,7 @@ Action add_render_command(CLI::App& app) {
     cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
+    add_animation_options(*cmd, o->animation);
     add_camera_options(*cmd, o->camera);
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
     cmd->add_option("--frames", o->frames,

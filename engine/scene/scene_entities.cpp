@@ -5,6 +5,7 @@
 #include "assets/shapes.hpp"
 #include "core/suggest.hpp"
 #include "core/transform.hpp"
+#include "scene/animation.hpp"
 #include "scene/node_paths.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -91,6 +92,7 @@ void SceneReader::place_gltf(JsonObject& o, Entity e) {
     }
     GltfCameraPlacement* camera = state_.scene_camera_given || state_.gltf_camera.found ? nullptr : &state_.gltf_camera;
     Entity root = instantiate_gltf(scene_, asset, resources, Transform{}, e, camera);
+    if (o.has("animation")) read_animation(o.object("animation"), root);
     std::vector<GltfCameraNode> cameras = gltf_camera_nodes(scene_.world, root, asset);
     state_.gltf_cameras.insert(state_.gltf_cameras.end(), cameras.begin(), cameras.end());
     if (overrides) {
@@ -103,6 +105,28 @@ void SceneReader::place_gltf(JsonObject& o, Entity e) {
         }
         overrides->finish();
     }
+}
+
+// "animation": {"clip": NAME or 0-based INDEX, "time": SECONDS} on a glTF placement.
+void SceneReader::read_animation(JsonObject a, Entity root) {
+    AnimationPlayer* player = scene_.world.try_get<AnimationPlayer>(root);
+    if (!player) a.fail("clip", "the glTF file has no animations");
+    AnimationChoice choice;
+    if (a.has("clip")) {
+        const Json& clip = a.at("clip");
+        if (clip.is_string()) choice.clip = clip.get<std::string>();
+        else if (clip.is_number_integer()) choice.clip = std::to_string(clip.get<long long>());
+        else a.fail("clip", "expected an animation name or a 0-based index, found " + json_type_name(clip));
+        if (find_clip(*player->clips, choice.clip) < 0) {
+            std::string names;
+            for (std::size_t i = 0; i < player->clips->size(); ++i)
+                names += (i ? ", " : "") + std::to_string(i) + " '" + (*player->clips)[i].name + "'";
+            a.fail("clip", "no animation '" + choice.clip + "' in the file (it has " + names + ")");
+        }
+    }
+    choice.time = static_cast<float>(a.number("time", 0.0, -1e9, 1e9));
+    a.finish();
+    choose_animation(*player, choice);
 }
 
 // Another scene file as a subtree of this entity: its entities become children (with their

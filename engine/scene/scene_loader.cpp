@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/paths.hpp"
+#include "scene/animation.hpp"
 #include "scene/scene_cameras.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -185,7 +186,7 @@ void SceneReader::finish_root() {
 void SceneReader::finish_scene() {
     if (scene_.pipeline.empty()) scene_.pipeline = default_pipeline_path();
     read_images(state_);
-    update_world_transforms(scene_.world);
+    pose_scene(scene_);  // each placement's "animation" (or its rest pose), skins after
     add_gltf_cameras(scene_, state_.gltf_cameras);
     if (state_.gltf_camera.found) use_gltf_camera(scene_, state_.gltf_camera.node, state_.gltf_camera.camera);
 }

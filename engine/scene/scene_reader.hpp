@@ -128,6 +128,7 @@ private:
     void read_entity(const Json& value, const std::string& pointer, Entity parent);
     void claim_name(JsonObject& o, Entity parent, const std::string& name);
     void place_gltf(JsonObject& o, Entity e);
+    void read_animation(JsonObject a, Entity root);
     void place_prefab(JsonObject& o, Entity e);
     void read_transform(JsonObject t, Transform& out) const;
     std::uint32_t read_mesh(JsonObject m);
