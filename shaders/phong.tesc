@@ -12,6 +12,7 @@ layout(location = 2) in vec4 v_tangent[];
 layout(location = 3) in vec2 v_uv0[];
 layout(location = 4) in vec2 v_uv1[];
 layout(location = 5) in vec4 v_color[];
+layout(location = 6) in vec3 v_displacement_normal[];
 
 layout(location = 0) out vec3 c_position[];
 layout(location = 1) out vec3 c_normal[];
@@ -19,6 +20,7 @@ layout(location = 2) out vec4 c_tangent[];
 layout(location = 3) out vec2 c_uv0[];
 layout(location = 4) out vec2 c_uv1[];
 layout(location = 5) out vec4 c_color[];
+layout(location = 6) out vec3 c_displacement_normal[];
 
 const float MAX_LEVEL = 64.0;
 
@@ -41,6 +43,7 @@ void main() {
     c_uv0[gl_InvocationID] = v_uv0[gl_InvocationID];
     c_uv1[gl_InvocationID] = v_uv1[gl_InvocationID];
     c_color[gl_InvocationID] = v_color[gl_InvocationID];
+    c_displacement_normal[gl_InvocationID] = v_displacement_normal[gl_InvocationID];
     if (gl_InvocationID == 0) {
         bool refine = map_on(MAP_HEIGHT) && u_mode.x == DISPLACEMENT_TESSELLATED;
         float e0 = refine ? edge_level(v_position[1], v_position[2]) : 1.0;

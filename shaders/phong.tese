@@ -13,6 +13,7 @@ layout(location = 2) in vec4 c_tangent[];
 layout(location = 3) in vec2 c_uv0[];
 layout(location = 4) in vec2 c_uv1[];
 layout(location = 5) in vec4 c_color[];
+layout(location = 6) in vec3 c_displacement_normal[];
 
 layout(location = 0) out vec3 v_position;
 layout(location = 1) out vec3 v_normal;
@@ -37,7 +38,10 @@ void main() {
     v_uv0 = w.x * c_uv0[0] + w.y * c_uv0[1] + w.z * c_uv0[2];
     v_uv1 = w.x * c_uv1[0] + w.y * c_uv1[1] + w.z * c_uv1[2];
     v_color = w.x * c_color[0] + w.y * c_color[1] + w.z * c_color[2];
-    if (displacement_on()) p += n * displacement_at(map_uv(MAP_HEIGHT, v_uv0, v_uv1));
+    // Along the interpolated averaged normal: both faces of a hard edge see the same corners,
+    // so the refined edge moves the same way from either side.
+    vec3 dn = normalize(w.x * c_displacement_normal[0] + w.y * c_displacement_normal[1] + w.z * c_displacement_normal[2]);
+    if (displacement_on()) p += dn * displacement_at(map_uv(MAP_HEIGHT, v_uv0, v_uv1));
     v_position = p;
     v_normal = n;
     v_tangent = vec4(t.xyz, c_tangent[0].w);

@@ -9,6 +9,7 @@ layout(location = ATTR_TANGENT) in vec4 a_tangent;
 layout(location = ATTR_UV0) in vec2 a_uv0;
 layout(location = ATTR_UV1) in vec2 a_uv1;
 layout(location = ATTR_COLOR) in vec4 a_color;
+layout(location = ATTR_DISPLACEMENT_NORMAL) in vec3 a_displacement_normal;
 
 layout(location = 0) out vec3 v_position;  // view space
 layout(location = 1) out vec3 v_normal;    // view space
@@ -16,6 +17,7 @@ layout(location = 2) out vec4 v_tangent;   // view space xyz, w = handedness
 layout(location = 3) out vec2 v_uv0;
 layout(location = 4) out vec2 v_uv1;
 layout(location = 5) out vec4 v_color;
+layout(location = 6) out vec3 v_displacement_normal;  // view space
 
 void main() {
     mat4 model_view = instance_model_view();
@@ -27,12 +29,16 @@ void main() {
     v_uv0 = a_uv0;
     v_uv1 = a_uv1;
     v_color = a_color;
+    // Displacement follows the normal averaged over coincident positions, so the faces of a
+    // hard-edged mesh move together (equal to n, bit for bit, on a smooth mesh).
+    vec3 dn = normalize(instance_normal_matrix() * a_displacement_normal);
+    v_displacement_normal = dn;
     vec3 p = (model_view * vec4(a_position, 1.0)).xyz;
 #ifdef ECLAT_TESSELLATION
     // The evaluation stage displaces and projects the refined vertices.
     v_position = p;
 #else
-    if (displacement_on()) p += n * displacement_at(map_uv(MAP_HEIGHT, a_uv0, a_uv1));
+    if (displacement_on()) p += dn * displacement_at(map_uv(MAP_HEIGHT, a_uv0, a_uv1));
     v_position = p;
     gl_Position = u_projection * vec4(p, 1.0);
 #endif

@@ -1,10 +1,13 @@
 #include "cli_common.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <regex>
 
 #include "core/error.hpp"
 #include "core/suggest.hpp"
 #include "platform/graphics_context.hpp"
+#include "render/frame/frame_builder.hpp"
 
 namespace eclat::cli {
 
@@ -69,6 +72,38 @@ FrameSettings frame_settings(const FrameOptions& o, const Scene& scene) {
     if (o.displacement == "tessellated") s.displacement = Displacement::tessellated;
     if (o.displacement == "off") s.displacement = Displacement::off;
     return s;
+}
+
+}  // namespace eclat::cli
+
+namespace eclat::cli {
+
+void add_display_options(CLI::App& cmd, DisplayOptions& o) {
+    cmd.add_option("--exposure", o.exposure, "Exposure in stops (linear × 2^STOPS), like Blender's Film exposure")
+        ->check(CLI::Range(-kMaxExposureStops, kMaxExposureStops));
+    std::string names;
+    for (const auto& n : tone_mapper_names()) names += (names.empty() ? "" : "|") + n;
+    cmd.add_option("--tonemap", o.tonemap, "Tone mapper: " + names + " (none clips, Blender's Standard view)")
+        ->check(CLI::IsMember(tone_mapper_names()));
+    cmd.add_flag("--no-shadows", o.no_shadows, "No shadow maps, whatever the lights ask (glTF lights cast by default)");
+}
+
+void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
+    if (o.exposure) settings.display.exposure = static_cast<float>(*o.exposure);
+    if (!o.tonemap.empty()) settings.display.tonemap = parse_tone_mapper(o.tonemap);
+    if (o.no_shadows) settings.shadows = false;
+}
+
+}  // namespace eclat::cli
+
+namespace eclat::cli {
+
+glm::ivec2 parse_output_size(const std::string& text, const CameraSettings& camera) {
+    static const std::regex width_only(R"(\d{1,6})");
+    if (!std::regex_match(text, width_only)) return parse_size(text);
+    const int width = std::stoi(text);
+    const int height = std::max(1, static_cast<int>(std::lround(width / camera_aspect(camera))));
+    return parse_size(std::to_string(width) + "x" + std::to_string(height));
 }
 
 }  // namespace eclat::cli

@@ -48,3 +48,27 @@ FrameSettings frame_settings(const FrameOptions& options, const Scene& scene);
 void apply_scene_options(const FrameOptions& options, Scene& scene);
 
 }  // namespace eclat::cli
+
+namespace eclat::cli {
+
+// The display transform and shadow switch every verb that renders takes: --exposure STOPS,
+// --tonemap none|neutral|aces|agx (over the scene's "exposure"/"tonemap", which are over the
+// pass graph's) and --no-shadows (no shadow map at all, whatever the lights ask).
+struct DisplayOptions {
+    std::optional<double> exposure;
+    std::string tonemap;
+    bool no_shadows = false;
+};
+void add_display_options(CLI::App& cmd, DisplayOptions& options);
+// Writes the options into the frame settings (they override the scene and the pass graph there).
+void apply_display_options(const DisplayOptions& options, FrameSettings& settings);
+
+}  // namespace eclat::cli
+
+namespace eclat::cli {
+
+// --size for a verb that renders one camera: "WIDTHxHEIGHT" as parse_size, or "WIDTH" alone, the
+// height then following the camera's own aspect (glTF aspectRatio, else 16:9).
+glm::ivec2 parse_output_size(const std::string& text, const CameraSettings& camera);
+
+}  // namespace eclat::cli

@@ -27,6 +27,7 @@ struct SheetOptions {
     std::string output;
     std::string cell = "320x240";
     int columns = 0;  // 0 = about square
+    DisplayOptions display;
 };
 
 int run_contact_sheet(const SheetOptions& o) {
@@ -63,6 +64,7 @@ int run_contact_sheet(const SheetOptions& o) {
             Scene scene = scene_from_gltf(files[i]);
             OffscreenRequest request;
             request.size = cell;
+            apply_display_options(o.display, request.frame);
             RenderedImage image = renderer.render(scene, request);
             OIIO::ImageBuf tile(OIIO::ImageSpec(cell.x, cell.y, 4, OIIO::TypeDesc::UINT8), image.rgba8.data());
             OIIO::ImageBufAlgo::paste(sheet, x, y, 0, 0, tile);
@@ -93,6 +95,7 @@ Action add_contact_sheet_command(CLI::App& app) {
     cmd->add_option("folder", o->folder, "Folder searched recursively for .gltf and .glb")->required();
     cmd->add_option("-o,--output", o->output, "Sheet image (.png)")->required();
     cmd->add_option("--cell", o->cell, "Size of each cell WIDTHxHEIGHT")->capture_default_str();
+    add_display_options(*cmd, o->display);
     cmd->add_option("--columns", o->columns, "Cells per row (default: about square)")->check(CLI::Range(1, 1000));
     return [o] { return run_contact_sheet(*o); };
 }

@@ -3,6 +3,7 @@
 #include "assets/gltf_asset.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "scene/gltf_instance.hpp"
 
 namespace eclat::cli {
 
@@ -44,7 +45,8 @@ int run_info(const std::string& file) {
         static const char* types[] = {"directional", "point", "spot"};
         bool directional = l.type == GltfLight::Type::directional;
         std::printf("    %s: %s, %.1f %s → Phong intensity %.3f%s\n", l.name.c_str(), types[static_cast<int>(l.type)],
-                    l.intensity, directional ? "lx" : "cd", l.intensity / 683.0f, directional ? "" : " at 1 m (inverse square)");
+                    l.intensity, directional ? "lx" : "cd", phong_intensity_from_gltf(l),
+                    directional ? "" : " at 1 m (inverse square)");
     }
     std::printf("  cameras %zu\n", a.cameras.size());
     for (const auto& c : a.cameras)

@@ -29,6 +29,7 @@ struct RenderOptions {
     std::string size = "1280x720";
     FrameOptions frame;
     PipelineOptions pipeline;
+    DisplayOptions display;
     bool timings = false;
 };
 
@@ -42,17 +43,18 @@ int run_render(const RenderOptions& o) {
     std::string ext = lowercase_extension(out);
     if (ext != ".png" && ext != ".exr" && ext != ".jpg" && ext != ".tif")
         throw Error({o.output}, "unsupported output type '" + ext + "' (use .png, or .exr for the linear HDR image)");
-    glm::ivec2 size = parse_size(o.size);
     OffscreenRequest request;
-    request.size = size;
     apply_pipeline_options(o.pipeline, request);
     request.want_linear = ext == ".exr";
     // One scene, one frame: its pixels and vertex arrays can go once they are on the GPU.
     request.release_cpu_copies = true;
 
     Scene scene = load_any_scene(o.scene);
+    glm::ivec2 size = parse_output_size(o.size, scene.camera);
+    request.size = size;
     apply_scene_options(o.frame, scene);
     request.frame = frame_settings(o.frame, scene);
+    apply_display_options(o.display, request.frame);
     auto t_scene = Clock::now();
     const double rss_scene = o.timings ? status_mib("VmRSS") : 0;
 
@@ -87,9 +89,11 @@ Action add_render_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless (EGL, no window or X server) to an image");
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
     cmd->add_option("-o,--output", o->output, "Output image: .png (sRGB) or .exr (linear HDR)")->required();
-    cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT, or WIDTH alone for the camera's aspect (else 16:9)")
+        ->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
+    add_display_options(*cmd, o->display);
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
     return [o] { return run_render(*o); };
 }

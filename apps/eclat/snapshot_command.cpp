@@ -23,6 +23,7 @@ struct SnapshotOptions {
     std::string size = "480x270";
     std::string tolerance;
     PipelineOptions pipeline;
+    DisplayOptions display;
     bool update = false;
 };
 
@@ -124,6 +125,7 @@ int run_snapshot(const SnapshotOptions& o) {
             request.size = size;
             apply_pipeline_options(o.pipeline, request);
             request.frame.view = scene.view;  // scenes carry their own view and map switches
+            apply_display_options(o.display, request.frame);
             RenderedImage image = renderer.render(scene, request);
             std::filesystem::path target = o.update ? golden : actual;
             std::filesystem::create_directories(target.parent_path());
@@ -162,6 +164,7 @@ Action add_snapshot_command(CLI::App& app) {
     cmd->add_option("--size", o->size, "Render size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--tolerance", o->tolerance, "Tolerance JSON (default: GOLDENS/tolerance.json)");
     add_pipeline_options(*cmd, o->pipeline);
+    add_display_options(*cmd, o->display);
     cmd->add_flag("--update", o->update, "Write the renders as the new goldens (review them before committing)");
     return [o] { return run_snapshot(*o); };
 }

@@ -18,15 +18,17 @@ struct ViewOptions {
     std::string size = "1280x720";
     FrameOptions frame;
     PipelineOptions pipeline;
+    DisplayOptions display;
     int frames = 0;
     std::string screenshot;
 };
 
 int run_view(const ViewOptions& o) {
-    glm::ivec2 size = parse_size(o.size);
     Scene scene = load_any_scene(o.scene);
+    glm::ivec2 size = parse_output_size(o.size, scene.camera);
     apply_scene_options(o.frame, scene);
     FrameSettings settings = frame_settings(o.frame, scene);
+    apply_display_options(o.display, settings);
     OffscreenRequest choice;  // the same --pipeline / --pass handling as render and snapshot
     apply_pipeline_options(o.pipeline, choice);
     PassGraph pipeline = load_pass_graph(choice.pipeline.value_or(scene.pipeline));
@@ -69,9 +71,11 @@ Action add_view_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("view",
                                        "Open a scene in a window (left drag orbits, right drag pans, wheel zooms, Esc quits)");
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
-    cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--size", o->size, "Window size WIDTHxHEIGHT, or WIDTH alone for the camera's aspect (else 16:9)")
+        ->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
+    add_display_options(*cmd, o->display);
     cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");

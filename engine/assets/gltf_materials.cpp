@@ -46,13 +46,46 @@ void read_phong_extras(GltfContext& ctx, const tinygltf::Value& x, Material& out
 
 }  // namespace
 
-PhongParameters phong_from_metallic_roughness(float metallic, float roughness) {
+float dielectric_f0(const tinygltf::Material& m, const std::function<void(const std::string&, const std::string&)>& warn,
+                    const std::string& p) {
+    // KHR_materials_ior: F0 = ((ior − 1) / (ior + 1))², 0.04 at the default 1.5; ior 0 means
+    // infinite (F0 = 1). KHR_materials_specular scales it: min(F0 · specularColorFactor, 1) ·
+    // specularFactor. Phong's specular is one grey k_s, so the colour enters through its largest
+    // channel (a hue is lost; docs/gltf.md).
+    float f0 = 0.04f;
+    if (auto ior = m.extensions.find("KHR_materials_ior"); ior != m.extensions.end() && ior->second.Has("ior")) {
+        const float n = static_cast<float>(ior->second.Get("ior").GetNumberAsDouble());
+        if (n == 0.0f) f0 = 1.0f;
+        else if (n >= 1.0f) f0 = ((n - 1.0f) / (n + 1.0f)) * ((n - 1.0f) / (n + 1.0f));
+        else warn(p + "/extensions/KHR_materials_ior/ior", "ior must be 0 or at least 1; using 1.5");
+    }
+    if (auto spec = m.extensions.find("KHR_materials_specular"); spec != m.extensions.end()) {
+        const tinygltf::Value& s = spec->second;
+        float colour = 1.0f;
+        if (s.Has("specularColorFactor") && s.Get("specularColorFactor").IsArray() &&
+            s.Get("specularColorFactor").ArrayLen() == 3) {
+            colour = 0.0f;
+            for (int k = 0; k < 3; ++k)
+                colour = std::max(colour, static_cast<float>(s.Get("specularColorFactor").Get(k).GetNumberAsDouble()));
+        }
+        const float factor = s.Has("specularFactor") ? static_cast<float>(s.Get("specularFactor").GetNumberAsDouble()) : 1.0f;
+        f0 = std::min(f0 * colour, 1.0f) * std::clamp(factor, 0.0f, 1.0f);
+        for (const char* map : {"specularTexture", "specularColorTexture"})
+            if (s.Has(map))
+                warn(p + "/extensions/KHR_materials_specular/" + map,
+                     "not supported (Phong has one k_s); the factors alone are used");
+    }
+    return f0;
+}
+
+PhongParameters phong_from_metallic_roughness(float metallic, float roughness, float dielectric_f0) {
     metallic = std::clamp(metallic, 0.0f, 1.0f);
     roughness = std::clamp(roughness, 0.0f, 1.0f);
+    dielectric_f0 = std::clamp(dielectric_f0, 0.0f, 1.0f);
     float alpha = std::max(roughness * roughness, 1e-3f);
     PhongParameters p;
     p.shininess = std::clamp(2.0f / (alpha * alpha) - 2.0f, 2.0f, 1024.0f);
-    p.ks = (0.04f + 0.96f * metallic) * (1.0f - 0.7f * roughness);
+    p.ks = (dielectric_f0 + (1.0f - dielectric_f0) * metallic) * (1.0f - 0.7f * roughness);
     p.kd = 1.0f - metallic;
     p.ka = 0.2f * (1.0f - metallic) + 0.05f;
     return p;
@@ -192,7 +225,10 @@ PendingMeans convert_materials(GltfContext& ctx) {
                                           p + "/pbrMetallicRoughness/metallicRoughnessTexture");
             pending.push_back({i, mr.image});
         }
-        out.phong = phong_from_metallic_roughness(metallic, roughness);
+        out.phong =
+            phong_from_metallic_roughness(metallic, roughness,
+                                          dielectric_f0(
+                                              m, [&](const std::string& at, const std::string& what) { ctx.warn(at, what); }, p));
         out.specular_tint = std::clamp(metallic, 0.0f, 1.0f);
         if (m.emissiveFactor.size() == 3) out.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
         auto strength = m.extensions.find("KHR_materials_emissive_strength");
@@ -221,7 +257,9 @@ void apply_texture_means(GltfContext& ctx, const PendingMeans& pending, const st
                                                     : mean_texel(ctx.asset.images[static_cast<std::size_t>(image)]);
         const float roughness = static_cast<float>(m.pbrMetallicRoughness.roughnessFactor) * mean.g;
         const float metallic = static_cast<float>(m.pbrMetallicRoughness.metallicFactor) * mean.b;
-        out.phong = phong_from_metallic_roughness(metallic, roughness);
+        out.phong = phong_from_metallic_roughness(metallic, roughness,
+                                                  dielectric_f0(
+                                                      m, [](const std::string&, const std::string&) {}, ""));
         out.specular_tint = std::clamp(metallic, 0.0f, 1.0f);
         read_phong_extras(ctx, m.extras, out, "/materials/" + std::to_string(index) + "/extras");
     }

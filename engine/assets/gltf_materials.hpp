@@ -2,6 +2,7 @@
 // glTF materials → Éclat's (internal to engine/assets): metallic/roughness mapped to Phong,
 // texture slots with their samplers and KHR_texture_transform, our height parameters, and the
 // Phong extras that override the mapping.
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -19,10 +20,16 @@ namespace eclat::gltf_detail {
 // faint highlight; a smooth metal has little diffuse and a tight, strong one.
 //   alpha     = roughness²                    (GGX's alpha, as glTF defines roughness)
 //   shininess = clamp(2 / alpha² − 2, 2, 1024) (the Blinn-Phong exponent with the same lobe width)
-//   k_s       = mix(0.04, 1, metallic) · (1 − 0.7 · roughness)
+//   k_s       = mix(F0, 1, metallic) · (1 − 0.7 · roughness), F0 the dielectric reflectance
+//               (0.04 unless KHR_materials_ior / KHR_materials_specular say otherwise)
 //   k_d       = 1 − metallic
 //   k_a       = 0.2 · (1 − metallic) + 0.05
-PhongParameters phong_from_metallic_roughness(float metallic, float roughness);
+PhongParameters phong_from_metallic_roughness(float metallic, float roughness, float dielectric_f0 = 0.04f);
+
+// A dielectric's reflectance at normal incidence from KHR_materials_ior and
+// KHR_materials_specular (0.04 without them); `warn(pointer, message)` hears what is skipped.
+float dielectric_f0(const tinygltf::Material& m, const std::function<void(const std::string&, const std::string&)>& warn,
+                    const std::string& pointer);
 
 // The mean RGBA of an image in [0, 1], from an even sample of ≤ 65536 texels: Phong has one
 // k_s and shininess per material, so a metallicRoughness texture stands in through its mean.

@@ -12,10 +12,10 @@ namespace eclat::gltf_detail {
 namespace {
 
 const std::set<std::string>& supported_extensions() {
-    static const std::set<std::string> s = {"KHR_draco_mesh_compression",      "KHR_lights_punctual",
-                                            "KHR_texture_transform",           "KHR_mesh_quantization",
-                                            "KHR_materials_emissive_strength", "EXT_mesh_gpu_instancing",
-                                            "ECLAT_materials_height"};
+    static const std::set<std::string> s = {
+        "KHR_draco_mesh_compression",      "KHR_lights_punctual",     "KHR_texture_transform", "KHR_mesh_quantization",
+        "KHR_materials_emissive_strength", "EXT_mesh_gpu_instancing", "KHR_materials_ior",     "KHR_materials_specular",
+        "ECLAT_materials_height"};
     return s;
 }
 

@@ -23,10 +23,19 @@ struct MeshData {
     std::vector<std::uint32_t> indices;  // triangle list, CCW front faces
     glm::vec3 bounds_min{0.0f};
     glm::vec3 bounds_max{0.0f};
+    // Height maps displace along these: each vertex's normal averaged over every vertex at the same
+    // position, so split (hard-edged) normals move together and the surface stays closed. Empty =
+    // displacement_normals() computes them when the mesh is uploaded.
+    std::vector<glm::vec3> displacement_normals;
 
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return indices.size() / 3; }
 };
+
+// The normals averaged over coincident positions (bitwise-equal), normalised: where every vertex
+// at a position has the same normal it is copied exactly (smooth meshes displace as before); where
+// they cancel (a two-sided sheet) each vertex keeps its own. Empty when the mesh has no normals.
+std::vector<glm::vec3> displacement_normals(const MeshData& mesh);
 
 // Sets bounds_min/bounds_max from the positions (both zero for an empty mesh).
 void compute_bounds(MeshData& mesh);

@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "graph/formats.hpp"
+#include "graph/tone_mapping.hpp"
 
 namespace eclat {
 
@@ -128,6 +129,9 @@ struct PassGraph {
     std::vector<SourceLocation> views_where;
     SourceLocation linear_output_where;
     SourceLocation passes_where;          // the loaded file's "passes", for whole-graph errors
+    // "exposure" (stops) and "tonemap": the output pass's defaults, under the scene's and the
+    // command line's (docs/pass-graph.md).
+    DisplaySettings display;
 
     const ResourceDesc* find_resource(std::string_view name) const;
     const ProgramDesc* find_program(std::string_view name) const;

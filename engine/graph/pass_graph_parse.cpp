@@ -5,6 +5,7 @@
 #include "core/json.hpp"
 #include "graph/graph_text.hpp"
 #include "graph/pass_graph_items.hpp"
+#include "graph/tone_mapping.hpp"
 
 namespace eclat {
 
@@ -38,7 +39,8 @@ private:
 
         JsonObject root(doc, doc.root(), "");
         // "$schema" lets editors find the JSON Schema; the engine ignores it.
-        expect_keys(root, {"$schema", "include", "resources", "programs", "passes", "linearOutput", "views"});
+        expect_keys(root,
+                    {"$schema", "include", "resources", "programs", "passes", "linearOutput", "views", "exposure", "tonemap"});
         if (root.has("include")) read_includes(doc, root);
         if (root.has("resources")) read_resources(doc, root);
         if (root.has("programs")) read_programs(doc, root);
@@ -52,6 +54,10 @@ private:
             if (desc_.linear_output.empty()) root.fail("linearOutput", "name must not be empty");
             desc_.linear_output_where = doc.locate("/linearOutput");
         }
+        // The display defaults; the including file's value wins (read after its includes).
+        if (root.has("exposure"))
+            desc_.display.exposure = static_cast<float>(root.number("exposure", -kMaxExposureStops, kMaxExposureStops));
+        if (root.has("tonemap")) desc_.display.tonemap = parse_tone_mapper(root.choice("tonemap", "none", tone_mapper_names()));
         chain_.pop_back();
     }
 

@@ -17,6 +17,7 @@ struct Vertex {
     glm::vec2 uv0;
     glm::vec2 uv1;
     glm::vec4 color;
+    glm::vec3 displacement_normal;  // normal averaged over coincident positions (MeshData)
 };
 }  // namespace
 
@@ -24,6 +25,10 @@ GpuMesh upload_mesh(const MeshData& mesh) {
     validate(mesh);
     const std::size_t n = mesh.vertex_count();
     const auto size = static_cast<GLsizeiptr>(n * sizeof(Vertex));
+    // Computed here when the loader left them out, so every mesh displaces without cracks.
+    std::vector<glm::vec3> computed;
+    if (mesh.displacement_normals.empty()) computed = displacement_normals(mesh);
+    const std::vector<glm::vec3>& displacement = mesh.displacement_normals.empty() ? computed : mesh.displacement_normals;
 
     GpuMesh gpu;
     GLuint name = 0;
@@ -43,6 +48,7 @@ GpuMesh upload_mesh(const MeshData& mesh) {
             v.uv0 = mesh.uv0.empty() ? glm::vec2(0) : mesh.uv0[i];
             v.uv1 = mesh.uv1.empty() ? v.uv0 : mesh.uv1[i];
             v.color = mesh.colors.empty() ? glm::vec4(1) : mesh.colors[i];
+            v.displacement_normal = displacement.empty() ? v.normal : displacement[i];
             out[i] = v;  // whole vertices only: mapped memory may be write-combined
         }
         if (!glUnmapNamedBuffer(name)) throw Error("a vertex buffer's contents were lost while mapped; try again");
@@ -68,6 +74,7 @@ GpuMesh upload_mesh(const MeshData& mesh) {
     attrib(attribute::uv0, 2, offsetof(Vertex, uv0));
     attrib(attribute::uv1, 2, offsetof(Vertex, uv1));
     attrib(attribute::color, 4, offsetof(Vertex, color));
+    attrib(attribute::displacement_normal, 3, offsetof(Vertex, displacement_normal));
     for (GLuint column = 0; column < 4; ++column) {
         GLuint location = attribute::instance0 + column;
         glEnableVertexArrayAttrib(name, location);

@@ -17,6 +17,7 @@ inline constexpr GLuint position = 0, normal = 1, tangent = 2, uv0 = 3, uv1 = 4,
 // divisor 1 (EXT_mesh_gpu_instancing); uninstanced draws bind a one-matrix identity buffer.
 inline constexpr GLuint instance0 = 6;
 inline constexpr GLuint instance_binding = 1;
+inline constexpr GLuint displacement_normal = 10;  // ATTR_DISPLACEMENT_NORMAL
 }  // namespace attribute
 
 struct GpuMesh {

@@ -33,7 +33,7 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     executor_->check_view(settings.view);
     OutputTarget output = context_.output();
     executor_->prepare(output.size);
-    const Frame frame = build_frame(scene, settings, output.size, executor_->shadow_pass());
+    const Frame frame = build_frame(scene, settings, output.size, executor_->shadow_pass(), graph_.display);
     executor_->execute(scene, settings, frame, gpu_, output);
 }
 

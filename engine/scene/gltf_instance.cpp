@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/transform.hpp"
@@ -36,7 +37,11 @@ GltfResources append_gltf_resources(Scene& scene, GltfAsset& asset) {
     return r;
 }
 
-float phong_intensity_from_gltf(const GltfLight& light) { return light.intensity / 683.0f; }
+float phong_intensity_from_gltf(const GltfLight& light) {
+    // lux (lm/m²) or candela (lm/sr) → W/m² or W/sr at 683 lm/W, Blender's exporter's constant;
+    // then Lambert's 1/π: a white diffuse surface lit by E W/m² has radiance E/π (docs/gltf.md).
+    return light.intensity / (683.0f * glm::pi<float>());
+}
 
 namespace {
 
@@ -90,6 +95,7 @@ struct Instancer {
             light.range = gl.range;
             light.inner_cone = gl.inner_cone;
             light.outer_cone = gl.outer_cone;
+            light.cast_shadows = true;  // as in Blender; the scene's "shadows" or --no-shadows turn them off
             scene.world.emplace<Light>(e, light);
         }
         if (n.camera >= 0 && camera && !camera->found) {
@@ -137,8 +143,13 @@ void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera) {
     c.near_plane = camera.znear > 0 ? camera.znear : 0.05f;
     c.far_plane = camera.zfar > c.near_plane ? camera.zfar : c.near_plane * 1e5f;
     c.orthographic = camera.orthographic;
-    if (camera.orthographic) c.ortho_half_height = camera.ymag;
-    else c.fov_y_degrees = glm::degrees(camera.yfov);
+    if (camera.orthographic) {
+        c.ortho_half_height = std::abs(camera.ymag);
+        c.aspect_ratio = camera.ymag != 0.0f ? std::abs(camera.xmag / camera.ymag) : 0.0f;
+    } else {
+        c.fov_y_degrees = glm::degrees(camera.yfov);
+        c.aspect_ratio = camera.aspect > 0.0f ? camera.aspect : 0.0f;
+    }
 }
 
 }  // namespace eclat

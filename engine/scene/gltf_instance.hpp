@@ -33,9 +33,10 @@ struct GltfCameraPlacement {
 Entity instantiate_gltf(Scene& scene, const GltfAsset& asset, const GltfResources& resources, const Transform& root_transform,
                         Entity parent, GltfCameraPlacement* camera = nullptr);
 
-// Phong intensity from KHR_lights_punctual units, undoing Blender's watt conversion: a sun's lux
-// / 683 is Blender's strength in W/m²; a point or spot light's candela / 683 is W/sr, falling off
-// with the inverse square of distance (Light::inverse_square).
+// Phong intensity from KHR_lights_punctual units, undoing Blender's watt conversion and adding
+// Lambert's 1/π: a sun's lux / 683 is Blender's strength in W/m², a point or spot light's
+// candela / 683 is W/sr (falling off with 1/d², Light::inverse_square); divided by π, so a
+// diffuse k_d = 1 surface gives the radiance Cycles gives.
 float phong_intensity_from_gltf(const GltfLight& light);
 
 // A camera that frames the world-space bounds of every mesh (for files without a camera).

@@ -23,7 +23,12 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
     update_world_transforms(scene.world);
     if (camera.found) use_gltf_camera(scene, camera.node, camera.camera);
     else scene.camera = frame_bounds(scene);
+    // A file with its own lights is lit as Blender lights it: the ambient stands in for Blender's
+    // default world (grey 0.0509), which a dielectric's k_a = 0.25 sees as 0.25 × 0.2 ≈ 0.05.
+    // A file without lights gets a readable preview instead: a key light and a full ambient.
+    scene.ambient = {glm::vec3(1.0f), kGltfWorldAmbient};
     if (scene.world.size<Light>() == 0) {
+        scene.ambient = {glm::vec3(1.0f), 1.0f};
         // A key light from the upper left behind the camera, so an unlit file still reads.
         glm::vec3 forward = glm::normalize(scene.camera.target - scene.camera.position);
         glm::vec3 right = glm::normalize(glm::cross(forward, scene.camera.up));
@@ -37,7 +42,6 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
         key.intensity = 1.0f;
         scene.world.emplace<Light>(e, key);
     }
-    scene.ambient = {glm::vec3(1.0f), 1.0f};
     return scene;
 }
 

@@ -8,6 +8,9 @@
 
 namespace eclat {
 
+// The ambient intensity of a file that has lights (see scene_from_gltf); 1 without lights.
+inline constexpr float kGltfWorldAmbient = 0.2f;
+
 Scene scene_from_gltf(const std::filesystem::path& file);
 
 // .json → load_scene, .gltf / .glb → scene_from_gltf.

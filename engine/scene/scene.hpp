@@ -13,6 +13,7 @@
 #include "assets/mesh.hpp"
 #include "core/ecs.hpp"
 #include "scene/components.hpp"
+#include "graph/tone_mapping.hpp"
 #include "graph/view_mode.hpp"
 
 namespace eclat {
@@ -26,6 +27,10 @@ struct CameraSettings {
     float far_plane = 100.0f;
     bool orthographic = false;
     float ortho_half_height = 1.0f;  // orthographic: half the view's height in world units
+    // The camera's own width / height (glTF aspectRatio, or xmag / ymag); 0 = none, the output's.
+    // With one, an output of another aspect keeps the field of view (or ortho extent) along the
+    // larger dimension, Blender's sensor fit "Auto" (camera_projection, frame_builder.hpp).
+    float aspect_ratio = 0.0f;
 };
 
 struct AmbientLight {
@@ -53,6 +58,8 @@ struct Scene {
     ViewMode view = ViewMode::lit;
     MapToggles maps;
     std::optional<Displacement> displacement;  // overrides every material's mode when set
+    DisplaySettings display;  // "exposure", "tonemap": over the pass graph's, under the command line's
+    bool shadows = true;      // "shadows": false turns every shadow map off (glTF lights cast by default)
 };
 
 }  // namespace eclat

@@ -60,6 +60,10 @@ public:
         }
         if (root.has("maps")) read_map_toggles(root.object("maps"));
         if (root.has("displacement")) scene_.displacement = read_displacement(root);
+        if (root.has("exposure"))
+            scene_.display.exposure = static_cast<float>(root.number("exposure", -kMaxExposureStops, kMaxExposureStops));
+        if (root.has("tonemap")) scene_.display.tonemap = parse_tone_mapper(root.choice("tonemap", "none", tone_mapper_names()));
+        if (root.has("shadows")) scene_.shadows = root.boolean("shadows", true);
         if (root.has("materials")) read_materials(root.object("materials"));
         if (root.has("entities")) {
             const Json& list = root.at("entities");

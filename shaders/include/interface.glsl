@@ -40,6 +40,7 @@ layout(std140, binding = 0) uniform Frame {
     mat4 u_shadow_matrix; // view space → shadow map texture space ([0,1]³ inside the map)
     vec4 u_shadow_params; // x = depth bias, y = normal offset (view units), z = PCF radius (texels)
     Light u_lights[MAX_LIGHTS];
+    vec4 u_display;       // x = exposure factor 2^stops, y = tone mapper (TONEMAP_*, include/tonemap.glsl)
 };
 
 // The material maps, in eclat::MapKind order; each has its own slot in u_material_maps.
@@ -94,5 +95,6 @@ int map_uv_set(int map) { return u_material_maps[map].state.y; }
 #define ATTR_UV1 4
 #define ATTR_COLOR 5
 #define ATTR_INSTANCE0 6  // mat4 per instance, columns at 6..9
+#define ATTR_DISPLACEMENT_NORMAL 10  // normal averaged over coincident positions: height maps move along it
 
 #endif

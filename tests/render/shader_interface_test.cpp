@@ -78,6 +78,7 @@ std::vector<Field> frame_fields() {
         f.push_back(field<decltype(b.lights[0].spot)>(light + "spot", base + offsetof(LightBlock, spot)));
         f.push_back(field<decltype(b.lights[0].params)>(light + "params", base + offsetof(LightBlock, params)));
     }
+    f.push_back(field<decltype(b.display)>("u_display", offsetof(FrameBlock, display)));
     return f;
 }
 
@@ -219,6 +220,7 @@ TEST(ShaderInterface, GlslDefinesMatchTheCppConstants) {
     expect("ATTR_UV1", attribute::uv1);
     expect("ATTR_COLOR", attribute::color);
     expect("ATTR_INSTANCE0", attribute::instance0);
+    expect("ATTR_DISPLACEMENT_NORMAL", attribute::displacement_normal);
 }
 
 }  // namespace

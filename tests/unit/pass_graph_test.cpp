@@ -634,5 +634,22 @@ TEST(PassGraphFile, ShippedForwardPipelineCompiles) {
     EXPECT_TRUE(graph.culled.empty()) << graph.describe();
 }
 
+TEST(PassGraphParse, DisplaySettingsAreOptionalTopLevelKeys) {
+    const std::string passes = R"("passes": [{"name": "p", "type": "fullscreen", "program": "x", "color": ["$output"]}],
+        "programs": {"x": {"vertex": "a.vert", "fragment": "a.frag"}})";
+    PassGraph none = parse_pass_graph("{" + passes + "}", "test.json");
+    EXPECT_FALSE(none.display.exposure.has_value());
+    EXPECT_FALSE(none.display.tonemap.has_value());
+    PassGraph set = parse_pass_graph(R"({"exposure": 0.5, "tonemap": "neutral", )" + passes + "}", "test.json");
+    EXPECT_FLOAT_EQ(set.display.exposure.value_or(0.0f), 0.5f);
+    EXPECT_EQ(set.display.tonemap, ToneMapper::neutral);
+    try {
+        parse_pass_graph(R"({"tonemap": "filmic", )" + passes + "}", "test.json");
+        FAIL() << "an unknown curve must be refused";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/tonemap"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace eclat

@@ -551,8 +551,8 @@ TEST(SceneLoaderShipped, EveryShippedSceneLoads) {
 
 // The keys the loader accepts in each object, read off scene_loader.cpp. When a key is added to
 // the loader, add it here and to scenes/schema/scene.schema.json.
-const std::set<std::string> kTopLevelKeys = {"$schema", "description", "pipeline",     "camera",    "ambient",
-                                             "view",    "maps",        "displacement", "materials", "entities"};
+const std::set<std::string> kTopLevelKeys = {"$schema",      "description", "pipeline", "camera",   "ambient", "view",   "maps",
+                                             "displacement", "materials",   "entities", "exposure", "tonemap", "shadows"};
 const std::set<std::string> kMaterialKeys = {
     "baseColor",   "baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture", "occlusionStrength", "normalScale",
     "heightScale", "heightOffset",     "displacement",     "phong",         "emissive",      "emissiveTexture"};
@@ -637,3 +637,26 @@ TEST_F(SceneLoaderSchema, RangesMatchTheLoader) {
 }
 
 }  // namespace
+
+// ---- Display settings and the shadow switch (issue 10) --------------------------------------
+
+using SceneLoaderDisplay = SceneFiles;
+
+TEST_F(SceneLoaderDisplay, ExposureTonemapAndShadowsAreRead) {
+    Scene scene = load(R"({"exposure": -1.5, "tonemap": "agx", "shadows": false})");
+    ASSERT_TRUE(scene.display.exposure.has_value());
+    EXPECT_FLOAT_EQ(*scene.display.exposure, -1.5f);
+    EXPECT_EQ(scene.display.tonemap, eclat::ToneMapper::agx);
+    EXPECT_FALSE(scene.shadows);
+    Scene plain = load("{}");  // unset: the pass graph decides; shadows on
+    EXPECT_FALSE(plain.display.exposure.has_value());
+    EXPECT_FALSE(plain.display.tonemap.has_value());
+    EXPECT_TRUE(plain.shadows);
+}
+
+TEST_F(SceneLoaderDisplay, BadValuesNameThePlace) {
+    const std::string curve = R"({"tonemap": "filmick"})";
+    EXPECT_EQ(error(curve).rfind(at(curve, "\"filmick\"") + ": /tonemap: ", 0), 0u) << error(curve);
+    const std::string stops = R"({"exposure": 99})";
+    EXPECT_EQ(error(stops).rfind(at(stops, "99") + ": /exposure: value 99 is out of range", 0), 0u) << error(stops);
+}

@@ -16,8 +16,15 @@
 namespace eclat {
 
 glm::mat4 camera_view(const CameraSettings& camera);
-// Perspective or orthographic, at the output's aspect ratio.
+// Perspective or orthographic, at the output's aspect ratio. A camera with its own aspect ratio
+// keeps its field of view along the larger dimension (Blender's sensor fit Auto); one without
+// keeps its vertical field of view.
 glm::mat4 camera_projection(const CameraSettings& camera, glm::ivec2 output_size);
+// tan(half vertical FOV) for perspective, half the view's height for orthographic, at an output
+// of `output_aspect` (width / height), by the rule above.
+float fitted_half_height(const CameraSettings& camera, float output_aspect);
+// The aspect `--size WIDTH` alone keeps: the camera's own, else 16:9.
+float camera_aspect(const CameraSettings& camera);
 
 // The graph's light-view pass: "view": "light:N" into a depth map of `map_size`.
 struct ShadowPassRequest {
@@ -36,7 +43,12 @@ struct Frame {
     std::optional<Displacement> displacement;  // the frame's override, else the scene's
 };
 
+// `graph_display` is the pass graph's "exposure" / "tonemap"; the scene's override it and the
+// settings' (command line) override both.
 Frame build_frame(const Scene& scene, const FrameSettings& settings, glm::ivec2 output_size,
-                  const std::optional<ShadowPassRequest>& shadow_pass);
+                  const std::optional<ShadowPassRequest>& shadow_pass, const DisplaySettings& graph_display = {});
+
+// The display block (FrameBlock::display) for the layered settings: 2^exposure and the mapper.
+glm::vec4 display_block(const DisplaySettings& display);
 
 }  // namespace eclat

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "assets/material.hpp"
+#include "graph/tone_mapping.hpp"
 #include "graph/view_mode.hpp"
 #include "scene/scene.hpp"
 
@@ -15,6 +16,8 @@ struct FrameSettings {
     std::optional<Displacement> displacement;   // overrides scene and materials when set
     float tessellation_edge_pixels = 8.0f;      // target on-screen edge length when tessellating
     float tbn_line_length = 0.06f;              // view-space length of the TBN debug lines
+    DisplaySettings display;                    // --exposure, --tonemap: over the scene's and the graph's
+    bool shadows = true;                        // false (--no-shadows): no shadow map this frame
 };
 
 }  // namespace eclat

@@ -33,6 +33,7 @@ struct FrameBlock {
     glm::mat4 shadow_matrix;    // view space → shadow map texture space
     glm::vec4 shadow_params;    // x = depth bias, y = normal offset (view units), z = PCF radius (texels)
     LightBlock lights[kMaxLights];
+    glm::vec4 display{1.0f, 0.0f, 0.0f, 0.0f};  // x = exposure factor 2^stops, y = ToneMapper
 };
 
 // One material map (GLSL struct MaterialMap), in u_material_maps[MapKind].
@@ -62,9 +63,9 @@ static_assert(offsetof(LightBlock, position) == 0 && offsetof(LightBlock, color)
 static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64 && offsetof(FrameBlock, ambient) == 128 &&
                   offsetof(FrameBlock, params) == 144 && offsetof(FrameBlock, viewport) == 160 &&
                   offsetof(FrameBlock, shadow_matrix) == 176 && offsetof(FrameBlock, shadow_params) == 240 &&
-                  offsetof(FrameBlock, lights) == 256,
+                  offsetof(FrameBlock, lights) == 256 && offsetof(FrameBlock, display) == 256 + kMaxLights * 64,
               "std140 layout of Frame");
-static_assert(sizeof(FrameBlock) == 3 * 64 + 4 * 16 + kMaxLights * 64, "std140 size of Frame");
+static_assert(sizeof(FrameBlock) == 3 * 64 + 4 * 16 + kMaxLights * 64 + 16, "std140 size of Frame");
 static_assert(offsetof(MapBlock, state) == 0 && offsetof(MapBlock, uv_transform) == 16 && sizeof(MapBlock) == 48,
               "std140 layout of MaterialMap");
 static_assert(offsetof(ObjectBlock, model_view) == 0 && offsetof(ObjectBlock, normal_matrix) == 64 &&

@@ -1,0 +1,65 @@
+#ifndef ECLAT_TONEMAP_GLSL
+#define ECLAT_TONEMAP_GLSL
+// Tone-mapping curves for the output pass; engine/render/frame/tone_curves.cpp is their CPU
+// mirror (same constants; the unit and render tests compare the two). Input is linear RGB with
+// the exposure applied, output linear display RGB in [0, 1], sRGB-encoded afterwards.
+#define TONEMAP_NONE 0
+#define TONEMAP_NEUTRAL 1
+#define TONEMAP_ACES 2
+#define TONEMAP_AGX 3
+
+// Khronos PBR Neutral.
+vec3 tonemap_neutral(vec3 c) {
+    const float start_compression = 0.8 - 0.04;
+    const float desaturation = 0.15;
+    float x = min(c.r, min(c.g, c.b));
+    float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+    c -= offset;
+    float peak = max(c.r, max(c.g, c.b));
+    if (peak < start_compression) return c;
+    const float d = 1.0 - start_compression;
+    float new_peak = 1.0 - d * d / (peak + d - start_compression);
+    c *= new_peak / peak;
+    float g = 1.0 - 1.0 / (desaturation * (peak - new_peak) + 1.0);
+    return mix(c, vec3(new_peak), g);
+}
+
+// Stephen Hill's ACES fit (no 1/0.6 pre-scale).
+vec3 tonemap_aces(vec3 c) {
+    const mat3 input_mat = mat3(vec3(0.59719, 0.07600, 0.02840), vec3(0.35458, 0.90834, 0.13383), vec3(0.04823, 0.01566, 0.83777));
+    const mat3 output_mat =
+        mat3(vec3(1.60475, -0.10208, -0.00327), vec3(-0.53108, 1.10813, -0.07276), vec3(-0.07367, -0.00605, 1.07602));
+    vec3 v = input_mat * c;
+    vec3 a = v * (v + 0.0245786) - 0.000090537;
+    vec3 b = v * (0.983729 * v + 0.4329510) + 0.238081;
+    return clamp(output_mat * (a / b), 0.0, 1.0);
+}
+
+// AgX base contrast (Filament / three.js r165 fit of Blender's AgX).
+vec3 tonemap_agx(vec3 c) {
+    const mat3 srgb_to_2020 = mat3(vec3(0.6274, 0.0691, 0.0164), vec3(0.3293, 0.9195, 0.0880), vec3(0.0433, 0.0113, 0.8956));
+    const mat3 rec2020_to_srgb = mat3(vec3(1.6605, -0.1246, -0.0182), vec3(-0.5876, 1.1329, -0.1006), vec3(-0.0728, -0.0083, 1.1187));
+    const mat3 inset = mat3(vec3(0.856627153315983, 0.137318972929847, 0.11189821299995),
+                            vec3(0.0951212405381588, 0.761241990602591, 0.0767994186031903),
+                            vec3(0.0482516061458583, 0.101439036467562, 0.811302368396859));
+    const mat3 outset = mat3(vec3(1.1271005818144368, -0.1413297634984383, -0.14132976349843826),
+                             vec3(-0.11060664309660323, 1.157823702216272, -0.11060664309660294),
+                             vec3(-0.016493938717834573, -0.016493938717834257, 1.2519364065950405));
+    const float min_ev = -12.47393, max_ev = 4.026069;
+    vec3 v = inset * (srgb_to_2020 * c);
+    v = max(v, vec3(1e-10));
+    v = clamp((log2(v) - min_ev) / (max_ev - min_ev), 0.0, 1.0);
+    vec3 x2 = v * v, x4 = x2 * x2;
+    v = 15.5 * x4 * x2 - 40.14 * x4 * v + 31.96 * x4 - 6.868 * x2 * v + 0.4298 * x2 + 0.1191 * v - 0.00232;
+    v = outset * v;
+    v = pow(max(vec3(0.0), v), vec3(2.2));
+    return clamp(rec2020_to_srgb * v, 0.0, 1.0);
+}
+
+vec3 tone_map(int mapper, vec3 c) {
+    if (mapper == TONEMAP_NEUTRAL) return clamp(tonemap_neutral(c), 0.0, 1.0);
+    if (mapper == TONEMAP_ACES) return tonemap_aces(c);
+    if (mapper == TONEMAP_AGX) return tonemap_agx(c);
+    return clamp(c, 0.0, 1.0);
+}
+#endif
