@@ -92,3 +92,9 @@ foreach(fixture bad good)
                    "-DFIXTURE=${layer_fixtures}/${fixture}" "-DFIXTURE_NAME=${fixture}" "-DLAYERS=${layer_fixtures}/layers.txt"
                    ${expected} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake")
 endforeach()
+
+# Issue 10's CLI options: --size WIDTH keeps the camera's aspect, --tonemap/--exposure/--no-shadows.
+add_test(NAME cli.display_options
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/display_options.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/display-options-out")
+set_tests_properties(cli.display_options PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
