@@ -120,3 +120,8 @@ if(Python3_Interpreter_FOUND)
                    "${PROJECT_SOURCE_DIR}")
   set_tests_properties(schema.validate PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
+# Issue 10's CLI options: --size WIDTH keeps the camera's aspect, --tonemap/--exposure/--no-shadows.
+add_test(NAME cli.display_options
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/display_options.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/display-options-out")
+set_tests_properties(cli.display_options PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)

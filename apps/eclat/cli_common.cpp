@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 
@@ -9,6 +10,7 @@
 #include "scene/animation.hpp"
 #include "scene/gltf_instance.hpp"
 #include "scene/scene_cameras.hpp"
+#include "render/frame/frame_builder.hpp"
 
 namespace eclat::cli {
 
@@ -116,6 +118,38 @@ void apply_animation_options(const AnimationOptions& o, Scene& scene, bool lenie
     if ((!choice.clip.empty() || choice.time) && (has_clip || !lenient)) choose_animation(scene.world, choice);
     pose_scene(scene);
     refresh_camera(scene);
+}
+
+}  // namespace eclat::cli
+
+namespace eclat::cli {
+
+void add_display_options(CLI::App& cmd, DisplayOptions& o) {
+    cmd.add_option("--exposure", o.exposure, "Exposure in stops (linear × 2^STOPS), like Blender's Film exposure")
+        ->check(CLI::Range(-kMaxExposureStops, kMaxExposureStops));
+    std::string names;
+    for (const auto& n : tone_mapper_names()) names += (names.empty() ? "" : "|") + n;
+    cmd.add_option("--tonemap", o.tonemap, "Tone mapper: " + names + " (none clips, Blender's Standard view)")
+        ->check(CLI::IsMember(tone_mapper_names()));
+    cmd.add_flag("--no-shadows", o.no_shadows, "No shadow maps, whatever the lights ask (glTF lights cast by default)");
+}
+
+void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
+    if (o.exposure) settings.display.exposure = static_cast<float>(*o.exposure);
+    if (!o.tonemap.empty()) settings.display.tonemap = parse_tone_mapper(o.tonemap);
+    if (o.no_shadows) settings.shadows = false;
+}
+
+}  // namespace eclat::cli
+
+namespace eclat::cli {
+
+glm::ivec2 parse_output_size(const std::string& text, const CameraSettings& camera) {
+    static const std::regex width_only(R"(\d{1,6})");
+    if (!std::regex_match(text, width_only)) return parse_size(text);
+    const int width = std::stoi(text);
+    const int height = std::max(1, static_cast<int>(std::lround(width / camera_aspect(camera))));
+    return parse_size(std::to_string(width) + "x" + std::to_string(height));
 }
 
 }  // namespace eclat::cli

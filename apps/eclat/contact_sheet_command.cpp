@@ -29,6 +29,7 @@ struct SheetOptions {
     int columns = 0;  // 0 = about square
     AnimationOptions animation;
     CameraOptions camera;
+    DisplayOptions display;
 };
 
 int run_contact_sheet(const SheetOptions& o) {
@@ -67,6 +68,7 @@ int run_contact_sheet(const SheetOptions& o) {
             apply_camera_options(o.camera, scene);  // a file without that camera fails its cell
             OffscreenRequest request;
             request.size = cell;
+            apply_display_options(o.display, request.frame);
             RenderedImage image = renderer.render(scene, request);
             OIIO::ImageBuf tile(OIIO::ImageSpec(cell.x, cell.y, 4, OIIO::TypeDesc::UINT8), image.rgba8.data());
             OIIO::ImageBufAlgo::paste(sheet, x, y, 0, 0, tile);
@@ -98,6 +100,7 @@ Action add_contact_sheet_command(CLI::App& app) {
     cmd->add_option("-o,--output", o->output, "Sheet image (.png)")->required();
     cmd->add_option("--cell", o->cell, "Size of each cell WIDTHxHEIGHT")->capture_default_str();
     add_camera_options(*cmd, o->camera);
+    add_display_options(*cmd, o->display);
     cmd->add_option("--columns", o->columns, "Cells per row (default: about square)")->check(CLI::Range(1, 1000));
     add_animation_options(*cmd, o->animation);
     return [o] { return run_contact_sheet(*o); };

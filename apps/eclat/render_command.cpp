@@ -33,6 +33,7 @@ struct RenderOptions {
     PipelineOptions pipeline;
     AnimationOptions animation;
     CameraOptions camera;
+    DisplayOptions display;
     bool timings = false;
     int frames = 1;
 };
@@ -58,9 +59,7 @@ int run_render(const RenderOptions& o) {
     std::string ext = lowercase_extension(out);
     if (ext != ".png" && ext != ".exr" && ext != ".jpg" && ext != ".tif")
         throw Error({o.output}, "unsupported output type '" + ext + "' (use .png, or .exr for the linear HDR image)");
-    glm::ivec2 size = parse_size(o.size);
     OffscreenRequest request;
-    request.size = size;
     apply_pipeline_options(o.pipeline, request);
     request.want_linear = ext == ".exr";
     // One scene, one frame: its pixels and vertex arrays can go once they are on the GPU.
@@ -68,10 +67,13 @@ int run_render(const RenderOptions& o) {
     request.frames = o.frames;
 
     Scene scene = load_any_scene(o.scene);
+    glm::ivec2 size = parse_output_size(o.size, scene.camera);
+    request.size = size;
     apply_scene_options(o.frame, scene);
     apply_animation_options(o.animation, scene);
     apply_camera_options(o.camera, scene);
     request.frame = frame_settings(o.frame, scene);
+    apply_display_options(o.display, request.frame);
     auto t_scene = Clock::now();
     const double rss_scene = o.timings ? status_mib("VmRSS") : 0;
 
@@ -107,11 +109,13 @@ Action add_render_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless (EGL, no window or X server) to an image");
     cmd->add_option("scene", o->scene, "Scene file (.json)")->required();
     cmd->add_option("-o,--output", o->output, "Output image: .png (sRGB) or .exr (linear HDR)")->required();
-    cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT, or WIDTH alone for the camera's aspect (else 16:9)")
+        ->capture_default_str();
     add_frame_options(*cmd, o->frame);
     add_pipeline_options(*cmd, o->pipeline);
     add_animation_options(*cmd, o->animation);
     add_camera_options(*cmd, o->camera);
+    add_display_options(*cmd, o->display);
     cmd->add_flag("--timings", o->timings, "Print where the time went, per phase, to stderr");
     cmd->add_option("--frames", o->frames,
                     "Draw N frames and keep the last; with --timings, a line with the median, min and max frame time "

@@ -25,6 +25,7 @@ struct SnapshotOptions {
     PipelineOptions pipeline;
     AnimationOptions animation;
     CameraOptions camera;
+    DisplayOptions display;
     bool update = false;
 };
 
@@ -128,6 +129,7 @@ int run_snapshot(const SnapshotOptions& o) {
             request.size = size;
             apply_pipeline_options(o.pipeline, request);
             request.frame.view = scene.view;  // scenes carry their own view and map switches
+            apply_display_options(o.display, request.frame);
             RenderedImage image = renderer.render(scene, request);
             std::filesystem::path target = o.update ? golden : actual;
             std::filesystem::create_directories(target.parent_path());
@@ -168,6 +170,7 @@ Action add_snapshot_command(CLI::App& app) {
     add_pipeline_options(*cmd, o->pipeline);
     add_animation_options(*cmd, o->animation);
     add_camera_options(*cmd, o->camera);
+    add_display_options(*cmd, o->display);
     cmd->add_flag("--update", o->update, "Write the renders as the new goldens (review them before committing)");
     return [o] { return run_snapshot(*o); };
 }

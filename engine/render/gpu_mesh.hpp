@@ -21,6 +21,7 @@ inline constexpr GLuint instance_binding = 1;
 // at binding 2: meshes without a skin carry no bytes for them.
 inline constexpr GLuint joints0 = 11, weights0 = 12, joints1 = 13, weights1 = 14;
 inline constexpr GLuint skin_binding = 2;
+inline constexpr GLuint displacement_normal = 10;  // ATTR_DISPLACEMENT_NORMAL
 }  // namespace attribute
 
 struct GpuMesh {

@@ -96,7 +96,9 @@ void SceneReader::read_settings() {
     state_.attempt([&] { root.string("description", ""); });
     if (root.has("materials")) state_.attempt([&] { collect_material_defs(root.object("materials")); });
     if (scope_.prefab) {
-        for (const char* key : {"pipeline", "camera", "cameras", "ambient", "view", "maps", "displacement"}) root.allow(key);
+        for (const char* key : {"pipeline", "camera", "cameras", "ambient", "view", "maps", "displacement", "exposure", "tonemap",
+                                "shadows"})
+            root.allow(key);
         return;
     }
     if (root.has("pipeline")) {
@@ -140,6 +142,14 @@ void SceneReader::read_settings() {
             scene_.displacement = static_cast<Displacement>(row.choices[static_cast<std::size_t>(index)].value);
         });
     }
+    if (root.has("exposure")) {
+        state_.attempt([&] {
+            scene_.display.exposure = static_cast<float>(root.number("exposure", -kMaxExposureStops, kMaxExposureStops));
+        });
+    }
+    if (root.has("tonemap"))
+        state_.attempt([&] { scene_.display.tonemap = parse_tone_mapper(root.choice("tonemap", "none", tone_mapper_names())); });
+    if (root.has("shadows")) state_.attempt([&] { scene_.shadows = root.boolean("shadows", true); });
 }
 
 void SceneReader::read_camera(JsonObject camera, CameraSettings& c) const {

@@ -18,6 +18,7 @@ struct Deformed {
     vec3 position;
     vec3 normal;
     vec3 tangent;
+    mat3 normal_skin;  // what the skin does to a normal (identity when unskinned; unnormalised)
 };
 
 mat4 joint_matrix(uint joint) {
@@ -31,7 +32,7 @@ float morph_weight(int target) {
 }
 
 Deformed deform(vec3 position, vec3 normal, vec3 tangent) {
-    Deformed d = Deformed(position, normal, tangent);
+    Deformed d = Deformed(position, normal, tangent, mat3(1.0));
     int targets = u_deform.z;
     int stride = u_deform.w;
     for (int t = 0; t < targets; ++t) {
@@ -54,7 +55,8 @@ Deformed deform(vec3 position, vec3 normal, vec3 tangent) {
         // products instead of a 3×3 inverse per vertex, right under non-uniform scale too.
         mat3 linear = mat3(skin);
         mat3 cofactor = mat3(cross(linear[1], linear[2]), cross(linear[2], linear[0]), cross(linear[0], linear[1]));
-        d.normal = sign(dot(linear[0], cofactor[0])) * (cofactor * d.normal);
+        d.normal_skin = sign(dot(linear[0], cofactor[0])) * cofactor;
+        d.normal = d.normal_skin * d.normal;
         d.tangent = linear * d.tangent;
     }
     return d;

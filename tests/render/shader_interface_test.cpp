@@ -78,6 +78,7 @@ std::vector<Field> frame_fields() {
         f.push_back(field<decltype(b.lights[0].spot)>(light + "spot", base + offsetof(LightBlock, spot)));
         f.push_back(field<decltype(b.lights[0].params)>(light + "params", base + offsetof(LightBlock, params)));
     }
+    f.push_back(field<decltype(b.display)>("u_display", offsetof(FrameBlock, display)));
     return f;
 }
 
@@ -226,6 +227,7 @@ TEST(ShaderInterface, GlslDefinesMatchTheCppConstants) {
     expect("ATTR_WEIGHTS0", attribute::weights0);
     expect("ATTR_JOINTS1", attribute::joints1);
     expect("ATTR_WEIGHTS1", attribute::weights1);
+    expect("ATTR_DISPLACEMENT_NORMAL", attribute::displacement_normal);
 }
 
 }  // namespace
