@@ -81,7 +81,8 @@ void check_asset(const GltfAsset& a) {
         broken(std::to_string(a.images.size()) + " images but " + std::to_string(a.image_names.size()) + " image names");
     for (std::size_t i = 0; i < a.images.size(); ++i) {
         const ImageData& img = a.images[i];
-        if (img.width < 1 || img.height < 1 || img.width > kMaxImageDimension || img.height > kMaxImageDimension)
+        const auto max_edge = static_cast<int>(eclat::limit(eclat::Limit::image_edge));
+        if (img.width < 1 || img.height < 1 || img.width > max_edge || img.height > max_edge)
             broken("image " + std::to_string(i) + " is " + std::to_string(img.width) + "x" + std::to_string(img.height));
         std::size_t want = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4 * img.component_bytes();
         if (img.pixels.size() != want)

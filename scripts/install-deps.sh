@@ -10,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libepoxy-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth fonts-dejavu-core
+  # cli.confine traces every open() to prove a file outside the project is never opened.
+  strace
 )
 
 missing=()

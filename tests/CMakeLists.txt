@@ -92,3 +92,18 @@ foreach(fixture bad good)
                    "-DFIXTURE=${layer_fixtures}/${fixture}" "-DFIXTURE_NAME=${fixture}" "-DLAYERS=${layer_fixtures}/layers.txt"
                    ${expected} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake")
 endforeach()
+
+# Path confinement (docs/security.md): every escape kind for every path a glTF, scene or pass
+# graph names is refused with exit 2, and an strace audit proves the outside file is never
+# opened. Skipped (77) without strace.
+add_test(NAME cli.confine
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/confine.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/confine-test")
+set_tests_properties(cli.confine PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# --limits FILE (docs/limits.md): a lowered limit refuses with its name and value, raised it
+# passes, a bad limits file is refused with its pointer.
+add_test(NAME cli.limits
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/limits.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/limits-test")
+set_tests_properties(cli.limits PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)

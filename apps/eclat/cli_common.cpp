@@ -3,6 +3,7 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "core/suggest.hpp"
 #include "platform/graphics_context.hpp"
 
@@ -13,6 +14,9 @@ glm::ivec2 parse_size(const std::string& text) {
     std::smatch m;
     if (!std::regex_match(text, m, re)) throw Error("--size: expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
     glm::ivec2 size{std::stoi(m[1]), std::stoi(m[2])};
+    const std::uint64_t max_edge = limit(Limit::render_edge);
+    if (static_cast<std::uint64_t>(size.x) > max_edge || static_cast<std::uint64_t>(size.y) > max_edge)
+        throw Error("--size: " + text + " is larger than " + limit_text(Limit::render_edge));
     try {
         check_output_size(size);
     } catch (const Error& e) {

@@ -12,6 +12,8 @@
 #include "assets/image.hpp"
 #include "assets/material.hpp"
 #include "assets/mesh.hpp"
+#include "core/limits.hpp"
+#include "core/path_policy.hpp"
 #include "core/transform.hpp"
 
 namespace eclat {
@@ -74,11 +76,15 @@ struct GltfAsset {
 };
 
 struct GltfLoadOptions {
-    // Largest accessor element count / image edge accepted before anything is allocated.
-    std::size_t max_elements = std::size_t{1} << 27;
+    // Largest accessor element count accepted before anything is allocated (the limit
+    // accessor_elements, core/limits.hpp, unless a caller sets its own).
+    std::size_t max_elements = limit(Limit::accessor_elements);
     // Most images one file may have: each decodes on a thread of its own (5000 tiny images in a
-    // 200 KB file took seconds; 40 000 exhausted thread creation).
-    std::size_t max_images = 4096;
+    // 200 KB file took seconds; 40 000 exhausted thread creation). The limit images.
+    std::size_t max_images = limit(Limit::images);
+    // Where the files the glTF names may be (core/path_policy.hpp); null = the roots for `file`
+    // as the file a user named (PathPolicy::for_file). A scene passes its own.
+    const PathPolicy* paths = nullptr;
 };
 
 // Loads .gltf (external files and data: URIs) or .glb. Throws Error naming the file and the

@@ -7,6 +7,7 @@
 #include <draco/compression/decode.h>
 #include <draco/core/decoder_buffer.h>
 
+#include "assets/gltf_paths.hpp"
 #include "assets/gltf_tinygltf.hpp"
 #include "core/error.hpp"
 #include "core/file_io.hpp"
@@ -94,8 +95,9 @@ std::string buffer_bytes(const GltfSource& source, std::size_t index) {
         std::size_t comma = uri.find(',');
         return comma == std::string::npos ? std::string() : decode_base64(uri.substr(comma + 1));
     }
+    const std::filesystem::path path = uri_path(source, uri, "/buffers/" + std::to_string(index) + "/uri");
     try {
-        return read_text_file(source.file.parent_path() / url_decode(uri));
+        return read_text_file(path);
     } catch (const Error&) {
         return {};
     }
@@ -229,7 +231,7 @@ void explain_refusal(const GltfSource& source) {
                     source.fail(p + "/byteLength",
                                 "its data: URI holds " + std::to_string(have) + " bytes but byteLength is " + w);
             } else {
-                const std::filesystem::path path = source.file.parent_path() / url_decode(uri);
+                const std::filesystem::path path = uri_path(source, uri, p + "/uri");
                 std::error_code ec;
                 if (!std::filesystem::is_regular_file(path, ec)) source.fail(p + "/uri", "buffer file '" + uri + "' not found");
                 const auto size = std::filesystem::file_size(path, ec);

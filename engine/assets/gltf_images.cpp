@@ -3,6 +3,7 @@
 #include <system_error>
 
 #include "assets/gltf_materials.hpp"
+#include "assets/gltf_paths.hpp"
 #include "core/error.hpp"
 
 namespace eclat::gltf_detail {
@@ -32,8 +33,8 @@ void ImageDecoder::start_external() {
     const Json* images = member_array(root, "images");
     if (!images) return;
     if (images->size() > options_.max_images)
-        source_.fail("/images", std::to_string(images->size()) + " images, more than the " + std::to_string(options_.max_images) +
-                                    " a file may have");
+        source_.fail("/images", std::to_string(images->size()) + " images, more than the limit images = " +
+                                    std::to_string(options_.max_images) + " (--limits FILE raises it; docs/limits.md)");
     // Sources of metallicRoughnessTexture, found as far as the JSON is well formed; what this
     // misses is averaged later, on the loader's thread (apply_texture_means()).
     wants_mean_.assign(images->size(), 0);
@@ -56,7 +57,7 @@ void ImageDecoder::start_external() {
         if (uri == img.end() || !uri->is_string()) continue;
         const std::string text = uri->get<std::string>();
         if (text.empty() || text.rfind("data:", 0) == 0) continue;
-        std::filesystem::path path = source_.file.parent_path() / url_decode(text);
+        std::filesystem::path path = uri_path(source_, text, "/images/" + std::to_string(i) + "/uri");
         image_jobs_[i] = decode_async(wants_mean_[i] != 0, [path] { return load_image(path); });
     }
 }
@@ -86,7 +87,7 @@ void ImageDecoder::start(const GltfContext& ctx) {
                 image_jobs_[i] = decode_async(mean, [bytes, name] { return load_image_from_memory(*bytes, name); });
         } else if (!img.uri.empty()) {
             asset.image_names[i] = img.uri;
-            std::filesystem::path path = source_.file.parent_path() / url_decode(img.uri);
+            std::filesystem::path path = uri_path(source_, img.uri, pointer + "/uri");
             if (!image_jobs_[i].valid()) image_jobs_[i] = decode_async(mean, [path] { return load_image(path); });
         } else {
             ctx.fail(pointer, "image has neither a uri nor a bufferView");

@@ -1,16 +1,19 @@
-// glTF 2.0 → GltfAsset, step by step: read and parse the JSON (gltf_source), check what tinygltf
-// would trip over (gltf_guard), let tinygltf parse (gltf_model), then convert images
-// (gltf_images, decoded in parallel), materials, meshes and nodes. Everything tinygltf hands
+// glTF 2.0 → GltfAsset, step by step: read and parse the JSON (gltf_source), confine the files
+// it names (gltf_paths), check what tinygltf would trip over (gltf_guard), let tinygltf parse
+// (gltf_model), then convert images (gltf_images, decoded in parallel), materials, meshes and
+// nodes. Everything tinygltf hands
 // over is checked before it is trusted, and every error names the file, the JSON pointer and,
 // where the JSON text is at hand, line:col.
 #include "assets/gltf_accessors.hpp"
 #include "assets/gltf_asset.hpp"
 #include "assets/gltf_guard.hpp"
 #include "assets/gltf_images.hpp"
+#include "assets/gltf_limits.hpp"
 #include "assets/gltf_materials.hpp"
 #include "assets/gltf_meshes.hpp"
 #include "assets/gltf_model.hpp"
 #include "assets/gltf_nodes.hpp"
+#include "assets/gltf_paths.hpp"
 #include "core/error.hpp"
 
 namespace eclat {
@@ -18,7 +21,11 @@ namespace eclat {
 using namespace gltf_detail;
 
 GltfAsset load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
-    const GltfSource source = read_gltf_source(file);
+    GltfSource read = read_gltf_source(file);
+    read.paths = options.paths ? *options.paths : PathPolicy::for_file(file);
+    const GltfSource& source = read;
+    check_named_paths(source);  // before anything the file names is opened
+    check_count_limits(source);
     check_before_tinygltf(source);
     GltfAsset asset;
     // Declared before the decoder, so destroyed after it: a decode task may still read the

@@ -1,6 +1,7 @@
 #include "assets/gltf_materials.hpp"
 
 #include "assets/gltf_material_params.hpp"
+#include "assets/gltf_paths.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -140,7 +141,7 @@ void read_height_parameters(GltfContext& ctx, const tinygltf::Material& m, Mater
         read_extras_params(x, p + "/extras", ExtrasParams::height, out, fail_with(ctx));
         const tinygltf::Value& v = x.Get("height_texture");
         if (!v.IsString()) ctx.fail(p + "/extras/height_texture", "expected a path relative to the glTF file");
-        std::filesystem::path path = (ctx.source.file.parent_path() / v.Get<std::string>()).lexically_normal();
+        std::filesystem::path path = named_path(ctx.source, v.Get<std::string>(), p + "/extras/height_texture");
         auto known = extra_images.find(path.string());
         if (known == extra_images.end()) {
             try {

@@ -1,10 +1,9 @@
 #include "assets/gltf_model.hpp"
 
-#include <fstream>
 #include <set>
 
-#include "assets/buffer_memory.hpp"
 #include "assets/gltf_guard.hpp"
+#include "assets/gltf_paths.hpp"
 #include "core/error.hpp"
 
 namespace eclat::gltf_detail {
@@ -27,37 +26,14 @@ bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::stri
     return true;
 }
 
-// tinygltf's ReadWholeFile (same messages), with the buffer from allocate_bytes(): a .bin of a
-// few MiB is then not faulted in page by page.
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& filepath, void*) {
-    std::ifstream f(filepath.c_str(), std::ifstream::binary);
-    if (!f) {
-        if (err) *err += "File open error : " + filepath + "\n";
-        return false;
-    }
-    f.seekg(0, f.end);
-    const std::streamoff size = f.tellg();
-    f.seekg(0, f.beg);
-    if (size < 0) {
-        if (err) *err += "Invalid file size : " + filepath + " (does the path point to a directory?)";
-        return false;
-    }
-    if (size == 0) {
-        if (err) *err += "File is empty : " + filepath + "\n";
-        return false;
-    }
-    allocate_bytes(*out, static_cast<std::size_t>(size));
-    f.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
-    return true;
-}
-
 }  // namespace
 
 void parse_model(const GltfSource& source, tinygltf::Model& model, GltfAsset& asset) {
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keep_image_bytes, nullptr);
+    // Every file tinygltf opens passes the same policy as ours (it joins base + uri itself).
     loader.SetFsCallbacks(
-        {&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file, &tinygltf::WriteWholeFile, nullptr});
+        {&policy_file_exists, &identity_expand_path, &policy_read_whole_file, nullptr, const_cast<PathPolicy*>(&source.paths)});
     std::string err, warn_text;
     const std::string base = source.file.parent_path().string();
     const std::string& bytes = source.bytes;

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/file_io.hpp"
+#include "core/limits.hpp"
 
 namespace eclat::gltf_detail {
 
@@ -40,8 +41,9 @@ GlbLayout read_glb_layout(const std::string& bytes, const std::string& file) {
     return out;
 }
 
-// Where the first value nested deeper than kMaxJsonDepth starts; nullopt if none is.
+// Where the first value nested deeper than the limit json_depth starts; nullopt if none is.
 std::optional<std::size_t> too_deep(const std::string& text) {
+    const std::uint64_t max_depth = limit(Limit::json_depth);
     int depth = 0;
     bool in_string = false;
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -52,7 +54,7 @@ std::optional<std::size_t> too_deep(const std::string& text) {
         } else if (c == '"') {
             in_string = true;
         } else if (c == '[' || c == '{') {
-            if (++depth > kMaxJsonDepth) return i;
+            if (static_cast<std::uint64_t>(++depth) > max_depth) return i;
         } else if (c == ']' || c == '}') {
             --depth;
         }
@@ -78,7 +80,7 @@ GltfSource read_gltf_source(const std::filesystem::path& file) {
     std::optional<GlbLayout> glb;
     if (ext == ".glb") glb = read_glb_layout(bytes, file.string());
     std::string json_text = glb ? bytes.substr(20, glb->json_length) : bytes;
-    GltfSource source{file, std::move(bytes), glb, parse_json(file, std::move(json_text), glb.has_value())};
+    GltfSource source{file, std::move(bytes), glb, parse_json(file, std::move(json_text), glb.has_value()), {}};
     const std::string& text = source.json.text();
     if (auto at = too_deep(text)) {
         SourceLocation where{file.string(), 1, 1, ""};
@@ -90,7 +92,7 @@ GltfSource read_gltf_source(const std::filesystem::path& file) {
                 ++where.column;
             }
         }
-        throw Error(where, "JSON nested too deeply (more than " + std::to_string(kMaxJsonDepth) + " levels)");
+        throw Error(where, "JSON nested too deeply: more than " + limit_text(Limit::json_depth));
     }
     return source;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/json.hpp"
+#include "core/path_policy.hpp"
 
 namespace eclat::gltf_detail {
 
@@ -22,17 +23,15 @@ struct GltfSource {
     std::string bytes;              // the whole file
     std::optional<GlbLayout> glb;   // set for .glb
     JsonDocument json;              // the .gltf, or the .glb's JSON chunk
+    PathPolicy paths;               // where the files it names may be (gltf_paths.hpp)
 
     // Throws Error naming the file, line:col and `pointer`.
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const { json.fail(pointer, message); }
 };
 
-// tinygltf converts extras and extensions recursively, so a deep enough nest (a megabyte of
-// '[') overflows the stack; glTF itself needs a handful of levels.
-inline constexpr int kMaxJsonDepth = 256;
-
 // Reads and parses `file` (.gltf or .glb). Throws Error for a file that is not glTF, a bad .glb
-// header or chunk table, a JSON syntax error, or JSON nested deeper than kMaxJsonDepth.
+// header or chunk table, a JSON syntax error, or JSON nested deeper than the limit json_depth
+// (tinygltf converts extras and extensions recursively: a megabyte of '[' overflows the stack).
 GltfSource read_gltf_source(const std::filesystem::path& file);
 
 // The member `key` of `object` if it is an array, else nullptr.

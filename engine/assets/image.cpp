@@ -9,6 +9,7 @@
 #include "assets/buffer_memory.hpp"
 #include "core/error.hpp"
 #include "core/file_io.hpp"
+#include "core/limits.hpp"
 
 namespace eclat {
 
@@ -62,6 +63,7 @@ ImageData load_image(const std::filesystem::path& path) {
     std::string name = path.string();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
+    check_file_size(path);
     return decode(name, nullptr);
 }
 
@@ -91,18 +93,20 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     }
     if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
-        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is outside 1.." +
-                                std::to_string(kMaxImageDimension));
+    if (spec.width <= 0 || spec.height <= 0)
+        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is empty");
+    const std::uint64_t max_edge = limit(Limit::image_edge);
+    if (static_cast<std::uint64_t>(spec.width) > max_edge || static_cast<std::uint64_t>(spec.height) > max_edge)
+        throw Error({name}, "image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is larger than " +
+                                limit_text(Limit::image_edge));
     if (spec.nchannels < 1) throw Error({name}, "image has no channels");
     {
         // Bounded before anything is allocated: a 600-byte PNG header can claim 16384² × 16 bits.
         const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
         const std::size_t decoded = static_cast<std::size_t>(spec.width) * spec.height * 4 * component;
-        if (decoded > kMaxImageBytes)
+        if (decoded > limit(Limit::image_bytes))
             throw Error({name}, "image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " would decode to " +
-                                    std::to_string(decoded >> 20) + " MiB, more than the " +
-                                    std::to_string(kMaxImageBytes >> 20) + " MiB an image may take");
+                                    over_limit(Limit::image_bytes, decoded));
     }
 
     ImageData image;

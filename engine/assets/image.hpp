@@ -20,11 +20,6 @@ struct ImageData {
     std::size_t component_bytes() const { return type == PixelType::u8 ? 1 : type == PixelType::u16 ? 2 : 4; }
 };
 
-// Largest width or height we accept; bigger files are refused before any pixel is decoded.
-inline constexpr int kMaxImageDimension = 16384;
-// Largest decoded size (RGBA, its component type) we accept: 16384² at 8 bits, 8192² at 16.
-inline constexpr std::size_t kMaxImageBytes = std::size_t{1} << 30;
-
 // Decodes `path` to RGBA (grey → RGB replicated, missing alpha = 1). 8-bit files stay u8,
 // 16-bit stay u16, float/half become f32. Throws Error naming the file on any failure.
 ImageData load_image(const std::filesystem::path& path);

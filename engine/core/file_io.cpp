@@ -9,13 +9,22 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 
 namespace eclat {
+
+void check_file_size(const std::filesystem::path& path) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > limit(Limit::file_bytes))
+        throw Error({path.string()}, "the file has " + over_limit(Limit::file_bytes, size));
+}
 
 std::string read_text_file(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({path.string()}, "file not found");
     if (std::filesystem::is_directory(path, ec)) throw Error({path.string()}, "is a directory, not a file");
+    check_file_size(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error({path.string()}, std::string("cannot open: ") + std::strerror(errno));
     std::ostringstream text;

@@ -7,6 +7,10 @@
 
 namespace eclat {
 
+// Refuses a file larger than the limit file_bytes (core/limits.hpp), before anything is read.
+void check_file_size(const std::filesystem::path& path);
+
+// Reads the whole file (check_file_size() first).
 std::string read_text_file(const std::filesystem::path& path);
 
 // ".PNG" → ".png": file types are chosen by extension, whatever its case.

@@ -3,6 +3,8 @@
 #include <set>
 
 #include "core/json.hpp"
+#include "core/limits.hpp"
+#include "core/path_policy.hpp"
 #include "graph/graph_text.hpp"
 #include "graph/pass_graph_items.hpp"
 
@@ -25,6 +27,7 @@ class PipelineReader {
 public:
     PassGraph read_root(const JsonDocument& doc) {
         desc_.file = doc.file();
+        paths_ = PathPolicy::for_file(doc.file());
         read(doc);
         return std::move(desc_);
     }
@@ -60,7 +63,10 @@ private:
         std::vector<std::string> names = name_list(root, "include", where);
         for (std::size_t k = 0; k < names.size(); ++k) {
             std::string pointer = "/include/" + std::to_string(k);
-            fs::path path = fs::path(doc.file()).parent_path() / names[k];
+            // Confined to the root file's roots (core/path_policy.hpp), checked before it is opened.
+            ResolvedPath resolved = paths_.resolve(fs::path(doc.file()).parent_path(), names[k]);
+            if (!resolved.refusal.empty()) doc.fail(pointer, resolved.refusal);
+            const fs::path& path = resolved.path;
             std::error_code ec;
             if (!fs::is_regular_file(path, ec)) doc.fail(pointer, "included file not found: " + path.string());
             std::string key = file_key(path);
@@ -77,6 +83,9 @@ private:
 
     void read_resources(const JsonDocument& doc, JsonObject& root) {
         const Json& resources = object_value(root, "resources");
+        if (desc_.resources.size() + resources.size() > limit(Limit::resources))
+            root.fail("resources",
+                      "the graph would have " + over_limit(Limit::resources, desc_.resources.size() + resources.size()));
         for (auto it = resources.begin(); it != resources.end(); ++it) {
             std::string pointer = "/resources/" + pointer_token(it.key());
             if (const ResourceDesc* earlier = desc_.find_resource(it.key()))
@@ -99,6 +108,8 @@ private:
         const Json& passes = root.at("passes");
         if (!passes.is_array()) root.fail("passes", "expected an array of passes, found " + json_type_name(passes));
         if (is_root) desc_.passes_where = doc.locate("/passes");
+        if (desc_.passes.size() + passes.size() > limit(Limit::passes))
+            root.fail("passes", "the graph would have " + over_limit(Limit::passes, desc_.passes.size() + passes.size()));
         for (std::size_t k = 0; k < passes.size(); ++k)
             desc_.passes.push_back(parse_pass(doc, passes[k], "/passes/" + std::to_string(k)));
     }
@@ -108,6 +119,7 @@ private:
         std::string file;  // as named, for messages
     };
     PassGraph desc_;
+    PathPolicy paths_;
     std::vector<Link> chain_;       // the include chain being read, root first
     std::set<std::string> merged_;  // every file read so far
 };

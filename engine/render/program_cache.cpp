@@ -1,6 +1,7 @@
 #include "render/program_cache.hpp"
 
 #include "core/error.hpp"
+#include "core/path_policy.hpp"
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
 
@@ -26,11 +27,22 @@ GLuint ProgramCache::get(const std::string& name, bool tessellated) {
     if (slot) return slot.get();
     const ProgramDesc* p = v.desc;
     if (tessellated && p->tess_control.empty()) return get(name, false);
-    auto locate = [&](const std::string& f) { return resolve_shader_path(f, graph_.file); };
-    ProgramFiles files{p->name, locate(p->vertex), "", "", locate(p->geometry), locate(p->fragment), p->defines};
+    // Each shader file is confined to the pass graph's roots (core/path_policy.hpp) before it
+    // is opened: a shipped name resolves in shader_directory(), "./" and "../" by the graph.
+    const PathPolicy paths = PathPolicy::for_file(graph_.file);
+    auto locate = [&](const char* stage, const std::string& f) {
+        if (f.empty()) return f;
+        const bool file_relative = f.rfind("./", 0) == 0 || f.rfind("../", 0) == 0;
+        ResolvedPath r = paths.resolve(file_relative ? std::filesystem::path(graph_.file).parent_path() : shader_directory(), f);
+        if (!r.refusal.empty()) throw Error(p->where, std::string(stage) + " shader " + r.refusal);
+        return resolve_shader_path(f, graph_.file);
+    };
+    ProgramFiles files{p->name,   locate("vertex", p->vertex),     "",
+                       "",        locate("geometry", p->geometry), locate("fragment", p->fragment),
+                       p->defines};
     if (tessellated) {
-        files.tess_control = locate(p->tess_control);
-        files.tess_eval = locate(p->tess_eval);
+        files.tess_control = locate("tessControl", p->tess_control);
+        files.tess_eval = locate("tessEval", p->tess_eval);
         files.defines["ECLAT_TESSELLATION"] = "1";
     }
     try {

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/file_io.hpp"
+#include "core/path_policy.hpp"
 #include "core/paths.hpp"
 
 namespace eclat {
@@ -18,6 +19,7 @@ struct Assembler {
     std::vector<std::filesystem::path> stack;
     bool version_seen = false;
     const std::map<std::string, std::string>* defines = nullptr;
+    PathPolicy paths;  // the top file's roots: an #include may not leave them
 
     void emit_file(const std::filesystem::path& path, const SourceLocation& included_from) {
         for (const auto& open : stack) {
@@ -54,7 +56,10 @@ struct Assembler {
                 for (const auto& [name, value] : *defines) out.text += "#define " + name + " " + value + "\n";
                 out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(id) + "\n";
             } else if (std::regex_match(line, m, include_re)) {
-                emit_file(path.parent_path() / m[1].str(), {path.string(), number, 0, ""});
+                const SourceLocation here{path.string(), number, 0, ""};
+                ResolvedPath r = paths.resolve(path.parent_path(), m[1].str());
+                if (!r.refusal.empty()) throw Error(here, "#include " + r.refusal);
+                emit_file(r.path, here);
                 out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(id) + "\n";
             } else {
                 out.text += line + "\n";
@@ -71,6 +76,7 @@ ShaderSource assemble_shader(const std::filesystem::path& path, const std::map<s
     Assembler a;
     a.defines = &defines;
     std::filesystem::path full = path.is_absolute() ? path : shader_directory() / path;
+    a.paths = PathPolicy::for_file(full);
     a.emit_file(full, {});
     return a.out;
 }

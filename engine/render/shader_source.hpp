@@ -18,7 +18,8 @@ struct ShaderSource {
 std::filesystem::path shader_directory();
 
 // Reads `path` (relative paths resolve against shader_directory()), expands #include "x"
-// relative to the including file, and inserts `defines` after the #version line.
+// relative to the including file (confined to the roots of `path`, core/path_policy.hpp), and
+// inserts `defines` after the #version line.
 // Throws Error naming file:line for a missing include or an include cycle.
 ShaderSource assemble_shader(const std::filesystem::path& path, const std::map<std::string, std::string>& defines);
 

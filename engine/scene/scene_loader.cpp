@@ -11,6 +11,7 @@
 #include "assets/material_params.hpp"
 #include "assets/shapes.hpp"
 #include "core/json.hpp"
+#include "core/path_policy.hpp"
 #include "core/paths.hpp"
 #include "core/suggest.hpp"
 #include "core/transform.hpp"
@@ -40,14 +41,14 @@ struct PendingImage {
 
 class SceneReader {
 public:
-    SceneReader(const JsonDocument& doc, Scene& scene)
-        : doc_(doc), scene_(scene), base_(std::filesystem::path(doc.file()).parent_path()) {}
+    SceneReader(const JsonDocument& doc, Scene& scene, PathPolicy paths)
+        : doc_(doc), scene_(scene), base_(std::filesystem::path(doc.file()).parent_path()), paths_(std::move(paths)) {}
 
     void read() {
         JsonObject root(doc_, doc_.root(), "");
         root.allow("$schema");
         root.string("description", "");
-        scene_.pipeline = root.has("pipeline") ? resolve(root.string("pipeline")) : default_pipeline_path();
+        scene_.pipeline = root.has("pipeline") ? resolve(root.string("pipeline"), "/pipeline") : default_pipeline_path();
         std::error_code ec;
         if (!std::filesystem::is_regular_file(scene_.pipeline, ec))
             root.fail("pipeline", "pipeline file not found: " + scene_.pipeline.string());
@@ -73,9 +74,13 @@ public:
     }
 
 private:
-    std::filesystem::path resolve(const std::string& relative) const {
-        std::filesystem::path p(relative);
-        return (p.is_absolute() ? p : base_ / p).lexically_normal();
+    // Every path the scene names (pipeline, textures, glTF files) passes here: relative to the
+    // scene's folder, confined to the load's roots (core/path_policy.hpp). A refusal throws at
+    // `pointer`, naming the path as written and as resolved, before the file is opened.
+    std::filesystem::path resolve(const std::string& named, const std::string& pointer) const {
+        ResolvedPath r = paths_.resolve(base_, named);
+        if (!r.refusal.empty()) doc_.fail(pointer, r.refusal);
+        return r.path;
     }
 
     void read_camera(JsonObject camera) {
@@ -199,7 +204,7 @@ private:
         } else {
             owner.fail(key, "expected a texture path or object, found " + json_type_name(v));
         }
-        std::filesystem::path path = resolve(file);
+        std::filesystem::path path = resolve(file, pointer);
         auto found = image_index_.find(path.string());
         std::size_t pending;
         if (found != image_index_.end()) {
@@ -302,12 +307,14 @@ private:
     // A glTF file under this entity. The file is read once however often it is placed; its
     // meshes, images and materials are shared by every placement without overrides.
     void place_gltf(JsonObject& o, Entity e) {
-        std::filesystem::path path = resolve(o.string("gltf"));
+        std::filesystem::path path = resolve(o.string("gltf"), o.pointer_of("gltf"));
         auto it = gltf_cache_.find(path.string());
         if (it == gltf_cache_.end()) {
             LoadedGltf loaded;
             try {
-                loaded.asset = std::make_unique<GltfAsset>(load_gltf(path));
+                GltfLoadOptions options;
+                options.paths = &paths_;  // the scene's roots, not the glTF's own project
+                loaded.asset = std::make_unique<GltfAsset>(load_gltf(path, options));
             } catch (const Error& err) {
                 o.fail("gltf", err.what());
             }
@@ -453,6 +460,7 @@ private:
     const JsonDocument& doc_;
     Scene& scene_;
     std::filesystem::path base_;
+    PathPolicy paths_;
     std::map<std::string, std::uint32_t> material_index_;
     std::map<std::string, std::size_t> image_index_;  // resolved path → index into pending_
     std::vector<PendingImage> pending_;
@@ -473,7 +481,7 @@ Scene load_scene(const std::filesystem::path& file) {
     JsonDocument doc = JsonDocument::load(file);
     Scene scene;
     scene.file = file;
-    SceneReader(doc, scene).read();
+    SceneReader(doc, scene, PathPolicy::for_file(file)).read();
     return scene;
 }
 

@@ -155,7 +155,7 @@ TEST(GltfBadInputCorpus, HugeCountRefusedWithoutAllocating) {
     const std::string what = load_error(kCorpus / "accessor-count-huge.gltf", &ours);
     setrlimit(RLIMIT_AS, &old);
     EXPECT_TRUE(ours) << what;
-    EXPECT_NE(what.find("exceeds the limit"), std::string::npos) << what;
+    EXPECT_NE(what.find("more than the limit accessor_elements"), std::string::npos) << what;
 }
 
 }  // namespace

@@ -222,7 +222,7 @@ def _():
     return edit(lambda g: g["accessors"][2].update(count=0))
 
 
-@case("accessor-count-huge.gltf", ["/accessors/0/count: ", "count 2147483648 exceeds the limit"])
+@case("accessor-count-huge.gltf", ["/accessors/0/count: ", "count: 2147483648 elements, more than the limit accessor_elements"])
 def _():
     return edit(lambda g: g["accessors"][0].update(count=2 ** 31))
 
