@@ -12,6 +12,8 @@ packages=(
   libegl-dev libgl-dev libepoxy-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth fonts-dejavu-core
   python3-jsonschema  # schema.validate: scenes and pipelines against scenes/schema/ (skipped without it)
+  # cli.confine traces every open() to prove a file outside the project is never opened.
+  strace
 )
 
 missing=()

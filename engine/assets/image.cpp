@@ -5,6 +5,7 @@
 #include "assets/image_codecs.hpp"
 #include "core/error.hpp"
 #include "core/file_io.hpp"
+#include "core/limits.hpp"
 
 namespace eclat {
 
@@ -50,6 +51,7 @@ ImageData load_image(const std::filesystem::path& path) {
     std::string name = path.string();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
+    check_file_size(path);
     std::uint8_t head[8] = {};
     std::size_t got = 0;
     if (read_signature(path, head, got) && (has_png_signature(head, got) || has_jpeg_signature(head, got))) {

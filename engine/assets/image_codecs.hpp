@@ -14,8 +14,9 @@ namespace eclat {
 struct ImageData;
 enum class PixelType;
 
-// Refuses (Error naming `name`) an image whose size is outside 1..kMaxImageDimension or whose
-// RGBA decode, at `component_bytes` per component, would exceed kMaxImageBytes.
+// Refuses (Error naming `name`) an empty image, one with an edge above the limit image_edge, or
+// one whose RGBA decode, at `component_bytes` per component, would exceed image_bytes
+// (core/limits.hpp).
 void check_image_size(const std::string& name, int width, int height, std::size_t component_bytes);
 
 bool has_png_signature(const std::uint8_t* data, std::size_t size);

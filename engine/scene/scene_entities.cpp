@@ -68,12 +68,14 @@ void SceneReader::claim_name(JsonObject& o, Entity parent, const std::string& na
 // A glTF file under this entity. The file is read once however often it is placed; its
 // meshes, images and materials are shared by every placement without material overrides.
 void SceneReader::place_gltf(JsonObject& o, Entity e) {
-    std::filesystem::path path = resolve(o.string("gltf"));
+    std::filesystem::path path = resolve(o.string("gltf"), o.pointer_of("gltf"));
     auto it = state_.gltf_cache.find(path.string());
     if (it == state_.gltf_cache.end()) {
         LoadedGltf loaded;
         try {
-            loaded.asset = std::make_unique<GltfAsset>(load_gltf(path));
+            GltfLoadOptions gltf_options;
+            gltf_options.paths = &state_.paths;  // the scene's roots, not the glTF's own project
+            loaded.asset = std::make_unique<GltfAsset>(load_gltf(path, gltf_options));
         } catch (const Error& err) {
             o.fail("gltf", err.what());
         }
@@ -132,7 +134,7 @@ void SceneReader::read_animation(JsonObject a, Entity root) {
 // Another scene file as a subtree of this entity: its entities become children (with their
 // own materials, read per instance so overrides stay per instance; images are shared).
 void SceneReader::place_prefab(JsonObject& o, Entity e) {
-    std::filesystem::path path = resolve(o.string("scene"));
+    std::filesystem::path path = resolve(o.string("scene"), o.pointer_of("scene"));
     const JsonDocument& doc = state_.document(path, doc_, o.pointer_of("scene"), chain_);
     Scope scope;
     scope.parent = e;

@@ -21,9 +21,14 @@ SceneReader::SceneReader(const JsonDocument& doc, Scene& scene, LoadState& state
       chain_(std::move(chain)),
       base_(std::filesystem::path(doc.file()).parent_path()) {}
 
-std::filesystem::path SceneReader::resolve(const std::string& relative) const {
-    std::filesystem::path p(relative);
-    return (p.is_absolute() ? p : base_ / p).lexically_normal();
+// Every path a scene names (pipeline, includes, prefabs, textures, glTF files) passes here:
+// relative to this file's folder, confined to the load's roots (core/path_policy.hpp), which
+// includes and prefabs share with the top-level file. A refusal fails at `pointer`, naming the
+// path as written and as resolved, before the file is opened.
+std::filesystem::path SceneReader::resolve(const std::string& named, const std::string& pointer) const {
+    ResolvedPath r = state_.paths.resolve(base_, named);
+    if (!r.refusal.empty()) doc_.fail(pointer, r.refusal);
+    return r.path;
 }
 
 const JsonDocument& LoadState::document(const std::filesystem::path& path, const JsonDocument& from, const std::string& pointer,
@@ -71,7 +76,7 @@ void SceneReader::gather(std::vector<SceneReader*>& files, std::vector<std::uniq
             const std::string pointer = "/include/" + std::to_string(i);
             state_.attempt([&] {
                 if (!list[i].is_string()) doc_.fail(pointer, "expected a scene file name, found " + json_type_name(list[i]));
-                std::filesystem::path path = resolve(list[i].get<std::string>());
+                std::filesystem::path path = resolve(list[i].get<std::string>(), pointer);
                 const JsonDocument& doc = state_.document(path, doc_, pointer, chain_);
                 std::vector<std::string> chain = chain_;
                 chain.push_back(path.string());
@@ -103,7 +108,7 @@ void SceneReader::read_settings() {
     }
     if (root.has("pipeline")) {
         state_.attempt([&] {
-            scene_.pipeline = resolve(root.string("pipeline"));
+            scene_.pipeline = resolve(root.string("pipeline"), "/pipeline");
             std::error_code ec;
             if (!std::filesystem::is_regular_file(scene_.pipeline, ec))
                 root.fail("pipeline", "pipeline file not found: " + scene_.pipeline.string());
@@ -209,6 +214,7 @@ Scene load_scene(const std::filesystem::path& file, const SceneLoadOptions& opti
     Scene scene;
     scene.file = file;
     LoadState state(scene, options);
+    state.paths = PathPolicy::for_file(file);
     const std::filesystem::path top = std::filesystem::path(doc.file()).lexically_normal();
     state.top_directory = top.parent_path();
     Scope scope;

@@ -13,6 +13,7 @@
 #include "assets/gltf_asset.hpp"
 #include "assets/material_params.hpp"
 #include "core/json.hpp"
+#include "core/path_policy.hpp"
 #include "scene/gltf_instance.hpp"
 #include "scene/scene_cameras.hpp"
 #include "scene/scene.hpp"
@@ -44,6 +45,7 @@ struct LoadState {
 
     Scene& scene;
     SceneLoadOptions options;
+    PathPolicy paths;  // the roots every file of this load may name (core/path_policy.hpp)
     std::filesystem::path top_directory;  // chains in messages are relative to it
     std::map<std::string, std::unique_ptr<JsonDocument>> documents;  // resolved path → parsed once
     std::map<std::string, std::size_t> image_index;  // resolved path → index into pending
@@ -101,7 +103,7 @@ public:
     void finish_scene();
 
 private:
-    std::filesystem::path resolve(const std::string& relative) const;
+    std::filesystem::path resolve(const std::string& named, const std::string& pointer) const;
 
     // scene_loader.cpp
     void gather(std::vector<SceneReader*>& files, std::vector<std::unique_ptr<SceneReader>>& owned);
