@@ -65,6 +65,7 @@ public:
     void present() override { glfwSwapBuffers(window_); }
     bool should_close() const override { return glfwWindowShouldClose(window_); }
     void request_close() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+    void set_title(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
 
     InputState poll() override {
         scroll_ = 0.0;

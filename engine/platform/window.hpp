@@ -30,6 +30,7 @@ class Window : public GraphicsContext {
 public:
     virtual bool should_close() const = 0;
     virtual void request_close() = 0;
+    virtual void set_title(const std::string& title) = 0;  // UTF-8
     // Processes events; returns the input state after them. Esc requests close.
     virtual InputState poll() = 0;
 };
