@@ -17,7 +17,7 @@ public:
     using Clock = std::chrono::steady_clock;
 
     // Throws Error if inotify is unavailable (no Linux, or the per-user instance limit).
-    explicit FileWatcher(std::chrono::milliseconds debounce = std::chrono::milliseconds(25));
+    explicit FileWatcher(std::chrono::milliseconds debounce = std::chrono::milliseconds(15));
     ~FileWatcher();
     FileWatcher(const FileWatcher&) = delete;
     FileWatcher& operator=(const FileWatcher&) = delete;

@@ -8,6 +8,7 @@
 #include "core/file_io.hpp"
 #include "core/transform.hpp"
 #include "scene/gltf_instance.hpp"
+#include "scene/scene_dependencies.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace eclat {
@@ -43,8 +44,9 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
 
 Scene load_any_scene(const std::filesystem::path& file) {
     std::string ext = lowercase_extension(file);
-    if (ext == ".gltf" || ext == ".glb") return scene_from_gltf(file);
-    return load_scene(file);
+    Scene scene = ext == ".gltf" || ext == ".glb" ? scene_from_gltf(file) : load_scene(file);
+    add_scene_dependencies(scene);
+    return scene;
 }
 
 }  // namespace eclat

@@ -48,6 +48,7 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<ImageData> images;
     std::vector<std::string> image_files;  // same index as images
+    std::vector<std::filesystem::path> dependencies;  // every file the load read, for live reload
     CameraSettings camera;
     AmbientLight ambient;
     ViewMode view = ViewMode::lit;
