@@ -92,3 +92,18 @@ foreach(fixture bad good)
                    "-DFIXTURE=${layer_fixtures}/${fixture}" "-DFIXTURE_NAME=${fixture}" "-DLAYERS=${layer_fixtures}/layers.txt"
                    ${expected} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake")
 endforeach()
+
+# The file watcher behind live reload (platform layer, no GL): save styles, bursts, other files.
+add_executable(eclat_platform_tests platform/file_watcher_test.cpp)
+target_link_libraries(eclat_platform_tests PRIVATE eclat_platform GTest::gtest_main)
+eclat_warnings(eclat_platform_tests)
+gtest_discover_tests(eclat_platform_tests TEST_PREFIX "platform." DISCOVERY_TIMEOUT 60)
+
+# Live reload in a running `eclat view` under Xvfb, driven by --screenshot-on-signal: a colour
+# edit, a bad edit, a fix saved by rename, a broken and restored shader (the script says more).
+if(XVFB_RUN)
+  add_test(NAME window.view_live_reload
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/window/view_live_reload.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                   "${CMAKE_BINARY_DIR}/live-reload-test")
+  set_tests_properties(window.view_live_reload PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
+endif()

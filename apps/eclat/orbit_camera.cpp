@@ -29,6 +29,8 @@ void OrbitCamera::update(const InputState& input, glm::ivec2 window_size, Camera
     }
     if (input.scroll != 0.0) distance_ *= std::pow(0.9f, static_cast<float>(input.scroll));
     distance_ = std::clamp(distance_, 1e-3f, 1e6f);
+    moved_ = moved_ || input.left_button || input.right_button || input.scroll != 0.0;
+    if (!moved_) return;
     camera.target = target_;
     camera.position = target_ + dir * distance_;
     camera.up = {0, 1, 0};

@@ -3,12 +3,12 @@
 #include "assets/image.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "live_scene.hpp"
 #include "orbit_camera.hpp"
 #include "platform/window.hpp"
-#include "graph/pass_graph_parse.hpp"
-#include "graph/pass_switches.hpp"
 #include "render/renderer.hpp"
-#include "scene/gltf_scene.hpp"
+#include "screenshot_signal.hpp"
+#include "view_reload.hpp"
 
 namespace eclat::cli {
 
@@ -20,44 +20,62 @@ struct ViewOptions {
     PipelineOptions pipeline;
     int frames = 0;
     std::string screenshot;
+    bool no_watch = false;
+    std::string screenshot_on_signal;
 };
+
+void save_output(Renderer& renderer, const std::string& file) {
+    glm::ivec2 s = renderer.output_size();
+    save_image_rgba8(file, s.x, s.y, renderer.read_output());
+}
 
 int run_view(const ViewOptions& o) {
     glm::ivec2 size = parse_size(o.size);
-    Scene scene = load_any_scene(o.scene);
-    apply_scene_options(o.frame, scene);
-    FrameSettings settings = frame_settings(o.frame, scene);
+    LiveSceneOptions live_options;
+    live_options.scene_file = o.scene;
     OffscreenRequest choice;  // the same --pipeline / --pass handling as render and snapshot
     apply_pipeline_options(o.pipeline, choice);
-    PassGraph pipeline = load_pass_graph(choice.pipeline.value_or(scene.pipeline));
-    set_passes_enabled(pipeline, choice.pass_enabled);
+    live_options.pipeline = choice.pipeline;
+    live_options.pass_enabled = choice.pass_enabled;
+    live_options.prepare = [&o](Scene& scene) {
+        apply_scene_options(o.frame, scene);
+        return frame_settings(o.frame, scene);
+    };
 
     WindowOptions wo;
     wo.size = size;
     wo.title = "Éclat — " + o.scene;
     auto window = create_window(wo);
-    Renderer renderer(*window, std::move(pipeline));
-    renderer.upload(scene);
+    LiveScene live(*window, std::move(live_options));
+    // --frames and --screenshot render a fixed number of frames of the scene as loaded.
+    bool scripted = o.frames > 0 || !o.screenshot.empty();
+    ViewReload reload(live, *window, wo.title, !o.no_watch && !scripted);
+    std::optional<ScreenshotOnSignal> trigger;
+    if (!o.screenshot_on_signal.empty()) trigger.emplace(o.screenshot_on_signal);
 
     // With --frames or --screenshot the camera stays as the scene says, so the image is
     // reproducible; otherwise the mouse drives it.
-    bool scripted = o.frames > 0 || !o.screenshot.empty();
-    OrbitCamera orbit(scene.camera);
+    OrbitCamera orbit(live.scene().camera);
     int frame = 0;
     int last_frame = o.frames > 0 ? o.frames : 1;
     while (!window->should_close()) {
         InputState input = window->poll();
-        if (!scripted) orbit.update(input, window->output().size, scene.camera);
-        renderer.render(scene, settings);
+        // The user's orbit survives a reload; an orbit not yet moved follows the file's camera.
+        if (reload.poll() && !orbit.moved()) orbit = OrbitCamera(live.scene().camera);
+        if (!scripted) orbit.update(input, window->output().size, live.scene().camera);
+        reload.render();
         ++frame;
+        // Screenshots are the image without the error line drawn over it.
+        if (trigger && trigger->requested()) {
+            save_output(live.renderer(), trigger->file().string());
+            std::fprintf(stderr, "eclat view: saved %s\n", trigger->file().c_str());
+        }
         if (scripted && frame >= last_frame) {
-            if (!o.screenshot.empty()) {
-                glm::ivec2 s = renderer.output_size();
-                save_image_rgba8(o.screenshot, s.x, s.y, renderer.read_output());
-            }
+            if (!o.screenshot.empty()) save_output(live.renderer(), o.screenshot);
             window->present();
             break;
         }
+        reload.draw_overlay();
         window->present();
     }
     return kExitOk;
@@ -75,6 +93,10 @@ Action add_view_command(CLI::App& app) {
     cmd->add_option("--frames", o->frames, "Quit after this many frames (camera fixed as in the scene)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");
+    cmd->add_flag("--no-watch", o->no_watch,
+                  "Do not reload when the scene, its glTF files, textures, pipeline or shaders change on disk");
+    cmd->add_option("--screenshot-on-signal", o->screenshot_on_signal,
+                    "Save the next frame to this PNG on each SIGUSR1 (kill -USR1 PID), and keep running");
     return [o] { return run_view(*o); };
 }
 

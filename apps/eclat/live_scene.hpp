@@ -1,0 +1,82 @@
+#pragma once
+// A scene, its pipeline and the renderer drawing them, reloadable while a window shows them:
+// the reload logic of `eclat view` without the window, so the reload benchmark runs it too.
+// A reload that fails (a syntax error, a missing file, a shader that does not compile) leaves
+// the last good scene and renderer in place, and the caller keeps drawing them.
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "platform/graphics_context.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene.hpp"
+
+namespace eclat::cli {
+
+struct LiveSceneOptions {
+    std::filesystem::path scene_file;
+    std::optional<std::filesystem::path> pipeline;  // overrides the scene's (--pipeline)
+    std::map<std::string, bool> pass_enabled;       // --pass NAME=on|off
+    // Applies the verb's scene options to a freshly loaded scene and returns its frame settings.
+    std::function<FrameSettings(Scene&)> prepare = [](Scene&) { return FrameSettings{}; };
+};
+
+struct ReloadResult {
+    bool scene = false;     // the scene was loaded again
+    bool pipeline = false;  // the pass graph was loaded again and its programs rebuilt
+    bool ok = true;
+    std::string error;          // what failed, as `eclat: error:` prints it (empty when ok)
+    std::string error_file;     // the file the error names, watched until it is fixed
+    double ms = 0;              // load + build + upload time
+};
+
+class LiveScene {
+public:
+    // The first load: throws Error as `eclat view` always has (exit 2).
+    LiveScene(GraphicsContext& context, LiveSceneOptions options);
+    ~LiveScene();
+
+    Scene& scene() { return *scene_; }
+    const FrameSettings& settings() const { return settings_; }
+    Renderer& renderer() { return *renderer_; }
+
+    // Every file the current scene and pipeline were made from (what to watch).
+    std::vector<std::filesystem::path> dependencies() const;
+
+    // Loads again what `changed` touches: the scene when one of its files changed, the pass graph
+    // and its programs when one of the pipeline's files or shaders did (or the scene now names
+    // another pipeline). On failure everything stays as it was and the result says why.
+    ReloadResult reload(const std::vector<std::filesystem::path>& changed);
+
+    // Draws a frame. If the first frame after a reload fails (a program variant built on first
+    // use does not compile), the state before the reload comes back and draws instead; the
+    // error is returned. A failure with no earlier state to go back to throws.
+    std::optional<ReloadResult> render();
+
+private:
+    struct Previous {
+        std::unique_ptr<Scene> scene;  // null when the reload kept the scene
+        FrameSettings settings;
+        std::unique_ptr<Renderer> renderer;  // null when the reload kept the renderer
+        std::vector<std::filesystem::path> pipeline_files;
+        std::filesystem::path pipeline_path;
+    };
+    std::filesystem::path pipeline_path_for(const Scene& scene) const;
+    std::unique_ptr<Renderer> build_renderer(const std::filesystem::path& pipeline) const;
+    void restore_previous();
+
+    GraphicsContext& context_;
+    LiveSceneOptions options_;
+    std::unique_ptr<Scene> scene_;
+    FrameSettings settings_;
+    std::unique_ptr<Renderer> renderer_;
+    std::filesystem::path pipeline_path_;
+    std::vector<std::filesystem::path> pipeline_files_;
+    std::optional<Previous> previous_;  // until the first frame after a reload has drawn
+};
+
+}  // namespace eclat::cli
