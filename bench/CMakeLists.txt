@@ -21,3 +21,11 @@ eclat_warnings(eclat_bench_frame)
 add_executable(eclat_bench_graph graph_compile_bench.cpp)
 target_link_libraries(eclat_bench_graph PRIVATE eclat_graph benchmark::benchmark)
 eclat_warnings(eclat_bench_graph)
+
+# Live reload: save-to-new-frame latency and memory over 1000 reloads, through the viewer's own
+# reload code (apps/eclat/live_scene.cpp, compiled in) on a headless context.
+add_executable(eclat_bench_reload reload_bench.cpp "${PROJECT_SOURCE_DIR}/apps/eclat/live_scene.cpp")
+target_include_directories(eclat_bench_reload PRIVATE "${PROJECT_SOURCE_DIR}/apps/eclat")
+target_link_libraries(eclat_bench_reload PRIVATE eclat_render benchmark::benchmark)
+target_compile_definitions(eclat_bench_reload PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+eclat_warnings(eclat_bench_reload)
