@@ -66,7 +66,6 @@ public:
     void present() override { glfwSwapBuffers(window_); }
     bool should_close() const override { return glfwWindowShouldClose(window_); }
     void request_close() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
-
     void set_title(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
 
     // Animation playback keys (eclat view): space pauses, arrows step a frame (repeats too).
