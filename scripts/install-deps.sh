@@ -10,6 +10,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libepoxy-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth fonts-dejavu-core
+  # cli.snapshot_runner reads --json with jq and the JUnit file with xmllint; cli.snapshot_report
+  # opens the HTML report in headless chromium (and skips when it is absent).
+  jq libxml2-utils chromium
 )
 
 missing=()

@@ -92,3 +92,14 @@ foreach(fixture bad good)
                    "-DFIXTURE=${layer_fixtures}/${fixture}" "-DFIXTURE_NAME=${fixture}" "-DLAYERS=${layer_fixtures}/layers.txt"
                    ${expected} "-DWORK=${CMAKE_CURRENT_BINARY_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.cmake")
 endforeach()
+
+# eclat snapshot as a CI runner (issue 14): statuses, exit codes, suites, JUnit, shards, -j;
+# and its HTML report opened in headless Chromium (skipped without chromium).
+add_test(NAME cli.snapshot_runner
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_runner.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-runner-out")
+set_tests_properties(cli.snapshot_runner PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600)
+add_test(NAME cli.snapshot_report
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_report.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-report-out")
+set_tests_properties(cli.snapshot_report PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)

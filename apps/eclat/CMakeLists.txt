@@ -1,4 +1,6 @@
-file(GLOB eclat_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+file(GLOB eclat_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/snapshot/*.cpp")
 add_executable(eclat ${eclat_cli_sources})
+# snapshot/ files include "snapshot/..." and the verb-wide "cli_common.hpp" from here.
+target_include_directories(eclat PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(eclat PRIVATE eclat_render CLI11::CLI11)
 eclat_warnings(eclat)

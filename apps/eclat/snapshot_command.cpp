@@ -1,168 +1,170 @@
-#include <algorithm>
+// `eclat snapshot`: collects cases (scenes, glTF files, suites), selects them (--filter,
+// --shard), runs them on worker processes, and reports (console, --json, --junit, --report).
+// The pieces live in snapshot/: case_options (the flags a case takes), cases + suite (what to
+// run), selection, case_runner + scene_cache (one case in a worker), workers, tolerances,
+// reports.
 #include <chrono>
 #include <cstdio>
-#include <map>
+#include <set>
 
-#include "assets/image.hpp"
-#include "assets/image_compare.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "core/json.hpp"
-#include "render/offscreen_renderer.hpp"
-#include "scene/gltf_scene.hpp"
+#include "snapshot/case_options.hpp"
+#include "snapshot/cases.hpp"
+#include "snapshot/progress.hpp"
+#include "snapshot/reports.hpp"
+#include "snapshot/selection.hpp"
+#include "snapshot/workers.hpp"
 
 namespace eclat::cli {
 
 namespace {
 
+// An exit code of its own for a run stopped by SIGINT/SIGTERM (128 + SIGINT, as shells do).
+constexpr int kExitInterrupted = 130;
+
 struct SnapshotOptions {
     std::vector<std::string> inputs;
     std::string goldens;
     std::string out = "snapshot-out";
-    std::string size = "480x270";
     std::string tolerance;
-    PipelineOptions pipeline;
-    bool update = false;
+    CaseOptions case_options;
+    std::string update;  // "", or all / new / failed
+    bool strict = false;
+    std::string junit, report;
+    bool json = false;
+    int jobs = 1;
+    std::string shard;
+    std::string filter;
+    std::size_t cache_mib = 1024;
 };
 
-struct SceneEntry {
-    std::filesystem::path file;
-    std::string name;  // relative to its input folder, without extension: "lab/phong"
-};
+UpdateMode update_mode(const std::string& text) {
+    if (text.empty()) return UpdateMode::none;
+    if (text == "new") return UpdateMode::new_only;
+    if (text == "failed") return UpdateMode::failed;
+    return UpdateMode::all;
+}
 
-// Scene files under a folder; pipelines/ and schema/ hold other kinds of JSON.
-std::vector<SceneEntry> collect(const std::vector<std::string>& inputs) {
-    std::vector<SceneEntry> scenes;
-    for (const auto& input : inputs) {
-        std::filesystem::path root(input);
-        std::error_code ec;
-        if (std::filesystem::is_regular_file(root, ec)) {
-            scenes.push_back({root, root.stem().string()});
+// --strict: goldens no case claims, among those this run is responsible for (the same
+// --filter and --shard apply to golden names).
+std::vector<CaseResult> missing_goldens(const std::filesystem::path& goldens, const std::set<std::string>& case_names,
+                                        const std::string& filter, const Shard& shard) {
+    std::vector<CaseResult> missing;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(goldens, ec)) return missing;
+    std::vector<std::string> names;
+    for (auto it = std::filesystem::recursive_directory_iterator(goldens); it != std::filesystem::recursive_directory_iterator();
+         ++it) {
+        const std::string leaf = it->path().filename().string();
+        if (leaf.front() == '.') {
+            if (it->is_directory()) it.disable_recursion_pending();
             continue;
         }
-        if (!std::filesystem::is_directory(root, ec)) throw Error({input}, "no such scene file or folder");
-        std::vector<SceneEntry> found;
-        for (auto it = std::filesystem::recursive_directory_iterator(root); it != std::filesystem::recursive_directory_iterator();
-             ++it) {
-            std::string leaf = it->path().filename().string();
-            if (it->is_directory() && (leaf == "pipelines" || leaf == "schema")) {
-                it.disable_recursion_pending();
-                continue;
-            }
-            if (it->is_regular_file() && it->path().extension() == ".json") {
-                std::filesystem::path rel = std::filesystem::relative(it->path(), root);
-                rel.replace_extension();
-                found.push_back({it->path(), rel.generic_string()});
-            }
-        }
-        std::sort(found.begin(), found.end(), [](const SceneEntry& a, const SceneEntry& b) { return a.name < b.name; });
-        scenes.insert(scenes.end(), found.begin(), found.end());
+        if (!it->is_regular_file() || it->path().extension() != ".png") continue;
+        std::filesystem::path rel = std::filesystem::relative(it->path(), goldens);
+        names.push_back(rel.replace_extension().generic_string());
     }
-    return scenes;
-}
-
-struct Tolerances {
-    CompareTolerance fallback;
-    std::map<std::string, CompareTolerance> per_scene;
-
-    const CompareTolerance& operator[](const std::string& name) const {
-        auto it = per_scene.find(name);
-        return it == per_scene.end() ? fallback : it->second;
+    std::sort(names.begin(), names.end());
+    for (const auto& name : names) {
+        if (case_names.count(name) || !matches_filter(name, filter) || !in_shard(name, shard)) continue;
+        CaseResult r;
+        r.name = name;
+        r.status = CaseStatus::missing;
+        r.golden = (goldens / (name + ".png")).string();
+        r.message = "golden without a case: " + r.golden + " (remove it, or restore its case)";
+        missing.push_back(std::move(r));
     }
-};
-
-CompareTolerance read_tolerance(JsonObject o, CompareTolerance base) {
-    base.threshold = o.number("threshold", base.threshold, 0.0, 1.0);
-    base.max_failing_fraction = o.number("maxFailingFraction", base.max_failing_fraction, 0.0, 1.0);
-    o.allow("why");  // a reviewer's note on a loosened tolerance
-    o.finish();
-    return base;
-}
-
-Tolerances load_tolerances(const std::filesystem::path& file) {
-    Tolerances t;
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec)) return t;
-    JsonDocument doc = JsonDocument::load(file);
-    JsonObject root(doc, doc.root(), "");
-    if (root.has("default")) t.fallback = read_tolerance(root.object("default"), t.fallback);
-    if (root.has("scenes")) {
-        JsonObject scenes = root.object("scenes");
-        for (const auto& [name, value] : scenes.json().items()) {
-            scenes.allow(name);
-            t.per_scene[name] = read_tolerance(JsonObject(doc, value, scenes.pointer_of(name)), t.fallback);
-        }
-        scenes.finish();
-    }
-    root.finish();
-    return t;
+    return missing;
 }
 
 int run_snapshot(const SnapshotOptions& o) {
     using Clock = std::chrono::steady_clock;
-    glm::ivec2 size = parse_size(o.size);
-    std::filesystem::path goldens(o.goldens);
-    std::filesystem::path out(o.out);
-    Tolerances tolerances = load_tolerances(o.tolerance.empty() ? goldens / "tolerance.json"
-                                                                : std::filesystem::path(o.tolerance));
-    std::vector<SceneEntry> scenes = collect(o.inputs);
-    if (scenes.empty()) throw Error({o.inputs.empty() ? "" : o.inputs.front()}, "no scene files found");
+    const auto start = Clock::now();
+    std::FILE* log = o.json ? stderr : stdout;
+    const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
+    if (o.jobs < 1) throw Error("-j: expected a worker count of at least 1, got " + std::to_string(o.jobs));
 
-    OffscreenRenderer renderer;
-    int passed = 0, failed = 0;
-    for (const auto& entry : scenes) {
-        auto start = Clock::now();
-        std::filesystem::path golden = goldens / (entry.name + ".png");
-        std::filesystem::path actual = out / (entry.name + ".png");
-        std::filesystem::path diff = out / (entry.name + ".diff.png");
-        std::string verdict;
-        bool ok = false;
-        try {
-            Scene scene = load_any_scene(entry.file);
-            OffscreenRequest request;
-            request.size = size;
-            apply_pipeline_options(o.pipeline, request);
-            request.frame.view = scene.view;  // scenes carry their own view and map switches
-            RenderedImage image = renderer.render(scene, request);
-            std::filesystem::path target = o.update ? golden : actual;
-            std::filesystem::create_directories(target.parent_path());
-            save_image_rgba8(target, size.x, size.y, image.rgba8);
-            if (o.update) {
-                ok = true;
-                verdict = "updated " + golden.string();
-            } else if (!std::filesystem::exists(golden)) {
-                verdict = "no golden at " + golden.string() + " (review " + actual.string() + ", then run with --update)";
-            } else {
-                std::filesystem::remove(diff);
-                CompareResult r = compare_images(actual, golden, tolerances[entry.name], diff);
-                ok = r.passed;
-                verdict = r.summary() + (ok ? "" : "; diff: " + diff.string());
-            }
-        } catch (const Error& e) {
-            verdict = e.what();
-        }
-        double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        std::printf("%s %s (%.0f ms): %s\n", ok ? "PASS" : "FAIL", entry.name.c_str(), ms, verdict.c_str());
-        (ok ? passed : failed)++;
+    RunSettings settings;
+    settings.goldens = o.goldens;
+    settings.out = o.out;
+    settings.update = update_mode(o.update);
+    settings.cache_bytes = o.cache_mib << 20;
+    settings.tolerances = load_tolerances(o.tolerance.empty() ? settings.goldens / "tolerance.json"
+                                                              : std::filesystem::path(o.tolerance));
+
+    check_case_options(o.case_options);
+    std::vector<SnapshotCase> all = collect_cases(o.inputs, o.case_options);
+    if (all.empty())
+        throw Error({o.inputs.front()}, "no snapshot subjects found (scenes .json, glTF .gltf/.glb, suites .snapshots.json)");
+    std::set<std::string> all_names;
+    std::vector<SnapshotCase> cases;
+    for (auto& c : all) {
+        all_names.insert(c.name);
+        if (matches_filter(c.name, o.filter) && in_shard(c.name, shard)) cases.push_back(std::move(c));
     }
-    std::printf("snapshots: %d passed, %d failed\n", passed, failed);
-    return failed == 0 ? kExitOk : kExitTestFailure;
+
+    install_interrupt_handlers();
+    Progress progress(log, cases.size());
+    bool interrupted = false;
+    std::vector<CaseResult> results;
+    if (!cases.empty())
+        results = run_in_workers(
+            cases, settings, o.jobs, [&](const CaseResult& r) { progress.report(r); }, interrupted);
+    progress.done();
+    if (interrupted) {
+        std::fprintf(stderr, "eclat: snapshot interrupted: %zu of %zu cases did not run; no report written\n",
+                     static_cast<std::size_t>(
+                         std::count_if(results.begin(), results.end(),
+                                       [](const CaseResult& r) { return r.message == "not run (interrupted)"; })),
+                     results.size());
+        return kExitInterrupted;
+    }
+    if (o.strict)
+        for (CaseResult& r : missing_goldens(settings.goldens, all_names, o.filter, shard)) {
+            progress.report(r);
+            results.push_back(std::move(r));
+        }
+
+    const RunSummary summary = summarise(results, std::chrono::duration<double>(Clock::now() - start).count());
+    const int exit_code = summary.ok() ? kExitOk : kExitTestFailure;
+    if (!o.junit.empty()) write_junit(o.junit, results, summary);
+    if (!o.report.empty()) write_html_report(o.report, results, summary);
+    std::fprintf(log,
+                 "snapshots: %d passed, %d failed, %d new, %d errors, %d missing, %d updated (%d of %zu cases%s) in %.1f s\n",
+                 summary.passed, summary.failed, summary.new_goldens, summary.errors, summary.missing, summary.updated,
+                 static_cast<int>(cases.size()), all.size(), o.shard.empty() ? "" : (", shard " + o.shard).c_str(),
+                 summary.seconds);
+    if (o.json) std::printf("%s\n", summary_json(results, summary, exit_code).dump(2).c_str());
+    return exit_code;
 }
 
 }  // namespace
 
 Action add_snapshot_command(CLI::App& app) {
     auto o = std::make_shared<SnapshotOptions>();
-    CLI::App* cmd = app.add_subcommand("snapshot", "Render scenes headless and compare them with reviewed golden images");
-    cmd->add_option("scenes", o->inputs, "Scene files or folders (searched recursively; pipelines/ and schema/ skipped)")
+    CLI::App* cmd = app.add_subcommand("snapshot", "Render cases headless and compare them with reviewed golden images");
+    cmd->add_option("subjects", o->inputs,
+                    "Scenes (.json), glTF files (.gltf, .glb), suites (.snapshots.json) or folders of them (searched "
+                    "recursively; pipelines/ and schema/ skipped)")
         ->required();
-    cmd->add_option("--goldens", o->goldens, "Folder of golden PNGs, one per scene (name relative to its folder)")->required();
-    cmd->add_option("--out", o->out, "Where rendered images and diffs go")->capture_default_str();
-    cmd->add_option("--size", o->size, "Render size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--goldens", o->goldens, "Folder of golden PNGs: GOLDENS/<case name>.png")->required();
+    cmd->add_option("--out", o->out, "Where renders and diffs of failing and new cases go")->capture_default_str();
     cmd->add_option("--tolerance", o->tolerance, "Tolerance JSON (default: GOLDENS/tolerance.json)");
-    add_pipeline_options(*cmd, o->pipeline);
-    cmd->add_flag("--update", o->update, "Write the renders as the new goldens (review them before committing)");
+    add_case_options(*cmd, o->case_options);
+    cmd->add_flag("--update{all}", o->update,
+                  "Write renders as goldens: --update or --update=all every case, --update=new where none exists, "
+                  "--update=failed where the comparison failed (and new ones); review them before committing")
+        ->check(CLI::IsMember({"all", "new", "failed"}));
+    cmd->add_flag("--strict", o->strict, "A golden without a case is a failure (MISSING)");
+    cmd->add_option("--junit", o->junit, "Write a JUnit XML report to FILE");
+    cmd->add_option("--report", o->report, "Write an HTML report to DIR/index.html (images under DIR; opens offline)");
+    cmd->add_flag("--json", o->json, "Print the summary as JSON alone on stdout (everything else goes to stderr)");
+    cmd->add_option("-j,--jobs", o->jobs, "Worker processes, each with its own GL context")->capture_default_str();
+    cmd->add_option("--shard", o->shard, "Run the K-th of N parts (K from 1), split by a hash of the case name after --filter");
+    cmd->add_option("--filter", o->filter, "Only cases whose name matches GLOB ('*' also matches '/')");
+    cmd->add_option("--cache-mib", o->cache_mib, "Bound of each worker's scene cache, in MiB")->capture_default_str();
     return [o] { return run_snapshot(*o); };
 }
 

@@ -1,18 +1,26 @@
 #pragma once
-// Snapshot comparison through OpenImageIO's ImageBufAlgo::compare: a pixel fails when any
-// channel differs by more than `threshold`; the images match when the failing fraction is at
-// most `max_failing_fraction`.
+// Snapshot comparison through OpenImageIO: with the threshold metric (ImageBufAlgo::compare) a
+// pixel fails when any channel differs by more than `threshold`; with the yee metric
+// (ImageBufAlgo::compare_Yee, Hector Yee's perceptual test) a pixel fails when a viewer would
+// see the difference. The images match when the failing fraction is at most
+// `max_failing_fraction`.
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace eclat {
+
+enum class CompareMetric { threshold, yee };
 
 struct CompareTolerance {
     double threshold = 2.0 / 255.0;      // per channel, in [0, 1]
     double max_failing_fraction = 0.0;   // of all pixels
+    CompareMetric metric = CompareMetric::threshold;
 };
 
 struct CompareResult {
+    CompareMetric metric = CompareMetric::threshold;
     bool size_mismatch = false;
     bool passed = false;
     double max_error = 0.0;
@@ -22,9 +30,18 @@ struct CompareResult {
     std::string summary() const;
 };
 
-// Compares two image files; when they differ and `diff_path` is not empty, writes a diff image
-// there (absolute difference, scaled ×8 so small errors are visible).
+// Compares two image files; when they differ and `diff_path` is not empty, writes a diff heat
+// map there (see write_diff_heat_map).
 CompareResult compare_images(const std::filesystem::path& actual, const std::filesystem::path& expected,
                              const CompareTolerance& tolerance, const std::filesystem::path& diff_path = {});
+
+// The same for a render still in memory (RGBA8, top row first), so a passing snapshot is never
+// encoded to PNG at all.
+CompareResult compare_rgba8(const std::vector<std::uint8_t>& actual, int width, int height, const std::filesystem::path& expected,
+                            const CompareTolerance& tolerance, const std::filesystem::path& diff_path = {});
+
+// "threshold" / "yee" and back; parse throws Error naming the accepted names.
+std::string metric_name(CompareMetric metric);
+CompareMetric parse_metric(const std::string& name);
 
 }  // namespace eclat

@@ -56,9 +56,14 @@ RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release
     Renderer& renderer = *cached->second;
 
     start = Clock::now();
-    if (release) renderer.upload(*release, UploadOptions{.release_cpu_copies = true});
-    else renderer.upload(scene);
-    glFinish();
+    std::uint64_t& uploaded = uploaded_ids_[key];
+    if (request.scene_id == 0 || request.scene_id != uploaded || release) {
+        uploaded = 0;  // a failed upload leaves no scene this id could promise
+        if (release) renderer.upload(*release, UploadOptions{.release_cpu_copies = true});
+        else renderer.upload(scene);
+        glFinish();
+        uploaded = release ? 0 : request.scene_id;
+    }
     image.times.upload_ms = ms_since(start);
     image.gpu_bytes = renderer.gpu_bytes();
 

@@ -1,6 +1,7 @@
 #pragma once
 // Renders scenes to images with no window: one EGL context kept across calls, so a batch of
 // snapshots pays for context creation once.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -35,6 +36,10 @@ struct OffscreenRequest {
     // (UploadOptions::release_cpu_copies), for a scene drawn once (`eclat render`). Only the
     // render(Scene&) overload can; batches and tests that draw a scene again leave it off.
     bool release_cpu_copies = false;
+    // Nonzero: the caller's promise that the same id always means the same, unchanged Scene
+    // object. A renderer whose last upload had this id draws without uploading again (a
+    // snapshot batch drawing one cached scene with several views or cameras).
+    std::uint64_t scene_id = 0;
 };
 
 class OffscreenRenderer {
@@ -51,6 +56,7 @@ private:
     RenderedImage render_scene(const Scene& scene, Scene* release, const OffscreenRequest& request);
     std::unique_ptr<HeadlessContext> context_;
     std::map<std::string, std::unique_ptr<Renderer>> renderers_;  // by pipeline file
+    std::map<std::string, std::uint64_t> uploaded_ids_;            // by pipeline file: scene_id of its last upload
     double context_ms_ = 0;
 };
 

@@ -258,14 +258,68 @@ TEST(ImageCompare, CountsPixelsBeyondThresholdAndWritesADiff) {
     EXPECT_NEAR(r.max_error, 10.0 / 255.0, 1e-6);
     EXPECT_NE(r.summary().find("3 of 16 pixels"), std::string::npos) << r.summary();
     ASSERT_TRUE(fs::exists(f.diff));
-    // |difference| × 8, opaque: the changed pixel is 80/255 red, an unchanged one black.
+    // A heat map, opaque: the changed pixel (10/255 over a 2/255 threshold) is hot red with
+    // no blue; an unchanged one is the expected pixel's luminance dimmed to a quarter, grey.
     ImageData diff = eclat::load_image(f.diff);
     ASSERT_EQ(diff.width, 4);
-    EXPECT_NEAR(diff.pixels[0], 80, 1);
-    EXPECT_EQ(diff.pixels[1], 0);
+    EXPECT_GT(diff.pixels[0], 200);
+    EXPECT_LT(diff.pixels[1], diff.pixels[0] / 2);
+    EXPECT_EQ(diff.pixels[2], 0);
     EXPECT_EQ(diff.pixels[3], 255);
-    EXPECT_EQ(diff.pixels[15 * 4], 0);
+    const std::uint8_t* e = &f.base[15 * 4];
+    const double grey = 0.25 * (0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2]);
+    EXPECT_NEAR(diff.pixels[15 * 4], grey, 1.5);
+    EXPECT_EQ(diff.pixels[15 * 4], diff.pixels[15 * 4 + 1]);
     EXPECT_EQ(diff.pixels[15 * 4 + 3], 255);
+}
+
+TEST(ImageCompare, InMemoryRenderComparesLikeItsFile) {
+    CompareFiles f;
+    std::vector<std::uint8_t> rgba = f.base;
+    for (int p = 0; p < 5; ++p) rgba[static_cast<std::size_t>(p) * 4 + 1] = static_cast<std::uint8_t>(rgba[p * 4 + 1] + 7);
+    eclat::save_image_rgba8(f.actual, 4, 4, rgba);
+    eclat::CompareResult file = eclat::compare_images(f.actual, f.expected, {2.0 / 255.0, 0.0});
+    eclat::CompareResult memory = eclat::compare_rgba8(rgba, 4, 4, f.expected, {2.0 / 255.0, 0.0}, f.diff);
+    EXPECT_EQ(memory.failing_pixels, 5);
+    EXPECT_EQ(memory.failing_pixels, file.failing_pixels);
+    EXPECT_DOUBLE_EQ(memory.max_error, file.max_error);
+    EXPECT_FALSE(memory.passed);
+    EXPECT_TRUE(fs::exists(f.diff));
+    EXPECT_THROW(eclat::compare_rgba8(rgba, 4, 3, f.expected, {}), eclat::Error);
+}
+
+// Yee's metric: an invisible change passes where the strict threshold fails, a large one fails.
+TEST(ImageCompare, YeeMetricIgnoresInvisibleChangesAndCatchesVisibleOnes) {
+    const int w = 64, h = 64;
+    fs::path dir = fresh_dir();
+    std::vector<std::uint8_t> base(static_cast<std::size_t>(w) * h * 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            std::uint8_t* p = &base[(static_cast<std::size_t>(y) * w + x) * 4];
+            p[0] = static_cast<std::uint8_t>(60 + 2 * x);
+            p[1] = static_cast<std::uint8_t>(60 + 2 * y);
+            p[2] = 128;
+            p[3] = 255;
+        }
+    eclat::save_image_rgba8(dir / "golden.png", w, h, base);
+    eclat::CompareTolerance strict{1.0 / 255.0, 0.0, eclat::CompareMetric::threshold};
+    eclat::CompareTolerance yee{1.0 / 255.0, 0.0, eclat::CompareMetric::yee};
+
+    std::vector<std::uint8_t> faint = base;  // +3/255 on every other pixel's green
+    for (std::size_t p = 0; p < faint.size() / 4; p += 2) faint[p * 4 + 1] = static_cast<std::uint8_t>(faint[p * 4 + 1] + 3);
+    EXPECT_FALSE(eclat::compare_rgba8(faint, w, h, dir / "golden.png", strict).passed);
+    eclat::CompareResult r = eclat::compare_rgba8(faint, w, h, dir / "golden.png", yee);
+    EXPECT_TRUE(r.passed) << r.summary();
+    EXPECT_EQ(r.metric, eclat::CompareMetric::yee);
+
+    std::vector<std::uint8_t> blotch = base;  // a 16×16 square turned white
+    for (int y = 20; y < 36; ++y)
+        for (int x = 20; x < 36; ++x)
+            for (int c = 0; c < 3; ++c) blotch[(static_cast<std::size_t>(y) * w + x) * 4 + c] = 255;
+    r = eclat::compare_rgba8(blotch, w, h, dir / "golden.png", yee);
+    EXPECT_FALSE(r.passed);
+    EXPECT_GE(r.failing_pixels, 100) << r.summary();
+    EXPECT_NE(r.summary().find("yee"), std::string::npos) << r.summary();
 }
 
 TEST(ImageCompare, ChangeInSeveralChannelsOfOnePixelCountsOnce) {

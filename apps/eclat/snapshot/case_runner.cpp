@@ -1,0 +1,113 @@
+#include "snapshot/case_runner.hpp"
+
+#include <chrono>
+
+#include "assets/image.hpp"
+#include "core/error.hpp"
+
+namespace eclat::cli {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+// What the case options change in the loaded scene (apply_scene_options): cached scenes are
+// shared only between cases that agree on it. An option that edits the scene adds itself here.
+std::string scene_variant(const CaseOptions& o) { return o.frame.shadows ? "shadows" : ""; }
+
+void save_png(const std::filesystem::path& path, const RenderedCase& r) {
+    std::filesystem::create_directories(path.parent_path());
+    save_image_rgba8(path, r.size.x, r.size.y, r.rgba8);
+}
+}  // namespace
+
+CaseRunner::CaseRunner(const RunSettings& settings) : settings_(settings), cache_(settings.cache_bytes) {}
+
+RenderedCase CaseRunner::render(const SnapshotCase& c) {
+    auto start = Clock::now();
+    RenderedCase out;
+    out.result.name = c.name;
+    out.result.subject = c.subject.string();
+    out.result.golden = (settings_.goldens / (c.name + ".png")).string();
+    try {
+        out.tolerance = settings_.tolerances.for_case(c.name, c.options);
+        OffscreenRequest request;
+        request.size = parse_size(c.options.size);
+        apply_pipeline_options(c.options.pipeline, request);
+        const SceneCache::Entry& entry = cache_.get(c.subject, scene_variant(c.options),
+                                                    [&](Scene& scene) { apply_scene_options(c.options.frame, scene); });
+        std::shared_ptr<const Scene> scene = entry.scene;
+        request.frame = frame_settings(c.options.frame, *scene);
+        request.scene_id = entry.id;
+        if (!renderer_) renderer_.emplace();
+        RenderedImage image = renderer_->render(*scene, request);
+        out.size = image.size;
+        out.rgba8 = std::move(image.rgba8);
+        out.rendered = true;
+    } catch (const std::exception& e) {
+        out.result.status = CaseStatus::error;
+        out.result.message = e.what();
+    }
+    out.render_ms = ms_since(start);
+    out.result.ms = out.render_ms;
+    return out;
+}
+
+CaseResult CaseRunner::finish(RenderedCase r) const {
+    auto start = Clock::now();
+    CaseResult& result = r.result;
+    if (!r.rendered) return result;
+    const std::filesystem::path golden = result.golden;
+    const std::filesystem::path render_path = settings_.out / (result.name + ".png");
+    const std::filesystem::path diff_path = settings_.out / (result.name + ".diff.png");
+    try {
+        std::error_code ec;
+        std::filesystem::remove(diff_path, ec);  // a diff from an earlier run would describe another render
+        const bool has_golden = std::filesystem::exists(golden, ec);
+        const UpdateMode update = settings_.update;
+        if (update == UpdateMode::all || (!has_golden && update != UpdateMode::none)) {
+            save_png(golden, r);
+            result.status = CaseStatus::updated;
+            result.message = (has_golden ? "golden rewritten: " : "new golden written: ") + golden.string();
+        } else if (!has_golden) {
+            save_png(render_path, r);
+            result.status = CaseStatus::new_golden;
+            result.render = render_path.string();
+            result.message = "no golden at " + golden.string() + " (review " + render_path.string() +
+                             ", then run with --update=new)";
+        } else {
+            std::filesystem::create_directories(diff_path.parent_path());
+            CompareResult cmp = compare_rgba8(r.rgba8, r.size.x, r.size.y, golden, r.tolerance, diff_path);
+            result.metric = metric_name(r.tolerance.metric);
+            result.failing_pixels = cmp.failing_pixels;
+            result.total_pixels = cmp.total_pixels;
+            result.max_error = cmp.max_error;
+            result.mean_error = cmp.mean_error;
+            result.threshold = r.tolerance.threshold;
+            result.max_failing_fraction = r.tolerance.max_failing_fraction;
+            result.message = cmp.size_mismatch ? "image sizes differ: the render is " + std::to_string(r.size.x) + "x" +
+                                                     std::to_string(r.size.y) + ", the golden is not"
+                                               : cmp.summary();
+            if (cmp.passed) {
+                result.status = CaseStatus::pass;
+            } else if (update == UpdateMode::failed) {
+                save_png(golden, r);
+                result.status = CaseStatus::updated;
+                result.message = "golden rewritten (it failed: " + result.message + ")";
+                std::filesystem::remove(diff_path, ec);
+            } else {
+                save_png(render_path, r);
+                result.status = CaseStatus::fail;
+                result.render = render_path.string();
+                if (std::filesystem::exists(diff_path, ec)) result.diff = diff_path.string();
+            }
+        }
+    } catch (const std::exception& e) {
+        result.status = CaseStatus::error;
+        result.message = e.what();
+    }
+    result.ms = r.render_ms + ms_since(start);
+    return result;
+}
+
+}  // namespace eclat::cli

@@ -1,0 +1,54 @@
+#pragma once
+// Runs cases inside one worker process: its own GL context (OffscreenRenderer, one Renderer
+// per pass graph, so programs compile once per graph), its own scene cache. A case runs in two
+// halves so the second overlaps the next case's render: render() loads and draws (GL, this
+// thread), finish() encodes PNGs and compares with the golden (no GL, any thread).
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "render/offscreen_renderer.hpp"
+#include "snapshot/cases.hpp"
+#include "snapshot/result.hpp"
+#include "snapshot/scene_cache.hpp"
+#include "snapshot/tolerances.hpp"
+
+namespace eclat::cli {
+
+// --update: none, all (every render becomes the golden), new (only where none exists), failed
+// (only where the comparison failed, and new ones).
+enum class UpdateMode { none, all, new_only, failed };
+
+struct RunSettings {
+    std::filesystem::path goldens;
+    std::filesystem::path out;
+    UpdateMode update = UpdateMode::none;
+    Tolerances tolerances;
+    std::size_t cache_bytes = std::size_t{1} << 30;
+};
+
+// A case halfway: drawn (or failed, then `result` is final).
+struct RenderedCase {
+    CaseResult result;
+    bool rendered = false;
+    glm::ivec2 size{0};
+    std::vector<std::uint8_t> rgba8;
+    CompareTolerance tolerance;
+    double render_ms = 0;
+};
+
+class CaseRunner {
+public:
+    explicit CaseRunner(const RunSettings& settings);
+    RenderedCase render(const SnapshotCase& c);
+    // Never throws: a failure to write or compare becomes ERROR.
+    CaseResult finish(RenderedCase rendered) const;
+    const SceneCache& cache() const { return cache_; }
+
+private:
+    const RunSettings& settings_;
+    std::optional<OffscreenRenderer> renderer_;  // created on the first case, in the worker
+    SceneCache cache_;
+};
+
+}  // namespace eclat::cli

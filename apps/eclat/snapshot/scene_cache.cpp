@@ -1,0 +1,46 @@
+#include "snapshot/scene_cache.hpp"
+
+#include "scene/gltf_scene.hpp"
+
+namespace eclat::cli {
+
+std::size_t scene_bytes(const Scene& scene) {
+    std::size_t bytes = 0;
+    for (const auto& image : scene.images) bytes += image.pixels.size();
+    for (const auto& m : scene.meshes)
+        bytes += m.positions.size() * sizeof(m.positions[0]) + m.normals.size() * sizeof(m.normals[0]) +
+                 m.tangents.size() * sizeof(m.tangents[0]) + m.uv0.size() * sizeof(m.uv0[0]) + m.uv1.size() * sizeof(m.uv1[0]) +
+                 m.colors.size() * sizeof(m.colors[0]) + m.indices.size() * sizeof(m.indices[0]);
+    return bytes;
+}
+
+const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, const std::string& variant,
+                                         const std::function<void(Scene&)>& prepare) {
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(file, ec).lexically_normal();
+    const auto size = std::filesystem::file_size(absolute, ec);
+    const auto mtime = std::filesystem::last_write_time(absolute, ec).time_since_epoch().count();
+    const std::string key = absolute.string() + "|" + std::to_string(ec ? 0 : size) + "|" + std::to_string(ec ? 0 : mtime) + "|" +
+                            variant;
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+        if (it->key == key) {
+            ++hits_;
+            entries_.splice(entries_.begin(), entries_, it);
+            return entries_.front();
+        }
+    ++misses_;
+    auto scene = std::make_shared<Scene>(load_any_scene(file));
+    prepare(*scene);
+    Entry entry{key, next_id_++, scene_bytes(*scene), std::move(scene)};
+    // Make room first; an entry larger than the whole bound is still returned (and evicted by
+    // the next miss), so one huge file never fails a case.
+    while (!entries_.empty() && bytes_ + entry.bytes > max_bytes_) {
+        bytes_ -= entries_.back().bytes;
+        entries_.pop_back();
+    }
+    bytes_ += entry.bytes;
+    entries_.push_front(std::move(entry));
+    return entries_.front();
+}
+
+}  // namespace eclat::cli

@@ -1,0 +1,47 @@
+#pragma once
+// Scenes a worker has loaded, so cases that draw the same file (several views, cameras or
+// sizes of one model) decode it once: keyed by the file's path, size and mtime plus what the
+// case options change in the scene itself, bounded by an estimate of the bytes held (images,
+// mesh arrays), least recently used first out. Each entry has an id unique in the process,
+// which OffscreenRequest::scene_id uses to skip the upload when the GPU already holds it.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <list>
+#include <memory>
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace eclat::cli {
+
+class SceneCache {
+public:
+    explicit SceneCache(std::size_t max_bytes) : max_bytes_(max_bytes) {}
+
+    struct Entry {
+        std::string key;
+        std::uint64_t id = 0;
+        std::size_t bytes = 0;
+        std::shared_ptr<const Scene> scene;
+    };
+    // The scene of `file` with `prepare` applied, loading it on a miss. `variant` names what
+    // `prepare` does (two different preparations need two variants). A file that fails to load
+    // throws and leaves nothing cached.
+    const Entry& get(const std::filesystem::path& file, const std::string& variant, const std::function<void(Scene&)>& prepare);
+
+    std::size_t bytes() const { return bytes_; }
+    std::size_t hits() const { return hits_; }
+    std::size_t misses() const { return misses_; }
+
+private:
+    std::size_t max_bytes_;
+    std::size_t bytes_ = 0, hits_ = 0, misses_ = 0;
+    std::uint64_t next_id_ = 1;
+    std::list<Entry> entries_;  // most recently used first
+};
+
+// What `scene` holds in CPU memory, roughly: image pixels and mesh arrays.
+std::size_t scene_bytes(const Scene& scene);
+
+}  // namespace eclat::cli
