@@ -128,5 +128,20 @@ key='[.cases[] | [.name, .status, .comparison.failingPixels, .comparison.maxErro
 "$eclat" snapshot "$work/suite/demo.snapshots.json" --goldens "$G" --out "$work/j2" --strict -j 2 --json 2>/dev/null | jq -c "$key" > "$work/j2.txt"
 check "-j 2 equals -j 1" $(cmp -s "$work/j1.txt" "$work/j2.txt"; echo $?) "$(diff "$work/j1.txt" "$work/j2.txt")"
 
+# 8. Interrupted (SIGINT, as Ctrl-C sends it): exit 130, no report, no half-written golden or temporary.
+"$eclat" snapshot "$root/scenes" "$work/suite/demo.snapshots.json" --goldens "$work/g3" --out "$work/o3" --size 640x360 \
+  --update --junit "$work/int/junit.xml" --report "$work/int/report" > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do [[ -n "$(find "$work/g3" -name '*.png' 2>/dev/null)" ]] && break; sleep 0.1; done
+kill -INT $pid; wait $pid; rc=$?
+check "interrupt: exit 130" $([[ $rc -eq 130 ]]; echo $?) "rc=$rc"
+check "interrupt: no report" $([[ ! -e "$work/int/junit.xml" && ! -e "$work/int/report/index.html" ]]; echo $?)
+check "interrupt: no temporaries" $([[ -z "$(find "$work/g3" "$work/o3" -name '.*' 2>/dev/null)" ]]; echo $?)
+bad=0
+for png in $(find "$work/g3" -name '*.png'); do  # a whole PNG ends with its IEND chunk
+  [[ "$(tail -c 8 "$png" | od -An -tx1 | tr -d ' \n')" == 49454e44ae426082 ]] || bad=$((bad+1))
+done
+check "interrupt: every golden written is a whole PNG" $([[ $bad -eq 0 ]]; echo $?) "$bad truncated"
+
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
