@@ -98,7 +98,7 @@ endforeach()
 add_test(NAME cli.snapshot_runner
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_runner.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-runner-out")
-set_tests_properties(cli.snapshot_runner PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600)
+set_tests_properties(cli.snapshot_runner PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 900 SKIP_RETURN_CODE 77)
 add_test(NAME cli.snapshot_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_report.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-report-out")

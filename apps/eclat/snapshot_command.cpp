@@ -3,6 +3,7 @@
 // The pieces live in snapshot/: case_options (the flags a case takes), cases + suite (what to
 // run), selection, case_runner + scene_cache (one case in a worker), workers, tolerances,
 // reports.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <set>

@@ -36,13 +36,16 @@ OIIO::ImageBuf read(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({path.string()}, "image file not found");
     OIIO::ImageBuf buf(path.string());
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) throw Error({path.string()}, "cannot read image: " + buf.geterror());
+    // The file's own pixel type: compare() normalises any type, and an 8-bit golden read as
+    // 8 bits is a quarter of the memory and conversion of float.
+    if (!buf.read(0, 0, true)) throw Error({path.string()}, "cannot read image: " + buf.geterror());
     return buf;
 }
 
 // sRGB-encoded RGB → roughly linear light (gamma 2.2), what Yee's model expects; alpha dropped.
 OIIO::ImageBuf linear_rgb(const OIIO::ImageBuf& encoded) {
-    OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::channels(encoded, 3, {0, 1, 2});
+    OIIO::ImageBuf rgb;
+    rgb.copy(OIIO::ImageBufAlgo::channels(encoded, 3, {0, 1, 2}), OIIO::TypeDesc::FLOAT);  // pow of 8-bit values would round
     return OIIO::ImageBufAlgo::pow(rgb, 2.2f);
 }
 

@@ -5,6 +5,9 @@
 # disjoint and covering, -j 2 equal to -j 1, --json alone on stdout.
 set -uo pipefail
 eclat=$(realpath "$1") root=$(realpath "$2") work=$3
+for tool in jq xmllint; do
+  command -v $tool >/dev/null || { echo "skipped: no $tool (scripts/install-deps.sh installs it)"; exit 77; }
+done
 rm -rf "$work"; mkdir -p "$work"
 fail=0 pass=0
 check() {  # check NAME CONDITION-EXIT-STATUS [detail]

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cctype>
 
 #include "core/file_io.hpp"
 #include "snapshot/reports.hpp"

@@ -1,5 +1,7 @@
 #include "snapshot/suite.hpp"
 
+#include <cctype>
+
 #include "core/json.hpp"
 
 namespace eclat::cli {
