@@ -41,6 +41,10 @@ check "update=new exit 1 (the broken case)" $([[ $rc -eq 1 ]]; echo $?) "rc=$rc"
 check "update=new wrote 6 goldens" $([[ $(jq '.updated' "$work/first.json") -eq 6 ]]; echo $?) "$(jq -c '[.cases[]|[.name,.status]]' "$work/first.json")"
 check "matrix names" $([[ -f "$G/demo/views.view-diffuse.png" && -f "$G/demo/views.view-specular.png" ]]; echo $?)
 check "glTF subject rendered" $([[ -f "$G/demo/model.png" ]]; echo $?)
+# views.view-diffuse drew phong.json from the worker's scene cache with the upload skipped (four
+# cases of that subject came before it): the same bytes as a fresh `eclat render`.
+"$eclat" render "$phong" --size $size --view diffuse -o "$work/fresh-diffuse.png" > /dev/null
+check "cached scene renders as a fresh process" $(cmp -s "$work/fresh-diffuse.png" "$G/demo/views.view-diffuse.png"; echo $?)
 
 # 2. Make "changed" differ (the golden of another view), "fresh" new, add a golden without a case.
 cp "$G/demo/views.view-specular.png" "$G/demo/changed.png"
