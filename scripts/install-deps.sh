@@ -14,6 +14,9 @@ packages=(
   python3-jsonschema  # schema.validate: scenes and pipelines against scenes/schema/ (skipped without it)
   # cli.confine traces every open() to prove a file outside the project is never opened.
   strace
+  # cli.snapshot_runner reads --json with jq and the JUnit file with xmllint; cli.snapshot_report
+  # opens the HTML report in headless chromium (and skips when it is absent).
+  jq libxml2-utils chromium
 )
 
 missing=()
