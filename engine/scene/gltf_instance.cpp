@@ -142,7 +142,7 @@ CameraSettings frame_bounds(const Scene& scene) {
 
 void refresh_camera(Scene& scene) {
     bool followed = false;
-    scene.world.view<GltfCameraNode>().each([&](Entity e, const GltfCameraNode& node) {
+    scene.world.view<CameraFollow>().each([&](Entity e, const CameraFollow& node) {
         if (followed) return;
         followed = true;
         const GltfCamera camera = node.camera;
@@ -151,8 +151,15 @@ void refresh_camera(Scene& scene) {
     if (!followed && scene.camera_automatic) scene.camera = frame_bounds(scene);
 }
 
+void follow_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera) {
+    std::vector<Entity> marked;
+    scene.world.view<CameraFollow>().each([&](Entity e, const CameraFollow&) { marked.push_back(e); });
+    for (Entity e : marked) scene.world.remove<CameraFollow>(e);
+    scene.world.emplace<CameraFollow>(node, CameraFollow{camera});
+    use_gltf_camera(scene, node, camera);
+}
+
 void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera) {
-    scene.world.emplace_or_replace<GltfCameraNode>(node, GltfCameraNode{camera});
     const glm::mat4& m = scene.world.get<WorldTransform>(node).matrix;
     CameraSettings& c = scene.camera;
     c.position = glm::vec3(m[3]);

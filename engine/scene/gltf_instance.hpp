@@ -42,12 +42,14 @@ float phong_intensity_from_gltf(const GltfLight& light);
 // A camera that frames the world-space bounds of every mesh (for files without a camera).
 CameraSettings frame_bounds(const Scene& scene);
 
-// Sets the scene camera from a glTF camera node's world transform (−Z forward, +Y up), and
-// marks the node (GltfCameraNode) so the camera follows it when an animation moves it.
+// Sets the scene camera from a glTF camera node's world transform (−Z forward, +Y up).
 void use_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera);
+// The same, and marks the node (CameraFollow, the only one marked) so the scene camera follows
+// it when an animation moves it: the file's default camera.
+void follow_gltf_camera(Scene& scene, Entity node, const GltfCamera& camera);
 
-// On the glTF camera node the scene camera comes from.
-struct GltfCameraNode {
+// On the glTF camera node the scene camera comes from (at most one entity has it).
+struct CameraFollow {
     GltfCamera camera;
 };
 

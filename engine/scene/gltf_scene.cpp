@@ -25,7 +25,7 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
     Entity root = instantiate_gltf(scene, asset, resources, Transform{}, Entity::null(), &camera);
     pose_scene(scene);  // skins follow the rest pose's joints
     add_gltf_cameras(scene, gltf_camera_nodes(scene.world, root, asset));
-    if (camera.found) use_gltf_camera(scene, camera.node, camera.camera);
+    if (camera.found) follow_gltf_camera(scene, camera.node, camera.camera);
     else scene.camera = frame_bounds(scene);
     scene.camera_automatic = !camera.found;
     // A file with its own lights is lit as Blender lights it: the ambient stands in for Blender's

@@ -50,18 +50,21 @@ void add_gltf_cameras(Scene& scene, const std::vector<GltfCameraNode>& nodes) {
 }
 
 void select_camera(Scene& scene, const std::string& name) {
+    // A chosen camera stays where it was named: the default camera's node no longer leads it
+    // (refresh_camera() after an animation pose would otherwise move it back there).
+    auto choose = [&](const NamedCamera& c) {
+        std::vector<Entity> marked;
+        scene.world.view<CameraFollow>().each([&](Entity e, const CameraFollow&) { marked.push_back(e); });
+        for (Entity e : marked) scene.world.remove<CameraFollow>(e);
+        scene.camera = c.settings;
+        scene.camera_automatic = false;
+    };
     for (const NamedCamera& c : scene.cameras) {
-        if (c.name == name || std::find(c.aliases.begin(), c.aliases.end(), name) != c.aliases.end()) {
-            scene.camera = c.settings;
-            return;
-        }
+        if (c.name == name || std::find(c.aliases.begin(), c.aliases.end(), name) != c.aliases.end()) return choose(c);
     }
     const bool number = !name.empty() && name.size() < 9 &&
                         std::all_of(name.begin(), name.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
-    if (number && std::stoul(name) < scene.cameras.size()) {
-        scene.camera = scene.cameras[std::stoul(name)].settings;
-        return;
-    }
+    if (number && std::stoul(name) < scene.cameras.size()) return choose(scene.cameras[std::stoul(name)]);
     std::vector<std::string> names;
     std::string list;
     for (std::size_t i = 0; i < scene.cameras.size(); ++i) {

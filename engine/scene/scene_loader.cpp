@@ -101,8 +101,8 @@ void SceneReader::read_settings() {
     state_.attempt([&] { root.string("description", ""); });
     if (root.has("materials")) state_.attempt([&] { collect_material_defs(root.object("materials")); });
     if (scope_.prefab) {
-        for (const char* key : {"pipeline", "camera", "cameras", "ambient", "view", "maps", "displacement", "exposure", "tonemap",
-                                "shadows"})
+        for (const char* key :
+             {"pipeline", "camera", "cameras", "ambient", "view", "maps", "displacement", "exposure", "tonemap", "shadows"})
             root.allow(key);
         return;
     }
@@ -203,7 +203,7 @@ void SceneReader::finish_scene() {
     read_images(state_);
     pose_scene(scene_);  // each placement's "animation" (or its rest pose), skins after
     add_gltf_cameras(scene_, state_.gltf_cameras);
-    if (state_.gltf_camera.found) use_gltf_camera(scene_, state_.gltf_camera.node, state_.gltf_camera.camera);
+    if (state_.gltf_camera.found) follow_gltf_camera(scene_, state_.gltf_camera.node, state_.gltf_camera.camera);
 }
 
 }  // namespace scene_reading

@@ -118,7 +118,7 @@ TextureSlot SceneReader::read_texture(JsonObject& owner, const std::string& key,
     } else {
         owner.fail(key, "expected a texture path or object, found " + json_type_name(v));
     }
-    std::filesystem::path path = resolve(file, owner.pointer_of(key));
+    std::filesystem::path path = resolve(file, pointer);
     auto found = state_.image_index.find(path.string());
     std::size_t pending;
     if (found != state_.image_index.end()) {

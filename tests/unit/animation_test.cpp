@@ -11,6 +11,7 @@
 #include "assets/animation_clip.hpp"
 #include "assets/gltf_asset.hpp"
 #include "core/error.hpp"
+#include "core/path_policy.hpp"
 #include "scene/animation.hpp"
 #include "scene/bounds.hpp"
 #include "scene/gltf_scene.hpp"
@@ -212,11 +213,18 @@ Scene scene_with_animation(const std::string& animation_json) {
     const fs::path file = fs::temp_directory_path() /
                           ("eclat-animation-scene-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
                            ".json");
-    write_text_file_atomically(file, R"({"entities": [{"name": "placed", "gltf": ")" + (kData / "interpolation.gltf").string() +
-                                         R"(", "animation": )" + animation_json + "}]}");
+    // The scene names the repository's asset relative to its temporary folder, which confinement
+    // (core/path_policy.hpp) lets in only with the repository as an --allow-path root.
+    const std::string gltf = fs::relative(kData / "interpolation.gltf", file.parent_path()).generic_string();
+    write_text_file_atomically(file, R"({"entities": [{"name": "placed", "gltf": ")" + gltf + R"(", "animation": )" +
+                                         animation_json + "}]}");
+    set_allowed_paths({ECLAT_SOURCE_DIR});
     struct Remove {
         fs::path f;
-        ~Remove() { fs::remove(f); }
+        ~Remove() {
+            fs::remove(f);
+            set_allowed_paths({});
+        }
     } remove{file};
     return load_scene(file);
 }

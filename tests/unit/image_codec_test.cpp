@@ -306,7 +306,9 @@ TEST(ImageCodec, OversizedHeadersAreRefusedBeforeDecoding) {
         eclat::load_image_from_memory(png, "big.png");
         ADD_FAILURE() << "no error";
     } catch (const eclat::Error& e) {
-        EXPECT_NE(std::string(e.what()).find("big.png: image 16384x16384 would decode to 2147483648 bytes, more than the limit image_bytes"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find(
+                      "big.png: image 16384x16384 would decode to 2147483648 bytes, more than the limit image_bytes"),
+                  std::string::npos)
             << e.what();
     }
 }

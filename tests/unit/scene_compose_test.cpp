@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/path_policy.hpp"
 #include "core/transform.hpp"
 #include "scene/gltf_scene.hpp"
 #include "scene/node_paths.hpp"
@@ -26,6 +27,16 @@ protected:
         dir_ = fs::path(::testing::TempDir()) / (std::string("eclat_compose_") + info->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
+        // The scenes live in a temporary folder and name the repository's glTF files by a
+        // relative path: the repository is an --allow-path root for these tests (confinement,
+        // core/path_policy.hpp, refuses absolute paths and paths outside every root).
+        eclat::set_allowed_paths({ECLAT_SOURCE_DIR});
+    }
+    ~Compose() override { eclat::set_allowed_paths({}); }
+
+    // The lab's glTF file as the test scenes name it: relative to their folder.
+    std::string lab() const {
+        return fs::relative(fs::path(ECLAT_SOURCE_DIR) / "assets/blender/eclat_lab.glb", dir_).generic_string();
     }
 
     fs::path write(const std::string& name, const std::string& text) {
@@ -68,8 +79,6 @@ protected:
 
     fs::path dir_;
 };
-
-const std::string kLab = std::string(ECLAT_SOURCE_DIR) + "/assets/blender/eclat_lab.glb";
 
 TEST_F(Compose, IncludeMergesMaterialsByNameWithTheIncludingFileWinning) {
     write("lib.json", R"({"materials": {"stone": {"baseColor": [0.1, 0.1, 0.1, 1]}, "moss": {"baseColor": [0, 1, 0, 1]}},
@@ -167,7 +176,7 @@ TEST_F(Compose, UnknownPrefabMaterialSuggestsTheNearest) {
 TEST_F(Compose, GltfOverridesTakeSceneMaterialKeysAndNodePaths) {
     write("main.json", R"({"materials": {"gold": {"baseColor": [1, 0.8, 0, 1]}},
       "entities": [{"name": "lab", "gltf": ")" +
-                           kLab + R"(", "overrides": {
+                           lab() + R"(", "overrides": {
         "materials": {"Rock": {"baseColor": [0, 0, 1, 1], "phong": {"ks": 0.9}}},
         "nodes": {"Cube/Pebble": {"material": "gold", "transform": {"translation": [0, 4, 0]}}, "Ground": {"visible": false}}}}]})");
     Scene scene = eclat::load_scene(dir_ / "main.json");
@@ -185,11 +194,11 @@ TEST_F(Compose, GltfOverridesTakeSceneMaterialKeysAndNodePaths) {
 }
 
 TEST_F(Compose, GltfUnknownNodeAndMaterialSuggest) {
-    write("a.json", R"({"entities": [{"gltf": ")" + kLab + R"(", "overrides": {"nodes": {"Cube/Pebbel": {}}}}]})");
+    write("a.json", R"({"entities": [{"gltf": ")" + lab() + R"(", "overrides": {"nodes": {"Cube/Pebbel": {}}}}]})");
     EXPECT_NE(error("a.json").find(
                   "/entities/0/overrides/nodes/Cube~1Pebbel: no node at path 'Cube/Pebbel' (did you mean 'Cube/Pebble'?)"),
               std::string::npos);
-    write("b.json", R"({"entities": [{"gltf": ")" + kLab + R"(", "overrides": {"materials": {"Rok": {}}}}]})");
+    write("b.json", R"({"entities": [{"gltf": ")" + lab() + R"(", "overrides": {"materials": {"Rok": {}}}}]})");
     EXPECT_NE(error("b.json").find("/entities/0/overrides/materials/Rok: the glTF has no material 'Rok' (did you mean 'Rock'?)"),
               std::string::npos);
 }
@@ -197,7 +206,8 @@ TEST_F(Compose, GltfUnknownNodeAndMaterialSuggest) {
 TEST_F(Compose, NamedCamerasAndGltfCamerasAreSelectable) {
     write("main.json", R"({"camera": {"position": [0, 0, 3]}, "cameras": {"top": {"position": [0, 9, 0.1]}},
       "entities": [{"name": "a", "gltf": ")" +
-                           kLab + R"("}, {"name": "b", "gltf": ")" + kLab + R"(", "transform": {"translation": [100, 0, 0]}}]})");
+                           lab() + R"("}, {"name": "b", "gltf": ")" + lab() +
+                           R"(", "transform": {"translation": [100, 0, 0]}}]})");
     Scene scene = eclat::load_scene(dir_ / "main.json");
     EXPECT_EQ(scene.camera.position, glm::vec3(0, 0, 3));  // the scene's own stays the default
     ASSERT_EQ(scene.cameras.size(), 3u);

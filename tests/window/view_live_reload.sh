@@ -32,7 +32,10 @@ for part in (out / "pipelines").rglob("*.json"):
 scene = json.loads((repo / "scenes/lab/phong.json").read_text())
 scene["pipeline"] = "pipelines/forward.json"
 rock = scene["materials"]["rock"]
-rock["baseColorTexture"] = str(repo / "assets/textures/rock/basecolor.png")
+# Relative to the scene: confinement (docs/security.md) refuses absolute paths; the test folder
+# is under the build tree, so the repository is its project root.
+import os
+rock["baseColorTexture"] = os.path.relpath(repo / "assets/textures/rock/basecolor.png", out)
 rock["baseColor"] = [1, 1, 1, 1]
 (out / "scene.json").write_text(json.dumps(scene, indent=1))
 (out / "template.json").write_text(json.dumps(scene, indent=1))

@@ -37,12 +37,11 @@ RenderedCase CaseRunner::render(const SnapshotCase& c) {
         OffscreenRequest request;
         request.size = parse_size(c.options.size);
         apply_pipeline_options(c.options.pipeline, request);
-        const SceneCache::Entry& entry = cache_.get(c.subject, scene_variant(c.options),
-                                                    [&](Scene& scene) {
-                                                        apply_scene_options(c.options.frame, scene);
-                                                        apply_animation_options(c.options.animation, scene);
-                                                        apply_camera_options(c.options.camera, scene);
-                                                    });
+        const SceneCache::Entry& entry = cache_.get(c.subject, scene_variant(c.options), [&](Scene& scene) {
+            apply_scene_options(c.options.frame, scene);
+            apply_animation_options(c.options.animation, scene);
+            apply_camera_options(c.options.camera, scene);
+        });
         std::shared_ptr<const Scene> scene = entry.scene;
         request.frame = frame_settings(c.options.frame, *scene);
         apply_display_options(c.options.display, request.frame);
