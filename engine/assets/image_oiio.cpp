@@ -20,6 +20,23 @@ namespace OIIO = OIIO_NAMESPACE;
 namespace {
 ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy);
 
+// The checks every image passes before a pixel is decoded, and what its header says: size,
+// channels, the pixel type we keep (`pixels` stays empty). Shared by decode and header reads.
+ImageData checked_header(const std::string& name, const OIIO::ImageSpec& spec) {
+    const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
+    check_image_size(name, spec.width, spec.height, component);
+    if (spec.nchannels < 1) throw Error({name}, "image has no channels");
+    ImageData image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.source_channels = spec.nchannels;
+    if (spec.format == OIIO::TypeDesc::UINT16) image.type = PixelType::u16;
+    else if (spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+             spec.format.basetype == OIIO::TypeDesc::DOUBLE)
+        image.type = PixelType::f32;
+    return image;
+}
+
 // In place, for `count` RGBA texels whose first `c` (< 4) components are filled:
 // grey → rgb, grey+alpha → rgb+a, rgb → rgb+1.
 void fill_missing_channels(std::uint8_t* pixels, std::size_t count, int c, std::size_t bytes, PixelType type) {
@@ -67,19 +84,7 @@ ImageData oiio_read_header(const std::string& name) {
     // Opening reads the header only; no pixel is decoded here.
     std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(name);
     if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
-    check_image_size(name, spec.width, spec.height, component);
-    if (spec.nchannels < 1) throw Error({name}, "image has no channels");
-    ImageData image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.source_channels = spec.nchannels;
-    if (spec.format == OIIO::TypeDesc::UINT16) image.type = PixelType::u16;
-    else if (spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-             spec.format.basetype == OIIO::TypeDesc::DOUBLE)
-        image.type = PixelType::f32;
-    return image;
+    return checked_header(name, in->spec());
 }
 
 ImageData oiio_decode_memory(const std::uint8_t* data, std::size_t size, const std::string& name) {
@@ -107,23 +112,10 @@ ImageData decode(const std::string& name, OIIO::Filesystem::IOProxy* proxy) {
     }
     if (!in) throw Error({name}, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
-    const std::size_t component = spec.format == OIIO::TypeDesc::UINT8 ? 1 : spec.format == OIIO::TypeDesc::UINT16 ? 2 : 4;
-    check_image_size(name, spec.width, spec.height, component);
-    if (spec.nchannels < 1) throw Error({name}, "image has no channels");
-
-    ImageData image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.source_channels = spec.nchannels;
-    OIIO::TypeDesc read_type = OIIO::TypeDesc::UINT8;
-    if (spec.format == OIIO::TypeDesc::UINT16) {
-        image.type = PixelType::u16;
-        read_type = OIIO::TypeDesc::UINT16;
-    } else if (spec.format.basetype == OIIO::TypeDesc::HALF || spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-               spec.format.basetype == OIIO::TypeDesc::DOUBLE) {
-        image.type = PixelType::f32;
-        read_type = OIIO::TypeDesc::FLOAT;
-    }
+    ImageData image = checked_header(name, spec);
+    const OIIO::TypeDesc read_type = image.type == PixelType::u16   ? OIIO::TypeDesc::UINT16
+                                     : image.type == PixelType::f32 ? OIIO::TypeDesc::FLOAT
+                                                                    : OIIO::TypeDesc::UINT8;
     const std::size_t bytes = image.component_bytes();
     const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height;
     const int c = std::min(spec.nchannels, 4);
