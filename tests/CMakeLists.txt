@@ -163,3 +163,18 @@ add_test(NAME cli.snapshot_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_report.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-report-out")
 set_tests_properties(cli.snapshot_report PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The loader's verdicts against Khronos' glTF-Validator on tests/data/gltf-corpus (issue 10 item 7;
+# docs/gltf.md "Agreement with Khronos' glTF-Validator"). The validator's reports are committed,
+# so only the live re-check needs npm (skipped without it).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME gltf.validator_agreement
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/gltf/validator_agreement.py" $<TARGET_FILE:eclat>
+                   "${CMAKE_CURRENT_SOURCE_DIR}/data/gltf-corpus" "${PROJECT_SOURCE_DIR}/docs/gltf.md")
+  set_tests_properties(gltf.validator_agreement PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 900)
+  add_test(NAME gltf.corpus_current
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/gltf/corpus_current.sh" "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/gltf-corpus-out")
+  set_tests_properties(gltf.corpus_current PROPERTIES TIMEOUT 120)
+endif()
+add_test(NAME gltf.validator_reports_current
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/gltf/validator_reports_current.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(gltf.validator_reports_current PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
