@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <set>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include <draco/compression/decode.h>
 #include <draco/core/decoder_buffer.h>
@@ -176,6 +178,41 @@ void check_draco_extensions(const GltfSource& source) {
     }
 }
 
+// tinygltf reports a missing required property or an unknown accessor type without saying
+// which object lacks it: found here, in the JSON, with its pointer (glTF 2.0 schema's
+// "required" lists for the objects tinygltf refuses without them).
+void explain_missing_properties(const GltfSource& source) {
+    const Json& root = source.json.root();
+    if (!root.is_object() || !root.contains("asset") || !root.at("asset").is_object())
+        source.fail("/asset", "the required \"asset\" object is missing");
+    if (!root.at("asset").contains("version")) source.fail("/asset/version", "the required \"version\" is missing");
+    static const std::pair<const char*, std::vector<const char*>> required[] = {
+        {"accessors", {"componentType", "count", "type"}},
+        {"bufferViews", {"buffer", "byteLength"}},
+        {"buffers", {"byteLength"}},
+        {"cameras", {"type"}},
+        {"meshes", {"primitives"}},
+        {"skins", {"joints"}},
+        {"animations", {"channels", "samplers"}},
+    };
+    for (const auto& [array_key, keys] : required) {
+        const Json* array = member_array(root, array_key);
+        for (std::size_t i = 0; array && i < array->size(); ++i)
+            for (const char* key : keys)
+                if ((*array)[i].is_object() && !(*array)[i].contains(key))
+                    source.fail("/" + std::string(array_key) + "/" + std::to_string(i),
+                                "the required \"" + std::string(key) + "\" is missing");
+    }
+    static const std::set<std::string> types = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
+    const Json* accessors = member_array(root, "accessors");
+    for (std::size_t i = 0; accessors && i < accessors->size(); ++i) {
+        const Json& type = (*accessors)[i].at("type");
+        if (!type.is_string() || !types.count(type.get<std::string>()))
+            source.fail("/accessors/" + std::to_string(i) + "/type",
+                        type.dump() + " is not an accessor type (SCALAR, VEC2-4, MAT2-4)");
+    }
+}
+
 }  // namespace
 
 void check_before_tinygltf(const GltfSource& source) {
@@ -185,6 +222,7 @@ void check_before_tinygltf(const GltfSource& source) {
 }
 
 void explain_refusal(const GltfSource& source) {
+    explain_missing_properties(source);
     const Json& root = source.json.root();
     const std::optional<GlbLayout>& glb = source.glb;
     const Json* accessors = member_array(root, "accessors");
