@@ -130,7 +130,11 @@ std::optional<MeshData> convert_primitive(GltfContext& ctx, const tinygltf::Prim
                                   " is not drawn; primitive skipped");
         return std::nullopt;
     }
-    if (!prim.attributes.count("POSITION")) ctx.fail(p + "/attributes", "primitive has no POSITION");
+    // Legal (an extension may supply positions), but there is nothing to draw.
+    if (!prim.attributes.count("POSITION")) {
+        ctx.warn(p + "/attributes", "no POSITION; primitive skipped");
+        return std::nullopt;
+    }
     std::vector<glm::vec4> pos = attribute(ctx, prim, "POSITION", p, 0);
     MeshData m;
     m.positions.reserve(pos.size());
