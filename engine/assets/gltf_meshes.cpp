@@ -45,8 +45,8 @@ void check_uv_sets(GltfContext& ctx, const Material& material, const MeshData& m
         if (s.image < 0) continue;
         bool has = s.uv_set == 0 ? !m.uv0.empty() : !m.uv1.empty();
         if (!has)
-            ctx.fail(p + "/attributes", "material '" + material.name + "' samples a texture with TEXCOORD_" +
-                                            std::to_string(s.uv_set) + ", which this primitive lacks");
+            ctx.fail(p + "/material", "material '" + material.name + "' samples a texture with TEXCOORD_" +
+                                          std::to_string(s.uv_set) + ", which this primitive lacks");
     }
 }
 

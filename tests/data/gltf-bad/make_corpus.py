@@ -336,7 +336,7 @@ def _():
     return edit(lambda g: g["accessors"][2].update(count=3))
 
 
-@case("occlusion-texcoord1-missing.gltf", ["/meshes/0/primitives/0/attributes: ", "with TEXCOORD_1, which this primitive lacks"])
+@case("occlusion-texcoord1-missing.gltf", ["/meshes/0/primitives/0/material: ", "with TEXCOORD_1, which this primitive lacks"])
 def _():
     return edit(lambda g: g["materials"][0].update(occlusionTexture={"index": 0, "texCoord": 1}))
 
