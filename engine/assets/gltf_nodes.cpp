@@ -155,6 +155,10 @@ void convert_nodes(GltfContext& ctx) {
             if (scene_roots[r] < 0 || static_cast<std::size_t>(scene_roots[r]) >= n)
                 ctx.fail(rp, "node " + std::to_string(scene_roots[r]) + " does not exist");
             if (nodes[static_cast<std::size_t>(scene_roots[r])].parent >= 0) ctx.fail(rp, "a scene root must not have a parent");
+            if (std::find(roots.begin(), roots.end(), scene_roots[r]) != roots.end()) {
+                ctx.warn(rp, "node " + std::to_string(scene_roots[r]) + " is listed twice; drawn once");
+                continue;
+            }
             roots.push_back(scene_roots[r]);
         }
     } else {
