@@ -15,6 +15,7 @@
 #include "assets/gltf_model.hpp"
 #include "assets/gltf_nodes.hpp"
 #include "assets/gltf_paths.hpp"
+#include "assets/gltf_spec_checks.hpp"
 #include "core/error.hpp"
 
 namespace eclat {
@@ -38,6 +39,7 @@ GltfAsset load_gltf(const std::filesystem::path& file, const GltfLoadOptions& op
     asset.file = file;
     GltfContext ctx{source, model, asset};
     check_extensions(ctx);
+    check_spec_rules(ctx);
     validate_buffers(model, options.max_elements,
                      [&](const std::string& pointer, const std::string& message) { ctx.fail(pointer, message); });
     images.start(ctx);
