@@ -13,7 +13,9 @@ runs `eclat info FILE` on each file and checks, per file:
                                  reported: a refusal (exit 2) whose pointer is the validator's, a
                                  parent of it or inside it, for one of its errors or warnings; or, when the
                                  file loads, a warning with such a pointer for every error.
-Never a crash, a hang or another exit code. Prints one line per disagreement and a summary.
+Never a crash, a hang or another exit code. A file in docs/gltf.md's "Known disagreements"
+table is counted apart (and fails the test once it agrees, so the table stays true). Prints one
+line per file and a summary.
 """
 import concurrent.futures
 import json
@@ -27,15 +29,16 @@ TIMEOUT_S = 60
 
 def doc_tables(path):
     """{"harmless": {code: row}, "refused": {code: row}} from the two tables of docs/gltf.md."""
-    tables = {"harmless": {}, "refused": {}}
+    tables = {"harmless": {}, "refused": {}, "known": {}}
     current = None
     with open(path, encoding="utf-8") as f:
         for line in f:
             if line.startswith("#"):
                 current = ("harmless" if "Errors harmless here" in line else
-                           "refused" if "Valid files Éclat refuses" in line else None)
+                           "refused" if "Valid files Éclat refuses" in line else
+                           "known" if "Known disagreements" in line else None)
                 continue
-            m = re.match(r"\|\s*`([A-Z0-9_]+)`\s*\|", line)
+            m = re.match(r"\|\s*`([A-Za-z0-9_.-]+)`\s*\|", line)
             if current and m:
                 tables[current][m.group(1)] = line.strip()
     return tables
@@ -137,7 +140,7 @@ def main():
     if on_disk != sorted(files):
         print("validator-reports.json does not list exactly the corpus files: rerun tools/gltf-corpus/validate.mjs")
         return 1
-    agree = disagree = valid = 0
+    agree = disagree = valid = known = 0
     names = sorted(files)
     # One eclat process per file, as many at once as there are cores (each is single-threaded
     # for these tiny files); results printed in name order.
@@ -147,11 +150,19 @@ def main():
         report = files[name]
         valid += report["errors"] == 0
         ok, why = verdict(report, rc, pointers, text, warnings, tables)
+        if name in tables["known"]:
+            # A documented open disagreement; once it agrees the docs must lose the row.
+            known += not ok
+            disagree += ok
+            print("%s %s: %s" % ("KNOWN   " if not ok else "STALE   ", name,
+                                 why if not ok else "agrees now: remove it from docs/gltf.md's known disagreements"))
+            continue
         agree += ok
         disagree += not ok
         print("%s %s: %s" % ("agree   " if ok else "DISAGREE", name, why))
-    print("validator agreement (%s): %d files (%d valid, %d with errors), %d agree, %d disagree" % (
-        reports["validator"], len(files), valid, len(files) - valid, agree, disagree))
+    print("validator agreement (%s): %d files (%d valid, %d with errors), %d agree, %d disagree, "
+          "%d known disagreements (docs/gltf.md)" % (reports["validator"], len(files), valid, len(files) - valid,
+                                                     agree, disagree, known))
     return 0 if disagree == 0 else 1
 
 

@@ -130,6 +130,8 @@ class Asset:
         g = copy.deepcopy(self.g)
         if self.bin:
             g["buffers"] = [{"byteLength": len(self.bin)}]
+        if getattr(self, "extra_buffers", None):
+            g.setdefault("buffers", []).extend(copy.deepcopy(self.extra_buffers))
         return g, bytes(self.bin)
 
 
@@ -512,6 +514,16 @@ def valid_cases():
     a.g["nodes"][0]["extensions"] = {"EXT_mesh_gpu_instancing": {"attributes": {"TRANSLATION": tr}}}
     c["ok-gpu-instancing.gltf"] = a
 
+    # A .gltf buffer without uri that nothing uses (EXT_meshopt_compression fallbacks look so).
+    a = triangle()
+    a.extra_buffers = [{"byteLength": 1024}]
+    c["ok-buffer-without-uri-unused.gltf"] = a
+    # An image whose bytes are in no format the validator knows (it warns): drawn without it.
+    a = textured_quad()
+    a.g["images"][0] = {"bufferView": a.view(b"\x00ECLAT-UNKNOWN-IMAGE-FORMAT\x00\x00\x00\x00"),
+                        "mimeType": "image/png"}
+    c["ok-image-unknown-format.gltf"] = a
+
     # A node used as a camera and a mesh holder at once, and a named everything.
     a = triangle()
     a.add("cameras", {"type": "perspective", "perspective": {"yfov": 1.0, "znear": 0.5, "zfar": 50.0}, "name": "c"})
@@ -626,10 +638,42 @@ def broken_cases():
         a.g["extensions"] = {"KHR_lights_punctual": {"lights": [{"type": "point"}]}}
         a.g["nodes"][0]["extensions"] = {"KHR_lights_punctual": {"light": 3}}
     bad("bad-light-out-of-range", light_oob)
+
+    def light(props):
+        def edit(a):
+            a.use("KHR_lights_punctual")
+            a.g["extensions"] = {"KHR_lights_punctual": {"lights": [props]}}
+            a.g["nodes"][0]["extensions"] = {"KHR_lights_punctual": {"light": 0}}
+        return edit
+    bad("bad-light-intensity-negative", light({"type": "point", "intensity": -5.0}))
+    bad("bad-light-range-zero", light({"type": "point", "range": 0.0}))
+    bad("bad-light-type-invalid", light({"type": "area"}))
+    bad("bad-light-color-range", light({"type": "directional", "color": [2.0, 1.0, 1.0]}))
+
+    def emissive_strength(a):
+        a.use("KHR_materials_emissive_strength")
+        a.add("materials", {"emissiveFactor": [1.0, 1.0, 1.0],
+                            "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": -2.0}}})
+        prim(a).update(material=0)
+    bad("bad-emissive-strength-negative", emissive_strength)
+
+    def texture_transform(a):
+        a.use("KHR_texture_transform")
+        a.g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+            "KHR_texture_transform": {"scale": [1.0]}}
+    bad("bad-texture-transform-scale-length", texture_transform, textured_quad)
+    bad("bad-glb-length-wrong", lambda a: setattr(a, "glb_length_delta", 8), glb=True)
+    bad("bad-texture-sampler-out-of-range", lambda a: a.g["textures"][0].update(sampler=4), textured_quad)
+    bad("bad-accessor-sparse-index-out-of-range", lambda a: a.g["accessors"].__setitem__(0, dict(
+        acc(a, 0), sparse={"count": 1, "indices": {"bufferView": a.view(pack(5121, [7])), "componentType": 5121},
+                           "values": {"bufferView": a.view(pack(5126, [(0.0, 0.5, 0.0)]))}})))
     bad("bad-buffer-bytelength-too-big", lambda a: setattr(a, "extra_length", 64))
     bad("bad-mesh-weights-count", lambda a: a.g["meshes"][0].update(weights=[0.5, 0.5]))
     bad("bad-morph-target-count", lambda a: prim(a).update(
         targets=[{"POSITION": a.accessor(5126, "VEC3", [(0.0, 0.0, 1.0)] * 2)}]))
+    bad("bad-morph-target-accessor-out-of-range", lambda a: prim(a).update(targets=[{"POSITION": 9}]))
+    bad("bad-skin-inverse-bind-out-of-range", lambda a: (a.add("skins", {"joints": [0], "inverseBindMatrices": 9}),))
+    bad("bad-skin-skeleton-out-of-range", lambda a: (a.add("skins", {"joints": [0], "skeleton": 9}),))
     bad("bad-skin-joint-out-of-range", lambda a: (a.add("skins", {"joints": [5]}), a.g["nodes"][0].update(skin=0)))
 
     def anim(a, **edits):
@@ -668,6 +712,13 @@ def write_case(out, name, asset):
             f.write("\n")
         return
     if name.endswith(".glb"):
+        if getattr(asset, "glb_length_delta", 0):
+            g, data = asset.finish()
+            glb = bytearray(glb_bytes(g, data))
+            glb[8:12] = struct.pack("<I", len(glb) + asset.glb_length_delta)
+            with open(os.path.join(out, name), "wb") as f:
+                f.write(bytes(glb))
+            return
         if getattr(asset, "truncate_bin", 0):
             g, data = asset.finish()
             data = data[:-asset.truncate_bin]
