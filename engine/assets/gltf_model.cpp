@@ -1,6 +1,8 @@
 #include "assets/gltf_model.hpp"
 
+#include <cstdint>
 #include <set>
+#include <string>
 
 #include "assets/gltf_guard.hpp"
 #include "assets/gltf_paths.hpp"
@@ -26,6 +28,30 @@ bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::stri
     return true;
 }
 
+// tinygltf 2.7 refuses a .gltf buffer without `uri` even when no bufferView uses it, which is
+// legal (the data may come from an extension: EXT_meshopt_compression's fallback buffers look
+// so). Such buffers reach tinygltf as a one-byte data: URI, which nothing reads; returns the
+// JSON text to parse, empty when the file's own text will do.
+std::string text_without_unused_uriless_buffers(const GltfSource& source, GltfAsset& asset) {
+    const Json& root = source.json.root();
+    const Json* buffers = member_array(root, "buffers");
+    if (source.glb || !buffers) return {};
+    std::set<std::uint64_t> used;
+    if (const Json* views = member_array(root, "bufferViews"))
+        for (const Json& view : *views)
+            if (auto buffer = member_unsigned(view, "buffer")) used.insert(*buffer);
+    Json patched;
+    for (std::size_t i = 0; i < buffers->size(); ++i) {
+        const Json& b = (*buffers)[i];
+        if (!b.is_object() || b.contains("uri") || used.count(i)) continue;
+        if (patched.is_null()) patched = root;
+        patched["buffers"][i]["byteLength"] = 1;
+        patched["buffers"][i]["uri"] = "data:application/octet-stream;base64,AA==";
+        asset.warnings.push_back("/buffers/" + std::to_string(i) + ": no uri and no bufferView uses it; ignored");
+    }
+    return patched.is_null() ? std::string() : patched.dump();
+}
+
 }  // namespace
 
 void parse_model(const GltfSource& source, tinygltf::Model& model, GltfAsset& asset) {
@@ -36,7 +62,8 @@ void parse_model(const GltfSource& source, tinygltf::Model& model, GltfAsset& as
         {&policy_file_exists, &identity_expand_path, &policy_read_whole_file, nullptr, const_cast<PathPolicy*>(&source.paths)});
     std::string err, warn_text;
     const std::string base = source.file.parent_path().string();
-    const std::string& bytes = source.bytes;
+    const std::string patched = text_without_unused_uriless_buffers(source, asset);
+    const std::string& bytes = patched.empty() ? source.bytes : patched;
     bool ok = source.glb
                   ? loader.LoadBinaryFromMemory(&model, &err, &warn_text, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                 static_cast<unsigned>(bytes.size()), base)
