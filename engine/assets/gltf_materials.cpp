@@ -25,6 +25,9 @@ void apply_texture_transform(GltfContext& ctx, TextureSlot& slot, const tinygltf
         offset = {number(ext.Get("offset").Get(0)), number(ext.Get("offset").Get(1))};
     if (ext.Has("scale") && ext.Get("scale").IsArray() && ext.Get("scale").ArrayLen() == 2)
         scale = {number(ext.Get("scale").Get(0)), number(ext.Get("scale").Get(1))};
+    for (const char* key : {"offset", "scale"})
+        if (ext.Has(key) && !(ext.Get(key).IsArray() && ext.Get(key).ArrayLen() == 2))
+            ctx.warn(pointer + "/" + key, "must be an array of 2 numbers; ignored");
     if (ext.Has("rotation")) rotation = number(ext.Get("rotation"));
     if (ext.Has("texCoord") && ext.Get("texCoord").IsInt()) slot.uv_set = ext.Get("texCoord").GetNumberAsInt();
     if (!std::isfinite(offset.x + offset.y + scale.x + scale.y + rotation)) ctx.fail(pointer, "non-finite texture transform");
