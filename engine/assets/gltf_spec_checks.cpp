@@ -183,6 +183,13 @@ void check_materials(GltfContext& ctx, const Json& root) {
         in_unit(member(m, "emissiveFactor"), p + "/emissiveFactor", "used as given");
         if (const Json* occlusion = member_object(m, "occlusionTexture"))
             in_unit(member_number(*occlusion, "strength"), p + "/occlusionTexture/strength", "clamped");
+        if (const Json* ext = member_object(m, "extensions"))
+            if (const Json* strength = member_object(*ext, "KHR_materials_emissive_strength")) {
+                const Json* value = member_number(*strength, "emissiveStrength");
+                if (value && value->get<double>() < 0.0)
+                    ctx.warn(p + "/extensions/KHR_materials_emissive_strength/emissiveStrength",
+                             number(value->get<double>()) + " is negative; used as given");
+            }
         const Json* cutoff = member_number(m, "alphaCutoff");
         if (cutoff && cutoff->get<double>() < 0.0)
             ctx.warn(p + "/alphaCutoff", number(cutoff->get<double>()) + " is negative; used as given (nothing is cut)");
@@ -229,7 +236,23 @@ void check_lights(GltfContext& ctx, const Json& root) {
     if (!lights) return;
     for (std::size_t i = 0; i < lights->size(); ++i) {
         const std::string p = "/extensions/KHR_lights_punctual/lights/" + std::to_string(i);
-        const Json* spot = member_object((*lights)[i], "spot");
+        const Json& light = (*lights)[i];
+        const Json* type = member(light, "type");
+        if (type && !(type->is_string() && (*type == "directional" || *type == "point" || *type == "spot")))
+            ctx.warn(p + "/type", type->dump() + " is not directional, point or spot; drawn as a point light");
+        const Json* intensity = member_number(light, "intensity");
+        if (intensity && intensity->get<double>() < 0.0)
+            ctx.warn(p + "/intensity", number(intensity->get<double>()) + " is negative; used as given (the light darkens)");
+        const Json* range = member_number(light, "range");
+        // The shaders apply the range window only for range > 0, so any other value means none.
+        if (range && !(range->get<double>() > 0.0))
+            ctx.warn(p + "/range", "must be greater than 0, found " + number(range->get<double>()) + "; no range applied");
+        const Json* color = member_array(light, "color");
+        for (std::size_t k = 0; color && k < color->size(); ++k)
+            if ((*color)[k].is_number() && ((*color)[k].get<double>() < 0.0 || (*color)[k].get<double>() > 1.0))
+                ctx.warn(p + "/color/" + std::to_string(k),
+                         number((*color)[k].get<double>()) + " is outside [0, 1]; used as given");
+        const Json* spot = member_object(light, "spot");
         if (!spot) continue;
         const Json* inner_json = member_number(*spot, "innerConeAngle");
         const Json* outer_json = member_number(*spot, "outerConeAngle");
