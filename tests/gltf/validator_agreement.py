@@ -28,7 +28,9 @@ TIMEOUT_S = 60
 
 
 def doc_tables(path):
-    """{"harmless": {code: row}, "refused": {code: row}} from the two tables of docs/gltf.md."""
+    """{"harmless": {code: row}, "refused": {code: row}, "known": {file: row}}: the rows of
+    docs/gltf.md's tables "Errors harmless here", "Valid files Éclat refuses" and "Known
+    disagreements", keyed by their first cell."""
     tables = {"harmless": {}, "refused": {}, "known": {}}
     current = None
     with open(path, encoding="utf-8") as f:
