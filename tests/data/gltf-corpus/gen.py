@@ -168,6 +168,22 @@ def textured_quad(a=None, uv=None):
     return a
 
 
+def skinned_triangle(weights=(0.5, 0.5, 0.0, 0.0)):
+    """The base triangle skinned to a two-joint chain (joint 1 the child of joint 0)."""
+    a = Asset()
+    prim = {"attributes": {"POSITION": a.accessor(5126, "VEC3", TRI, target=34962),
+                           "JOINTS_0": a.accessor(5121, "VEC4", [(0, 1, 0, 0)] * 3, target=34962, bounds=False),
+                           "WEIGHTS_0": a.accessor(5126, "VEC4", [weights] * 3, target=34962, bounds=False)}}
+    a.g["meshes"] = [{"primitives": [prim]}]
+    ibm = a.accessor(5126, "MAT4", [(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1),
+                                    (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1)], bounds=False)
+    a.g["skins"] = [{"joints": [1, 2], "inverseBindMatrices": ibm, "skeleton": 1}]
+    a.g["nodes"] = [{"mesh": 0, "skin": 0}, {"children": [2]}, {"translation": [0.0, 1.0, 0.0]}]
+    a.g["scenes"] = [{"nodes": [0, 1]}]
+    a.g["scene"] = 0
+    return a
+
+
 # --- writers --------------------------------------------------------------------------------
 
 def write_gltf(out, name, asset, external_bin=False):
@@ -474,18 +490,7 @@ def valid_cases():
                          "samplers": [{"input": t, "output": w}]})
     c["ok-morph-animated.gltf"] = a
 
-    a = Asset()
-    prim = {"attributes": {"POSITION": a.accessor(5126, "VEC3", TRI, target=34962),
-                           "JOINTS_0": a.accessor(5121, "VEC4", [(0, 1, 0, 0)] * 3, target=34962, bounds=False),
-                           "WEIGHTS_0": a.accessor(5126, "VEC4", [(0.5, 0.5, 0.0, 0.0)] * 3, target=34962,
-                                                   bounds=False)}}
-    a.g["meshes"] = [{"primitives": [prim]}]
-    ibm = a.accessor(5126, "MAT4", [(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1),
-                                    (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1)], bounds=False)
-    a.g["skins"] = [{"joints": [1, 2], "inverseBindMatrices": ibm, "skeleton": 1}]
-    a.g["nodes"] = [{"mesh": 0, "skin": 0}, {"children": [2]}, {"translation": [0.0, 1.0, 0.0]}]
-    a.g["scenes"] = [{"nodes": [0, 1]}]
-    a.g["scene"] = 0
+    a = skinned_triangle()
     t = a.accessor(5126, "SCALAR", [0.0, 0.5, 1.0])
     rot = a.accessor(5126, "VEC4", [(0.0, 0.0, 0.0, 1.0), (0.0, 0.0, s, s), (0.0, 0.0, 1.0, 0.0)], bounds=False)
     tr = a.accessor(5126, "VEC3", [(0.0, 1.0, 0.0)] * 3, bounds=False)
@@ -674,6 +679,7 @@ def broken_cases():
     bad("bad-morph-target-accessor-out-of-range", lambda a: prim(a).update(targets=[{"POSITION": 9}]))
     bad("bad-skin-inverse-bind-out-of-range", lambda a: (a.add("skins", {"joints": [0], "inverseBindMatrices": 9}),))
     bad("bad-skin-skeleton-out-of-range", lambda a: (a.add("skins", {"joints": [0], "skeleton": 9}),))
+    bad("bad-skin-weights-not-normalized", lambda a: None, lambda: skinned_triangle((0.5, 0.3, 0.0, 0.0)))
     bad("bad-skin-joint-out-of-range", lambda a: (a.add("skins", {"joints": [5]}), a.g["nodes"][0].update(skin=0)))
 
     def anim(a, **edits):
