@@ -12,7 +12,8 @@ eclat_warnings(eclat_bench_cold)
 # Steady-state frames in one process: the engine's Renderer and a plain-GL baseline drawing
 # the same image with the same shaders, so their ratio is the engine's per-frame overhead.
 add_executable(eclat_bench_frame frame_bench.cpp baseline_gl.cpp gltf_load_bench.cpp maps_bench.cpp pipeline_bench.cpp)
-target_link_libraries(eclat_bench_frame PRIVATE eclat_render benchmark::benchmark)
+# OpenImageIO directly too: gltf_load_bench times its decode against ours.
+target_link_libraries(eclat_bench_frame PRIVATE eclat_render PkgConfig::OIIO benchmark::benchmark)
 target_compile_definitions(eclat_bench_frame PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      ECLAT_BINARY="$<TARGET_FILE:eclat>")
 eclat_warnings(eclat_bench_frame)

@@ -20,7 +20,21 @@ function(eclat_layer name)
 endfunction()
 
 eclat_layer(core DEPS glm::glm nlohmann_json::nlohmann_json Threads::Threads)
-eclat_layer(assets DEPS eclat_core PkgConfig::OIIO PkgConfig::SPNG PkgConfig::TURBOJPEG draco::draco)
+eclat_layer(assets DEPS eclat_core PkgConfig::SPNG PkgConfig::TURBOJPEG draco::draco ${CMAKE_DL_LIBS})
+# OpenImageIO (~260 shared libraries, ~150 ms to load) is not linked into anything of ours: it
+# is the module libeclat_oiio.so, dlopen()ed on first need (assets/oiio_module.hpp). The module
+# links OpenImageIO and nothing of ours; the build's own copy is the last place looked for it,
+# and it is built before the assets library, so every executable of the build finds it.
+file(GLOB oiio_module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/assets/oiio/*.cpp")
+add_library(eclat_oiio MODULE ${oiio_module_sources})
+target_include_directories(eclat_oiio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(eclat_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(eclat_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME "eclat_oiio" CXX_VISIBILITY_PRESET hidden
+                                            VISIBILITY_INLINES_HIDDEN ON)
+eclat_warnings(eclat_oiio)
+add_dependencies(eclat_assets eclat_oiio)
+target_compile_definitions(eclat_assets PRIVATE ECLAT_OIIO_MODULE_BUILD_PATH="$<TARGET_FILE:eclat_oiio>")
+install(TARGETS eclat_oiio LIBRARY DESTINATION lib/eclat)
 # The pass graph (parse, compile, alias, view names) is pure C++ (no GL), so it is unit-tested
 # on JSON alone; the scene names its default view with it, the renderer executes it.
 eclat_layer(graph DEPS eclat_core)

@@ -6,7 +6,8 @@ set(ECLAT_TEST_ENV "GALLIUM_DRIVER=llvmpipe;LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_
 # Unit tests: no GL context needed.
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(eclat_unit_tests ${unit_sources})
-target_link_libraries(eclat_unit_tests PRIVATE eclat_render_frame eclat_scene eclat_graph GTest::gtest_main)
+# OpenImageIO directly too: the image tests write their inputs with it and use it as the reference.
+target_link_libraries(eclat_unit_tests PRIVATE eclat_render_frame eclat_scene eclat_graph PkgConfig::OIIO GTest::gtest_main)
 target_compile_definitions(eclat_unit_tests PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_unit_tests)
 gtest_discover_tests(eclat_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
@@ -163,3 +164,10 @@ add_test(NAME cli.snapshot_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_report.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-report-out")
 set_tests_properties(cli.snapshot_report PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# OpenImageIO as a module (issue 15): eclat does not link it, the hot path works without it, what
+# needs it names the module path when it is missing, and TIFF/EXR go through it.
+add_test(NAME cli.oiio_module
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/oiio_module.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/oiio-module-out")
+set_tests_properties(cli.oiio_module PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 120)

@@ -4,3 +4,5 @@ add_executable(eclat ${eclat_cli_sources})
 target_include_directories(eclat PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(eclat PRIVATE eclat_render CLI11::CLI11)
 eclat_warnings(eclat)
+# An installed layout: bin/eclat, and lib/eclat/libeclat_oiio.so where eclat looks for it (assets/oiio_module.hpp).
+install(TARGETS eclat RUNTIME DESTINATION bin)

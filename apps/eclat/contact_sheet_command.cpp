@@ -1,14 +1,12 @@
 // eclat contact-sheet DIR -o sheet.png: every glTF under a folder rendered into one labelled
 // grid, so a person sees at a glance what loads and how it looks. Files that fail to load get
 // a dark red cell, and their errors are printed.
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "assets/image.hpp"
+#include "assets/oiio_module.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -20,7 +18,28 @@ namespace eclat::cli {
 
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
+// The sheet: RGBA8, top row first.
+struct Sheet {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;
+
+    // As OpenImageIO's fill stored a float colour in 8 bits (rounded), which this replaced.
+    void fill(const float (&colour)[4], int x0, int y0, int x1, int y1) {
+        std::uint8_t px[4];
+        for (int c = 0; c < 4; ++c) px[c] = static_cast<std::uint8_t>(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
+        for (int y = std::max(y0, 0); y < std::min(y1, height); ++y)
+            for (int x = std::max(x0, 0); x < std::min(x1, width); ++x)
+                std::copy(px, px + 4, rgba.begin() + (static_cast<std::ptrdiff_t>(y) * width + x) * 4);
+    }
+    void paste(const std::vector<std::uint8_t>& tile, int tile_width, int tile_height, int x0, int y0) {
+        for (int y = 0; y < tile_height && y0 + y < height; ++y) {
+            const int n = std::min(tile_width, width - x0);
+            std::copy_n(tile.begin() + static_cast<std::ptrdiff_t>(y) * tile_width * 4, static_cast<std::ptrdiff_t>(n) * 4,
+                        rgba.begin() + (static_cast<std::ptrdiff_t>(y0 + y) * width + x0) * 4);
+        }
+    }
+};
 
 struct SheetOptions {
     std::string folder;
@@ -49,9 +68,11 @@ int run_contact_sheet(const SheetOptions& o) {
     glm::ivec2 sheet_size{columns * cell.x, rows * (cell.y + label)};
     check_output_size(sheet_size);
 
-    OIIO::ImageBuf sheet(OIIO::ImageSpec(sheet_size.x, sheet_size.y, 4, OIIO::TypeDesc::UINT8));
+    Sheet sheet{sheet_size.x, sheet_size.y, std::vector<std::uint8_t>(static_cast<std::size_t>(sheet_size.x) * sheet_size.y * 4)};
     const float background[4] = {0.12f, 0.12f, 0.12f, 1.0f};
-    OIIO::ImageBufAlgo::fill(sheet, background);
+    sheet.fill(background, 0, 0, sheet.width, sheet.height);
+    // The labels' glyphs come from OpenImageIO's text renderer (its module).
+    const oiio_module::Api& text = load_oiio_module("contact-sheet labels");
     OffscreenRenderer renderer;
     int failed = 0;
     for (std::size_t i = 0; i < files.size(); ++i) {
@@ -70,23 +91,22 @@ int run_contact_sheet(const SheetOptions& o) {
             request.size = cell;
             apply_display_options(o.display, request.frame);
             RenderedImage image = renderer.render(scene, request);
-            OIIO::ImageBuf tile(OIIO::ImageSpec(cell.x, cell.y, 4, OIIO::TypeDesc::UINT8), image.rgba8.data());
-            OIIO::ImageBufAlgo::paste(sheet, x, y, 0, 0, tile);
+            sheet.paste(image.rgba8, cell.x, cell.y, x, y);
         } catch (const Error& e) {
             ++failed;
             const float red[4] = {0.35f, 0.05f, 0.05f, 1.0f};
-            OIIO::ImageBufAlgo::fill(sheet, red, OIIO::ROI(x, x + cell.x, y, y + cell.y));
+            sheet.fill(red, x, y, x + cell.x, y + cell.y);
             std::fprintf(stderr, "eclat: %s\n", e.what());
         }
         // The label under each cell; without a usable font the names are still printed below.
-        const float white[3] = {0.9f, 0.9f, 0.9f};
-        OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + cell.y + label - 5, label_text, 12, "DejaVuSans", white);
+        const float white[4] = {0.9f, 0.9f, 0.9f, 1.0f};
+        std::string error;
+        (void)text.draw_text(sheet.rgba.data(), sheet.width, sheet.height, x + 4, y + cell.y + label - 5, label_text.c_str(), 12,
+                             "DejaVuSans", white, 4, /*centre_y=*/false, &error);
         std::printf("%3zu  %s\n", i + 1, name.c_str());
     }
     std::filesystem::path out(o.output);
-    write_atomically(out, [&](const std::filesystem::path& tmp) {
-        if (!sheet.write(tmp.string(), OIIO::TypeDesc::UINT8)) throw Error({o.output}, "cannot write: " + sheet.geterror());
-    });
+    save_image_rgba8(out, sheet.width, sheet.height, sheet.rgba);
     std::printf("%s: %zu files, %d failed to load\n", out.string().c_str(), files.size(), failed);
     return failed == 0 ? kExitOk : kExitBadInput;
 }

@@ -11,7 +11,8 @@ namespace eclat {
 
 namespace {
 // PNG and JPEG, picked by their magic bytes whatever the name says, go through libspng and
-// TurboJPEG; anything else, and JPEGs TurboJPEG declines, through OpenImageIO.
+// TurboJPEG; anything else, and JPEGs TurboJPEG declines, through OpenImageIO (its module,
+// loaded only then).
 std::optional<ImageData> decode_fast(const std::uint8_t* data, std::size_t size, const std::string& name) {
     if (has_png_signature(data, size)) return decode_png(data, size, name);
     if (has_jpeg_signature(data, size)) return decode_jpeg(data, size, name);
@@ -65,6 +66,19 @@ ImageData load_image_header(const std::filesystem::path& path) {
     std::string name = path.string();
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({name}, "image file not found");
+    check_file_size(path);
+    std::uint8_t head[8] = {};
+    std::size_t got = 0;
+    if (read_signature(path, head, got)) {
+        if (has_png_signature(head, got)) {
+            const std::vector<std::uint8_t> bytes = read_bytes(path, name);
+            return read_png_header(bytes.data(), bytes.size(), name);
+        }
+        if (has_jpeg_signature(head, got)) {
+            const std::vector<std::uint8_t> bytes = read_bytes(path, name);
+            if (auto header = read_jpeg_header(bytes.data(), bytes.size(), name)) return std::move(*header);
+        }
+    }
     return oiio_read_header(name);
 }
 

@@ -26,12 +26,16 @@ ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::stri
 // Empty when TurboJPEG does not take the file (CMYK/YCCK, or a header it cannot parse, such as
 // 12-bit or lossless JPEG): the caller hands it to OpenImageIO, which reads more kinds.
 std::optional<ImageData> decode_jpeg(const std::uint8_t* data, std::size_t size, const std::string& name);
+// Their headers alone, after the same checks (`pixels` stays empty), so `eclat check` needs no
+// OpenImageIO for PNG and JPEG; read_jpeg_header is empty where decode_jpeg would be.
+ImageData read_png_header(const std::uint8_t* data, std::size_t size, const std::string& name);
+std::optional<ImageData> read_jpeg_header(const std::uint8_t* data, std::size_t size, const std::string& name);
 
 // Encoded files in memory, ready for write_atomically().
 std::string encode_png_rgba8(const std::string& name, int width, int height, const std::uint8_t* rgba);
 std::string encode_jpeg_rgba8(const std::string& name, int width, int height, const std::uint8_t* rgba);
 
-// OpenImageIO: decodes a file, or encoded bytes (`name`'s extension picks the decoder).
+// OpenImageIO, through its module (oiio_module.hpp), loaded by the first of these calls: decodes a file, or encoded bytes (`name`'s extension picks the decoder).
 ImageData oiio_decode_file(const std::string& name);
 // The header alone (size, channels, pixel type) after the same checks; `pixels` stays empty.
 ImageData oiio_read_header(const std::string& name);

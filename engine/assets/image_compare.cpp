@@ -1,18 +1,12 @@
 #include "assets/image_compare.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 
+#include "assets/image.hpp"
+#include "assets/oiio_module.hpp"
 #include "core/error.hpp"
-#include "core/file_io.hpp"
 
 namespace eclat {
-
-namespace OIIO = OIIO_NAMESPACE;
 
 std::string metric_name(CompareMetric metric) { return metric == CompareMetric::yee ? "yee" : "threshold"; }
 
@@ -32,97 +26,57 @@ std::string CompareResult::summary() const {
 }
 
 namespace {
-OIIO::ImageBuf read(const std::filesystem::path& path) {
+void require_file(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({path.string()}, "image file not found");
-    OIIO::ImageBuf buf(path.string());
-    // The file's own pixel type: compare() normalises any type, and an 8-bit golden read as
-    // 8 bits is a quarter of the memory and conversion of float.
-    if (!buf.read(0, 0, true)) throw Error({path.string()}, "cannot read image: " + buf.geterror());
-    return buf;
 }
 
-// sRGB-encoded RGB → roughly linear light (gamma 2.2), what Yee's model expects; alpha dropped.
-OIIO::ImageBuf linear_rgb(const OIIO::ImageBuf& encoded) {
-    OIIO::ImageBuf rgb;
-    rgb.copy(OIIO::ImageBufAlgo::channels(encoded, 3, {0, 1, 2}), OIIO::TypeDesc::FLOAT);  // pow of 8-bit values would round
-    return OIIO::ImageBufAlgo::pow(rgb, 2.2f);
-}
-
-// A heat map of the difference: pixels within the threshold show the expected image dimmed to
-// a quarter (so the eye finds its place), failing pixels go red → yellow → white as the largest
-// channel difference grows from the threshold to 1/2.
-void write_diff_heat_map(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, double threshold,
-                         const std::filesystem::path& diff_path) {
-    const OIIO::ImageSpec& spec = a.spec();
-    const int w = spec.width, h = spec.height, n = spec.nchannels;
-    std::vector<float> pa(static_cast<std::size_t>(w) * h * n), pb(pa.size());
-    a.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pa.data());
-    b.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pb.data());
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * h * 4);
-    for (std::size_t p = 0; p < static_cast<std::size_t>(w) * h; ++p) {
-        float e = 0;
-        for (int c = 0; c < n; ++c) e = std::max(e, std::abs(pa[p * n + c] - pb[p * n + c]));
-        float r, g, bl;
-        if (e <= threshold) {
-            const float y = n >= 3 ? 0.25f * (0.2126f * pb[p * n] + 0.7152f * pb[p * n + 1] + 0.0722f * pb[p * n + 2])
-                                   : 0.25f * pb[p * n];
-            r = g = bl = y;
-        } else {
-            const float t = std::sqrt(
-                std::clamp((e - static_cast<float>(threshold)) / (0.5f - static_cast<float>(threshold)), 0.0f, 1.0f));
-            r = std::min(1.0f, 0.5f + 1.5f * t);
-            g = std::clamp(2.0f * t - 0.3f, 0.0f, 1.0f);
-            bl = std::clamp(3.0f * t - 2.0f, 0.0f, 1.0f);
-        }
-        out[p * 4 + 0] = static_cast<std::uint8_t>(std::lround(r * 255.0f));
-        out[p * 4 + 1] = static_cast<std::uint8_t>(std::lround(g * 255.0f));
-        out[p * 4 + 2] = static_cast<std::uint8_t>(std::lround(bl * 255.0f));
-        out[p * 4 + 3] = 255;
+// `actual_rgba8` null: the file `actual`. The heat map, when the module made one, is written
+// here (atomically; by its extension, PNG through libspng).
+CompareResult compare(const std::filesystem::path& actual, const std::uint8_t* actual_rgba8, int width, int height,
+                      const std::filesystem::path& expected, const std::string& actual_name, const CompareTolerance& tolerance,
+                      const std::filesystem::path& diff_path) {
+    if (!actual_rgba8) require_file(actual);
+    require_file(expected);
+    const oiio_module::Api& api = load_oiio_module(actual_name);
+    oiio_module::CompareRequest request;
+    request.threshold = tolerance.threshold;
+    request.yee = tolerance.metric == CompareMetric::yee;
+    request.want_diff = !diff_path.empty();
+    oiio_module::CompareReport report;
+    std::string error;
+    if (!api.compare(actual.c_str(), actual_rgba8, width, height, expected.c_str(), &request, &report, &error)) {
+        // A file that cannot be read is named; a failure of the comparison itself names the render.
+        const std::string name = report.unreadable == 1   ? actual.string()
+                                 : report.unreadable == 2 ? expected.string()
+                                                          : actual_name;
+        throw Error({name}, error);
     }
-    OIIO::ImageBuf diff(OIIO::ImageSpec(w, h, 4, OIIO::TypeDesc::UINT8), out.data());
-    write_atomically(diff_path, [&](const std::filesystem::path& tmp) {
-        if (!diff.write(tmp.string(), OIIO::TypeDesc::UINT8))
-            throw Error({diff_path.string()}, "cannot write diff image: " + diff.geterror());
-    });
-}
-
-CompareResult compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const std::string& actual_name,
-                              const CompareTolerance& tolerance, const std::filesystem::path& diff_path) {
     CompareResult result;
     result.metric = tolerance.metric;
-    const OIIO::ImageSpec &sa = a.spec(), &sb = b.spec();
-    if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels) {
+    if (report.size_mismatch) {
         result.size_mismatch = true;
         return result;
     }
-    // failthresh = threshold: pixels above it count as failures; warnthresh unused. The
-    // threshold compare runs for the yee metric too: its max and mean errors go in the report.
-    auto cmp = OIIO::ImageBufAlgo::compare(a, b, static_cast<float>(tolerance.threshold),
-                                           static_cast<float>(tolerance.threshold));
-    // CompareResults::error is also set when pixels fail, so ask the buffers about real errors.
-    if (a.has_error() || b.has_error()) throw Error({actual_name}, "image comparison failed: " + a.geterror() + b.geterror());
-    result.max_error = cmp.maxerror;
-    result.mean_error = cmp.meanerror;
-    result.failing_pixels = static_cast<long long>(cmp.nfail);
-    result.total_pixels = static_cast<long long>(sa.width) * sa.height;
-    if (tolerance.metric == CompareMetric::yee) {
-        OIIO::ImageBufAlgo::CompareResults yee;
-        int failing = OIIO::ImageBufAlgo::compare_Yee(linear_rgb(a), linear_rgb(b), yee);
-        if (failing < 0) throw Error({actual_name}, "perceptual (yee) comparison failed");
-        result.failing_pixels = failing;
-    }
+    result.max_error = report.max_error;
+    result.mean_error = report.mean_error;
+    result.failing_pixels = report.failing;
+    result.total_pixels = static_cast<long long>(report.width) * report.height;
     result.passed = static_cast<double>(result.failing_pixels) <= tolerance.max_failing_fraction * result.total_pixels;
-    if (!result.passed && !diff_path.empty()) write_diff_heat_map(a, b, tolerance.threshold, diff_path);
+    if (!result.passed && !report.diff_rgba8.empty()) {
+        try {
+            save_image_rgba8(diff_path, report.width, report.height, report.diff_rgba8);
+        } catch (const Error& e) {
+            throw Error({diff_path.string()}, "cannot write diff image: " + e.message());
+        }
+    }
     return result;
 }
 }  // namespace
 
 CompareResult compare_images(const std::filesystem::path& actual, const std::filesystem::path& expected,
                              const CompareTolerance& tolerance, const std::filesystem::path& diff_path) {
-    OIIO::ImageBuf a = read(actual);
-    OIIO::ImageBuf b = read(expected);
-    return compare_buffers(a, b, actual.string(), tolerance, diff_path);
+    return compare(actual, nullptr, 0, 0, expected, actual.string(), tolerance, diff_path);
 }
 
 CompareResult compare_rgba8(const std::vector<std::uint8_t>& actual, int width, int height, const std::filesystem::path& expected,
@@ -130,10 +84,7 @@ CompareResult compare_rgba8(const std::vector<std::uint8_t>& actual, int width, 
     if (actual.size() != static_cast<std::size_t>(width) * height * 4)
         throw Error({expected.string()}, "compare_rgba8: buffer size does not match " + std::to_string(width) + "x" +
                                              std::to_string(height) + " RGBA8");
-    OIIO::ImageBuf b = read(expected);
-    // Wraps the caller's pixels (no copy); compare reads them as normalised floats.
-    OIIO::ImageBuf a(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8), const_cast<std::uint8_t*>(actual.data()));
-    return compare_buffers(a, b, "render of " + expected.string(), tolerance, diff_path);
+    return compare({}, actual.data(), width, height, expected, "render of " + expected.string(), tolerance, diff_path);
 }
 
 }  // namespace eclat

@@ -1,5 +1,5 @@
 #pragma once
-// Snapshot comparison through OpenImageIO: with the threshold metric (ImageBufAlgo::compare) a
+// Snapshot comparison through OpenImageIO (its module, loaded on the first comparison): with the threshold metric (ImageBufAlgo::compare) a
 // pixel fails when any channel differs by more than `threshold`; with the yee metric
 // (ImageBufAlgo::compare_Yee, Hector Yee's perceptual test) a pixel fails when a viewer would
 // see the difference. The images match when the failing fraction is at most
@@ -14,8 +14,8 @@ namespace eclat {
 enum class CompareMetric { threshold, yee };
 
 struct CompareTolerance {
-    double threshold = 2.0 / 255.0;      // per channel, in [0, 1]
-    double max_failing_fraction = 0.0;   // of all pixels
+    double threshold = 2.0 / 255.0;  // per channel, in [0, 1]
+    double max_failing_fraction = 0.0;  // of all pixels
     CompareMetric metric = CompareMetric::threshold;
 };
 

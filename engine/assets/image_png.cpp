@@ -37,26 +37,43 @@ bool has_png_signature(const std::uint8_t* data, std::size_t size) {
     return size >= 8 && std::memcmp(data, kSignature, 8) == 0;
 }
 
-ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::string& name) {
+namespace {
+Context open_png(const std::uint8_t* data, std::size_t size, const std::string& name) {
     Context ctx(spng_ctx_new(0));
     if (!ctx) throw Error({name}, "cannot read image: out of memory");
     // A bad CRC in an ancillary chunk drops that chunk (as libpng does); critical chunks still fail.
     spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_DISCARD);
     spng_set_png_buffer(ctx.get(), data, size);
+    return ctx;
+}
+
+// What the header says, after the size check; `pixels` stays empty.
+ImageData checked_header(spng_ctx* ctx, const std::string& name) {
     spng_ihdr ihdr{};
-    if (int rc = spng_get_ihdr(ctx.get(), &ihdr)) throw Error({name}, "cannot read image: " + spng_message(rc));
+    if (int rc = spng_get_ihdr(ctx, &ihdr)) throw Error({name}, "cannot read image: " + spng_message(rc));
     const bool sixteen = ihdr.bit_depth == 16;
     check_image_size(name, static_cast<int>(ihdr.width), static_cast<int>(ihdr.height), sixteen ? 2 : 1);
     spng_trns trns{};
-    const bool has_trns = spng_get_trns(ctx.get(), &trns) == 0;
-
+    const bool has_trns = spng_get_trns(ctx, &trns) == 0;
     ImageData image;
     image.width = static_cast<int>(ihdr.width);
     image.height = static_cast<int>(ihdr.height);
     image.source_channels = source_channels(ihdr, has_trns);
     image.type = sixteen ? PixelType::u16 : PixelType::u8;
+    return image;
+}
+}  // namespace
+
+ImageData read_png_header(const std::uint8_t* data, std::size_t size, const std::string& name) {
+    Context ctx = open_png(data, size, name);
+    return checked_header(ctx.get(), name);
+}
+
+ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::string& name) {
+    Context ctx = open_png(data, size, name);
+    ImageData image = checked_header(ctx.get(), name);
     // Host byte order for 16 bits, grey replicated to RGB, missing alpha = 1, no gamma applied.
-    const int format = sixteen ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8;
+    const int format = image.type == PixelType::u16 ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8;
     std::size_t decoded = 0;
     if (int rc = spng_decoded_image_size(ctx.get(), format, &decoded))
         throw Error({name}, "cannot read image: " + spng_message(rc));

@@ -39,7 +39,8 @@ std::vector<std::uint8_t> read_file(const fs::path& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Our decode (file and memory) equals OpenImageIO's, field by field and byte by byte.
+// Our decode (file and memory) equals OpenImageIO's (through its module), field by field and
+// byte by byte.
 void expect_same_as_oiio(const fs::path& path) {
     SCOPED_TRACE(path.string());
     const ImageData reference = eclat::oiio_decode_file(path.string());
@@ -55,6 +56,14 @@ void expect_same_as_oiio(const fs::path& path) {
             ++first_difference;
         EXPECT_EQ(first_difference, ours.pixels.size()) << "first differing byte";
     }
+    // The header-only read (eclat check) goes through the same libraries: it says what
+    // OpenImageIO's header says.
+    const ImageData header = eclat::load_image_header(path), oiio_header = eclat::oiio_read_header(path.string());
+    EXPECT_EQ(header.width, oiio_header.width);
+    EXPECT_EQ(header.height, oiio_header.height);
+    EXPECT_EQ(header.source_channels, oiio_header.source_channels);
+    EXPECT_EQ(header.type, oiio_header.type);
+    EXPECT_TRUE(header.pixels.empty());
 }
 
 // A PNG of the given colour type and depth whose samples cover the whole range, written by

@@ -1,0 +1,85 @@
+#pragma once
+// The one door to OpenImageIO (internal to engine/assets). OpenImageIO and the ~260 shared
+// libraries it pulls in are not linked into eclat: they live in a module, libeclat_oiio.so
+// (built from engine/assets/oiio/), that load_oiio_module() dlopen()s the first time a process needs
+// it (EXR/HDR/TIFF and other formats beyond PNG and JPEG, snapshot comparisons, text). A start
+// that needs none of that (eclat --help, info, graph, check, and a render of PNG/JPEG textures
+// to PNG) never loads it.
+//
+// The table below is the whole interface. Both sides are built by the same build with the same
+// compiler and standard library, so std::string crosses it; exceptions and eclat's own symbols
+// do not (the module links nothing of ours, so there is one limits table, one error type, and
+// every check that uses them stays on this side). A failing call returns false or nullptr and
+// puts a message, without the file's name, in `error`.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace eclat::oiio_module {
+
+// Bumped whenever the table changes, so a stale module from another build is refused.
+inline constexpr int kApiVersion = 1;
+
+// What a file's header says. `type`: 0 = 8-bit, 1 = 16-bit, 2 = float (half, float and double
+// are read as float), the order of PixelType in image.hpp.
+struct ImageHeader {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    int type = 0;
+};
+
+struct Reader;  // an open ImageInput (and, for bytes in memory, the proxy it reads from)
+
+struct CompareRequest {
+    double threshold = 0.0;  // per channel, in [0, 1]
+    bool yee = false;        // also count Yee's perceptually different pixels (they replace `failing`)
+    bool want_diff = false;  // fill CompareReport::diff_rgba8 when some pixel is over the threshold
+};
+
+struct CompareReport {
+    bool size_mismatch = false;
+    double max_error = 0.0;
+    double mean_error = 0.0;
+    long long failing = 0;  // over the threshold, or visibly different (yee)
+    int unreadable = 0;     // when compare() fails reading a file: 1 the actual one, 2 the expected one
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> diff_rgba8;  // heat map, width × height RGBA8, when asked for
+};
+
+struct Api {
+    int version = kApiVersion;
+    // Opens `name` (a file when `data` is null; else `size` encoded bytes whose format `name`'s
+    // extension picks) and reads its header.
+    Reader* (*open)(const char* name, const std::uint8_t* data, std::size_t size, ImageHeader* header, std::string* error);
+    // Decodes all pixels to RGBA (grey → RGB replicated, missing alpha = 1) in the header's type,
+    // straight alpha, into `rgba` (width × height × 4 components).
+    bool (*read_rgba)(Reader* reader, void* rgba, std::string* error);
+    void (*close)(Reader* reader);
+    // Writes RGBA (8-bit, or float when `f32`) to `path` as the format `format` names ("exr").
+    bool (*save)(const char* path, const char* format, int width, int height, bool f32, const void* rgba, std::string* error);
+    // Compares a render (RGBA8 at `actual_rgba8`, width × height) or, when that is null, the file
+    // `actual_path`, with the file `expected_path`.
+    bool (*compare)(const char* actual_path, const std::uint8_t* actual_rgba8, int width, int height, const char* expected_path,
+                    const CompareRequest* request, CompareReport* report, std::string* error);
+    // Draws `text` over an RGBA8 image in place at (x, y): the baseline's left end, or, with
+    // `centre_y`, the left end of the line's vertical centre. False (no error) when no font
+    // named `font` (a path or a name in OpenImageIO's font path) can be used.
+    bool (*draw_text)(std::uint8_t* rgba8, int width, int height, int x, int y, const char* text, int font_px, const char* font,
+                      const float* colour, int colour_channels, bool centre_y, std::string* error);
+};
+
+}  // namespace eclat::oiio_module
+
+// The module's one exported symbol: its table, or null when `api_version` is not its own.
+extern "C" const eclat::oiio_module::Api* eclat_oiio_module_api(int api_version);
+
+namespace eclat {
+// The module, loaded once per process (thread-safe). Throws Error naming `needed_for` (a file,
+// or what needs the module) and every path it tried when the module cannot be found or loaded.
+// Where it looks, first match wins: $ECLAT_OIIO_MODULE (that path only, when set), the
+// executable's folder, ../lib/eclat beside it (an installed layout), this build's own copy.
+const oiio_module::Api& load_oiio_module(const std::string& needed_for);
+}  // namespace eclat
