@@ -2,6 +2,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <future>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,7 +68,24 @@ int run_render(const RenderOptions& o) {
     request.release_cpu_copies = true;
     request.frames = o.frames;
 
-    Scene scene = load_any_scene(o.scene);
+    // The scene loads (and its images decode, on worker threads) while this thread brings up the
+    // EGL context: the two share nothing, and a cold render would otherwise wait for them in turn.
+    double load_ms = 0;
+    std::future<Scene> loading = std::async(std::launch::async, [&o, &load_ms, ms] {
+        const auto start = Clock::now();
+        Scene loaded = load_any_scene(o.scene);
+        load_ms = ms(start, Clock::now());
+        return loaded;
+    });
+    std::optional<OffscreenRenderer> renderer;
+    try {
+        renderer.emplace();
+    } catch (...) {
+        // A scene error is the one to report (it names the user's file); wait for it first.
+        (void)loading.get();
+        throw;
+    }
+    Scene scene = loading.get();
     glm::ivec2 size = parse_output_size(o.size, scene.camera);
     request.size = size;
     apply_scene_options(o.frame, scene);
@@ -74,11 +93,9 @@ int run_render(const RenderOptions& o) {
     apply_camera_options(o.camera, scene);
     request.frame = frame_settings(o.frame, scene);
     apply_display_options(o.display, request.frame);
-    auto t_scene = Clock::now();
     const double rss_scene = o.timings ? status_mib("VmRSS") : 0;
 
-    OffscreenRenderer renderer;
-    RenderedImage image = renderer.render(scene, request);
+    RenderedImage image = renderer->render(scene, request);
     auto t_render = Clock::now();
 
     if (request.want_linear) save_image_rgba_f32(out, size.x, size.y, image.linear_rgba);
@@ -90,13 +107,13 @@ int run_render(const RenderOptions& o) {
         std::fprintf(stderr,
                      "eclat: timings (ms): scene load + image decode %.1f | context %.1f | pipeline %.1f | shaders %.1f | "
                      "upload %.1f | draw %.1f | readback %.1f | encode %.1f | total %.1f\n",
-                     ms(t0, t_scene), t.context_ms, t.pipeline_ms, t.shaders_ms, t.upload_ms, t.draw_ms, t.readback_ms,
+                     load_ms, t.context_ms, t.pipeline_ms, t.shaders_ms, t.upload_ms, t.draw_ms, t.readback_ms,
                      ms(t_render, t_end), ms(t0, t_end));
         // VmHWM, not the parent's wait4() ru_maxrss: a child started by posix_spawn (vfork)
         // is charged its parent's peak as well.
         std::fprintf(stderr, "eclat: memory (MiB): RSS at start %.1f | after scene load %.1f | peak %.1f | on the GPU %.1f\n",
                      rss_start, rss_scene, status_mib("VmHWM"), static_cast<double>(image.gpu_bytes) / (1024.0 * 1024.0));
-        std::fprintf(stderr, "eclat: %s\n", renderer.description().c_str());
+        std::fprintf(stderr, "eclat: %s\n", renderer->description().c_str());
         print_frame_times(o.frames, image.frame_ms);
     }
     std::printf("%s\n", out.string().c_str());
