@@ -1,5 +1,6 @@
 // PNG through libspng: decoded straight into RGBA8 or RGBA16 (tRNS applied), encoded from RGBA8.
 #include <spng.h>
+#include <zlib.h>  // Z_RLE only (libspng-dev depends on zlib1g-dev)
 
 #include <cstring>
 #include <memory>
@@ -90,6 +91,11 @@ std::string encode_png_rgba8(const std::string& name, int width, int height, con
     // zlib level 6 (the default) costs ~0.25 s for a 1280x720 frame; level 1 is 5x faster and
     // files are only ~10 % larger. No time or text chunks, so output is deterministic.
     spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1);
+    // One filter (SUB) for every row instead of trying all five per row, and zlib's run-length
+    // strategy: 2-2.6x less CPU than adaptive filtering at level 1 (1280x720 renders: 18-32 ms
+    // instead of 46-65), and the files came out 1-14 % smaller (bench/README.md, "PNG encode").
+    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB);
+    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_STRATEGY, Z_RLE);
     spng_ihdr ihdr{};
     ihdr.width = static_cast<std::uint32_t>(width);
     ihdr.height = static_cast<std::uint32_t>(height);
