@@ -14,6 +14,7 @@
 #include "core/file_io.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "scene/gltf_scene.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace eclat::cli {
 
@@ -80,6 +81,11 @@ int run_render(const RenderOptions& o) {
     std::optional<OffscreenRenderer> renderer;
     try {
         renderer.emplace();
+        // The programs too, where the pass graph is known before the scene is: --pipeline, or a
+        // glTF file (always the default graph). A scene file names its own, read with the scene.
+        const std::string scene_ext = lowercase_extension(o.scene);
+        if (request.pipeline) renderer->prepare(*request.pipeline, request.pass_enabled);
+        else if (scene_ext == ".gltf" || scene_ext == ".glb") renderer->prepare(default_pipeline_path(), request.pass_enabled);
     } catch (...) {
         // A scene error is the one to report (it names the user's file); wait for it first.
         (void)loading.get();

@@ -33,29 +33,63 @@ RenderedImage OffscreenRenderer::render(Scene& scene, const OffscreenRequest& re
     return render_scene(scene, request.release_cpu_copies ? &scene : nullptr, request);
 }
 
+std::string OffscreenRenderer::cache_key(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled,
+                                         std::filesystem::path& file) {
+    file = std::filesystem::absolute(pipeline).lexically_normal();
+    std::string key = file.string();
+    for (const auto& [name, on] : pass_enabled) key += "|" + name + (on ? "=on" : "=off");
+    return key;
+}
+
+Renderer& OffscreenRenderer::renderer_for(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled,
+                                          PhaseTimes& times) {
+    std::filesystem::path file;
+    const std::string key = cache_key(pipeline, pass_enabled, file);
+    auto cached = renderers_.find(key);
+    if (cached == renderers_.end()) {
+        auto start = Clock::now();
+        PassGraph graph = load_pass_graph(file);
+        set_passes_enabled(graph, pass_enabled);
+        times.pipeline_ms = ms_since(start);
+        start = Clock::now();
+        cached = renderers_.emplace(key, std::make_unique<Renderer>(*context_, std::move(graph))).first;
+        times.shaders_ms = ms_since(start);
+    }
+    return *cached->second;
+}
+
+bool OffscreenRenderer::prepare(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled) {
+    try {
+        std::filesystem::path file;
+        const std::string key = cache_key(pipeline, pass_enabled, file);
+        PhaseTimes times;
+        if (!renderers_.count(key)) {
+            (void)renderer_for(file, pass_enabled, times);
+            prepared_times_[key] = times;
+        }
+        return true;
+    } catch (const Error&) {
+        return false;  // render() builds it again and reports the error, in its usual order
+    }
+}
+
 RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release, const OffscreenRequest& request) {
     RenderedImage image;
     image.times.context_ms = context_ms_;
     context_->resize(request.size);
 
     // A batch (eclat snapshot, contact-sheet) renders many scenes with one pipeline: parse it
-    // and build its programs once, then only the scene's assets change.
-    auto start = Clock::now();
-    std::filesystem::path pipeline_file = std::filesystem::absolute(request.pipeline.value_or(scene.pipeline)).lexically_normal();
-    std::string key = pipeline_file.string();
-    for (const auto& [name, on] : request.pass_enabled) key += "|" + name + (on ? "=on" : "=off");
-    auto cached = renderers_.find(key);
-    if (cached == renderers_.end()) {
-        PassGraph pipeline = load_pass_graph(pipeline_file);
-        set_passes_enabled(pipeline, request.pass_enabled);
-        image.times.pipeline_ms = ms_since(start);
-        start = Clock::now();
-        cached = renderers_.emplace(key, std::make_unique<Renderer>(*context_, std::move(pipeline))).first;
-        image.times.shaders_ms = ms_since(start);
+    // and build its programs once, then only the scene's assets change. What prepare() built
+    // is reported by the first render that uses it.
+    std::filesystem::path file;
+    const std::string key = cache_key(request.pipeline.value_or(scene.pipeline), request.pass_enabled, file);
+    if (auto prepared = prepared_times_.find(key); prepared != prepared_times_.end()) {
+        image.times.pipeline_ms = prepared->second.pipeline_ms;
+        image.times.shaders_ms = prepared->second.shaders_ms;
+        prepared_times_.erase(prepared);
     }
-    Renderer& renderer = *cached->second;
-
-    start = Clock::now();
+    Renderer& renderer = renderer_for(file, request.pass_enabled, image.times);
+    auto start = Clock::now();
     std::uint64_t& uploaded = uploaded_ids_[key];
     if (request.scene_id == 0 || request.scene_id != uploaded || release) {
         uploaded = 0;  // a failed upload leaves no scene this id could promise

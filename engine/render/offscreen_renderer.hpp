@@ -53,16 +53,28 @@ public:
     // request.release_cpu_copies needs the overload below; here it throws std::invalid_argument.
     RenderedImage render(const Scene& scene, const OffscreenRequest& request);
     RenderedImage render(Scene& scene, const OffscreenRequest& request);
+    // Builds (parses, compiles, links) the pass graph's programs ahead, so a render that comes
+    // while something else was loading finds them ready (eclat render does this while the scene
+    // loads on another thread). False, and nothing cached, when the pipeline fails: render()
+    // then reports that error itself.
+    bool prepare(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled = {});
     std::string description() const { return context_->description(); }
     double context_ms() const { return context_ms_; }
 
 private:
     // `release` is the scene itself when request.release_cpu_copies allows freeing its copies.
     RenderedImage render_scene(const Scene& scene, Scene* release, const OffscreenRequest& request);
+    // The cache's key for a pipeline and its switches; `file` gets the absolute pipeline path.
+    static std::string cache_key(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled,
+                                 std::filesystem::path& file);
+    // The cached Renderer, built first (timed into `times`) when there is none.
+    Renderer& renderer_for(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled,
+                           PhaseTimes& times);
     std::unique_ptr<HeadlessContext> context_;
     std::map<std::string, std::unique_ptr<Renderer>> renderers_;  // by pipeline file
     std::map<std::string, std::uint64_t> uploaded_ids_;            // by pipeline file: scene_id of its last upload
     double context_ms_ = 0;
+    std::map<std::string, PhaseTimes> prepared_times_;  // by key: what prepare() took, until a render reports it
 };
 
 }  // namespace eclat
