@@ -43,6 +43,7 @@ CompareResult compare(const std::filesystem::path& actual, const std::uint8_t* a
     request.threshold = tolerance.threshold;
     request.yee = tolerance.metric == CompareMetric::yee;
     request.want_diff = !diff_path.empty();
+    request.max_failing_fraction = tolerance.max_failing_fraction;
     oiio_module::CompareReport report;
     std::string error;
     if (!api.compare(actual.c_str(), actual_rgba8, width, height, expected.c_str(), &request, &report, &error)) {

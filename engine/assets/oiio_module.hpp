@@ -35,7 +35,10 @@ struct Reader;  // an open ImageInput (and, for bytes in memory, the proxy it re
 struct CompareRequest {
     double threshold = 0.0;  // per channel, in [0, 1]
     bool yee = false;        // also count Yee's perceptually different pixels (they replace `failing`)
-    bool want_diff = false;  // fill CompareReport::diff_rgba8 when some pixel is over the threshold
+    // Fill CompareReport::diff_rgba8 when the images do not match: more than
+    // max_failing_fraction of the pixels fail (the rule image_compare.cpp passes them by).
+    bool want_diff = false;
+    double max_failing_fraction = 0.0;
 };
 
 struct CompareReport {

@@ -93,7 +93,9 @@ bool compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const Com
         }
         report.failing = failing;
     }
-    if (request.want_diff && cmp.nfail > 0) report.diff_rgba8 = diff_heat_map(a, b, request.threshold);
+    const double total = static_cast<double>(static_cast<long long>(sa.width) * sa.height);
+    if (request.want_diff && static_cast<double>(report.failing) > request.max_failing_fraction * total)
+        report.diff_rgba8 = diff_heat_map(a, b, request.threshold);
     return true;
 }
 }  // namespace
