@@ -1,5 +1,6 @@
 // PNG through libspng: decoded straight into RGBA8 or RGBA16 (tRNS applied), encoded from RGBA8.
 #include <spng.h>
+#include <zlib.h>  // Z_RLE only (libspng-dev depends on zlib1g-dev)
 
 #include <cstring>
 #include <memory>
@@ -37,26 +38,43 @@ bool has_png_signature(const std::uint8_t* data, std::size_t size) {
     return size >= 8 && std::memcmp(data, kSignature, 8) == 0;
 }
 
-ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::string& name) {
+namespace {
+Context open_png(const std::uint8_t* data, std::size_t size, const std::string& name) {
     Context ctx(spng_ctx_new(0));
     if (!ctx) throw Error({name}, "cannot read image: out of memory");
     // A bad CRC in an ancillary chunk drops that chunk (as libpng does); critical chunks still fail.
     spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_DISCARD);
     spng_set_png_buffer(ctx.get(), data, size);
+    return ctx;
+}
+
+// What the header says, after the size check; `pixels` stays empty.
+ImageData checked_header(spng_ctx* ctx, const std::string& name) {
     spng_ihdr ihdr{};
-    if (int rc = spng_get_ihdr(ctx.get(), &ihdr)) throw Error({name}, "cannot read image: " + spng_message(rc));
+    if (int rc = spng_get_ihdr(ctx, &ihdr)) throw Error({name}, "cannot read image: " + spng_message(rc));
     const bool sixteen = ihdr.bit_depth == 16;
     check_image_size(name, static_cast<int>(ihdr.width), static_cast<int>(ihdr.height), sixteen ? 2 : 1);
     spng_trns trns{};
-    const bool has_trns = spng_get_trns(ctx.get(), &trns) == 0;
-
+    const bool has_trns = spng_get_trns(ctx, &trns) == 0;
     ImageData image;
     image.width = static_cast<int>(ihdr.width);
     image.height = static_cast<int>(ihdr.height);
     image.source_channels = source_channels(ihdr, has_trns);
     image.type = sixteen ? PixelType::u16 : PixelType::u8;
+    return image;
+}
+}  // namespace
+
+ImageData read_png_header(const std::uint8_t* data, std::size_t size, const std::string& name) {
+    Context ctx = open_png(data, size, name);
+    return checked_header(ctx.get(), name);
+}
+
+ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::string& name) {
+    Context ctx = open_png(data, size, name);
+    ImageData image = checked_header(ctx.get(), name);
     // Host byte order for 16 bits, grey replicated to RGB, missing alpha = 1, no gamma applied.
-    const int format = sixteen ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8;
+    const int format = image.type == PixelType::u16 ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8;
     std::size_t decoded = 0;
     if (int rc = spng_decoded_image_size(ctx.get(), format, &decoded))
         throw Error({name}, "cannot read image: " + spng_message(rc));
@@ -73,6 +91,11 @@ std::string encode_png_rgba8(const std::string& name, int width, int height, con
     // zlib level 6 (the default) costs ~0.25 s for a 1280x720 frame; level 1 is 5x faster and
     // files are only ~10 % larger. No time or text chunks, so output is deterministic.
     spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1);
+    // One filter (SUB) for every row instead of trying all five per row, and zlib's run-length
+    // strategy: 2-2.6x less CPU than adaptive filtering at level 1 (1280x720 renders: 18-32 ms
+    // instead of 46-65), and the files came out 1-14 % smaller (bench/README.md, "PNG encode").
+    spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_FILTER_CHOICE_SUB);
+    spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_STRATEGY, Z_RLE);
     spng_ihdr ihdr{};
     ihdr.width = static_cast<std::uint32_t>(width);
     ihdr.height = static_cast<std::uint32_t>(height);
