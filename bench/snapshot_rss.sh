@@ -3,6 +3,7 @@
 # runs; target: the 400-case peak within 5 % of the 10-case peak). Each case is a copy of a lab
 # scene (its texture decodes and uploads per case; the renderer's per-pipeline cache is shared), so
 # only per-case state that is never released could grow. Usage: bench/snapshot_rss.sh [BUILD_DIR] [SMALL] [LARGE] [SIZE]
+# ECLAT_RSS_EXTRA adds flags to every snapshot run here (a diagnostic, e.g. "--cache-mib 0" or "-j 2").
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(realpath "${1:-$root/build}")
@@ -21,7 +22,7 @@ make_cases() {  # N DIR: a project of N copies of scenes/lab/phong.json (a textu
 }
 peak_kb() {  # CASES_DIR → max RSS in KiB of one snapshot run (goldens written by --update)
   /usr/bin/time -f '%M' -o "$1/time.txt" "$eclat" snapshot "$1/scenes" --goldens "$1/goldens" --update --size "$size" \
-    --out "$1/out" >/dev/null 2>"$1/err.txt" || { cat "$1/err.txt" >&2; exit 2; }
+    --out "$1/out" ${ECLAT_RSS_EXTRA:-} >/dev/null 2>"$1/err.txt" || { cat "$1/err.txt" >&2; exit 2; }
   tail -n1 "$1/time.txt"
 }
 make_cases "$small" "$work/small"
@@ -31,7 +32,7 @@ peak_kb "$work/small" >/dev/null
 peak_kb "$work/large" >/dev/null
 measure() {
   /usr/bin/time -f '%M %e' -o "$1/time.txt" "$eclat" snapshot "$1/scenes" --goldens "$1/goldens" --size "$size" \
-    --out "$1/out" >/dev/null 2>"$1/err.txt" || { cat "$1/err.txt" >&2; exit 2; }
+    --out "$1/out" ${ECLAT_RSS_EXTRA:-} >/dev/null 2>"$1/err.txt" || { cat "$1/err.txt" >&2; exit 2; }
   tail -n1 "$1/time.txt"
 }
 read -r s_kb s_s < <(measure "$work/small")

@@ -163,3 +163,10 @@ add_test(NAME cli.snapshot_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_report.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-report-out")
 set_tests_properties(cli.snapshot_report PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The snapshot runner's scene cache (apps/eclat/snapshot/scene_cache.cpp, compiled in): hits,
+# the bound, release() of a file no pending case draws (issue 16's long-run memory).
+add_executable(eclat_snapshot_unit_tests snapshot/scene_cache_test.cpp "${PROJECT_SOURCE_DIR}/apps/eclat/snapshot/scene_cache.cpp")
+target_include_directories(eclat_snapshot_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/apps/eclat")
+target_link_libraries(eclat_snapshot_unit_tests PRIVATE eclat_scene GTest::gtest_main)
+eclat_warnings(eclat_snapshot_unit_tests)
+gtest_discover_tests(eclat_snapshot_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)

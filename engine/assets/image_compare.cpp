@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,10 +36,17 @@ namespace {
 OIIO::ImageBuf read(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error({path.string()}, "image file not found");
-    OIIO::ImageBuf buf(path.string());
+    // Read through an ImageInput, not ImageBuf(path): that one registers every file in OIIO's
+    // process-wide ImageCache, which keeps each file's record (and up to 100 open readers),
+    // so a snapshot run of N goldens grew by ~17 KiB per golden (issue 16, bench/README.md).
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) throw Error({path.string()}, "cannot read image: " + OIIO::geterror());
     // The file's own pixel type: compare() normalises any type, and an 8-bit golden read as
     // 8 bits is a quarter of the memory and conversion of float.
-    if (!buf.read(0, 0, true)) throw Error({path.string()}, "cannot read image: " + buf.geterror());
+    const OIIO::ImageSpec spec = in->spec();
+    OIIO::ImageBuf buf(spec, OIIO::InitializePixels::No);
+    if (!in->read_image(0, 0, 0, spec.nchannels, spec.format, buf.localpixels()))
+        throw Error({path.string()}, "cannot read image: " + in->geterror());
     return buf;
 }
 

@@ -43,6 +43,8 @@ public:
     RenderedCase render(const SnapshotCase& c);
     // Never throws: a failure to write or compare becomes ERROR.
     CaseResult finish(RenderedCase rendered) const;
+    // No case left will draw `subject` in this run: its cached scenes go now, not at the bound.
+    void release_subject(const std::filesystem::path& subject) { cache_.release(subject); }
     const SceneCache& cache() const { return cache_; }
 
 private:

@@ -14,10 +14,17 @@ std::size_t scene_bytes(const Scene& scene) {
     return bytes;
 }
 
+namespace {
+std::filesystem::path normalised(const std::filesystem::path& file) {
+    std::error_code ec;
+    return std::filesystem::absolute(file, ec).lexically_normal();
+}
+}  // namespace
+
 const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, const std::string& variant,
                                          const std::function<void(Scene&)>& prepare) {
     std::error_code ec;
-    const std::filesystem::path absolute = std::filesystem::absolute(file, ec).lexically_normal();
+    const std::filesystem::path absolute = normalised(file);
     const auto size = std::filesystem::file_size(absolute, ec);
     const auto mtime = std::filesystem::last_write_time(absolute, ec).time_since_epoch().count();
     const std::string key = absolute.string() + "|" + std::to_string(ec ? 0 : size) + "|" + std::to_string(ec ? 0 : mtime) + "|" +
@@ -31,7 +38,7 @@ const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, cons
     ++misses_;
     auto scene = std::make_shared<Scene>(load_any_scene(file));
     prepare(*scene);
-    Entry entry{key, next_id_++, scene_bytes(*scene), std::move(scene)};
+    Entry entry{key, absolute, next_id_++, scene_bytes(*scene), std::move(scene)};
     // Make room first; an entry larger than the whole bound is still returned (and evicted by
     // the next miss), so one huge file never fails a case.
     while (!entries_.empty() && bytes_ + entry.bytes > max_bytes_) {
@@ -41,6 +48,15 @@ const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, cons
     bytes_ += entry.bytes;
     entries_.push_front(std::move(entry));
     return entries_.front();
+}
+
+void SceneCache::release(const std::filesystem::path& file) {
+    const std::filesystem::path absolute = normalised(file);
+    std::erase_if(entries_, [&](const Entry& e) {
+        if (e.file != absolute) return false;
+        bytes_ -= e.bytes;
+        return true;
+    });
 }
 
 }  // namespace eclat::cli

@@ -4,6 +4,9 @@
 // case options change in the scene itself, bounded by an estimate of the bytes held (images,
 // mesh arrays), least recently used first out. Each entry has an id unique in the process,
 // which OffscreenRequest::scene_id uses to skip the upload when the GPU already holds it.
+// release() drops a file's scenes as soon as no case left needs them: without it a suite of
+// distinct files kept every scene until the bound (issue 16: +150 MB over 100 cases of a
+// 1.5 MB scene each; docs/snapshots.md).
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -21,6 +24,7 @@ public:
 
     struct Entry {
         std::string key;
+        std::filesystem::path file;  // absolute, normalised: what release() matches
         std::uint64_t id = 0;
         std::size_t bytes = 0;
         std::shared_ptr<const Scene> scene;
@@ -30,7 +34,11 @@ public:
     // throws and leaves nothing cached.
     const Entry& get(const std::filesystem::path& file, const std::string& variant, const std::function<void(Scene&)>& prepare);
 
+    // Forgets every cached scene of `file` (all variants); a later get() loads it again.
+    void release(const std::filesystem::path& file);
+
     std::size_t bytes() const { return bytes_; }
+    std::size_t entries() const { return entries_.size(); }
     std::size_t hits() const { return hits_; }
     std::size_t misses() const { return misses_; }
 

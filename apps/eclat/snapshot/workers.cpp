@@ -23,6 +23,15 @@ void on_interrupt(int) { g_snapshot_interrupted = 1; }
 // At most this many cases per worker at once: one drawing, one being encoded and compared.
 constexpr std::size_t kInFlight = 2;
 
+// Runner → worker, one per case (8 bytes: below PIPE_BUF, so each write and read is whole).
+// `last_of_subject`: no case still pending draws this subject, so the worker's scene cache lets
+// it go once drawn; without that, a suite of distinct files kept every scene up to --cache-mib
+// (issue 16's long-run growth: +80 % peak RSS over 100 cases, bench/README.md).
+struct CaseCommand {
+    std::uint32_t index = 0;
+    std::uint32_t last_of_subject = 0;
+};
+
 bool write_all(int fd, const void* data, std::size_t size) {
     const char* p = static_cast<const char*>(data);
     while (size > 0) {
@@ -85,11 +94,14 @@ private:
         CaseRunner runner(settings);
         Finisher finisher(runner, result_fd);
         while (!g_snapshot_interrupted) {
-            std::uint32_t index = 0;
-            ssize_t n = ::read(cmd_fd, &index, sizeof index);
+            CaseCommand command;
+            ssize_t n = ::read(cmd_fd, &command, sizeof command);
             if (n < 0 && errno == EINTR) continue;
-            if (n != static_cast<ssize_t>(sizeof index) || index >= cases.size()) break;
-            finisher.push(index, runner.render(cases[index]));
+            if (n != static_cast<ssize_t>(sizeof command) || command.index >= cases.size()) break;
+            const SnapshotCase& c = cases[command.index];
+            RenderedCase rendered = runner.render(c);
+            if (command.last_of_subject) runner.release_subject(c.subject);
+            finisher.push(command.index, std::move(rendered));
         }
     }
     ::_exit(0);
@@ -184,8 +196,11 @@ std::vector<CaseResult> run_in_workers(const std::vector<SnapshotCase>& cases, c
                     }
                 if (suspect[*pick] && !w.in_flight.empty()) break;
                 std::size_t index = *pick;
-                std::uint32_t word = static_cast<std::uint32_t>(index);
-                if (!write_all(w.cmd_fd, &word, sizeof word)) {
+                const CaseCommand command{static_cast<std::uint32_t>(index),
+                                          std::none_of(pending.begin(), pending.end(), [&](std::size_t other) {
+                                              return other != index && cases[other].subject == cases[index].subject;
+                                          })};
+                if (!write_all(w.cmd_fd, &command, sizeof command)) {
                     close_fd(w.cmd_fd);
                     break;
                 }
