@@ -170,3 +170,14 @@ target_include_directories(eclat_snapshot_unit_tests PRIVATE "${PROJECT_SOURCE_D
 target_link_libraries(eclat_snapshot_unit_tests PRIVATE eclat_scene GTest::gtest_main)
 eclat_warnings(eclat_snapshot_unit_tests)
 gtest_discover_tests(eclat_snapshot_unit_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+# Snapshot crash isolation (issue 14): a case whose worker dies of SIGSEGV or SIGABRT is ERROR
+# with the signal, every other case still runs and reports, exit 1; with -j 2 and with -j 1
+# (which forks its one worker too). The crash comes from a test-only LD_PRELOAD library
+# (cli/crash_on_open.cpp) that kills the process opening a file named crash-segv/crash-abort.
+add_library(eclat_test_crash_on_open SHARED cli/crash_on_open.cpp)
+target_link_libraries(eclat_test_crash_on_open PRIVATE ${CMAKE_DL_LIBS})
+eclat_warnings(eclat_test_crash_on_open)
+add_test(NAME cli.snapshot_crash
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_crash.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 $<TARGET_FILE:eclat_test_crash_on_open> "${CMAKE_BINARY_DIR}/snapshot-crash-out")
+set_tests_properties(cli.snapshot_crash PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
