@@ -22,7 +22,12 @@ layout(location = 4) out vec2 c_uv1[];
 layout(location = 5) out vec4 c_color[];
 layout(location = 6) out vec3 c_displacement_normal[];
 
-const float MAX_LEVEL = 64.0;
+// The limit tessellation_level (docs/limits.md): 64 unless --limits lowers it; the program
+// cache defines it when it builds a tessellated program.
+#ifndef ECLAT_MAX_TESS_LEVEL
+#define ECLAT_MAX_TESS_LEVEL 64
+#endif
+const float MAX_LEVEL = float(ECLAT_MAX_TESS_LEVEL);
 
 vec2 to_screen(vec3 p) {
     vec4 clip = u_projection * vec4(p, 1.0);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <cstddef>
 
 namespace eclat {
@@ -29,10 +30,11 @@ const std::vector<LimitRow> kTable = {
     {Limit::passes, "passes", 256, "passes", "passes of a pass graph, includes merged", "as each file's passes are read (graph/pass_graph_parse)"},
     {Limit::resources, "resources", 256, "resources", "resources of a pass graph, includes merged", "as each file's resources are read (graph/pass_graph_parse)"},
     {Limit::render_edge, "render_edge", 16384, "pixels", "width and height of a render (--size)", "when the size is parsed (apps/eclat/cli_common)"},
+    {Limit::tessellation_level, "tessellation_level", 64, "level", "tessellation level of a displaced patch edge (at most 64, GL_MAX_TESS_GEN_LEVEL)", "when --limits sets it (core/limits_file); the tessellation shader's clamp (render/program_cache)"},
 };
 // clang-format on
 
-constexpr std::size_t kLimitCount = static_cast<std::size_t>(Limit::render_edge) + 1;
+constexpr std::size_t kLimitCount = static_cast<std::size_t>(Limit::tessellation_level) + 1;
 
 // Read by image-decoding threads, written only before a load starts (main, tests).
 struct Values {
@@ -56,6 +58,12 @@ std::uint64_t limit(Limit l) { return values()[static_cast<std::size_t>(l)].load
 void set_limit(Limit l, std::uint64_t value) { values()[static_cast<std::size_t>(l)].store(value, std::memory_order_relaxed); }
 void reset_limits() {
     for (const auto& row : kTable) set_limit(row.limit, row.default_value);
+}
+
+std::uint64_t limit_ceiling(Limit l) {
+    // GL 4.x guarantees GL_MAX_TESS_GEN_LEVEL >= 64 (llvmpipe: exactly 64); a level above the
+    // driver's maximum is an error in the shader, so the limit is refused before it is used.
+    return l == Limit::tessellation_level ? 64 : UINT64_MAX;
 }
 
 std::string limit_text(Limit l) {

@@ -24,6 +24,7 @@ enum class Limit {
     passes,
     resources,
     render_edge,
+    tessellation_level,
 };
 
 struct LimitRow {
@@ -43,6 +44,9 @@ const LimitRow& limit_row(Limit limit);
 std::uint64_t limit(Limit limit);
 void set_limit(Limit limit, std::uint64_t value);
 void reset_limits();
+// The most a limit may be raised to (UINT64_MAX for most): tessellation_level stops at 64, the
+// GL_MAX_TESS_GEN_LEVEL every GL 4.x driver supports. load_limits refuses more, with the pointer.
+std::uint64_t limit_ceiling(Limit limit);
 
 // "the limit image_edge = 16384 (--limits FILE raises it; docs/limits.md)": the tail of every
 // error about a limit, so each names the limit, its value and how to raise it.

@@ -23,6 +23,9 @@ void load_limits(const std::filesystem::path& file) {
         if (!row) doc.fail(pointer, "unknown limit '" + key + "'" + did_you_mean(key, names) + " (docs/limits.md lists them)");
         if (!value.is_number_unsigned() || value.get<std::uint64_t>() < 1)
             doc.fail(pointer, "expected a whole number >= 1, found " + value.dump());
+        if (value.get<std::uint64_t>() > limit_ceiling(row->limit))
+            doc.fail(pointer, "expected at most " + std::to_string(limit_ceiling(row->limit)) + " for " + row->name + " (" +
+                                  row->bounds + "), found " + value.dump());
         changes.emplace_back(row->limit, value.get<std::uint64_t>());
     }
     for (const auto& [l, v] : changes) set_limit(l, v);

@@ -1,6 +1,7 @@
 #include "render/program_cache.hpp"
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "core/path_policy.hpp"
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
@@ -44,6 +45,8 @@ GLuint ProgramCache::get(const std::string& name, bool tessellated) {
         files.tess_control = locate("tessControl", p->tess_control);
         files.tess_eval = locate("tessEval", p->tess_eval);
         files.defines["ECLAT_TESSELLATION"] = "1";
+        // The shader's clamp on every edge's level (--limits tessellation_level, docs/limits.md).
+        files.defines["ECLAT_MAX_TESS_LEVEL"] = std::to_string(limit(Limit::tessellation_level));
     }
     try {
         slot = build_program(files);

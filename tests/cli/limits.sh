@@ -33,6 +33,20 @@ check limits_file.bad_value 2 '/passes: expected a whole number >= 1, found "man
 check limits_file.missing 2 "file not found" -- graph "$root/scenes/pipelines/forward.json" --limits "$work/nope.json"
 echo '{"passes": 2}' >"$work/passes2.json"
 check passes.graph 2 "the limit passes = 2" -- graph "$root/scenes/pipelines/forward.json" --limits "$work/passes2.json"
-[[ -e "$work/a.png" && ! -e "$work/b.png" && ! -e "$work/c.png" ]] && pass=$((pass + 1)) || { echo "FAIL output files"; fail=$((fail + 1)); }
+# tessellation_level: the clamp of the tessellation shader. Lowered to 1 the tessellated lab scene
+# draws only its stored 16x8 sphere (a different image); 64 written out is the default (same
+# bytes); above 64 (GL_MAX_TESS_GEN_LEVEL) the limits file is refused with its pointer.
+tess=$root/scenes/lab/tessellated.json
+echo '{"tessellation_level": 1}' >"$work/tess1.json"
+echo '{"tessellation_level": 64}' >"$work/tess64.json"
+printf '{\n  "tessellation_level": 128\n}\n' >"$work/tess128.json"
+check tessellation_level.default 0 "" -- render "$tess" -o "$work/tess-default.png" --size 96x96
+check tessellation_level.lowered 0 "" -- render "$tess" -o "$work/tess-1.png" --size 96x96 --limits "$work/tess1.json"
+check tessellation_level.at_64 0 "" -- render "$tess" -o "$work/tess-64.png" --size 96x96 --limits "$work/tess64.json"
+if cmp -s "$work/tess-default.png" "$work/tess-1.png"; then echo "FAIL tessellation_level 1 draws as 64"; fail=$((fail + 1)); else pass=$((pass + 1)); fi
+if cmp -s "$work/tess-default.png" "$work/tess-64.png"; then pass=$((pass + 1)); else echo "FAIL tessellation_level 64 differs from the default"; fail=$((fail + 1)); fi
+check tessellation_level.above_gl 2 "tess128.json:2:25: /tessellation_level: expected at most 64 for tessellation_level" -- \
+  render "$tess" -o "$work/d.png" --size 32x32 --limits "$work/tess128.json"
+[[ -e "$work/a.png" && ! -e "$work/b.png" && ! -e "$work/c.png" && ! -e "$work/d.png" ]] && pass=$((pass + 1)) || { echo "FAIL output files"; fail=$((fail + 1)); }
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

@@ -185,6 +185,29 @@ TEST_F(Limits, Resources) {
     expect_limit(Limit::resources, 1, "/resources", [&] { eclat::load_pass_graph(dir_ / "graph.json"); });
 }
 
+TEST_F(Limits, TessellationLevelIsTheShadersClampAndStopsAtGlsGuarantee) {
+    EXPECT_EQ(eclat::limit_row(Limit::tessellation_level).default_value, 64u) << "phong.tesc's clamp before the limit";
+    EXPECT_EQ(eclat::limit_ceiling(Limit::tessellation_level), 64u);
+    EXPECT_EQ(eclat::limit_ceiling(Limit::vertices), UINT64_MAX) << "only the GL-bound limit has a ceiling";
+    std::ofstream(dir_ / "low.json") << R"({"tessellation_level": 4})";
+    eclat::load_limits(dir_ / "low.json");
+    EXPECT_EQ(eclat::limit(Limit::tessellation_level), 4u);
+    std::ofstream(dir_ / "max.json") << R"({"tessellation_level": 64})";
+    eclat::load_limits(dir_ / "max.json");
+    EXPECT_EQ(eclat::limit(Limit::tessellation_level), 64u);
+    std::ofstream(dir_ / "high.json") << "{\n  \"tessellation_level\": 65\n}";
+    try {
+        eclat::load_limits(dir_ / "high.json");
+        ADD_FAILURE() << "a level above 64 must be refused";
+    } catch (const eclat::Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  (dir_ / "high.json").string() +
+                      ":2:25: /tessellation_level: expected at most 64 for tessellation_level (tessellation level of a "
+                      "displaced patch edge (at most 64, GL_MAX_TESS_GEN_LEVEL)), found 65");
+    }
+    EXPECT_EQ(eclat::limit(Limit::tessellation_level), 64u) << "nothing changes on error";
+}
+
 TEST_F(Limits, LimitsFileSetsKnownNamesAndRefusesOthers) {
     std::ofstream(dir_ / "ok.json") << R"({"image_edge": 32768, "passes": 1000})";
     eclat::load_limits(dir_ / "ok.json");
