@@ -7,6 +7,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
 #include "assets/oiio/oiio_parts.hpp"
 
@@ -16,11 +17,20 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 bool read(const char* path, OIIO::ImageBuf& buf, std::string& error) {
-    buf.reset(path);
+    // Read through an ImageInput, not ImageBuf(path): that one registers every file in OIIO's
+    // process-wide ImageCache, which keeps each file's record (and up to 100 open readers),
+    // so a snapshot run of N goldens grew by ~17 KiB per golden (issue 16, bench/README.md).
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        error = "cannot read image: " + OIIO::geterror();
+        return false;
+    }
     // The file's own pixel type: compare() normalises any type, and an 8-bit golden read as
     // 8 bits is a quarter of the memory and conversion of float.
-    if (buf.read(0, 0, true)) return true;
-    error = "cannot read image: " + buf.geterror();
+    const OIIO::ImageSpec spec = in->spec();
+    buf.reset(spec, OIIO::InitializePixels::No);
+    if (in->read_image(0, 0, 0, spec.nchannels, spec.format, buf.localpixels())) return true;
+    error = "cannot read image: " + in->geterror();
     return false;
 }
 
