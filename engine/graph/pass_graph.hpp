@@ -66,11 +66,12 @@ struct RasterState {
     Blend blend = Blend::none;
 };
 
-// "camera" or "light:N".
+// "camera", "lights" (every shadow-casting light: the pass renders their shadow maps) or
+// "light:N" (the Nth shadow-casting light's alone).
 struct ViewRef {
     enum class Kind { camera, light };
     Kind kind = Kind::camera;
-    int light = 0;  // index into the scene's lights when kind == light
+    int light = 0;  // when kind == light: N, or -1 for "lights"
 };
 
 struct PassLocations {

@@ -14,11 +14,13 @@ namespace {
 ViewRef parse_view(JsonObject& obj) {
     std::string text = obj.string("view");
     if (text == "camera") return {};
+    if (text == "lights") return {ViewRef::Kind::light, -1};
     const std::string prefix = "light:";
     std::string digits = text.starts_with(prefix) ? text.substr(prefix.size()) : "";
     bool is_index = !digits.empty() && digits.size() <= 4;
     for (char c : digits) is_index = is_index && std::isdigit(static_cast<unsigned char>(c));
-    if (!is_index) obj.fail("view", "expected \"camera\" or \"light:N\" (N = a light's index), found \"" + text + "\"");
+    if (!is_index)
+        obj.fail("view", "expected \"camera\", \"lights\" or \"light:N\" (N = a light's index), found \"" + text + "\"");
     return {ViewRef::Kind::light, std::stoi(digits)};
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "render/frame/shader_interface.hpp"
+#include "render/passes/light_view_pass.hpp"
 #include "render/passes/pass_executors.hpp"
 #include "render/raster_state.hpp"
 
@@ -75,7 +76,10 @@ GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& co
         runtime->kind = compiled_.kinds[static_cast<std::size_t>(index)];
         runtime->execute = pass_executor(runtime->kind);
         runtime->program = pass.program;
-        if (pass.view.kind == ViewRef::Kind::light) runtime->light = pass.view.light;
+        if (pass.view.kind == ViewRef::Kind::light) {
+            runtime->light_view = true;
+            runtime->light = pass.view.light;
+        }
         for (const GraphEdge& edge : compiled_.edges) {
             if (edge.to != index) continue;
             const PassDesc& from = graph_.passes[static_cast<std::size_t>(edge.from)];
@@ -90,6 +94,7 @@ GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& co
     }
     for (const auto& name : graph_.views) views_.push_back(*parse_view_mode(name));
     objects_ = make_frame_objects();
+    light_maps_ = std::make_unique<LightMaps>();
 }
 
 GraphExecutor::~GraphExecutor() = default;
@@ -107,8 +112,12 @@ void GraphExecutor::prepare(glm::ivec2 output_size) {
 }
 
 std::optional<ShadowPassRequest> GraphExecutor::shadow_pass() const {
-    for (const auto& runtime : passes_)
-        if (runtime->light >= 0) return ShadowPassRequest{runtime->light, targets_.at(runtime->desc->depth).size};
+    for (const auto& runtime : passes_) {
+        if (!runtime->light_view) continue;
+        const RenderTarget& map = targets_.at(runtime->desc->depth);
+        // Cube faces at half the 2D maps' edge: a point light's six faces then cost 1.5 layers.
+        return ShadowPassRequest{runtime->light, map.size, std::max(1, map.desc->layers), std::max(1, map.size.x / 2)};
+    }
     return std::nullopt;
 }
 
@@ -180,12 +189,15 @@ void GraphExecutor::bind_reads(PassRuntime& runtime) {
         int unit = runtime.read_units[i];
         GLuint target_unit = unit >= 0 ? static_cast<GLuint>(unit) : kUnitPassInput0 + static_cast<GLuint>(i);
         glBindTextureUnit(target_unit, texture);
-        glBindSampler(target_unit, target_unit == kUnitShadowMap ? objects_.shadow_sampler.get() : 0);
+        const bool shadow_unit = target_unit == kUnitShadowMaps || target_unit == kUnitPointShadowMaps;
+        glBindSampler(target_unit, shadow_unit ? objects_.shadow_sampler.get() : 0);
     }
     if (runtime.shadow_read >= 0) {
         const RenderTarget& map = targets_.at(pass.read[static_cast<std::size_t>(runtime.shadow_read)]);
-        glBindTextureUnit(kUnitShadowMap, map.texture.get());
-        glBindSampler(kUnitShadowMap, objects_.shadow_sampler.get());
+        glBindTextureUnit(kUnitShadowMaps, map.texture.get());
+        glBindSampler(kUnitShadowMaps, objects_.shadow_sampler.get());
+        glBindTextureUnit(kUnitPointShadowMaps, light_maps_->cube_texture());
+        glBindSampler(kUnitPointShadowMaps, objects_.shadow_sampler.get());
     }
 }
 
@@ -197,9 +209,9 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
 
     for (auto& runtime : passes_) {
         if (!shown_in(*runtime, settings.view)) continue;
-        // A shadow pass for a light that casts none this frame draws nothing; its readers are
-        // told (params.z) not to look at the map.
-        if (runtime->light >= 0 && !frame.shadow) continue;
+        // A shadow pass with no light casting this frame draws nothing; its readers are told
+        // (params.z = -1) not to look at the maps.
+        if (runtime->light_view && frame.shadow_renders.empty()) continue;
         const GLuint framebuffer = runtime->to_output ? output.framebuffer : runtime->framebuffer.get();
         const glm::ivec2 size = runtime->to_output ? output.size : runtime->size;
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -209,7 +221,8 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
         if (!runtime->program.empty()) glUseProgram(programs_.get(runtime->program, false));
         bind_reads(*runtime);
 
-        PassContext context{*runtime, framebuffer, size, scene, settings, frame, gpu, programs_, targets_, objects_};
+        PassContext context{*runtime, framebuffer, size,     scene,    settings,         frame,
+                            gpu,      programs_,   targets_, objects_, light_maps_.get()};
         runtime->execute(context);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

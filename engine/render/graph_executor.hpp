@@ -52,6 +52,7 @@ private:
     std::vector<std::unique_ptr<PassRuntime>> passes_;  // same order as compiled_.order
     RenderTargets targets_;
     FrameObjects objects_;
+    std::unique_ptr<LightMaps> light_maps_;  // the light-view pass's cube maps and layer framebuffers
 };
 
 }  // namespace eclat

@@ -1,6 +1,8 @@
 #include "render/render_targets.hpp"
 
 #include <algorithm>
+#include <set>
+#include <string>
 
 #include "graph/resource_size.hpp"
 #include "platform/graphics_context.hpp"
@@ -35,6 +37,13 @@ bool RenderTargets::allocate(const PassGraph& graph, const CompiledPassGraph& co
     // resources get their own; resources no live pass uses get none.
     alias_plan_ = plan_aliases(graph, compiled, output_size);
     std::map<int, std::shared_ptr<RenderTarget>> slots;
+    // A light-view pass renders into layers and its readers sample a sampler2DArrayShadow, so its
+    // depth resource is a 2D array however many layers it declares.
+    std::set<std::string> light_maps;
+    for (int index : compiled.order) {
+        const PassDesc& pass = graph.passes[static_cast<std::size_t>(index)];
+        if (pass.view.kind == ViewRef::Kind::light && !pass.depth.empty()) light_maps.insert(pass.depth);
+    }
     for (std::size_t i = 0; i < graph.resources.size(); ++i) {
         const ResourceDesc& r = graph.resources[i];
         int slot = alias_plan_.slot_of_resource[i];
@@ -51,9 +60,15 @@ bool RenderTargets::allocate(const PassGraph& graph, const CompiledPassGraph& co
         target->size = resolved_size(graph, static_cast<int>(i), output_size);
         check_output_size(target->size);
         GLuint name = 0;
-        glCreateTextures(GL_TEXTURE_2D, 1, &name);
+        if (light_maps.contains(r.name)) {
+            glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &name);
+            glTextureStorage3D(name, std::max(1, r.mips), gl_internal_format(r.format), target->size.x, target->size.y,
+                               std::max(1, r.layers));
+        } else {
+            glCreateTextures(GL_TEXTURE_2D, 1, &name);
+            glTextureStorage2D(name, std::max(1, r.mips), gl_internal_format(r.format), target->size.x, target->size.y);
+        }
         target->texture = GlTexture(name);
-        glTextureStorage2D(name, std::max(1, r.mips), gl_internal_format(r.format), target->size.x, target->size.y);
         // Pass inputs are read texel for texel; filtering would blur the analytic results.
         glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

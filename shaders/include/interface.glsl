@@ -4,6 +4,10 @@
 #define ECLAT_INTERFACE_GLSL
 
 #define MAX_LIGHTS 8
+// Lights with a shadow map per frame: sun and spot lights take a layer of the 2D depth array
+// (unit 14), point lights a cube of the cube-map array (unit 15); the block holds four of each
+// kind, and the frame builder gives maps to the first MAX_SHADOWED_LIGHTS casters in all.
+#define MAX_SHADOWED_LIGHTS 4
 
 // View modes (--view), the values of eclat::ViewMode.
 #define VIEW_LIT 0
@@ -28,7 +32,8 @@ struct Light {
     vec4 position;  // view space; w = 0: directional, xyz = unit direction towards the light
     vec4 color;     // rgb = colour × intensity; w = 1: falls off with 1/d²
     vec4 spot;      // xyz = cone axis (view space, from the light outwards); w = cone scale, 0 = not a spot
-    vec4 params;    // x = cone offset, y = range (0 = unbounded), z = 1 if u_shadow_map shadows it
+    vec4 params;    // x = cone offset, y = range (0 = unbounded), z = shadow layer (sun/spot: of
+                    // u_shadow_maps, point: cube of u_point_shadow_maps), -1 = no shadow
 };
 
 layout(std140, binding = 0) uniform Frame {
@@ -37,10 +42,17 @@ layout(std140, binding = 0) uniform Frame {
     vec4 u_ambient;       // rgb = ambient colour × intensity
     ivec4 u_frame_params; // x = view mode, y = light count, z = 1 if the view shows data
     vec4 u_viewport;      // xy = output size (px), z = tessellated edge target (px), w = TBN line length
-    mat4 u_shadow_matrix; // view space → shadow map texture space ([0,1]³ inside the map)
-    vec4 u_shadow_params; // x = depth bias, y = normal offset (view units), z = PCF radius (texels)
     Light u_lights[MAX_LIGHTS];
     vec4 u_display;       // x = exposure factor 2^stops, y = tone mapper (TONEMAP_*, include/tonemap.glsl)
+    // Sun and spot shadows, per layer of u_shadow_maps: view space → the layer's texture space
+    // ([0,1]³ inside the map), and x = depth bias, y = normal offset (view units; per unit of
+    // distance from the light when w = 1, a perspective map), z = PCF radius (texels).
+    mat4 u_shadow_matrices[MAX_SHADOWED_LIGHTS];
+    vec4 u_shadow_params[MAX_SHADOWED_LIGHTS];
+    // Point shadows, per cube of u_point_shadow_maps (faces along the view space axes, centred on
+    // the light): x = near, y = far plane of the faces, z = PCF radius (texels), w = normal
+    // offset per unit of distance.
+    vec4 u_point_shadow_params[MAX_SHADOWED_LIGHTS];
 };
 
 // The material maps, in eclat::MapKind order; each has its own slot in u_material_maps.
@@ -80,15 +92,16 @@ int map_uv_set(int map) { return u_material_maps[map].state.y; }
 #define ALPHA_BLEND 2
 
 // Fixed texture units: 0 base colour (sRGB), 1 occlusion, 2 normal, 3 height (linear),
-// 4 emissive (sRGB); pass inputs from 5 on; the shadow map on the last unit, so its
-// sampler2DShadow never shares a unit with a sampler2D (a draw error in GL).
+// 4 emissive (sRGB); pass inputs from 5 on; the shadow maps on the last two units, so their
+// shadow samplers never share a unit with a sampler2D (a draw error in GL).
 #define UNIT_BASE_COLOR 0
 #define UNIT_OCCLUSION 1
 #define UNIT_NORMAL 2
 #define UNIT_HEIGHT 3
 #define UNIT_EMISSIVE 4
 #define UNIT_PASS_INPUT0 5
-#define UNIT_SHADOW_MAP 15
+#define UNIT_SHADOW_MAPS 14        // sampler2DArrayShadow: sun and spot lights
+#define UNIT_POINT_SHADOW_MAPS 15  // samplerCubeArrayShadow: point lights
 // Skinning and morphing (include/deform.glsl): the draw's joint matrices (4 RGBA32F texels
 // each) followed by its morph weights (4 per texel); the mesh's morph deltas.
 #define UNIT_JOINT_MATRICES 12

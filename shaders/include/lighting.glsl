@@ -3,25 +3,72 @@
 #ifndef ECLAT_LIGHTING_GLSL
 #define ECLAT_LIGHTING_GLSL
 
-layout(binding = UNIT_SHADOW_MAP) uniform sampler2DShadow u_shadow_map;
+layout(binding = UNIT_SHADOW_MAPS) uniform sampler2DArrayShadow u_shadow_maps;
+layout(binding = UNIT_POINT_SHADOW_MAPS) uniform samplerCubeArrayShadow u_point_shadow_maps;
 
 struct PhongTerms {
     vec3 ambient, diffuse, specular;
 };
 
-// Fraction of the shadowed light that reaches view-space point P (1 = lit). The lookup point
-// moves along the geometric normal by a texel-sized offset and the depth compares with a
-// small bias (both against acne); (2r+1)² taps of the hardware's 2×2 compare filter give PCF.
-float shadow_visibility(vec3 P, vec3 geometric_n) {
-    vec4 s = u_shadow_matrix * vec4(P + geometric_n * u_shadow_params.y, 1.0);
+// Shadow lookups return the fraction of the light that reaches view-space point P (1 = lit).
+// Against acne the lookup point moves along the geometric normal by about a texel and a light
+// map is rendered with slope-scaled polygon offset (passes/light_view_pass.cpp); the compare
+// takes a small constant bias on top. PCF: (2r+1)² taps one texel apart, each the hardware's
+// bilinear 2×2 compare, so r = 1 weighs a 4×4 texel footprint with a tent.
+
+// Sun and spot: layer `layer` of u_shadow_maps.
+float layer_shadow_visibility(int layer, vec3 P, vec3 geometric_n, vec3 light_position) {
+    vec4 params = u_shadow_params[layer];
+    float offset = params.y * (params.w != 0.0 ? length(light_position - P) : 1.0);
+    vec4 s = u_shadow_matrices[layer] * vec4(P + geometric_n * offset, 1.0);
     s.xyz /= s.w;
     if (s.z >= 1.0 || any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0)))) return 1.0;
-    vec2 texel = 1.0 / vec2(textureSize(u_shadow_map, 0));
-    int r = int(u_shadow_params.z);
+    vec2 texel = 1.0 / vec2(textureSize(u_shadow_maps, 0).xy);
+    int r = int(params.z);
     float sum = 0.0;
     for (int y = -r; y <= r; ++y)
-        for (int x = -r; x <= r; ++x) sum += texture(u_shadow_map, vec3(s.xy + vec2(x, y) * texel, s.z - u_shadow_params.x));
+        for (int x = -r; x <= r; ++x)
+            sum += texture(u_shadow_maps, vec4(s.xy + vec2(x, y) * texel, float(layer), s.z - params.x));
     return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+// Point: cube `cube` of u_point_shadow_maps, whose faces look along the view-space axes from the
+// light, each a 90° perspective from near to far: the depth a face stored for a point is its
+// perspective depth along the face's axis, the largest component of the light-to-point vector.
+float point_depth(float axis_distance, float near_plane, float far_plane) {
+    float ndc = (far_plane + near_plane) / (far_plane - near_plane) -
+                2.0 * far_plane * near_plane / ((far_plane - near_plane) * axis_distance);
+    return 0.5 * ndc + 0.5;
+}
+
+float cube_shadow_visibility(int cube, vec3 P, vec3 geometric_n, vec3 light_position) {
+    vec4 params = u_point_shadow_params[cube];
+    vec3 v = P + geometric_n * (params.w * length(P - light_position)) - light_position;
+    vec3 a = abs(v);
+    float axis_distance = max(a.x, max(a.y, a.z));
+    if (axis_distance >= params.y) return 1.0;
+    // Two directions across the face the lookup lands on, one texel (at that distance) long.
+    vec3 major = a.x >= a.y && a.x >= a.z ? vec3(1, 0, 0) : (a.y >= a.z ? vec3(0, 1, 0) : vec3(0, 0, 1));
+    vec3 across_u = major.x != 0.0 ? vec3(0, 1, 0) : vec3(1, 0, 0);
+    vec3 across_v = cross(major, across_u);
+    float texel = 2.0 * axis_distance / float(textureSize(u_point_shadow_maps, 0).x);
+    // No constant bias: the faces' polygon offset and the normal offset keep lit surfaces lit.
+    float reference = point_depth(axis_distance, params.x, params.y);
+    int r = int(params.z);
+    float sum = 0.0;
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x)
+            sum += texture(u_point_shadow_maps, vec4(v + (float(x) * across_u + float(y) * across_v) * texel, float(cube)),
+                           reference);
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+float shadow_visibility(Light light, vec3 P, vec3 geometric_n) {
+    int layer = int(light.params.z);
+    if (layer < 0) return 1.0;
+    bool point = light.position.w != 0.0 && light.spot.w == 0.0;
+    return point ? cube_shadow_visibility(layer, P, geometric_n, light.position.xyz)
+                 : layer_shadow_visibility(layer, P, geometric_n, light.position.xyz);
 }
 
 // Phong in view space, linear light, as the seed states it:
@@ -56,7 +103,7 @@ PhongTerms phong_lighting(vec3 P, vec3 N, vec3 geometric_n, vec3 c_mat, vec3 c_s
             float a = clamp(cd * light.spot.w + light.params.x, 0.0, 1.0);
             c_light *= a * a;
         }
-        if (light.params.z != 0.0) c_light *= shadow_visibility(P, geometric_n);
+        c_light *= shadow_visibility(light, P, geometric_n);
         float n_dot_l = dot(N, L);
         t.diffuse += k_d * max(n_dot_l, 0.0) * c_mat * c_light;
         if (n_dot_l > 0.0) {

@@ -48,6 +48,7 @@ struct Field {
     std::size_t offset;
     GLenum type;
     int array_size;
+    int array_stride = 0;  // bytes between elements, as the C++ array has them
 };
 
 template <typename T>
@@ -56,7 +57,7 @@ Field field(std::string name, std::size_t offset) {
 }
 template <typename T, std::size_t N>
 Field array_field(std::string name, std::size_t offset, const T (&)[N]) {
-    return {std::move(name), offset, gl_type<T>(), static_cast<int>(N)};
+    return {std::move(name), offset, gl_type<T>(), static_cast<int>(N), static_cast<int>(sizeof(T))};
 }
 
 std::vector<Field> frame_fields() {
@@ -67,8 +68,6 @@ std::vector<Field> frame_fields() {
         field<glm::vec4>("u_ambient", offsetof(FrameBlock, ambient)),
         field<glm::ivec4>("u_frame_params", offsetof(FrameBlock, params)),
         field<glm::vec4>("u_viewport", offsetof(FrameBlock, viewport)),
-        field<glm::mat4>("u_shadow_matrix", offsetof(FrameBlock, shadow_matrix)),
-        field<glm::vec4>("u_shadow_params", offsetof(FrameBlock, shadow_params)),
     };
     for (int i = 0; i < kMaxLights; ++i) {
         const std::string light = "u_lights[" + std::to_string(i) + "].";
@@ -79,6 +78,9 @@ std::vector<Field> frame_fields() {
         f.push_back(field<decltype(b.lights[0].params)>(light + "params", base + offsetof(LightBlock, params)));
     }
     f.push_back(field<decltype(b.display)>("u_display", offsetof(FrameBlock, display)));
+    f.push_back(array_field("u_shadow_matrices[0]", offsetof(FrameBlock, shadow_matrices), b.shadow_matrices));
+    f.push_back(array_field("u_shadow_params[0]", offsetof(FrameBlock, shadow_params), b.shadow_params));
+    f.push_back(array_field("u_point_shadow_params[0]", offsetof(FrameBlock, point_shadow_params), b.point_shadow_params));
     return f;
 }
 
@@ -135,9 +137,9 @@ void expect_block(GLuint program, const char* block, GLuint binding, std::size_t
         EXPECT_EQ(static_cast<std::size_t>(offsets[i]), fields[i].offset);
         EXPECT_EQ(static_cast<GLenum>(types[i]), fields[i].type);
         EXPECT_EQ(sizes[i], fields[i].array_size);
-        // C++ arrays of vec4 are tight as well.
+        // C++ arrays of vec4 and mat4 are tight as well: std140's stride is the element's size.
         if (fields[i].array_size > 1) {
-            EXPECT_EQ(strides[i], 16);
+            EXPECT_EQ(strides[i], fields[i].array_stride);
         }
     }
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
@@ -207,7 +209,9 @@ TEST(ShaderInterface, GlslDefinesMatchTheCppConstants) {
         expect(std::string("UNIT_") + maps[k], static_cast<long>(kUnitBaseColor) + k);
     }
     expect("UNIT_PASS_INPUT0", kUnitPassInput0);
-    expect("UNIT_SHADOW_MAP", kUnitShadowMap);
+    expect("UNIT_SHADOW_MAPS", kUnitShadowMaps);
+    expect("UNIT_POINT_SHADOW_MAPS", kUnitPointShadowMaps);
+    expect("MAX_SHADOWED_LIGHTS", kMaxShadowedLights);
     expect("DISPLACEMENT_OFF", static_cast<long>(Displacement::off));
     expect("DISPLACEMENT_VERTEX", static_cast<long>(Displacement::vertex));
     expect("DISPLACEMENT_TESSELLATED", static_cast<long>(Displacement::tessellated));

@@ -1,4 +1,5 @@
-// The frame builder without GL: lights in scene order and the light:N caster mapping, glTF's
+// The frame builder without GL: lights in scene order, shadow layers ("lights", light:N, the
+// limit), cube faces, glTF's
 // spot cone, shadow views that contain the scene, draw lists (filters, blended far to near after
 // opaque), and the ObjectBlock a material, the map switches and the displacement choice give.
 #include "render/frame/frame_builder.hpp"
@@ -100,31 +101,76 @@ TEST(FrameBuilder, LightNCountsShadowMapCastersInSceneOrder) {
     Scene scene;
     Light point;
     point.type = LightType::point;
-    point.cast_shadows = true;  // asks, but cannot: no cube maps
-    add_light(scene, point);                                  // 0
-    add_light(scene, directional(glm::vec3(1), false));       // 1: casts none
-    add_light(scene, spot(0.2f, 0.5f, true), glm::translate(glm::mat4(1.0f), glm::vec3(0, 4, 0)));  // 2: light:0
-    add_light(scene, directional(glm::vec3(1), true));        // 3: light:1
+    point.cast_shadows = true;  // 0: light:0, a cube
+    add_light(scene, point, glm::translate(glm::mat4(1.0f), glm::vec3(0, 2, 0)));
+    add_light(scene, directional(glm::vec3(1), false));                                             // 1: casts none
+    add_light(scene, spot(0.2f, 0.5f, true), glm::translate(glm::mat4(1.0f), glm::vec3(0, 4, 0)));  // 2: light:1
+    add_light(scene, directional(glm::vec3(1), true));                                              // 3: light:2
     const auto lights = collect_lights(scene);
     ASSERT_EQ(lights.size(), 4u);
-    EXPECT_EQ(shadow_caster(lights, 4, 0), 2);
-    EXPECT_EQ(shadow_caster(lights, 4, 1), 3);
-    EXPECT_EQ(shadow_caster(lights, 4, 2), -1);
-    EXPECT_EQ(shadow_caster(lights, 3, 1), -1);  // only the first `usable` lights count
+    EXPECT_EQ(shadow_caster(lights, 4, 0), 0);
+    EXPECT_EQ(shadow_caster(lights, 4, 1), 2);
+    EXPECT_EQ(shadow_caster(lights, 4, 2), 3);
+    EXPECT_EQ(shadow_caster(lights, 4, 3), -1);
+    EXPECT_EQ(shadow_caster(lights, 3, 2), -1);  // only the first `usable` lights count
+    EXPECT_EQ(shadow_casters(lights, 4), (std::vector<int>{0, 2, 3}));
 
     add_mesh(scene, add_cube_mesh(scene), add_material(scene, AlphaMode::opaque), glm::vec3(0));
-    for (int n : {0, 1}) {
-        Frame frame = build_frame(scene, FrameSettings{}, kOutput, ShadowPassRequest{n, {1024, 1024}});
-        ASSERT_TRUE(frame.shadow) << n;
-        for (int i = 0; i < 4; ++i) EXPECT_EQ(frame.camera.lights[i].params.z, i == 2 + n ? 1.0f : 0.0f) << n << " " << i;
-        EXPECT_EQ(frame.light.view, frame.shadow->view);
-        EXPECT_EQ(frame.light.projection, frame.shadow->projection);
-        EXPECT_EQ(frame.camera.shadow_params.x, kShadowDepthBias);
+    // light:N: that light alone, in layer 0.
+    for (int n : {1, 2}) {
+        Frame frame = build_frame(scene, FrameSettings{}, kOutput, ShadowPassRequest{n, {1024, 1024}, 4, 512});
+        ASSERT_EQ(frame.shadow_renders.size(), 1u) << n;
+        const ShadowRender& r = frame.shadow_renders[0];
+        EXPECT_FALSE(r.cube);
+        EXPECT_EQ(r.layer, 0);
+        for (int i = 0; i < 4; ++i) EXPECT_EQ(frame.camera.lights[i].params.z, i == n + 1 ? 0.0f : -1.0f) << n << " " << i;
+        EXPECT_EQ(frame.camera.shadow_params[0].x, kShadowDepthBias);
+        // The shadow matrix takes view space to the rendered map's texture space ([0,1]³).
+        const glm::vec4 world_point(0.3f, 0.2f, -0.1f, 1.0f);
+        glm::vec4 clip = r.block.projection * r.block.view * world_point;
+        glm::vec4 tex = frame.camera.shadow_matrices[0] * frame.camera.view * world_point;
+        EXPECT_NEAR(tex.x / tex.w, 0.5f * clip.x / clip.w + 0.5f, 1e-5f);
+        EXPECT_NEAR(tex.z / tex.w, 0.5f * clip.z / clip.w + 0.5f, 1e-5f);
+        EXPECT_EQ(r.block.params, frame.camera.params);
     }
-    Frame none = build_frame(scene, FrameSettings{}, kOutput, ShadowPassRequest{2, {1024, 1024}});
-    EXPECT_FALSE(none.shadow);
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(none.camera.lights[i].params.z, 0.0f);
-    EXPECT_EQ(none.camera.shadow_params, glm::vec4(0.0f));
+    // "lights": every caster, the 2D layers in scene order, then the point light's six faces.
+    Frame all = build_frame(scene, FrameSettings{}, kOutput, ShadowPassRequest{-1, {1024, 1024}, 4, 512});
+    ASSERT_EQ(all.shadow_renders.size(), 8u);
+    EXPECT_EQ(all.shadow_cubes, 1);
+    EXPECT_EQ(all.dropped_shadows, 0);
+    for (std::size_t i = 0; i < 8; ++i) {
+        EXPECT_EQ(all.shadow_renders[i].cube, i >= 2) << i;
+        EXPECT_EQ(all.shadow_renders[i].layer, i < 2 ? static_cast<int>(i) : static_cast<int>(i) - 2) << i;
+    }
+    EXPECT_EQ(all.camera.lights[0].params.z, 0.0f);  // cube 0
+    EXPECT_EQ(all.camera.lights[1].params.z, -1.0f);
+    EXPECT_EQ(all.camera.lights[2].params.z, 0.0f);  // layer 0
+    EXPECT_EQ(all.camera.lights[3].params.z, 1.0f);  // layer 1
+    EXPECT_EQ(all.camera.shadow_params[0].w, 1.0f);  // the spot's map is a perspective
+    EXPECT_EQ(all.camera.shadow_params[1].w, 0.0f);  // the sun's orthographic
+    EXPECT_GT(all.camera.point_shadow_params[0].y, all.camera.point_shadow_params[0].x);
+
+    Frame none = build_frame(scene, FrameSettings{}, kOutput, ShadowPassRequest{3, {1024, 1024}, 4, 512});
+    EXPECT_TRUE(none.shadow_renders.empty());
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(none.camera.lights[i].params.z, -1.0f);
+    FrameSettings off;
+    off.shadows = false;
+    EXPECT_TRUE(build_frame(scene, off, kOutput, ShadowPassRequest{-1, {1024, 1024}, 4, 512}).shadow_renders.empty());
+}
+
+// Four shadowed lights a frame: a fifth caster is dropped (counted, so the renderer warns), and a
+// 2D array with fewer layers drops the sun and spot lights it has no room for.
+TEST(FrameBuilder, ShadowMapsStopAtTheLimit) {
+    Scene scene;
+    for (int i = 0; i < kMaxShadowedLights + 1; ++i) add_light(scene, directional(glm::vec3(1), true));
+    add_mesh(scene, add_cube_mesh(scene), add_material(scene, AlphaMode::opaque), glm::vec3(0));
+    Frame frame = build_frame(scene, FrameSettings{}, kOutput, ShadowPassRequest{-1, {256, 256}, 8, 128});
+    EXPECT_EQ(frame.shadow_renders.size(), static_cast<std::size_t>(kMaxShadowedLights));
+    EXPECT_EQ(frame.dropped_shadows, 1);
+    EXPECT_EQ(frame.camera.lights[kMaxShadowedLights].params.z, -1.0f);
+    Frame two = build_frame(scene, FrameSettings{}, kOutput, ShadowPassRequest{-1, {256, 256}, 2, 128});
+    EXPECT_EQ(two.shadow_renders.size(), 2u);
+    EXPECT_EQ(two.dropped_shadows, kMaxShadowedLights - 1);
 }
 
 TEST(FrameBuilder, SpotConeFollowsGltfAngularAttenuation) {
@@ -212,8 +258,49 @@ TEST(ShadowFit, SpotFrustumContainsTheSceneBoundsAndNoShadowMapOtherwise) {
     Light point;
     point.type = LightType::point;
     point.cast_shadows = true;
-    EXPECT_FALSE(fit_light_view(point, above, bounds, {512, 512}));
+    EXPECT_FALSE(fit_light_view(point, above, bounds, {512, 512}));  // a cube: fit_cube_view
     EXPECT_FALSE(fit_light_view(directional(glm::vec3(1), true), glm::mat4(1.0f), Bounds{}, {512, 512}));
+}
+
+// A point light's faces: each looks from the light along one view-space axis in GL's cube-face
+// order, so a point d along that axis lands at the face's centre, d in front; the far plane lies
+// beyond every point of the bounds.
+TEST(ShadowFit, CubeFacesLookAlongTheViewAxesFromTheLight) {
+    Bounds bounds;
+    bounds.lo = {-1.0f, 0.0f, -1.0f};
+    bounds.hi = {1.0f, 1.0f, 1.0f};
+    bounds.empty = false;
+    Light point;
+    point.type = LightType::point;
+    point.cast_shadows = true;
+    const glm::vec3 light_position(0.5f, 3.0f, 0.2f);
+    const glm::mat4 camera = glm::lookAt(glm::vec3(4, 5, 6), glm::vec3(0), glm::vec3(0, 1, 0));
+    auto cube = fit_cube_view(point, glm::translate(glm::mat4(1.0f), light_position), bounds, camera);
+    ASSERT_TRUE(cube);
+    const glm::vec3 light_view = glm::vec3(camera * glm::vec4(light_position, 1.0f));
+    const glm::mat4 world_from_view = glm::inverse(camera);
+    const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int f = 0; f < 6; ++f) {
+        glm::vec4 eye = cube->face_views[static_cast<std::size_t>(f)] *
+                        (world_from_view * glm::vec4(light_view + 2.0f * axes[f], 1.0f));
+        EXPECT_NEAR(eye.x, 0.0f, 1e-4f) << f;
+        EXPECT_NEAR(eye.y, 0.0f, 1e-4f) << f;
+        EXPECT_NEAR(eye.z, -2.0f, 1e-4f) << f;
+    }
+    // GL reads the +x face at s = −z/|x|, t = −y/|x| (the spec's cube-map table), and a face
+    // camera renders s along its eye x and t along its eye y: view-space −z must land at eye +x,
+    // −y at eye +y.
+    glm::vec4 right = cube->face_views[0] * (world_from_view * glm::vec4(light_view + glm::vec3(2, 0, -1), 1.0f));
+    glm::vec4 down = cube->face_views[0] * (world_from_view * glm::vec4(light_view + glm::vec3(2, -1, 0), 1.0f));
+    EXPECT_GT(right.x, 0.5f);
+    EXPECT_GT(down.y, 0.5f);
+    for (int i = 0; i < 8; ++i) {
+        glm::vec3 corner((i & 1) ? bounds.hi.x : bounds.lo.x, (i & 2) ? bounds.hi.y : bounds.lo.y,
+                         (i & 4) ? bounds.hi.z : bounds.lo.z);
+        EXPECT_LT(glm::length(corner - light_position), cube->far_plane);
+    }
+    EXPECT_GT(cube->near_plane, 0.0f);
+    EXPECT_FALSE(fit_cube_view(spot(0.4f, 0.8f, true), glm::mat4(1.0f), bounds, camera));
 }
 
 TEST(DrawList, OpaqueInWorldOrderThenBlendedFarthestFirst) {
@@ -393,7 +480,6 @@ TEST(FrameBuilder, CameraAndFrameParameters) {
     EXPECT_EQ(frame.camera.ambient, glm::vec4(1, 1, 2, 1));
     EXPECT_EQ(frame.camera.params, glm::ivec4(static_cast<int>(ViewMode::normal), 0, 1, 0));
     EXPECT_EQ(frame.camera.viewport, glm::vec4(640, 480, 12.0f, settings.tbn_line_length));
-    EXPECT_EQ(frame.light.params, frame.camera.params);
 
     scene.camera.orthographic = true;
     scene.camera.ortho_half_height = 2.0f;

@@ -1,5 +1,6 @@
 #include "render/frame/frame_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -36,6 +37,74 @@ glm::vec4 display_block(const DisplaySettings& display) {
                      0.0f, 0.0f);
 }
 
+namespace {
+
+// Gives each shadow-casting light the pass renders (all, or the Nth) a layer: sun and spot lights
+// the next layer of the 2D array, point lights the next cube; the first kMaxShadowedLights in
+// scene order get one, the others are counted in dropped_shadows and stay unshadowed.
+void assign_shadows(Frame& f, const Scene& scene, const std::vector<SceneLight>& lights, int light_count,
+                    const ShadowPassRequest& request) {
+    FrameBlock& frame = f.camera;
+    std::vector<int> casters;
+    if (request.light < 0) {
+        casters = shadow_casters(lights, light_count);
+    } else if (int index = shadow_caster(lights, light_count, request.light); index >= 0) {
+        casters.push_back(index);
+    }
+    const Bounds bounds = world_bounds(scene);
+    const glm::mat4 to_texture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+    const glm::mat4 inverse_view = glm::inverse(frame.view);
+    const int max_layers = std::min(request.layers, kMaxShadowedLights);
+    int layers = 0, given = 0;
+    for (int index : casters) {
+        const SceneLight& caster = lights[static_cast<std::size_t>(index)];
+        const bool point = caster.light->type == LightType::point;
+        if (given == kMaxShadowedLights || (!point && layers == max_layers)) {
+            ++f.dropped_shadows;
+            continue;
+        }
+        ShadowRender render;
+        render.block = frame;
+        if (point) {
+            auto cube = fit_cube_view(*caster.light, caster.world, bounds, frame.view);
+            if (!cube) continue;
+            const int c = f.shadow_cubes++;
+            render.cube = true;
+            render.block.projection = cube->projection;
+            for (int face = 0; face < 6; ++face) {
+                render.block.view = cube->face_views[static_cast<std::size_t>(face)];
+                render.layer = c * 6 + face;
+                f.shadow_renders.push_back(render);
+            }
+            // A face texel at distance d spans 2d / cube_size (90° field of view).
+            frame.point_shadow_params[c] = glm::vec4(cube->near_plane, cube->far_plane, static_cast<float>(kShadowPcfRadius),
+                                                     kShadowNormalOffsetTexels * 2.0f /
+                                                         static_cast<float>(std::max(1, request.cube_size)));
+            frame.lights[index].params.z = static_cast<float>(c);
+        } else {
+            auto view = fit_light_view(*caster.light, caster.world, bounds, request.map_size);
+            if (!view) continue;
+            const int layer = layers++;
+            render.block.view = view->view;
+            render.block.projection = view->projection;
+            render.layer = layer;
+            f.shadow_renders.push_back(render);
+            frame.shadow_matrices[layer] = to_texture * view->projection * view->view * inverse_view;
+            frame.shadow_params[layer] = glm::vec4(kShadowDepthBias, kShadowNormalOffsetTexels * view->texel_world,
+                                                   static_cast<float>(kShadowPcfRadius), view->perspective ? 1.0f : 0.0f);
+            frame.lights[index].params.z = static_cast<float>(layer);
+        }
+        ++given;
+    }
+    // 2D layers first, as the pass renders them; then the cubes' faces.
+    std::stable_sort(f.shadow_renders.begin(), f.shadow_renders.end(),
+                     [](const ShadowRender& a, const ShadowRender& b) { return !a.cube && b.cube; });
+    // The shadow blocks were copied from the camera's before the layers were filled in: they
+    // only render depth, and no shader of a light-view pass reads the shadow members.
+}
+
+}  // namespace
+
 Frame build_frame(const Scene& scene, const FrameSettings& settings, glm::ivec2 output_size,
                   const std::optional<ShadowPassRequest>& shadow_pass, const DisplaySettings& graph_display) {
     Frame f;
@@ -50,31 +119,16 @@ Frame build_frame(const Scene& scene, const FrameSettings& settings, glm::ivec2 
         frame.lights[light_count++] = pack_light(*light, world, frame.view);
     }
 
-    // The light-view pass renders with the camera's block but the light's view and projection;
-    // the shadow matrix and the viewport are the camera passes' alone.
-    f.light = frame;
-    if (shadow_pass && settings.shadows && scene.shadows) {
-        int index = shadow_caster(lights, light_count, shadow_pass->light);
-        if (index >= 0) {
-            const SceneLight& caster = lights[static_cast<std::size_t>(index)];
-            f.shadow = fit_light_view(*caster.light, caster.world, world_bounds(scene), shadow_pass->map_size);
-        }
-        if (f.shadow) {
-            f.light.view = f.shadow->view;
-            f.light.projection = f.shadow->projection;
-            const glm::mat4 to_texture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) *
-                                         glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
-            frame.shadow_matrix = to_texture * f.shadow->projection * f.shadow->view * glm::inverse(frame.view);
-            frame.shadow_params = glm::vec4(kShadowDepthBias, kShadowNormalOffsetTexels * f.shadow->texel_world,
-                                            static_cast<float>(kShadowPcfRadius), 1.0f);
-            frame.lights[index].params.z = 1.0f;
-        }
-    }
+    if (shadow_pass && settings.shadows && scene.shadows) assign_shadows(f, scene, lights, light_count, *shadow_pass);
 
     frame.params = glm::ivec4(static_cast<int>(settings.view), light_count, is_data_view(settings.view) ? 1 : 0, 0);
     frame.viewport = glm::vec4(output_size.x, output_size.y, settings.tessellation_edge_pixels, settings.tbn_line_length);
     frame.display = display_block(layered(settings.display, layered(scene.display, graph_display)));
-    f.light.params = frame.params;
+    for (ShadowRender& render : f.shadow_renders) {
+        render.block.params = frame.params;
+        render.block.viewport = frame.viewport;
+        render.block.display = frame.display;
+    }
     f.maps = frame_map_switches(scene.maps, settings.maps);
     f.displacement = settings.displacement ? settings.displacement : scene.displacement;
     return f;

@@ -3,6 +3,7 @@
 // switches and the displacement choice every draw packs its ObjectBlock with. The graph executor
 // uploads and draws what this builds; unit tests check it without a context.
 #include <optional>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -26,19 +27,30 @@ float fitted_half_height(const CameraSettings& camera, float output_aspect);
 // The aspect `--size WIDTH` alone keeps: the camera's own, else 16:9.
 float camera_aspect(const CameraSettings& camera);
 
-// The graph's light-view pass: "view": "light:N" into a depth map of `map_size`.
+// The graph's light-view pass: "view": "lights" (every shadow-casting light) or "light:N" (the
+// Nth alone) into the layers of a depth-map array of `map_size` and, for point lights, the cubes
+// of a cube-map array with faces of `cube_size`.
 struct ShadowPassRequest {
-    int light = 0;  // N: the Nth shadow-casting light in scene order
+    int light = -1;  // N: the Nth shadow-casting light in scene order; -1 = all of them
     glm::ivec2 map_size{0};
+    int layers = kMaxShadowedLights;  // of the 2D array: sun and spot maps beyond it are dropped
+    int cube_size = 0;
+};
+
+// One depth image the light-view pass renders: a layer of the 2D array or a face of a cube.
+struct ShadowRender {
+    FrameBlock block{};  // the camera's, with the light's (or the face's) view and projection
+    bool cube = false;
+    int layer = 0;       // 2D: the array layer; cube: cube × 6 + face (GL's layer-face order)
 };
 
 struct Frame {
     FrameBlock camera{};  // what camera-view passes and the shadow pass's readers see
-    FrameBlock light{};   // what the light-view pass renders with
-    // The fitted shadow view; nullopt when the graph has no light-view pass, its light casts no
-    // shadow map this frame, or the scene is empty: the pass is skipped and readers are told
-    // (lights[i].params.z = 0) not to sample the map.
-    std::optional<LightView> shadow;
+    // What the light-view pass renders, 2D layers first; empty when the graph has none, shadows
+    // are off or no light casts one: the pass is skipped and every light's params.z is -1.
+    std::vector<ShadowRender> shadow_renders;
+    int shadow_cubes = 0;    // cubes of the cube-map array those renders need
+    int dropped_shadows = 0; // lights that ask for a shadow beyond kMaxShadowedLights (or the array's layers)
     MapSwitches maps{};
     std::optional<Displacement> displacement;  // the frame's override, else the scene's
 };

@@ -21,7 +21,7 @@ std::vector<SceneLight> collect_lights(const Scene& scene) {
 }
 
 LightBlock pack_light(const Light& light, const glm::mat4& world, const glm::mat4& view) {
-    LightBlock block{};
+    LightBlock block{};  // params.z = -1: no shadow until the frame builder gives it a layer
     block.color = glm::vec4(light.color * light.intensity, light.inverse_square ? 1.0f : 0.0f);
     glm::vec3 dir = glm::normalize(glm::mat3(view) * (glm::mat3(world) * light.direction));
     if (light.type == LightType::directional) {
@@ -41,15 +41,22 @@ LightBlock pack_light(const Light& light, const glm::mat4& world, const glm::mat
     return block;
 }
 
-bool casts_shadow_map(const Light& light) { return light.cast_shadows && light.type != LightType::point; }
+bool casts_shadow_map(const Light& light) { return light.cast_shadows; }
 
 int shadow_caster(const std::vector<SceneLight>& lights, int usable, int n) {
-    // "light:N" counts the lights that cast shadows (castShadows, directional or spot), in scene
-    // order: light:0 is the first such light wherever it sits among the others.
+    // "light:N" counts the lights that cast shadows (castShadows, any kind), in scene order: light:0 is the first such light wherever it sits among the others.
     const int count = std::min(usable, static_cast<int>(lights.size()));
     for (int i = 0; i < count; ++i)
         if (casts_shadow_map(*lights[static_cast<std::size_t>(i)].light) && n-- == 0) return i;
     return -1;
+}
+
+std::vector<int> shadow_casters(const std::vector<SceneLight>& lights, int usable) {
+    std::vector<int> casters;
+    const int count = std::min(usable, static_cast<int>(lights.size()));
+    for (int i = 0; i < count; ++i)
+        if (casts_shadow_map(*lights[static_cast<std::size_t>(i)].light)) casters.push_back(i);
+    return casters;
 }
 
 }  // namespace eclat

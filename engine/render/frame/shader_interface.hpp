@@ -10,11 +10,13 @@
 namespace eclat {
 
 inline constexpr int kMaxLights = 8;
+inline constexpr int kMaxShadowedLights = 4;  // MAX_SHADOWED_LIGHTS: maps per frame, either kind
 inline constexpr unsigned kFrameBlockBinding = 0;
 inline constexpr unsigned kObjectBlockBinding = 1;
 inline constexpr unsigned kUnitBaseColor = 0;  // then 1 occlusion, 2 normal, 3 height, 4 emissive
 inline constexpr unsigned kUnitPassInput0 = 5;
-inline constexpr unsigned kUnitShadowMap = 15;
+inline constexpr unsigned kUnitShadowMaps = 14;       // sampler2DArrayShadow: sun and spot lights
+inline constexpr unsigned kUnitPointShadowMaps = 15;  // samplerCubeArrayShadow: point lights
 inline constexpr unsigned kUnitJointMatrices = 12;  // the draw's joint matrices, then its morph weights
 inline constexpr unsigned kUnitMorphTargets = 13;   // the mesh's morph deltas
 inline constexpr unsigned kMaxTextureUnits = 16;
@@ -23,7 +25,7 @@ struct LightBlock {
     glm::vec4 position;  // view space; w = 0: directional (xyz towards the light)
     glm::vec4 color;     // rgb = colour × intensity; w = 1: falls off with 1/d²
     glm::vec4 spot{0.0f};    // xyz = cone axis (view space, outwards); w = cone scale, 0 = not a spot
-    glm::vec4 params{0.0f};  // x = cone offset, y = range (0 = unbounded), z = 1 if the shadow map shadows it
+    glm::vec4 params{0.0f, 0.0f, -1.0f, 0.0f};  // x = cone offset, y = range (0 = unbounded), z = shadow layer, -1 none
 };
 
 struct FrameBlock {
@@ -32,10 +34,11 @@ struct FrameBlock {
     glm::vec4 ambient;
     glm::ivec4 params;  // x = view mode, y = light count, z = 1 if the view shows data (no sRGB)
     glm::vec4 viewport; // x, y = output size in pixels; z = target tessellated edge length (px); w = TBN line length
-    glm::mat4 shadow_matrix;    // view space → shadow map texture space
-    glm::vec4 shadow_params;    // x = depth bias, y = normal offset (view units), z = PCF radius (texels)
     LightBlock lights[kMaxLights];
     glm::vec4 display{1.0f, 0.0f, 0.0f, 0.0f};  // x = exposure factor 2^stops, y = ToneMapper
+    glm::mat4 shadow_matrices[kMaxShadowedLights]{};  // per 2D layer: view space → its texture space
+    glm::vec4 shadow_params[kMaxShadowedLights]{};    // x depth bias, y normal offset, z PCF radius, w 1 = perspective
+    glm::vec4 point_shadow_params[kMaxShadowedLights]{};  // per cube: x near, y far, z PCF radius, w normal offset
 };
 
 // One material map (GLSL struct MaterialMap), in u_material_maps[MapKind].
@@ -65,10 +68,13 @@ static_assert(offsetof(LightBlock, position) == 0 && offsetof(LightBlock, color)
               "std140 layout of Light");
 static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64 && offsetof(FrameBlock, ambient) == 128 &&
                   offsetof(FrameBlock, params) == 144 && offsetof(FrameBlock, viewport) == 160 &&
-                  offsetof(FrameBlock, shadow_matrix) == 176 && offsetof(FrameBlock, shadow_params) == 240 &&
-                  offsetof(FrameBlock, lights) == 256 && offsetof(FrameBlock, display) == 256 + kMaxLights * 64,
+                  offsetof(FrameBlock, lights) == 176 && offsetof(FrameBlock, display) == 176 + kMaxLights * 64 &&
+                  offsetof(FrameBlock, shadow_matrices) == 192 + kMaxLights * 64 &&
+                  offsetof(FrameBlock, shadow_params) == 192 + kMaxLights * 64 + kMaxShadowedLights * 64 &&
+                  offsetof(FrameBlock, point_shadow_params) == 192 + kMaxLights * 64 + kMaxShadowedLights * 80,
               "std140 layout of Frame");
-static_assert(sizeof(FrameBlock) == 3 * 64 + 4 * 16 + kMaxLights * 64 + 16, "std140 size of Frame");
+static_assert(sizeof(FrameBlock) == 2 * 64 + 3 * 16 + kMaxLights * 64 + 16 + kMaxShadowedLights * (64 + 16 + 16),
+              "std140 size of Frame");
 static_assert(offsetof(MapBlock, state) == 0 && offsetof(MapBlock, uv_transform) == 16 && sizeof(MapBlock) == 48,
               "std140 layout of MaterialMap");
 static_assert(offsetof(ObjectBlock, model_view) == 0 && offsetof(ObjectBlock, normal_matrix) == 64 &&

@@ -6,28 +6,6 @@
 
 namespace eclat {
 
-namespace {
-
-// Slope-scaled depth offset while rendering a shadow map, on top of the shaders' depth bias.
-constexpr float kShadowPolygonOffsetFactor = 1.5f, kShadowPolygonOffsetUnits = 2.0f;
-
-}  // namespace
-
-void draw_meshes_from_pass_view(PassContext& context) {
-    if (context.pass.light < 0) {
-        draw_meshes(context, context.frame.camera.view);
-        return;
-    }
-    const FrameObjects& objects = context.objects;
-    glNamedBufferSubData(objects.light_frame_ubo.get(), 0, sizeof(FrameBlock), &context.frame.light);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects.light_frame_ubo.get());
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(kShadowPolygonOffsetFactor, kShadowPolygonOffsetUnits);
-    draw_meshes(context, context.frame.shadow->view);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects.frame_ubo.get());
-}
-
 void draw_meshes(PassContext& context, const glm::mat4& view) {
     const PassDesc& pass = *context.pass.desc;
     const Scene& scene = context.scene;

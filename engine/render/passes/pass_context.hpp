@@ -27,8 +27,9 @@ struct PassRuntime {
     int index = -1;  // into PassGraph::passes and CompiledPassGraph::kinds
     PassKind kind = PassKind::scene;
     PassExecutor execute = nullptr;
-    int light = -1;        // "view": "light:N" — a shadow pass rendering from light N
-    int shadow_read = -1;  // index into desc->read of a depth map a light pass wrote: bound as the shadow map
+    bool light_view = false;  // "view": "lights" or "light:N": renders shadow maps
+    int light = -1;           // N of "light:N"; -1 = every shadow-casting light
+    int shadow_read = -1;     // index into desc->read of the depth array a light pass wrote: the shadow maps
     std::string program;   // empty = none
     std::vector<ViewMode> only_in_views;
     GlFramebuffer framebuffer;  // empty when the pass draws to $output
@@ -48,6 +49,8 @@ struct FrameObjects {
     GlSampler shadow_sampler;  // depth compare, linear: the hardware's 2×2 PCF tap
 };
 
+class LightMaps;
+
 struct PassContext {
     const PassRuntime& pass;
     GLuint framebuffer = 0;  // bound already, with the viewport at `size`
@@ -59,6 +62,7 @@ struct PassContext {
     ProgramCache& programs;
     const RenderTargets& targets;
     const FrameObjects& objects;
+    LightMaps* light_maps = nullptr;  // the light-view pass's cube maps and layer framebuffers
 };
 
 }  // namespace eclat
