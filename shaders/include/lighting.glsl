@@ -19,8 +19,16 @@ struct PhongTerms {
 // Sun and spot: layer `layer` of u_shadow_maps.
 float layer_shadow_visibility(int layer, vec3 P, vec3 geometric_n, vec3 light_position) {
     vec4 params = u_shadow_params[layer];
-    float offset = params.y * (params.w != 0.0 ? length(light_position - P) : 1.0);
-    vec4 s = u_shadow_matrices[layer] * vec4(P + geometric_n * offset, 1.0);
+    vec3 lookup = P;
+    if (params.w != 0.0) {
+        // A perspective map's depth is far from linear (its near plane may sit close to the light),
+        // so its bias is a distance: the lookup also moves towards the light by the offset.
+        float offset = params.y * length(light_position - P);
+        lookup += geometric_n * offset + normalize(light_position - P) * offset;
+    } else {
+        lookup += geometric_n * params.y;
+    }
+    vec4 s = u_shadow_matrices[layer] * vec4(lookup, 1.0);
     s.xyz /= s.w;
     if (s.z >= 1.0 || any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0)))) return 1.0;
     vec2 texel = 1.0 / vec2(textureSize(u_shadow_maps, 0).xy);

@@ -249,33 +249,35 @@ TEST_P(ShadowPipeline, NoAcneOnALitPlaneAtGrazingAngles) {
 // plane pixels right next to the box's base edge are in its shadow: the shadow touches the
 // contact, with no lit gap between.
 TEST_P(ShadowPipeline, ContactShadowTouchesTheBoxBase) {
-    const Box resting{{-0.2f, -0.2f, 0.0f}, {0.2f, 0.2f, 0.4f}};
-    for (const auto& [name, light] :
-         std::vector<std::pair<std::string, TestLight>>{{"sun", sun_light({-1.0f, 0.0f, -1.0f})},
-                                                        {"spot",
-                                                         spot_light({1.5f, 0.0f, 1.5f}, {-0.2f, 0.0f, 0.0f}, 30.0f, 45.0f)},
-                                                        {"point", point_light({1.2f, 0.0f, 1.2f})}}) {
-        ShadowScene s = make_scene({light}, resting);
-        s.scene.camera.position = {-2.2f, 0.0f, 1.6f};
-        s.scene.camera.target = {-0.4f, 0.0f, 0.0f};
-        s.scene.camera.up = {0.0f, 0.0f, 1.0f};
-        RenderedImage image = render_with(s, GetParam());
+    // A cube, and a thin wall (3 cm through), whose shadow is the hard case: at its base the
+    // light crosses only the wall's thickness, so a depth bias as large as that lights the plane.
+    for (const Box& resting : {Box{{-0.2f, -0.2f, 0.0f}, {0.2f, 0.2f, 0.4f}}, Box{{-0.2f, -0.2f, 0.0f}, {-0.17f, 0.2f, 0.4f}}})
+        for (const auto& [name, light] :
+             std::vector<std::pair<std::string, TestLight>>{{"sun", sun_light({-1.0f, 0.0f, -1.0f})},
+                                                            {"spot",
+                                                             spot_light({1.5f, 0.0f, 1.5f}, {-0.2f, 0.0f, 0.0f}, 30.0f, 45.0f)},
+                                                            {"point", point_light({1.2f, 0.0f, 1.2f})}}) {
+            ShadowScene s = make_scene({light}, resting);
+            s.scene.camera.position = {-2.2f, 0.0f, 1.6f};
+            s.scene.camera.target = {-0.4f, 0.0f, 0.0f};
+            s.scene.camera.up = {0.0f, 0.0f, 1.0f};
+            RenderedImage image = render_with(s, GetParam());
         // The centre column runs from the camera's side (bottom) towards the box (top): judge the
         // plane pixels within 0.03 (about 2 pixels here) of the box's base edge at x = −0.2. The
         // box's face there is in its own shadow too, so a pixel straddling both is ambient either way.
-        int checked = 0;
-        const glm::vec3 ambient = kDiffuseOnly.ka * kMaterial * kAmbient;
-        for (int y = 0; y < kSize.y; ++y) {
-            auto p = plane_point(s, kSize.x / 2, y, 0.0f);
-            if (!p || p->x >= -0.2f || p->x < -0.2f - 0.03f) continue;
-            glm::vec3 got = linear_pixel(image, kSize.x / 2, y);
-            for (int c = 0; c < 3; ++c)
-                EXPECT_NEAR(got[c], ambient[c], 1.0f / 255.0f)
-                    << name << ": plane at x = " << p->x << " next to the contact edge is lit (peter-panning), channel " << c;
-            ++checked;
+            int checked = 0;
+            const glm::vec3 ambient = kDiffuseOnly.ka * kMaterial * kAmbient;
+            for (int y = 0; y < kSize.y; ++y) {
+                auto p = plane_point(s, kSize.x / 2, y, 0.0f);
+                if (!p || p->x >= -0.2f || p->x < -0.2f - 0.03f) continue;
+                glm::vec3 got = linear_pixel(image, kSize.x / 2, y);
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_NEAR(got[c], ambient[c], 1.0f / 255.0f)
+                        << name << ": plane at x = " << p->x << " next to the contact edge is lit (peter-panning), channel " << c;
+                ++checked;
+            }
+            EXPECT_GE(checked, 1) << name << ": no plane pixel within 0.03 of the contact edge on the centre column";
         }
-        EXPECT_GE(checked, 1) << name << ": no plane pixel within 0.03 of the contact edge on the centre column";
-    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Pipelines, ShadowPipeline, ::testing::Values("forward", "deferred"),

@@ -124,7 +124,7 @@ TEST(FrameBuilder, LightNCountsShadowMapCastersInSceneOrder) {
         EXPECT_FALSE(r.cube);
         EXPECT_EQ(r.layer, 0);
         for (int i = 0; i < 4; ++i) EXPECT_EQ(frame.camera.lights[i].params.z, i == n + 1 ? 0.0f : -1.0f) << n << " " << i;
-        EXPECT_EQ(frame.camera.shadow_params[0].x, kShadowDepthBias);
+        EXPECT_EQ(frame.camera.shadow_params[0].x, n == 2 ? kShadowDepthBias : 0.0f);  // the spot's bias is a distance
         // The shadow matrix takes view space to the rendered map's texture space ([0,1]³).
         const glm::vec4 world_point(0.3f, 0.2f, -0.1f, 1.0f);
         glm::vec4 clip = r.block.projection * r.block.view * world_point;

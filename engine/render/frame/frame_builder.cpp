@@ -90,7 +90,9 @@ void assign_shadows(Frame& f, const Scene& scene, const std::vector<SceneLight>&
             render.layer = layer;
             f.shadow_renders.push_back(render);
             frame.shadow_matrices[layer] = to_texture * view->projection * view->view * inverse_view;
-            frame.shadow_params[layer] = glm::vec4(kShadowDepthBias, kShadowNormalOffsetTexels * view->texel_world,
+            // A perspective map takes its bias as a distance towards the light (lighting.glsl).
+            frame.shadow_params[layer] = glm::vec4(view->perspective ? 0.0f : kShadowDepthBias,
+                                                   kShadowNormalOffsetTexels * view->texel_world,
                                                    static_cast<float>(kShadowPcfRadius), view->perspective ? 1.0f : 0.0f);
             frame.lights[index].params.z = static_cast<float>(layer);
         }
