@@ -544,6 +544,18 @@ TEST(PassGraphError, LightViewPassNeedsADepthAttachment) {
                 HasSubstr("test.json:6:5: /passes/1: pass 'shadow' renders from a light"));
 }
 
+// "lights" is every shadow-casting light (ViewRef::light = -1); a view that is neither is refused
+// with the three forms it may take.
+TEST(PassGraphError, LightsViewIsEveryShadowCaster) {
+    std::string all = R"({"name": "shadow", "type": "scene", "program": "p", "view": "lights", "depth": "d"})";
+    PassGraph desc = parse_pass_graph(pipeline({all, kTonemapPass}), "test.json");
+    EXPECT_EQ(desc.passes[0].view.kind, ViewRef::Kind::light);
+    EXPECT_EQ(desc.passes[0].view.light, -1);
+    std::string bad = R"({"name": "shadow", "type": "scene", "program": "p", "view": "light", "depth": "hdr"})";
+    EXPECT_THAT(error_of(pipeline({bad, kTonemapPass})),
+                HasSubstr("expected \"camera\", \"lights\" or \"light:N\" (N = a light's index), found \"light\""));
+}
+
 const char* const kShadowResources =
     R"("s0": {"format": "depth32f", "size": [256, 256]}, "s1": {"format": "depth32f", "size": [256, 256]})";
 
