@@ -20,6 +20,7 @@ include(EclatDependencies)
 
 add_subdirectory(engine)
 add_subdirectory(apps)
+add_subdirectory(editor)
 add_subdirectory(tools)
 
 if(ECLAT_BUILD_TESTS)

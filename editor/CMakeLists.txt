@@ -1,0 +1,2 @@
+# eclat-editor: core/ is the document model (no GL), app/ the executable.
+add_subdirectory(core)
