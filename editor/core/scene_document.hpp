@@ -11,20 +11,30 @@
 
 namespace eclat::editor {
 
-// A patch operation that cannot be applied: which one (its index in the patch), the pointer it
-// names (its `path`, or `from`), and what is wrong. The document is left as it was.
+// A patch operation that cannot be applied: which one (its index in the patch), the member at
+// fault ("path", "from", "value", "op"), the pointer that member names, and what is wrong
+// ("/materials/nope does not exist"). The document is left as it was. what() reads
+// "/2/path: /materials/nope does not exist".
 class PatchError : public Error {
 public:
-    PatchError(std::size_t index, std::string pointer, const std::string& problem);
+    PatchError(std::size_t index, std::string member, std::string pointer, const std::string& problem);
     std::size_t index() const noexcept { return index_; }
+    const std::string& member() const noexcept { return member_; }
     const std::string& pointer() const noexcept { return pointer_; }
     const std::string& problem() const noexcept { return problem_; }
 
 private:
     std::size_t index_;
+    std::string member_;
     std::string pointer_;
     std::string problem_;
 };
+
+// The member of an inverse patch's operations that carries the text spans they put back, so undo
+// restores the text byte for byte; JSON Patch ignores members it does not define.
+inline constexpr const char* kTextHint = "eclat:text";
+// `patch` without those members (what the world or a person should see).
+DocJson without_text_hints(const DocJson& patch);
 
 // What was loaded or last saved: a file on disk that no longer matches was changed by someone else.
 struct DiskStamp {

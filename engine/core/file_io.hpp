@@ -25,4 +25,17 @@ void write_atomically(const std::filesystem::path& target, const std::function<v
 
 void write_text_file_atomically(const std::filesystem::path& target, const std::string& text);
 
+// How a durable atomic write goes: the temporary is fsynced before the rename and the folder
+// after it, so a crash (or power loss) leaves the old file or the new one, never a torn one.
+// The new file keeps the permissions of the one it replaces. `before_rename` runs once the
+// temporary is complete and synced (a test holds a save there to kill it).
+struct DurableWrite {
+    std::function<void(const std::filesystem::path& tmp)> before_rename;
+};
+void write_text_file_durably(const std::filesystem::path& target, const std::string& text, const DurableWrite& how = {});
+
+// Removes the temporaries temporary_sibling() made for `target` in processes that are no longer
+// running (a save killed between write and rename); returns how many it removed.
+std::size_t remove_stale_temporaries(const std::filesystem::path& target);
+
 }  // namespace eclat

@@ -4,9 +4,9 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 
 #include "core/file_io.hpp"
+#include "core/json_scanner.hpp"
 #include "core/suggest.hpp"
 
 namespace eclat {
@@ -30,102 +30,6 @@ LineCol line_col_at(const std::string& text, std::size_t offset) {
     }
     return lc;
 }
-
-// A minimal scanner over already-validated JSON text, used only to find where a value starts.
-class Scanner {
-public:
-    explicit Scanner(const std::string& text, std::size_t start = 0) : t_(text), i_(start) {}
-
-    void ws() {
-        while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r')) ++i_;
-    }
-    std::string string_token() {
-        std::string out;
-        ++i_;  // opening quote
-        while (i_ < t_.size() && t_[i_] != '"') {
-            if (t_[i_] == '\\' && i_ + 1 < t_.size()) {
-                // Keys with escapes are rare; keep the escaped char verbatim (good enough to match).
-                ++i_;
-            }
-            out += t_[i_++];
-        }
-        ++i_;  // closing quote
-        return out;
-    }
-    void skip_value() {
-        ws();
-        if (i_ >= t_.size()) return;
-        char c = t_[i_];
-        if (c == '"') {
-            string_token();
-        } else if (c == '{' || c == '[') {
-            int depth = 0;
-            while (i_ < t_.size()) {
-                char d = t_[i_];
-                if (d == '"') {
-                    string_token();
-                    continue;
-                }
-                if (d == '{' || d == '[') ++depth;
-                if (d == '}' || d == ']') {
-                    if (--depth == 0) {
-                        ++i_;
-                        return;
-                    }
-                }
-                ++i_;
-            }
-        } else {
-            while (i_ < t_.size() && t_[i_] != ',' && t_[i_] != '}' && t_[i_] != ']' && t_[i_] != ' ' && t_[i_] != '\n' &&
-                   t_[i_] != '\r' && t_[i_] != '\t')
-                ++i_;
-        }
-    }
-    // Moves to the start of the child named `token`; false if absent.
-    bool enter(const std::string& token) {
-        ws();
-        if (i_ >= t_.size()) return false;
-        if (t_[i_] == '{') {
-            ++i_;
-            while (true) {
-                ws();
-                if (i_ >= t_.size() || t_[i_] != '"') return false;
-                std::string key = string_token();
-                ws();
-                ++i_;  // colon
-                ws();
-                if (key == token) return true;
-                skip_value();
-                ws();
-                if (i_ < t_.size() && t_[i_] == ',') {
-                    ++i_;
-                    continue;
-                }
-                return false;
-            }
-        }
-        if (t_[i_] == '[') {
-            char* end = nullptr;
-            long index = std::strtol(token.c_str(), &end, 10);
-            if (token.empty() || *end != '\0' || index < 0) return false;
-            ++i_;
-            for (long k = 0; k < index; ++k) {
-                skip_value();
-                ws();
-                if (i_ >= t_.size() || t_[i_] != ',') return false;
-                ++i_;
-            }
-            ws();
-            return i_ < t_.size() && t_[i_] != ']';
-        }
-        return false;
-    }
-    std::size_t offset() const { return i_; }
-
-private:
-    const std::string& t_;
-    std::size_t i_ = 0;
-};
 
 // nlohmann's error position is the last character it read. For an unexpected string, number or
 // literal that is the token's last character; step back to where the token starts.
@@ -243,7 +147,7 @@ SourceLocation JsonDocument::locate(const std::string& pointer) const {
         --depth;
         prefix.resize(prefix.rfind('/'));
     }
-    Scanner scan(text_, start);
+    JsonScanner scan(text_, start);
     for (std::size_t k = depth; k < tokens.size(); ++k) {
         if (!scan.enter(tokens[k])) return where;
         prefix += "/" + pointer_token(tokens[k]);
