@@ -163,3 +163,12 @@ add_test(NAME cli.snapshot_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_report.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-report-out")
 set_tests_properties(cli.snapshot_report PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The editor's document model (issue 13, no GL): JSON Patch on the scene text, undo/redo,
+# format-keeping atomic saves, scripts and the command layer (tests/editor/core/).
+file(GLOB editor_core_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/editor/core/*.cpp")
+add_executable(eclat_editor_core_tests ${editor_core_test_sources})
+target_link_libraries(eclat_editor_core_tests PRIVATE eclat_editor_core GTest::gtest_main)
+target_compile_definitions(eclat_editor_core_tests PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+eclat_warnings(eclat_editor_core_tests)
+gtest_discover_tests(eclat_editor_core_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)

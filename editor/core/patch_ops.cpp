@@ -230,15 +230,28 @@ std::vector<DocJson> inverse_operations(const DocJson& before, const CheckedOper
         DocJson a = make_op("add", op.path_tokens);
         a["value"] = old_at(op.path_tokens);
         out.push_back(std::move(a));
-    } else {  // move
-        DocJson m = make_op("move", op.from_tokens);
-        m["from"] = path;
-        out.push_back(std::move(m));
-        if (op.target_existed && op.path != op.from) {
-            DocJson a = make_op("add", op.path_tokens);
-            a["value"] = old_at(op.path_tokens);
-            out.push_back(std::move(a));
+    } else if (op.path == op.from) {
+        out.push_back(make_op("move", op.path_tokens));  // a no-op, undone by itself
+        out.back()["from"] = path;
+    } else {
+        // move = remove `from`, then add at `path`: undone by taking the value off `path` again
+        // (removing it, or putting back what it replaced there) and adding it back at `from`.
+        // Indices stay right whatever arrays the two pointers share.
+        const DocJson moved = old_at(op.from_tokens);
+        if (op.target_existed) {
+            DocJson without = before;
+            DocJson& parent = without.at(DocJson::json_pointer(join_pointer(op.from_tokens, op.from_tokens.size() - 1)));
+            if (parent.is_object()) parent.erase(op.from_tokens.back());
+            else parent.erase(std::stoul(op.from_tokens.back()));
+            DocJson r = make_op("replace", op.path_tokens);
+            r["value"] = without.at(DocJson::json_pointer(path));
+            out.push_back(std::move(r));
+        } else {
+            out.push_back(make_op("remove", op.path_tokens));
         }
+        DocJson a = make_op("add", op.from_tokens);
+        a["value"] = moved;
+        out.push_back(std::move(a));
     }
     return out;
 }

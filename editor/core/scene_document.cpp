@@ -141,6 +141,11 @@ DocJson SceneDocument::apply(const DocJson& patch) {
         DocJson op = strip_member(patch[i]);
         // The document's own pointer: with "-" resolved as checked.
         op["path"] = join_pointer(checked.back().path_tokens, checked.back().path_tokens.size());
+        // A move onto itself changes nothing (nlohmann's would re-add an object member last).
+        if (checked.back().op == "move" && checked.back().path == checked.back().from) {
+            states.push_back(states.back());
+            continue;
+        }
         try {
             states.push_back(states.back().patch(DocJson::array({op})));
         } catch (const DocJson::exception& e) {
