@@ -95,8 +95,8 @@ std::optional<Splice> splice_add(const std::string& text, const JsonStyle& style
         std::size_t column = column_of(text, last.value.end) + style.comma.size() + key.size();
         std::string aligned = indent_at(text, c.children.front().start());
         std::string formatted = format_value(value, style, aligned, column);
-        std::size_t first_line = formatted.find('\n') == std::string::npos ? formatted.size() : formatted.find('\n');
-        if (style.width == std::string::npos || column + first_line + 1 <= style.width)
+        const bool one_line = formatted.find('\n') == std::string::npos;
+        if (one_line && (style.width == std::string::npos || column + formatted.size() + 1 <= style.width))
             return Splice{last.value.end, 0, style.comma + key + formatted};
         formatted = format_value(value, style, aligned, aligned.size() + key.size());
         return Splice{last.value.end, 0, "," + style.newline + aligned + key + formatted};

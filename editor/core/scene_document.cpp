@@ -117,6 +117,7 @@ SceneDocument SceneDocument::from_text(std::string text, std::filesystem::path f
     doc.value_ = parse_value(text, file.string());
     doc.text_ = std::move(text);
     doc.path_ = std::move(file);
+    doc.style_ = detect_style(doc.text_);
     // When the file on disk holds this very text, the document is its version (a reload that
     // read the file itself); otherwise a save over it is an overwrite of someone else's file.
     try {
@@ -193,7 +194,7 @@ DocJson SceneDocument::apply(const DocJson& patch) {
         }
     }
     if (!hints_hold) {
-        const JsonStyle style = detect_style(text_);
+        const JsonStyle& style = style_;
         for (std::size_t i = 0; i < patch.size(); ++i) {
             const CheckedOperation& c = checked[i];
             const DocJson& before = states[i];
@@ -273,6 +274,7 @@ void SceneDocument::reload_from_disk() {
     text_ = std::move(fresh.text_);
     value_ = std::move(fresh.value_);
     stamp_ = fresh.stamp_;
+    style_ = fresh.style_;
 }
 
 }  // namespace eclat::editor

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "editor/core/doc_json.hpp"
+#include "editor/core/json_style.hpp"
 
 namespace eclat::editor {
 
@@ -71,6 +72,7 @@ private:
     std::string text_;
     DocJson value_;
     DiskStamp stamp_;  // of path_, when loaded or last saved there
+    JsonStyle style_;  // the file's layout as loaded: new values are written in it
     std::size_t fallbacks_ = 0;
 };
 

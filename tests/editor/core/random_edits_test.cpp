@@ -86,7 +86,8 @@ public:
         const Location& c = *containers[below(containers.size())];
         std::vector<std::string> tokens = c.tokens;
         if (c.value->is_object()) {
-            if (!c.value->empty() && below(3) == 0) tokens.push_back(std::next(c.value->begin(), static_cast<long>(below(c.value->size()))).key());
+            if (!c.value->empty() && below(3) == 0)
+                tokens.push_back(std::next(c.value->begin(), static_cast<long>(below(c.value->size()))).key());
             else tokens.push_back(below(5) == 0 ? "new/key~" + std::to_string(below(100)) : "new" + std::to_string(below(100)));
         } else {
             tokens.push_back(below(4) == 0 ? "-" : std::to_string(below(c.value->size() + 1)));
@@ -124,7 +125,8 @@ public:
             op["from"] = pointer(from.tokens);
             // A value cannot move into itself.
             const std::string f = op["from"];
-            if (kind == "move" && target.size() > f.size() && target.compare(0, f.size(), f) == 0 && target[f.size()] == '/') continue;
+            if (kind == "move" && target.size() > f.size() && target.compare(0, f.size(), f) == 0 && target[f.size()] == '/')
+                continue;
             if (kind == "move" && target == f) continue;
             return op;
         }
