@@ -54,18 +54,18 @@ std::string defined_elsewhere(const SceneDocument& doc, const std::vector<std::s
         find_in_includes(doc.path(), doc.path().parent_path(), tokens[0], tokens[1], 0, seen, found);
         if (found.empty()) return "";
         const std::string what = tokens[0] == "materials" ? "material" : "camera";
-        return join_pointer(tokens, tokens.size()) + ": the " + what + " '" + tokens[1] + "' is defined in " + found +
-               ", which " + doc.path().string() + " includes; edits are written to the file being edited only, so edit " + found +
-               " (or define '" + tokens[1] + "' in this file to replace it)";
+        return "the " + what + " '" + tokens[1] + "' is defined in " + found + ", included by " + doc.path().string() +
+               "; the editor writes only the file it edits: edit " + found + ", or add '" + tokens[1] + "' to this file's " +
+               tokens[0] + " to replace it";
     }
-    // /entities/i(/children/j)*: an entity that places a prefab or a glTF has no children of its
-    // own in this file; what it shows is defined in the placed file.
+    // /entities/i(/children/j)*/children/...: an entity that places a prefab or a glTF has no
+    // children of its own in this file; what it shows under it is defined in the placed file.
     if (tokens.empty() || tokens[0] != "entities" || !root.contains("entities")) return "";
     const DocJson* list = &root["entities"];
     for (std::size_t k = 1; k < tokens.size(); k += 2) {
         if (!list->is_array()) return "";
         const std::string& index = tokens[k];
-        if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) return "";
+        if (index.empty() || index.size() > 18 || index.find_first_not_of("0123456789") != std::string::npos) return "";
         std::size_t i = std::stoul(index);
         if (i >= list->size()) return "";
         const DocJson& entity = (*list)[i];
@@ -76,14 +76,14 @@ std::string defined_elsewhere(const SceneDocument& doc, const std::vector<std::s
             list = &entity["children"];
             continue;
         }
+        if (tokens[k + 1] != "children") return "";
         for (const char* placement : {"scene", "gltf"}) {
             auto file = entity.find(placement);
             if (file == entity.end() || !file->is_string()) continue;
             const bool prefab = std::string(placement) == "scene";
-            return join_pointer(tokens, tokens.size()) + ": entity " + entity_name(entity, pointer) + " places " +
-                   (prefab ? "the prefab " : "the glTF file ") + file->get<std::string>() + "; its " +
-                   (prefab ? "entities" : "nodes") + " are defined there: edit that file, or change this placement with " +
-                   pointer + "/overrides";
+            return "entity " + entity_name(entity, pointer) + " places " + (prefab ? "the prefab " : "the glTF file ") +
+                   file->get<std::string>() + "; its " + (prefab ? "entities" : "nodes") +
+                   " are defined there: edit that file, or change this placement with " + pointer + "/overrides";
         }
         return "";
     }
