@@ -136,13 +136,40 @@ private:
     std::mt19937 rng_;
 };
 
-class RandomEdits : public ::testing::TestWithParam<fs::path> {};
+struct Subject {
+    std::string name;
+    std::string text;
+};
+
+std::string read(const fs::path& file) { return test::read_file(file); }
+
+std::vector<Subject> shipped_subjects() {
+    std::vector<Subject> out;
+    for (const auto& file : shipped_scene_files()) {
+        std::string name = fs::relative(file, fs::path(ECLAT_SOURCE_DIR) / "scenes").replace_extension().string();
+        for (auto& c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        out.push_back({name, read(file)});
+    }
+    return out;
+}
+
+// The showcase in layouts no shipped file uses: as nlohmann writes it (4 spaces, everything
+// expanded), with tabs, on one line, and with CRLF line ends.
+std::vector<Subject> other_layouts() {
+    const std::string showcase = read(fs::path(ECLAT_SOURCE_DIR) / "scenes/showcase.json");
+    const DocJson value = DocJson::parse(showcase);
+    std::string crlf;
+    for (char c : showcase) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    return {{"dump4", value.dump(4) + "\n"}, {"tabs", value.dump(1, '\t')}, {"one_line", value.dump()}, {"crlf", crlf}};
+}
+
+class RandomEdits : public ::testing::TestWithParam<Subject> {};
 
 TEST_P(RandomEdits, EveryStepParsesUndoAllIsByteIdenticalRedoAllReturnsTheEdit) {
-    const fs::path file = GetParam();
-    const SceneDocument original = SceneDocument::load(file);
+    const SceneDocument original = SceneDocument::from_text(GetParam().text, GetParam().name + ".json");
     std::uint32_t seed = 1;
-    for (char c : file.filename().string()) seed = seed * 31 + static_cast<unsigned char>(c);
+    for (char c : GetParam().name) seed = seed * 31 + static_cast<unsigned char>(c);
     Generator gen(seed);
     std::size_t replaces_checked = 0;
     for (int sequence = 0; sequence < 200; ++sequence) {
@@ -196,20 +223,16 @@ TEST_P(RandomEdits, EveryStepParsesUndoAllIsByteIdenticalRedoAllReturnsTheEdit) 
         while (history.can_redo()) history.redo();
         ASSERT_EQ(doc.text(), edited) << "sequence " << sequence;
         ASSERT_TRUE(equal_ignoring_order(doc.value(), edited_value));
-        // Shipped files are laid out plainly: every operation was a splice, none re-serialised.
+        // These layouts are all plain: every operation was a splice, none re-serialised.
         ASSERT_EQ(doc.fallback_count(), 0u) << "sequence " << sequence;
     }
     EXPECT_GT(replaces_checked, 0u);
 }
 
-std::string test_name(const ::testing::TestParamInfo<fs::path>& info) {
-    std::string name = fs::relative(info.param, fs::path(ECLAT_SOURCE_DIR) / "scenes").replace_extension().string();
-    for (auto& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return name;
-}
+std::string test_name(const ::testing::TestParamInfo<Subject>& info) { return info.param.name; }
 
-INSTANTIATE_TEST_SUITE_P(ShippedScenes, RandomEdits, ::testing::ValuesIn(shipped_scene_files()), test_name);
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, RandomEdits, ::testing::ValuesIn(shipped_subjects()), test_name);
+INSTANTIATE_TEST_SUITE_P(OtherLayouts, RandomEdits, ::testing::ValuesIn(other_layouts()), test_name);
 
 }  // namespace
 }  // namespace eclat::editor

@@ -155,6 +155,12 @@ TEST(EditorStyle, MembersSideBySideContinueTheLineOrWrapUnderTheFirst) {
                               "\"scale\": [2, 2, 2]}}\n]}\n");
 }
 
+TEST(EditorStyle, CrlfFilesGetCrlfLines) {
+    SceneDocument doc = SceneDocument::from_text("{\r\n  \"a\": 1\r\n}\r\n", "crlf.json");
+    doc.apply(DocJson::parse(R"([{"op": "add", "path": "/b", "value": 2}])"));
+    EXPECT_EQ(doc.text(), "{\r\n  \"a\": 1,\r\n  \"b\": 2\r\n}\r\n");
+}
+
 TEST(EditorFallback, ALayoutTheSplicesMissIsReserialisedAndStillUndoesByteForByte) {
     // Duplicate keys: the parser keeps the last "a", so removing it leaves the first one in the
     // text, which no longer parses to the patched value: the document is laid out afresh.
