@@ -37,7 +37,8 @@ inline constexpr const char* kTextHint = "eclat:text";
 // `patch` without those members (what the world or a person should see).
 DocJson without_text_hints(const DocJson& patch);
 
-// What was loaded or last saved: a file on disk that no longer matches was changed by someone else.
+// What was loaded or last saved: a file on disk whose size or hash no longer matches was changed
+// by someone else (a new mtime with the same bytes is no change; mtime is kept for display).
 struct DiskStamp {
     bool exists = false;
     std::uintmax_t size = 0;

@@ -5,6 +5,7 @@
 #include "core/file_io.hpp"
 #include "core/json.hpp"
 #include "core/suggest.hpp"
+#include "editor/core/json_spans.hpp"
 #include "editor/core/patch_ops.hpp"
 
 namespace eclat::editor {
@@ -16,6 +17,7 @@ const std::vector<std::string> kOps = {"add",    "remove", "replace", "move", "c
 const std::vector<std::string> kPatchOps = {"add", "remove", "replace", "move", "copy", "test"};
 
 constexpr int kMaxFrames = 1000000;
+constexpr std::size_t kMaxDepth = 256;
 
 std::string op_list() {
     std::string out;
@@ -84,6 +86,9 @@ Command parse_command(JsonObject& command, const DocJson& ordered) {
 
 std::vector<ScriptStep> parse_script(std::string text, const std::string& file_name) {
     JsonDocument doc = JsonDocument::parse(text, file_name);
+    // Values are copied and written recursively: refuse nesting no scene needs.
+    if (nesting_depth(text) > kMaxDepth)
+        throw Error({file_name}, "the script is nested deeper than " + std::to_string(kMaxDepth) + " levels");
     const Json& root = doc.root();
     if (!root.is_array()) doc.fail("", "a script is a JSON array of commands, found " + json_type_name(root));
     // The values of patch operations keep the script's key order (a material added by a script

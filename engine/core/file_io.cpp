@@ -43,9 +43,14 @@ std::string lowercase_extension(const std::filesystem::path& path) {
     return ext;
 }
 
+namespace {
+// Numbers this process's temporaries (with its pid, they are unique to it).
+std::atomic<unsigned> temporary_counter{0};
+}  // namespace
+
 std::filesystem::path temporary_sibling(const std::filesystem::path& target) {
-    static std::atomic<unsigned> counter{0};
-    std::string name = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+    unsigned counter = temporary_counter++;
+    std::string name = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter) +
                        target.extension().string();
     return target.parent_path() / name;
 }
@@ -142,8 +147,15 @@ std::size_t remove_stale_temporaries(const std::filesystem::path& target) {
         std::size_t dash = middle.find('-');
         if (dash == 0 || dash == std::string::npos || middle.find_first_not_of("0123456789-") != std::string::npos) continue;
         long pid = std::strtol(middle.substr(0, dash).c_str(), nullptr, 10);
-        if (pid <= 0 || pid == ::getpid()) continue;
-        if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // its writer may still run
+        if (pid <= 0) continue;
+        if (pid == ::getpid()) {
+            // Ours only if this process numbered it already; a higher number is a dead process's
+            // that had our pid, and would collide with a later temporary of ours.
+            unsigned long number = std::strtoul(middle.substr(dash + 1).c_str(), nullptr, 10);
+            if (number < temporary_counter.load()) continue;
+        } else if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) {
+            continue;  // its writer may still run
+        }
         if (std::filesystem::remove(entry.path(), ec)) ++removed;
     }
     return removed;

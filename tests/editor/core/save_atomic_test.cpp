@@ -85,7 +85,12 @@ TEST(EditorSaveAtomic, StaleTemporariesOfLiveProcessesAreKept) {
     ::waitpid(dead, nullptr, 0);
     write_file(dir / (".scene.tmp" + std::to_string(dead) + "-3.json"), "partial");
     write_file(dir / ".other.tmp1-0.json", "not ours");
-    EXPECT_EQ(remove_stale_temporaries(file), 1u);
+    // One with this process's pid, numbered beyond what it has used: a dead process's that had
+    // this pid, which a later temporary of ours would collide with.
+    const std::string reused = ".scene.tmp" + std::to_string(::getpid()) + "-999999.json";
+    write_file(dir / reused, "partial");
+    EXPECT_EQ(remove_stale_temporaries(file), 2u);
+    EXPECT_FALSE(fs::exists(dir / reused));
     EXPECT_TRUE(fs::exists(dir / live));
     EXPECT_TRUE(fs::exists(dir / ".other.tmp1-0.json"));
 }

@@ -99,6 +99,12 @@ TEST(EditorScript, UnknownKeyOfAnEditorCommand) {
     EXPECT_EQ(error_of(R"([{"op": "remove", "path": "/a", "comment": "why"}])"), "no error");
 }
 
+TEST(EditorScript, NestingDeeperThanAnySceneIsRefused) {
+    const std::string deep = "[{\"op\": \"add\", \"path\": \"/a\", \"value\": " + std::string(300, '[') + std::string(300, ']') +
+                             "}]";
+    EXPECT_EQ(error_of(deep), "actions.json: the script is nested deeper than 256 levels");
+}
+
 TEST(EditorScript, SyntaxErrorHasLineAndColumn) {
     EXPECT_EQ(error_of("[\n  {\"op\": \"undo\"}\n  {\"op\": \"redo\"}\n]"),
               "actions.json:3:3: JSON syntax error: syntax error while parsing array - unexpected '{'; expected ']'");
