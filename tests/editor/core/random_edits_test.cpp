@@ -88,7 +88,9 @@ public:
         if (c.value->is_object()) {
             if (!c.value->empty() && below(3) == 0)
                 tokens.push_back(std::next(c.value->begin(), static_cast<long>(below(c.value->size()))).key());
-            else tokens.push_back(below(5) == 0 ? "new/\\\"key~" + std::to_string(below(100)) : "new" + std::to_string(below(100)));
+            else
+                tokens.push_back(below(5) == 0 ? "new/\\\"key~" + std::to_string(below(100))
+                                               : "new" + std::to_string(below(100)));
         } else {
             tokens.push_back(below(4) == 0 ? "-" : std::to_string(below(c.value->size() + 1)));
         }
