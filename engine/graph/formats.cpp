@@ -12,10 +12,11 @@ struct FormatInfo {
     bool depth;
     bool stencil;
     int bytes;
+    bool integer = false;
 };
 
 // One row per Format, in enum order (checked by format_info below).
-constexpr std::array<FormatInfo, 10> kFormats{{
+constexpr std::array<FormatInfo, 11> kFormats{{
     {Format::rgba8, "rgba8", false, false, 4},
     {Format::srgba8, "srgba8", false, false, 4},
     {Format::rgba16f, "rgba16f", false, false, 8},
@@ -26,6 +27,7 @@ constexpr std::array<FormatInfo, 10> kFormats{{
     {Format::depth24, "depth24", true, false, 4},
     {Format::depth32f, "depth32f", true, false, 4},
     {Format::depth24_stencil8, "depth24-stencil8", true, true, 4},
+    {Format::r32ui, "r32ui", false, false, 4, true},
 }};
 
 constexpr bool table_matches_enum() {
@@ -55,6 +57,7 @@ std::vector<std::string> format_names() {
 
 bool is_depth(Format format) { return format_info(format).depth; }
 bool has_stencil(Format format) { return format_info(format).stencil; }
+bool is_integer(Format format) { return format_info(format).integer; }
 int bytes_per_pixel(Format format) { return format_info(format).bytes; }
 
 }  // namespace eclat

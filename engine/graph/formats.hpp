@@ -19,6 +19,7 @@ enum class Format {
     depth24,
     depth32f,
     depth24_stencil8,
+    r32ui,  // unsigned integers (the editor's entity IDs): cleared and written as integers, never filtered
 };
 
 // The name used in pipeline JSON ("depth24-stencil8").
@@ -29,6 +30,9 @@ std::vector<std::string> format_names();
 
 bool is_depth(Format format);
 bool has_stencil(Format format);
+// Unsigned-integer colour formats: a shader writes them through a `uint` output and GL clears
+// them with glClearBufferuiv (glClear leaves them undefined).
+bool is_integer(Format format);
 // Storage per texel as GPUs allocate it (depth24 is padded to 4 bytes).
 int bytes_per_pixel(Format format);
 

@@ -205,7 +205,7 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
         glViewport(0, 0, size.x, size.y);
         apply_raster_state(runtime->desc->state);
-        clear_pass_targets(*runtime->desc);
+        clear_pass_targets(*runtime->desc, graph_);
         if (!runtime->program.empty()) glUseProgram(programs_.get(runtime->program, false));
         bind_reads(*runtime);
 

@@ -1,5 +1,7 @@
 #include "render/raster_state.hpp"
 
+#include <algorithm>
+
 #include <epoxy/gl.h>
 
 namespace eclat {
@@ -23,12 +25,31 @@ void apply_raster_state(const RasterState& st) {
     }
 }
 
-void clear_pass_targets(const PassDesc& pass) {
+void clear_pass_targets(const PassDesc& pass, const PassGraph& graph) {
     if (pass.clear_color) {
         glm::vec4 c = *pass.clear_color;
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glClearColor(c.r, c.g, c.b, c.a);
-        glClear(GL_COLOR_BUFFER_BIT);
+        const bool any_integer = std::any_of(pass.color.begin(), pass.color.end(), [&](const std::string& name) {
+            const ResourceDesc* r = graph.find_resource(name);
+            return r && is_integer(r->format);
+        });
+        if (!any_integer) {
+            glClearColor(c.r, c.g, c.b, c.a);
+            glClear(GL_COLOR_BUFFER_BIT);
+        } else {
+            // glClear leaves integer buffers undefined: each attachment by its own kind.
+            for (std::size_t i = 0; i < pass.color.size(); ++i) {
+                const ResourceDesc* r = graph.find_resource(pass.color[i]);
+                const auto buffer = static_cast<GLint>(i);
+                if (r && is_integer(r->format)) {
+                    const GLuint value[4] = {static_cast<GLuint>(c.r), static_cast<GLuint>(c.g), static_cast<GLuint>(c.b),
+                                             static_cast<GLuint>(c.a)};
+                    glClearBufferuiv(GL_COLOR, buffer, value);
+                } else {
+                    glClearBufferfv(GL_COLOR, buffer, &c.r);
+                }
+            }
+        }
     }
     if (pass.clear_depth) {
         glDepthMask(GL_TRUE);

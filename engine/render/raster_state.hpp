@@ -7,7 +7,8 @@ namespace eclat {
 // Depth test and write, culling and blending as `state` says.
 void apply_raster_state(const RasterState& state);
 // The pass's "clearColor" and "clearDepth" on the bound framebuffer; the depth mask is restored
-// to what `pass.state` asks for.
-void clear_pass_targets(const PassDesc& pass);
+// to what `pass.state` asks for. Integer attachments (`graph` gives the formats) are cleared as
+// integers, the colour's components converted.
+void clear_pass_targets(const PassDesc& pass, const PassGraph& graph);
 
 }  // namespace eclat

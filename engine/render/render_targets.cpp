@@ -21,6 +21,7 @@ GLenum gl_internal_format(Format f) {
         case Format::depth24: return GL_DEPTH_COMPONENT24;
         case Format::depth32f: return GL_DEPTH_COMPONENT32F;
         case Format::depth24_stencil8: return GL_DEPTH24_STENCIL8;
+        case Format::r32ui: return GL_R32UI;
     }
     return GL_RGBA8;
 }

@@ -49,4 +49,13 @@ std::vector<float> Renderer::read_linear_output() const {
 
 const AliasPlan& Renderer::alias_plan() const { return executor_->targets().alias_plan(); }
 
+std::optional<Entity> Renderer::pick(glm::ivec2) const {
+    throw Error(SourceLocation(graph_.file), "picking is not implemented yet");
+}
+
+const std::vector<PassTiming>& Renderer::pass_timings() const {
+    static const std::vector<PassTiming> none;
+    return none;
+}
+
 }  // namespace eclat

@@ -5,6 +5,8 @@
 // (graph_executor.hpp: targets, framebuffers, one executor per pass kind in render/passes/).
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -15,6 +17,7 @@
 #include "platform/graphics_context.hpp"
 #include "render/frame/frame_settings.hpp"
 #include "render/gpu_scene.hpp"
+#include "render/pass_timing.hpp"
 #include "render/program_cache.hpp"  // resolve_shader_path
 #include "scene/scene.hpp"
 
@@ -53,6 +56,16 @@ public:
     const CompiledPassGraph& compiled() const { return compiled_; }
     // Which transients share a texture at the current output size, and the bytes saved.
     const AliasPlan& alias_plan() const;
+
+    // The entity drawn at `pixel` (top-left origin, output pixels) in the last frame, read back
+    // from the editor's ID pass (graph/editor_passes.hpp) as one texel; nullopt for the
+    // background or outside the output. Throws Error when the graph has no editor passes.
+    std::optional<Entity> pick(glm::ivec2 pixel) const;
+    using PassTiming = eclat::PassTiming;
+    // Every pass of the graph in execution order (then those that did not run), from the last
+    // frame rendered with settings.gpu_timings; that frame's queries are read at the next
+    // render(), never waited for. Empty until a measured frame has been read.
+    const std::vector<PassTiming>& pass_timings() const;
 
 private:
     GraphicsContext& context_;

@@ -209,8 +209,12 @@ void SceneReader::finish_scene() {
 }  // namespace scene_reading
 
 Scene load_scene(const std::filesystem::path& file, const SceneLoadOptions& options) {
+    return load_scene(JsonDocument::load(file), options);
+}
+
+Scene load_scene(const JsonDocument& doc, const SceneLoadOptions& options) {
     using namespace scene_reading;
-    JsonDocument doc = JsonDocument::load(file);
+    const std::filesystem::path file = doc.file();
     Scene scene;
     scene.file = file;
     LoadState state(scene, options);

@@ -2,8 +2,10 @@
 // What the caller chooses per frame, on top of the scene: the view, map switches, a displacement
 // override and the debug views' sizes.
 #include <optional>
+#include <vector>
 
 #include "assets/material.hpp"
+#include "core/ecs.hpp"
 #include "graph/tone_mapping.hpp"
 #include "graph/view_mode.hpp"
 #include "scene/scene.hpp"
@@ -18,6 +20,10 @@ struct FrameSettings {
     float tbn_line_length = 0.06f;              // view-space length of the TBN debug lines
     DisplaySettings display;                    // --exposure, --tonemap: over the scene's and the graph's
     bool shadows = true;                        // false (--no-shadows): no shadow map this frame
+    // Outlined in the output by the editor's outline pass (graph/editor_passes.hpp), if the graph has it.
+    std::vector<Entity> selected;
+    // Measure each pass with GL timer queries (Renderer::pass_timings()).
+    bool gpu_timings = false;
 };
 
 }  // namespace eclat
