@@ -38,7 +38,11 @@ PassGraph with_editor_passes(PassGraph graph) {
         r.where = where;
         graph.resources.push_back(std::move(r));
     };
+    // Imported: a root of the graph, so the ID pass runs (and picking works) even with the
+    // outline switched off, and a texture of its own that no other resource aliases, still
+    // holding the frame's IDs when pick() reads it afterwards.
     resource(id, Format::r32ui);
+    graph.resources[graph.resources.size() - 1].imported = true;
     resource(depth, Format::depth24);
     auto program = [&](const std::string& name, const char* vertex, const char* fragment, bool tessellated) {
         ProgramDesc p;

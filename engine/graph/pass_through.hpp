@@ -12,7 +12,8 @@
 namespace eclat {
 
 // Turns each disabled fullscreen or blit pass with exactly one read, one colour attachment
-// (another resource) and no depth into an enabled "blit" with pass_through set. Returns the
+// (another resource) and no depth into an enabled "blit" with pass_through set; a pass reading
+// an integer format (r32ui IDs) is an overlay, not a filter, and is dropped like one. Returns the
 // names of the passes changed, in declaration order. Call before compile().
 std::vector<std::string> apply_pass_throughs(PassGraph& desc);
 

@@ -42,6 +42,7 @@ inline void vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }
 inline void program(GLuint n) { glDeleteProgram(n); }
 inline void shader(GLuint n) { glDeleteShader(n); }
 inline void sampler(GLuint n) { glDeleteSamplers(1, &n); }
+inline void query(GLuint n) { glDeleteQueries(1, &n); }
 }  // namespace gl_delete
 
 using GlBuffer = GlObject<gl_delete::buffer>;
@@ -51,5 +52,6 @@ using GlVertexArray = GlObject<gl_delete::vertex_array>;
 using GlProgram = GlObject<gl_delete::program>;
 using GlShader = GlObject<gl_delete::shader>;
 using GlSampler = GlObject<gl_delete::sampler>;
+using GlQuery = GlObject<gl_delete::query>;
 
 }  // namespace eclat

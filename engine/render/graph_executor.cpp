@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "core/error.hpp"
+#include "graph/editor_passes.hpp"
 #include "render/frame/shader_interface.hpp"
 #include "render/passes/pass_executors.hpp"
 #include "render/raster_state.hpp"
@@ -90,6 +91,46 @@ GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& co
     }
     for (const auto& name : graph_.views) views_.push_back(*parse_view_mode(name));
     objects_ = make_frame_objects();
+
+    std::vector<std::string> run_order, never_run;
+    std::vector<bool> as_declared;
+    for (const auto& runtime : passes_) {
+        run_order.push_back(runtime->desc->name);
+        as_declared.push_back(!runtime->desc->pass_through);
+    }
+    for (const PassDesc& pass : graph_.passes)
+        if (std::find(run_order.begin(), run_order.end(), pass.name) == run_order.end()) never_run.push_back(pass.name);
+    timer_.set_passes(std::move(run_order), std::move(as_declared), std::move(never_run));
+    ran_.assign(passes_.size(), 0);
+
+    editor_ = has_editor_passes(graph_);
+    if (editor_) {
+        GLuint buffer = 0;
+        glCreateBuffers(1, &buffer);
+        selection_ = GlBuffer(buffer);
+    }
+}
+
+bool GraphExecutor::ran_last_frame(std::string_view name) const {
+    for (std::size_t i = 0; i < passes_.size(); ++i)
+        if (passes_[i]->desc->name == name) return ran_[i] != 0;
+    return false;
+}
+
+// The selection as one bit per entity index, sized to the highest selected index; a stale
+// handle (its entity destroyed, the slot perhaps reused) outlines nothing.
+void GraphExecutor::upload_selection(const Scene& scene, const FrameSettings& settings) {
+    selection_words_.assign(1, 0u);
+    for (Entity e : settings.selected) {
+        if (!scene.world.valid(e)) continue;
+        const std::uint32_t word = e.index() / 32u;
+        if (selection_words_.size() < word + 2u) selection_words_.resize(word + 2u, 0u);
+        selection_words_[1 + word] |= 1u << (e.index() % 32u);
+    }
+    selection_words_[0] = static_cast<std::uint32_t>(selection_words_.size() - 1);
+    glNamedBufferData(selection_.get(), static_cast<GLsizeiptr>(selection_words_.size() * sizeof(std::uint32_t)),
+                      selection_words_.data(), GL_STREAM_DRAW);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSelectionBufferBinding, selection_.get());
 }
 
 GraphExecutor::~GraphExecutor() = default;
@@ -194,12 +235,19 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
     glNamedBufferSubData(objects_.frame_ubo.get(), 0, sizeof(FrameBlock), &frame.camera);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects_.frame_ubo.get());
     glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, objects_.object_ubo.get());
+    if (editor_) upload_selection(scene, settings);
 
-    for (auto& runtime : passes_) {
+    timer_.collect();
+    if (settings.gpu_timings) timer_.begin_frame();
+    ran_.assign(passes_.size(), 0);
+    for (std::size_t i = 0; i < passes_.size(); ++i) {
+        auto& runtime = passes_[i];
         if (!shown_in(*runtime, settings.view)) continue;
         // A shadow pass for a light that casts none this frame draws nothing; its readers are
         // told (params.z) not to look at the map.
         if (runtime->light >= 0 && !frame.shadow) continue;
+        ran_[i] = 1;
+        if (settings.gpu_timings) timer_.begin_pass(i);
         const GLuint framebuffer = runtime->to_output ? output.framebuffer : runtime->framebuffer.get();
         const glm::ivec2 size = runtime->to_output ? output.size : runtime->size;
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -211,6 +259,11 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
 
         PassContext context{*runtime, framebuffer, size, scene, settings, frame, gpu, programs_, targets_, objects_};
         runtime->execute(context);
+        if (settings.gpu_timings) timer_.end_pass(i);
+    }
+    if (settings.gpu_timings) {
+        timer_.end_frame();
+        glFlush();  // so the queries finish while the caller prepares the next frame
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -3,7 +3,9 @@
 // framebuffers, per-pass raster state and read bindings, then each live pass through the
 // executor of its PassKind (render/passes/pass_executors.hpp).
 #include <memory>
+#include <cstdint>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -13,6 +15,7 @@
 #include "platform/graphics_context.hpp"
 #include "render/frame/frame_builder.hpp"
 #include "render/gpu_scene.hpp"
+#include "render/pass_timer.hpp"
 #include "render/passes/pass_context.hpp"
 #include "render/program_cache.hpp"
 #include "render/render_targets.hpp"
@@ -40,10 +43,15 @@ public:
                  const OutputTarget& output);
 
     const RenderTargets& targets() const { return targets_; }
+    // Per-pass GPU times of the last measured frame read back (settings.gpu_timings).
+    const std::vector<PassTiming>& pass_timings() const { return timer_.timings(); }
+    // Whether the pass named `name` ran in the last execute().
+    bool ran_last_frame(std::string_view name) const;
 
 private:
     void build_framebuffers(glm::ivec2 output_size);
     void bind_reads(PassRuntime& runtime);
+    void upload_selection(const Scene& scene, const FrameSettings& settings);
 
     const PassGraph& graph_;
     const CompiledPassGraph& compiled_;
@@ -52,6 +60,11 @@ private:
     std::vector<std::unique_ptr<PassRuntime>> passes_;  // same order as compiled_.order
     RenderTargets targets_;
     FrameObjects objects_;
+    PassTimer timer_;
+    std::vector<char> ran_;     // per passes_ entry, in the last execute()
+    bool editor_ = false;       // the graph has the editor's passes (graph/editor_passes.hpp)
+    GlBuffer selection_;        // the outline's selection bit set (editor_outline.frag)
+    std::vector<std::uint32_t> selection_words_;
 };
 
 }  // namespace eclat

@@ -55,6 +55,9 @@ public:
     RenderedImage render(Scene& scene, const OffscreenRequest& request);
     std::string description() const { return context_->description(); }
     double context_ms() const { return context_ms_; }
+    // The headless context, for callers that drive a Renderer of their own on it (the editor
+    // passes' tests build graphs in code).
+    HeadlessContext& context() { return *context_; }
 
 private:
     // `release` is the scene itself when request.release_cpu_copies allows freeing its copies.

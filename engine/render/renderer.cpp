@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include "core/error.hpp"
+#include "graph/editor_passes.hpp"
 #include "graph/pass_through.hpp"
 #include "render/frame/frame_builder.hpp"
 #include "render/graph_executor.hpp"
@@ -35,6 +36,13 @@ void Renderer::render(const Scene& scene, const FrameSettings& settings) {
     executor_->prepare(output.size);
     const Frame frame = build_frame(scene, settings, output.size, executor_->shadow_pass(), graph_.display);
     executor_->execute(scene, settings, frame, gpu_, output);
+    if (has_editor_passes(graph_)) {
+        drawn_by_index_.clear();
+        scene.world.view<MeshRenderer>().each([&](Entity e, const MeshRenderer&) {
+            if (drawn_by_index_.size() <= e.index()) drawn_by_index_.resize(e.index() + 1, Entity::null());
+            drawn_by_index_[e.index()] = e;
+        });
+    }
 }
 
 std::vector<std::uint8_t> Renderer::read_output() const { return read_output_rgba8(context_.output()); }
@@ -49,13 +57,23 @@ std::vector<float> Renderer::read_linear_output() const {
 
 const AliasPlan& Renderer::alias_plan() const { return executor_->targets().alias_plan(); }
 
-std::optional<Entity> Renderer::pick(glm::ivec2) const {
-    throw Error(SourceLocation(graph_.file), "picking is not implemented yet");
+std::optional<Entity> Renderer::pick(glm::ivec2 pixel) const {
+    if (!has_editor_passes(graph_))
+        throw Error(SourceLocation(graph_.file),
+                    "picking needs the editor's ID pass, which this pipeline lacks (add it with with_editor_passes())");
+    if (!executor_->ran_last_frame(kEditorIdPass)) return std::nullopt;  // switched off, or no frame yet
+    const RenderTarget& ids = executor_->targets().at(std::string(kEditorIdResource));
+    if (pixel.x < 0 || pixel.y < 0 || pixel.x >= ids.size.x || pixel.y >= ids.size.y) return std::nullopt;
+    // GL's rows run bottom-up; callers count from the top like the images read back.
+    GLuint id = 0;
+    glGetTextureSubImage(ids.texture.get(), 0, pixel.x, ids.size.y - 1 - pixel.y, 0, 1, 1, 1, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                         sizeof(id), &id);
+    if (id == 0 || id - 1 >= drawn_by_index_.size()) return std::nullopt;
+    const Entity e = drawn_by_index_[id - 1];
+    if (!e) return std::nullopt;
+    return e;
 }
 
-const std::vector<PassTiming>& Renderer::pass_timings() const {
-    static const std::vector<PassTiming> none;
-    return none;
-}
+const std::vector<PassTiming>& Renderer::pass_timings() const { return executor_->pass_timings(); }
 
 }  // namespace eclat

@@ -73,6 +73,8 @@ private:
     CompiledPassGraph compiled_;
     std::unique_ptr<GraphExecutor> executor_;  // refers to graph_ and compiled_
     GpuScene gpu_;
+    // The last frame's entities with meshes, by index: what an ID (index + 1) picks.
+    std::vector<Entity> drawn_by_index_;
 };
 
 }  // namespace eclat

@@ -63,7 +63,7 @@ layout(std140, binding = 1) uniform Object {
     vec4 u_base_color_factor; // linear RGBA
     vec4 u_phong;             // x = k_a, y = k_d, z = k_s, w = shininess
     vec4 u_map_params;        // x occlusionStrength, y normalScale, z heightScale, w heightOffset
-    ivec4 u_mode;             // x displacement mode, y alpha mode, z 1 = instanced, w unused (0)
+    ivec4 u_mode;             // x displacement mode, y alpha mode, z 1 = instanced, w entity index + 1 (editor_id.frag)
     vec4 u_specular;          // x specular tint: specular colour = mix(white, C_mat, tint)
     vec4 u_emissive;          // rgb linear emission (factor × map), a = alpha cutoff
     MaterialMap u_material_maps[MAP_COUNT];

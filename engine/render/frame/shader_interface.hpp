@@ -12,6 +12,7 @@ namespace eclat {
 inline constexpr int kMaxLights = 8;
 inline constexpr unsigned kFrameBlockBinding = 0;
 inline constexpr unsigned kObjectBlockBinding = 1;
+inline constexpr unsigned kSelectionBufferBinding = 0;  // shader storage: editor_outline.frag's selection bits
 inline constexpr unsigned kUnitBaseColor = 0;  // then 1 occlusion, 2 normal, 3 height, 4 emissive
 inline constexpr unsigned kUnitPassInput0 = 5;
 inline constexpr unsigned kUnitShadowMap = 15;
@@ -51,7 +52,7 @@ struct ObjectBlock {
     glm::vec4 phong;       // k_a, k_d, k_s, shininess
     glm::vec4 map_params;  // x occlusionStrength, y normalScale, z heightScale, w heightOffset
     glm::ivec4 mode;       // x displacement: 0 off, 1 vertex, 2 tessellated; y alpha: 0 opaque, 1 mask, 2 blend;
-                           // z 1 = instanced; w unused (0)
+                           // z 1 = instanced; w entity index + 1 (set per draw, for the editor's ID pass)
     glm::vec4 specular;    // x specular tint (0 white … 1 base colour)
     glm::vec4 emissive;    // rgb linear emission, a = alpha cutoff
     MapBlock maps[kMapCount];  // same order as MapKind

@@ -41,6 +41,7 @@ void draw_meshes(PassContext& context, const glm::mat4& view) {
         const bool instanced = instances != 0;
         ObjectDraw object = pack_object_block(material, d.model_view, context.frame.maps, context.frame.displacement, instanced);
         object.block.deform = gpu.bind_deformation(scene, d.entity, renderer.mesh);
+        object.block.mode.w = static_cast<int>(d.entity.index()) + 1;  // editor_id.frag writes it
         for (int k = 0; k < kMapCount; ++k) {
             if (!object.bound[static_cast<std::size_t>(k)]) continue;
             const TextureSlot& slot = material.maps[k];
