@@ -163,3 +163,7 @@ add_test(NAME cli.snapshot_report
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_report.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-report-out")
 set_tests_properties(cli.snapshot_report PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# eclat graph --editor: the editor's picking and outline passes in the printed plan (issue 13).
+add_test(NAME cli.graph_editor
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/graph_editor.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}/scenes/pipelines")

@@ -2,6 +2,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "graph/editor_passes.hpp"
 #include "graph/graph_alias.hpp"
 #include "graph/graph_compiler.hpp"
 #include "graph/graph_dot.hpp"
@@ -18,6 +19,7 @@ struct GraphOptions {
     bool dot = false;
     std::string size = "1280x720";
     std::vector<std::string> passes;  // --pass NAME=on|off
+    bool editor = false;              // --editor: with the editor's picking and outline passes
 };
 
 }  // namespace
@@ -29,10 +31,13 @@ Action add_graph_command(CLI::App& app) {
     cmd->add_option("--pass", options->passes, "Switch a pass on or off first: NAME=on or NAME=off (repeatable)");
     cmd->add_flag("--dot", options->dot, "Print the plan as Graphviz (dot -Tsvg) instead of text");
     cmd->add_option("--size", options->size, "Output size the aliasing plan is computed for (WxH)")->capture_default_str();
+    cmd->add_flag("--editor", options->editor,
+                  "Add the editor's passes first (editor-id, editor-outline), as eclat-editor draws the graph");
     return [options] {
         // The size is checked first so a bad --size costs no pipeline load.
         glm::ivec2 size = parse_size(options->size);
         PassGraph desc = load_pass_graph(options->file);
+        if (options->editor) desc = with_editor_passes(std::move(desc));
         OffscreenRequest switches;
         apply_pipeline_options({"", options->passes}, switches);
         set_passes_enabled(desc, switches.pass_enabled);

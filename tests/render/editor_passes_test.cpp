@@ -11,6 +11,8 @@
 #include "graph/pass_graph_parse.hpp"
 #include "graph/pass_switches.hpp"
 #include "render/frame/frame_builder.hpp"
+#include "scene/animation.hpp"
+#include "scene/gltf_scene.hpp"
 #include "render_fixture.hpp"
 
 namespace eclat::test {
@@ -224,6 +226,51 @@ TEST(EditorPassTimings, DisabledPassRunningAsACopyIsTimedButReportedDisabled) {
         EXPECT_GT(t.gpu_ms, 0.0) << "its copy ran";
     }
     EXPECT_TRUE(found);
+}
+
+// A skinned mesh picks where it is drawn: with the pose moving the legs, the pixels the ID pass
+// covers are the pixels the lit pass covers (the normal view: never black where a surface is),
+// and the pose moved more of them than that comparison lets through.
+TEST(EditorPasses, SkinnedMeshPicksWhereThePoseDrawsIt) {
+    const std::filesystem::path file = std::filesystem::path(ECLAT_SOURCE_DIR) / ".." / "shared" / "gltf-samples" /
+                                       "CesiumMan/glTF-Binary/CesiumMan.glb";
+    if (!std::filesystem::exists(file)) GTEST_SKIP() << "no glTF samples at " << file.parent_path();
+    Scene scene = scene_from_gltf(file);
+    float duration = 0.0f;
+    scene.world.view<AnimationPlayer>().each([&](Entity, const AnimationPlayer& p) { duration = (*p.clips)[0].duration; });
+    ASSERT_GT(duration, 0.0f);
+    Renderer renderer(shared_renderer().context(), with_editor_passes(shipped("forward")));
+    FrameSettings settings;
+    settings.view = ViewMode::normal;
+    auto coverage = [&](float t, std::vector<char>& drawn, std::vector<char>& picked) {
+        choose_animation(scene.world, AnimationChoice{"0", t});
+        pose_scene(scene);
+        const Drawn image = draw(renderer, scene, settings);
+        drawn.assign(static_cast<std::size_t>(kSize.x * kSize.y), 0);
+        picked = drawn;
+        for (int y = 0; y < kSize.y; ++y)
+            for (int x = 0; x < kSize.x; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y * kSize.x + x);
+                drawn[i] = image.rgba8[i * 4] || image.rgba8[i * 4 + 1] || image.rgba8[i * 4 + 2];
+                const std::optional<Entity> e = renderer.pick({x, y});
+                picked[i] = e && scene.world.has<Skin>(*e);
+            }
+    };
+    auto differ = [](const std::vector<char>& a, const std::vector<char>& b) {
+        int n = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
+        return n;
+    };
+    std::vector<char> rest_drawn, rest_picked, drawn, picked;
+    coverage(0.0f, rest_drawn, rest_picked);
+    coverage(0.35f * duration, drawn, picked);
+    int covered = 0;
+    for (char c : drawn) covered += c;
+    ASSERT_GT(covered, 200) << "the figure fills part of the frame";
+    const int tolerance = covered / 100;  // silhouette pixels the two programs may round apart
+    EXPECT_LE(differ(drawn, picked), tolerance) << "posed: ID coverage vs drawn coverage, of " << covered;
+    EXPECT_LE(differ(rest_drawn, rest_picked), tolerance) << "rest: ID coverage vs drawn coverage";
+    EXPECT_GT(differ(rest_drawn, drawn), 5 * tolerance) << "the pose must move the figure for this test to mean anything";
 }
 
 TEST(EditorPasses, PickWithoutTheEditorPassesIsAnErrorNamingThePipeline) {

@@ -133,7 +133,7 @@ TEST(PassGraphParse, StateDefaultsComeFromThePassType) {
 }
 
 TEST(PassGraphParse, FormatTableKnowsDepthAndSizes) {
-    EXPECT_EQ(format_names().size(), 10u);
+    EXPECT_EQ(format_names().size(), 11u);  // r32ui: the editor's entity IDs
     for (const auto& name : format_names()) EXPECT_EQ(format_name(*parse_format(name)), name);
     EXPECT_EQ(parse_format("depth24-stencil8"), Format::depth24_stencil8);
     EXPECT_TRUE(is_depth(Format::depth24_stencil8));
