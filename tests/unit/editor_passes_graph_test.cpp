@@ -46,13 +46,16 @@ TEST_P(EditorGraph, BothPassesRunAfterTheLastWriterOfTheOutput) {
     for (int i : compiled.order) {
         const PassDesc& pass = graph.passes[static_cast<std::size_t>(i)];
         if (pass.name == kEditorOutlinePass) continue;
-        if (std::find(pass.color.begin(), pass.color.end(), kOutputResource) != pass.color.end())
+        if (std::find(pass.color.begin(), pass.color.end(), kOutputResource) != pass.color.end()) {
             EXPECT_LT(position(names, pass.name), position(names, kEditorOutlinePass)) << pass.name;
+        }
     }
     // The ID target is imported: no transient shares its texture, so pick() reads this frame's IDs.
     const AliasPlan plan = plan_aliases(graph, compiled, {640, 480});
     for (std::size_t i = 0; i < graph.resources.size(); ++i)
-        if (graph.resources[i].name == kEditorIdResource) EXPECT_EQ(plan.slot_of_resource[i], -1);
+        if (graph.resources[i].name == kEditorIdResource) {
+            EXPECT_EQ(plan.slot_of_resource[i], -1);
+        }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EditorGraph, ::testing::Values("forward", "deferred", "forward-fxaa", "deferred-fxaa", "debug"),
