@@ -213,3 +213,7 @@ target_link_libraries(eclat_editor_core_tests PRIVATE eclat_editor_core GTest::g
 target_compile_definitions(eclat_editor_core_tests PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_editor_core_tests)
 gtest_discover_tests(eclat_editor_core_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+
+# eclat graph --editor: the editor's picking and outline passes in the printed plan (issue 13).
+add_test(NAME cli.graph_editor
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/graph_editor.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}/scenes/pipelines")
