@@ -33,9 +33,8 @@ target_link_libraries(eclat_bench_check PRIVATE eclat_scene eclat_graph benchmar
 target_compile_definitions(eclat_bench_check PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_bench_check)
 # Live reload: save-to-new-frame latency and memory over 1000 reloads, through the viewer's own
-# reload code (apps/eclat/live_scene.cpp, compiled in) on a headless context.
-add_executable(eclat_bench_reload reload_bench.cpp "${PROJECT_SOURCE_DIR}/apps/eclat/live_scene.cpp")
-target_include_directories(eclat_bench_reload PRIVATE "${PROJECT_SOURCE_DIR}/apps/eclat")
-target_link_libraries(eclat_bench_reload PRIVATE eclat_render benchmark::benchmark)
+# reload code (apps/cli_support/live_scene.cpp, in eclat_cli_support) on a headless context.
+add_executable(eclat_bench_reload reload_bench.cpp)
+target_link_libraries(eclat_bench_reload PRIVATE eclat_cli_support eclat_render benchmark::benchmark)
 target_compile_definitions(eclat_bench_reload PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_bench_reload)

@@ -1,5 +1,5 @@
 // Live reload in `eclat view`, measured without the window: the view's own reload code
-// (apps/eclat/live_scene.cpp) and file watcher on a headless context of the view's default size.
+// (apps/cli_support/live_scene.cpp) and file watcher on a headless context of the view's default size.
 //
 // BM_SaveToNewFrame: a material colour edit of scenes/showcase.json saved (by rename, as editors
 // do), then the watcher's report (debounce included), the reload, and the next frame finished

@@ -7,8 +7,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "core/limits_file.hpp"
-#include "core/path_policy.hpp"
+#include "global_options.hpp"
 
 int main(int argc, char** argv) {
     using namespace eclat::cli;
@@ -16,17 +15,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", "eclat 0.1.0");
     // Global: every verb reads files that other files name, all confined the same way.
-    std::vector<std::string> allowed;
-    app.add_option("--allow-path", allowed,
-                   "Also read files in DIR (repeatable): files that scenes, glTF and pass graphs name must lie in "
-                   "the project of the file given, in Eclat's shaders and pass graphs, or in such a folder "
-                   "(docs/security.md)")
-        ->type_name("DIR");
-    std::string limits_file;
-    app.add_option("--limits", limits_file,
-                   "Resource limits for this run: a JSON object such as {\"image_edge\": 32768}; names and defaults "
-                   "in docs/limits.md")
-        ->type_name("FILE");
+    GlobalOptions global;
+    add_global_options(app, global);
     // Verbs pass the global options they do not know up to here, so both
     // `eclat --allow-path D render x` and `eclat render x --allow-path D` work.
     app.fallthrough();
@@ -51,8 +41,7 @@ int main(int argc, char** argv) {
         return code == 0 ? kExitOk : kExitBadInput;
     }
     try {
-        eclat::set_allowed_paths(allowed);
-        if (!limits_file.empty()) eclat::load_limits(limits_file);
+        apply_global_options(global);
         for (auto& [sub, action] : commands)
             if (sub->parsed()) return action();
     } catch (const eclat::Error& e) {

@@ -28,7 +28,7 @@ const std::vector<LimitRow> kTable = {
     {Limit::morph_targets, "morph_targets", 256, "targets", "morph targets of one glTF primitive", "from the JSON, before tinygltf (assets/gltf_limits)"},
     {Limit::passes, "passes", 256, "passes", "passes of a pass graph, includes merged", "as each file's passes are read (graph/pass_graph_parse)"},
     {Limit::resources, "resources", 256, "resources", "resources of a pass graph, includes merged", "as each file's resources are read (graph/pass_graph_parse)"},
-    {Limit::render_edge, "render_edge", 16384, "pixels", "width and height of a render (--size)", "when the size is parsed (apps/eclat/cli_common)"},
+    {Limit::render_edge, "render_edge", 16384, "pixels", "width and height of a render (--size)", "when the size is parsed (apps/cli_support/cli_common)"},
 };
 // clang-format on
 

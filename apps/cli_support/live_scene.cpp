@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "core/error.hpp"
 #include "graph/pass_graph_parse.hpp"
@@ -37,7 +38,8 @@ ReloadResult failure(ReloadResult r, const Error& e) {
 }  // namespace
 
 LiveScene::LiveScene(GraphicsContext& context, LiveSceneOptions options) : context_(context), options_(std::move(options)) {
-    scene_ = std::make_unique<Scene>(load_any_scene(options_.scene_file));
+    if (!options_.load) options_.load = [](const fs::path& file) { return load_any_scene(file); };
+    scene_ = std::make_unique<Scene>(options_.load(options_.scene_file));
     settings_ = options_.prepare(*scene_);
     pipeline_path_ = pipeline_path_for(*scene_);
     renderer_ = build_renderer(pipeline_path_);
@@ -54,6 +56,7 @@ fs::path LiveScene::pipeline_path_for(const Scene& scene) const {
 std::unique_ptr<Renderer> LiveScene::build_renderer(const fs::path& pipeline) const {
     PassGraph graph = load_pass_graph(pipeline);
     set_passes_enabled(graph, options_.pass_enabled);
+    if (options_.adapt_graph) graph = options_.adapt_graph(std::move(graph));
     return std::make_unique<Renderer>(context_, std::move(graph));
 }
 
@@ -66,7 +69,7 @@ std::vector<fs::path> LiveScene::dependencies() const {
 ReloadResult LiveScene::reload(const std::vector<fs::path>& changed) {
     auto start = std::chrono::steady_clock::now();
     ReloadResult r;
-    r.pipeline = touches(changed, pipeline_files_);
+    r.pipeline = rebuild_renderer_ || touches(changed, pipeline_files_);
     // Anything else that changed is one of the scene's files (or an error's file being fixed).
     r.scene = !r.pipeline || touches(changed, scene_->dependencies);
     std::unique_ptr<Scene> scene;
@@ -74,7 +77,7 @@ ReloadResult LiveScene::reload(const std::vector<fs::path>& changed) {
     std::unique_ptr<Renderer> renderer;
     try {
         if (r.scene) {
-            scene = std::make_unique<Scene>(load_any_scene(options_.scene_file));
+            scene = std::make_unique<Scene>(options_.load(options_.scene_file));
             settings = options_.prepare(*scene);
         }
         fs::path pipeline = pipeline_path_for(scene ? *scene : *scene_);
@@ -110,6 +113,19 @@ ReloadResult LiveScene::reload(const std::vector<fs::path>& changed) {
         r = failure(r, e);
     }
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return r;
+}
+
+ReloadResult LiveScene::choose_pipeline(std::optional<fs::path> pipeline, std::map<std::string, bool> pass_enabled) {
+    std::optional<fs::path> old_pipeline = std::exchange(options_.pipeline, std::move(pipeline));
+    std::map<std::string, bool> old_passes = std::exchange(options_.pass_enabled, std::move(pass_enabled));
+    rebuild_renderer_ = true;
+    ReloadResult r = reload({});
+    rebuild_renderer_ = false;
+    if (!r.ok) {  // the choice that failed is not kept: the next scene reload must not retry it
+        options_.pipeline = std::move(old_pipeline);
+        options_.pass_enabled = std::move(old_passes);
+    }
     return r;
 }
 

@@ -23,6 +23,10 @@ struct LiveSceneOptions {
     std::map<std::string, bool> pass_enabled;       // --pass NAME=on|off
     // Applies the verb's scene options to a freshly loaded scene and returns its frame settings.
     std::function<FrameSettings(Scene&)> prepare = [](Scene&) { return FrameSettings{}; };
+    // Loads the scene (default: load_any_scene(scene_file)); the editor loads its unsaved document.
+    std::function<Scene(const std::filesystem::path&)> load;
+    // Applied to each pass graph after --pass and before it compiles (the editor adds its passes).
+    std::function<PassGraph(PassGraph)> adapt_graph;
 };
 
 struct ReloadResult {
@@ -42,6 +46,9 @@ public:
 
     Scene& scene() { return *scene_; }
     const FrameSettings& settings() const { return settings_; }
+    // The editor changes the view, map switches and selection between frames; a scene reload
+    // replaces them with what `prepare` returns.
+    FrameSettings& settings() { return settings_; }
     Renderer& renderer() { return *renderer_; }
 
     // Every file the current scene and pipeline were made from (what to watch).
@@ -56,6 +63,13 @@ public:
     // use does not compile), the state before the reload comes back and draws instead; the
     // error is returned. A failure with no earlier state to go back to throws.
     std::optional<ReloadResult> render();
+
+    // Builds the renderer again for another pipeline (nullopt: the scene's own) or other --pass
+    // switches: the editor's pass-graph picker and per-pass toggles. On failure the renderer and
+    // the earlier choice stay, and the result says why.
+    ReloadResult choose_pipeline(std::optional<std::filesystem::path> pipeline, std::map<std::string, bool> pass_enabled);
+    std::filesystem::path pipeline_path() const { return pipeline_path_; }
+    const std::map<std::string, bool>& pass_enabled() const { return options_.pass_enabled; }
 
 private:
     struct Previous {
@@ -77,6 +91,7 @@ private:
     std::filesystem::path pipeline_path_;
     std::vector<std::filesystem::path> pipeline_files_;
     std::optional<Previous> previous_;  // until the first frame after a reload has drawn
+    bool rebuild_renderer_ = false;     // inside choose_pipeline()
 };
 
 }  // namespace eclat::cli
