@@ -45,6 +45,7 @@ public:
     ~LiveScene();
 
     Scene& scene() { return *scene_; }
+    const Scene& scene() const { return *scene_; }
     const FrameSettings& settings() const { return settings_; }
     // The editor changes the view, map switches and selection between frames; a scene reload
     // replaces them with what `prepare` returns.

@@ -1,0 +1,118 @@
+#pragma once
+// The editor: one window, the document being edited with its undo history, the command layer
+// every edit goes through (panels and --script alike), the world built from the document, and
+// the UI state that is never saved (selection, view, viewport switches, the error list).
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "editor/core/command_layer.hpp"
+#include "editor/core/edit_history.hpp"
+#include "editor/core/scene_document.hpp"
+#include "editor_options.hpp"
+#include "editor_world.hpp"
+#include "imgui_layer.hpp"
+#include "layout.hpp"
+#include "orbit_camera.hpp"
+#include "platform/file_watcher.hpp"
+#include "platform/window.hpp"
+
+namespace eclat::editor {
+
+// A line of the error panel: what failed, as the CLI would print it (file:line:col: …).
+struct ErrorLine {
+    std::string text;
+    int frame = 0;
+};
+
+class Editor final : public UiHandler {
+public:
+    Editor(Window& window, SceneDocument doc, const EditorOptions& options);
+    ~Editor() override;
+
+    // UiHandler: what a script's select/view/frames and every applied patch do here.
+    void select(const std::string& entity) override;
+    void view(const std::string& mode) override;
+    void frames(int count) override;
+    void document_changed(const DocJson& applied_patch) override;
+
+    // Runs each step through the command layer and draws at least one frame after it. A failing
+    // step throws Error naming its index and pointer (the document keeps its earlier state).
+    void run_script(const std::vector<ScriptStep>& steps);
+    // Draws one frame (input, reloads, panels, scene) and, with `screenshot`, saves the whole
+    // window as drawn before showing it.
+    void frame(const std::filesystem::path& screenshot = {});
+    // The interactive loop, until the window closes.
+    void run();
+
+    // For the panels.
+    SceneDocument& doc() { return doc_; }
+    EditHistory& history() { return history_; }
+    EditorWorld& world() { return *world_; }
+    const Layout& layout() const { return layout_; }
+    // Runs a command from the UI: errors go to the error panel instead of throwing.
+    bool command(const Command& command);
+    // One patch operation from the UI. `gesture` names a drag in progress: each new value of
+    // the same gesture replaces the previous one's step, so a drag is one undo step.
+    bool edit(DocJson operation, const std::string& gesture = {});
+    void end_gesture() { gesture_.clear(); }
+    void report(const std::string& error);
+    const std::deque<ErrorLine>& errors() const { return errors_; }
+    void clear_errors() { errors_.clear(); }
+
+    const std::optional<EntityRef>& selection() const { return selection_; }
+    void select_ref(std::optional<EntityRef> ref);
+    // The view the viewport shows: the scene's (or --view's) until the picker chooses another.
+    std::optional<ViewMode> view_override;
+    MapToggles maps;
+    std::optional<Displacement> displacement_override;
+    bool gpu_timings = true;
+    bool watching() const { return watcher_ != nullptr; }
+    // The external change waiting for "reload / keep mine" (the scene file changed on disk while
+    // the editor had unsaved changes).
+    bool disk_conflict() const { return disk_conflict_; }
+    void resolve_disk_conflict(bool reload);
+    // The camera the user moved to (orbit, pan, zoom, fly): it survives rebuilds of the world.
+    std::optional<CameraSettings> user_camera;
+    cli::OrbitCamera& orbit() { return orbit_; }
+    bool scripted() const { return options_.scripted(); }
+    // Picks the entity under a viewport pixel (top-left origin) and selects its placement.
+    void pick(glm::ivec2 pixel);
+    double last_rebuild_ms() const { return last_rebuild_ms_; }
+
+private:
+    void update_world();
+    void poll_files();
+    void watch_dependencies();
+    void apply_frame_state();
+
+    Window& window_;
+    EditorOptions options_;
+    SceneDocument doc_;
+    EditHistory history_;
+    CommandLayer commands_;
+    std::unique_ptr<ImGuiLayer> imgui_;
+    std::unique_ptr<EditorWorld> world_;
+    std::unique_ptr<FileWatcher> watcher_;
+    Layout layout_;
+    cli::OrbitCamera orbit_;
+    std::optional<EntityRef> selection_;
+    std::deque<ErrorLine> errors_;
+    std::string gesture_;          // the drag whose step is on top of the undo stack
+    bool world_dirty_ = false;     // the document changed since the world was built
+    bool scene_file_changed_ = false;
+    bool disk_conflict_ = false;
+    bool in_frame_ = false;
+    int frame_count_ = 0;
+    double last_rebuild_ms_ = 0;
+    std::string world_error_;      // why the current document does not load (empty when it does)
+};
+
+// Loads the document and the script, opens the window and runs (eclat-editor's main).
+int run_editor(const EditorOptions& options);
+
+}  // namespace eclat::editor

@@ -1,0 +1,73 @@
+#pragma once
+// The world the editor shows: the Scene built from the document's current (unsaved) text, the
+// Renderer drawing it into the viewport's texture with the editor's passes added to whatever
+// pass graph is in use, and the mapping between what the renderer picks and the document's
+// entities. Built on LiveScene, so a failed rebuild (a patch that leaves the scene invalid, a bad
+// external edit, a shader that does not compile) keeps the last good world on screen.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "editor/core/scene_document.hpp"
+#include "live_scene.hpp"
+#include "viewport_target.hpp"
+
+namespace eclat::editor {
+
+using cli::LiveScene;
+using cli::ReloadResult;
+
+// An entity of the document: the placement the user selects (a glTF or prefab placement, a
+// mesh, a light), by the file and JSON pointer it came from.
+struct EntityRef {
+    std::string file;
+    std::string pointer;  // "/entities/2" or "/entities/0/children/1"
+    friend bool operator==(const EntityRef&, const EntityRef&) = default;
+};
+
+struct WorldOptions {
+    cli::FrameOptions frame;
+    cli::PipelineOptions pipeline;
+    cli::CameraOptions camera;
+    cli::AnimationOptions animation;
+    cli::DisplayOptions display;
+};
+
+class EditorWorld {
+public:
+    // The first build: throws Error (exit 2) when the document does not load.
+    EditorWorld(GraphicsContext& window, const SceneDocument& doc, WorldOptions options);
+
+    Scene& scene() { return live_->scene(); }
+    const Scene& scene() const { return live_->scene(); }
+    Renderer& renderer() { return live_->renderer(); }
+    LiveScene& live() { return *live_; }
+    ViewportTarget& target() { return target_; }
+    FrameSettings& settings() { return live_->settings(); }
+
+    // Rebuilds the scene from the document's text (and the pipeline when `changed` names one of
+    // its files). On failure the last good world stays; the result says why.
+    ReloadResult rebuild(const std::vector<std::filesystem::path>& changed);
+    std::vector<std::filesystem::path> dependencies() const { return live_->dependencies(); }
+
+    // The document entity a world entity belongs to: itself or its nearest ancestor that came
+    // from the document file (a glTF node's placement, a prefab's placement).
+    std::optional<EntityRef> owner(Entity e) const;
+    // The world entity placed by `ref` (null when the current world has none).
+    Entity find(const EntityRef& ref) const;
+    // `root` and every entity below it: what the outline pass draws around.
+    std::vector<Entity> subtree(Entity root) const;
+
+    // Renders one frame into the viewport texture (sized by target().resize() before the panels
+    // record it); an error of the first frame after a rebuild comes back (the previous world drew).
+    std::optional<ReloadResult> render() { return live_->render(); }
+
+private:
+    const SceneDocument& doc_;
+    ViewportTarget target_;
+    std::optional<LiveScene> live_;
+};
+
+}  // namespace eclat::editor
