@@ -172,3 +172,7 @@ target_link_libraries(eclat_editor_core_tests PRIVATE eclat_editor_core GTest::g
 target_compile_definitions(eclat_editor_core_tests PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_editor_core_tests)
 gtest_discover_tests(eclat_editor_core_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+# eclat-editor under Xvfb (issue 13): scripted runs, screenshots cut into panels, saves, exit codes.
+if(XVFB_RUN)
+  add_subdirectory(editor/app)
+endif()
