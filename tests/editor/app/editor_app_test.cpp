@@ -5,6 +5,8 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,7 +26,7 @@ constexpr int kWidth = 1024, kHeight = 640;
 const fs::path kSource = ECLAT_SOURCE_DIR;
 const fs::path kScene = kSource / "tests/data/editor/two_spheres.json";
 
-struct Run {
+struct EditorRun {
     int code = -1;
     std::string out, err;
 };
@@ -46,11 +48,12 @@ fs::path work_dir(const std::string& name) {
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
 // Runs the editor in `dir` (its working directory) in a fresh Xvfb display.
-Run editor(const fs::path& dir, const std::string& args) {
-    const std::string command = "cd '" + dir.string() + "' && xvfb-run -a -s '-screen 0 1280x800x24' '" ECLAT_EDITOR "' " + args +
-                                " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
+EditorRun editor(const fs::path& dir, const std::string& args) {
+    const std::string command = "cd '" + dir.string() + "' && TMPDIR='" + dir.string() +
+                                "' xvfb-run -a -s '-screen 0 1280x800x24' '" ECLAT_EDITOR "' " + args + " >'" +
+                                (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
     const int status = std::system(command.c_str());
-    Run r;
+    EditorRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.out = read_text(dir / "stdout");
     r.err = read_text(dir / "stderr");
@@ -69,7 +72,7 @@ std::string script(const fs::path& dir, const std::string& json) {
 eclat::ImageData shot(const fs::path& dir, const fs::path& scene, const std::string& actions) {
     const std::string args = quoted(scene) + " " + (actions.empty() ? "" : script(dir, actions)) + " --size " +
                              std::to_string(kWidth) + "x" + std::to_string(kHeight) + " --screenshot shot.png --quit";
-    Run r = editor(dir, args);
+    EditorRun r = editor(dir, args);
     EXPECT_EQ(r.code, 0) << r.err;
     eclat::ImageData image = eclat::load_image(dir / "shot.png");
     EXPECT_EQ(image.width, kWidth);
@@ -200,10 +203,12 @@ TEST(EditorApp, UndoRestoresTheImage) {
 TEST(EditorApp, SaveAfterOneReplaceIsAOneLineDiff) {
     const fs::path dir = work_dir("save");
     fs::copy_file(kScene, dir / "scene.json");
-    Run r = editor(dir, "scene.json " +
-                            script(dir, R"([{"op": "replace", "path": "/materials/right/phong/ks", "value": 0.05}, {"op": "save"},
+    EditorRun r = editor(dir,
+                         "scene.json " +
+                             script(dir,
+                                    R"([{"op": "replace", "path": "/materials/right/phong/ks", "value": 0.05}, {"op": "save"},
                                             {"op": "save", "file": "copy.json"}])") +
-                            " --quit");
+                             " --quit");
     ASSERT_EQ(r.code, 0) << r.err;
     auto lines = [](const std::string& text) {
         std::vector<std::string> out;
@@ -241,7 +246,7 @@ TEST(EditorApp, BadScriptsExitTwoWithIndexAndPointer) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const fs::path dir = work_dir("bad-script-" + std::to_string(i));
         fs::copy_file(kScene, dir / "scene.json");
-        Run r = editor(dir, "scene.json " + script(dir, cases[i].actions) + " --quit");
+        EditorRun r = editor(dir, "scene.json " + script(dir, cases[i].actions) + " --quit");
         EXPECT_EQ(r.code, 2) << cases[i].actions << "\n" << r.err;
         for (const std::string& text : cases[i].expected)
             EXPECT_NE(r.err.find(text), std::string::npos) << "case " << i << ": '" << text << "' not in: " << r.err;
@@ -253,12 +258,12 @@ TEST(EditorApp, BadScriptsExitTwoWithIndexAndPointer) {
 TEST(EditorApp, QuitExitsZeroAndBadCommandLinesTwo) {
     const fs::path dir = work_dir("cli");
     EXPECT_EQ(editor(dir, quoted(kScene) + " --quit").code, 0);
-    Run no_file = editor(dir, "missing.json --quit");
+    EditorRun no_file = editor(dir, "missing.json --quit");
     EXPECT_EQ(no_file.code, 2);
     EXPECT_NE(no_file.err.find("missing.json"), std::string::npos) << no_file.err;
     EXPECT_EQ(editor(dir, quoted(kScene) + " --size 0x0 --quit").code, 2);
     EXPECT_EQ(editor(dir, quoted(kScene) + " --frobnicate --quit").code, 2);
-    Run bad_view = editor(dir, quoted(kScene) + " --view nromal --quit");
+    EditorRun bad_view = editor(dir, quoted(kScene) + " --view nromal --quit");
     EXPECT_EQ(bad_view.code, 2);
     EXPECT_NE(bad_view.err.find("nromal"), std::string::npos) << bad_view.err;
     EXPECT_EQ(editor(dir, quoted(kScene) + " --script missing-actions.json --quit").code, 2);
