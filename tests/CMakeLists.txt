@@ -217,3 +217,7 @@ gtest_discover_tests(eclat_editor_core_tests TEST_PREFIX "unit." DISCOVERY_TIMEO
 # eclat graph --editor: the editor's picking and outline passes in the printed plan (issue 13).
 add_test(NAME cli.graph_editor
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/graph_editor.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}/scenes/pipelines")
+# eclat-editor under Xvfb (issue 13): scripted runs, screenshots cut into panels, saves, exit codes.
+if(XVFB_RUN)
+  add_subdirectory(editor/app)
+endif()
