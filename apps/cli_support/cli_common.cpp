@@ -47,7 +47,7 @@ void add_frame_options(CLI::App& cmd, FrameOptions& o) {
     cmd.add_flag("--no-height", o.no_height, "Switch height maps (and displacement) off for every material");
     cmd.add_option("--displacement", o.displacement, "Override every material's displacement: vertex, tessellated, off")
         ->check(CLI::IsMember({"vertex", "tessellated", "off"}));
-    cmd.add_flag("--shadows", o.shadows, "Every light casts shadows (the pipeline's shadow pass renders light 0's map)");
+    cmd.add_flag("--shadows", o.shadows, "Every light casts shadows (up to 4 a frame, in scene order; docs/shadows.md)");
 }
 
 void add_pipeline_options(CLI::App& cmd, PipelineOptions& o) {

@@ -50,8 +50,9 @@ struct Light {
     // `outer_cone`, the glTF spec's smooth falloff between.
     float inner_cone = 0.0f;
     float outer_cone = 0.7853982f;
-    // Drawn into a shadow map by pipelines with a shadow pass: "view": "light:N" renders the N-th
-    // light (in scene order) that casts shadows. Point lights cannot yet (no cube maps).
+    // Drawn into a shadow map by pipelines with a shadow pass: "view": "lights" renders every
+    // caster (suns and spots into a 2D array, points into cube maps; at most kMaxShadowedLights
+    // a frame, docs/shadows.md), "view": "light:N" the N-th caster in scene order alone.
     bool cast_shadows = false;
 };
 
