@@ -104,9 +104,13 @@ bool same_pixel(const Crop& a, const Crop& b, int x, int y) { return std::equal(
 
 const eclat::editor::Layout kLayout = eclat::editor::editor_layout({kWidth, kHeight});
 
-// The viewport of the unedited scene, shared by the tests that compare against it.
+// The viewport of the unedited scene, shared by the tests that compare against it. Its folder
+// is named after the test: ctest runs each test in its own process, in parallel, and a shared
+// folder would be emptied by one while another reads its screenshot.
 const Crop& baseline_viewport() {
-    static const Crop viewport = crop(shot(work_dir("baseline"), kScene, ""), kLayout.viewport);
+    static const Crop viewport = crop(
+        shot(work_dir(std::string("baseline-") + ::testing::UnitTest::GetInstance()->current_test_info()->name()), kScene, ""),
+        kLayout.viewport);
     return viewport;
 }
 
