@@ -1,5 +1,6 @@
 #include "editor/core/command_layer.hpp"
 
+#include "core/json_pointer.hpp"
 #include "editor/core/defined_elsewhere.hpp"
 #include "editor/core/patch_ops.hpp"
 
@@ -43,7 +44,7 @@ void CommandLayer::execute(const Command& command, const ScriptStep* step) {
             } catch (const PatchError& e) {
                 std::string message;
                 if (!e.pointer().empty() && pointer_problem(e.pointer()).empty())
-                    message = defined_elsewhere(*doc_, pointer_tokens(e.pointer()));
+                    message = defined_elsewhere(*doc_, split_pointer(e.pointer()));
                 if (message.empty()) message = e.problem() + " in " + file;
                 fail_at(step, e.member(), message, file);
             }

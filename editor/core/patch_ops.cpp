@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/json.hpp"
+#include "core/json_pointer.hpp"
 #include "editor/core/scene_document.hpp"
 
 namespace eclat::editor {
@@ -128,29 +129,6 @@ std::string pointer_problem(const std::string& pointer) {
     return "";
 }
 
-std::vector<std::string> pointer_tokens(const std::string& pointer) {
-    std::vector<std::string> tokens;
-    if (pointer.empty()) return tokens;
-    std::size_t start = 1;
-    while (true) {
-        std::size_t slash = pointer.find('/', start);
-        std::string raw = pointer.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
-        std::string token;
-        for (std::size_t k = 0; k < raw.size(); ++k) {
-            if (raw[k] == '~' && k + 1 < raw.size()) {
-                token += raw[k + 1] == '1' ? '/' : '~';
-                ++k;
-            } else {
-                token += raw[k];
-            }
-        }
-        tokens.push_back(std::move(token));
-        if (slash == std::string::npos) break;
-        start = slash + 1;
-    }
-    return tokens;
-}
-
 std::string join_pointer(const std::vector<std::string>& tokens, std::size_t count) {
     std::string out;
     for (std::size_t k = 0; k < count && k < tokens.size(); ++k) out += "/" + pointer_token(tokens[k]);
@@ -168,7 +146,7 @@ CheckedOperation check_operation(const DocJson& doc, const DocJson& operation, s
         throw PatchError(index, "op", "",
                          "unknown operation '" + c.op + "'; JSON Patch has add, remove, replace, move, copy, test");
     c.path = string_member(operation, "path", index);
-    c.path_tokens = pointer_tokens(c.path);
+    c.path_tokens = split_pointer(c.path);
     if (c.op == "add" || c.op == "replace" || c.op == "test") {
         auto value = operation.find("value");
         if (value == operation.end()) throw PatchError(index, "value", c.path, "missing required member 'value'");
@@ -176,7 +154,7 @@ CheckedOperation check_operation(const DocJson& doc, const DocJson& operation, s
     }
     if (c.op == "move" || c.op == "copy") {
         c.from = string_member(operation, "from", index);
-        c.from_tokens = pointer_tokens(c.from);
+        c.from_tokens = split_pointer(c.from);
     }
     std::string problem;
     if (c.op == "remove" || c.op == "replace" || c.op == "test") {

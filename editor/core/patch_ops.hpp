@@ -13,8 +13,6 @@ namespace eclat::editor {
 
 // "" when `pointer` is an RFC 6901 JSON pointer, else what is wrong with it.
 std::string pointer_problem(const std::string& pointer);
-// The unescaped reference tokens of a valid pointer.
-std::vector<std::string> pointer_tokens(const std::string& pointer);
 // The pointer of the first `count` tokens.
 std::string join_pointer(const std::vector<std::string>& tokens, std::size_t count);
 

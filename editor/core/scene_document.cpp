@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "core/file_io.hpp"
+#include "core/hash.hpp"
 #include "core/json.hpp"
 #include "editor/core/json_spans.hpp"
 #include "editor/core/json_style.hpp"
@@ -69,15 +70,6 @@ DocJson strip_member(DocJson op) {
     return op;
 }
 
-std::uint64_t fnv1a(const std::string& bytes) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : bytes) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
-}
-
 DiskStamp stamp_of(const std::filesystem::path& file, const std::string* known_bytes = nullptr) {
     DiskStamp stamp;
     std::error_code ec;
@@ -85,7 +77,7 @@ DiskStamp stamp_of(const std::filesystem::path& file, const std::string* known_b
     stamp.exists = true;
     stamp.size = std::filesystem::file_size(file, ec);
     stamp.mtime = std::filesystem::last_write_time(file, ec);
-    stamp.hash = fnv1a(known_bytes ? *known_bytes : read_text_file(file));
+    stamp.hash = fnv1a64(known_bytes ? *known_bytes : read_text_file(file));
     return stamp;
 }
 
@@ -122,7 +114,7 @@ SceneDocument SceneDocument::from_text(std::string text, std::filesystem::path f
     // read the file itself); otherwise a save over it is an overwrite of someone else's file.
     try {
         DiskStamp disk = stamp_of(doc.path_);
-        if (disk.exists && disk.size == doc.text_.size() && disk.hash == fnv1a(doc.text_)) doc.stamp_ = disk;
+        if (disk.exists && disk.size == doc.text_.size() && disk.hash == fnv1a64(doc.text_)) doc.stamp_ = disk;
     } catch (const Error&) {}
     return doc;
 }

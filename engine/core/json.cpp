@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/file_io.hpp"
+#include "core/json_pointer.hpp"
 #include "core/json_scanner.hpp"
 #include "core/suggest.hpp"
 
@@ -50,29 +51,6 @@ std::size_t token_start(const std::string& text, std::size_t at) {
     if (!word(text[at])) return at;
     while (at > 0 && word(text[at - 1])) --at;
     return at;
-}
-
-std::vector<std::string> split_pointer(const std::string& pointer) {
-    std::vector<std::string> tokens;
-    if (pointer.empty()) return tokens;
-    std::size_t start = 1;
-    while (start <= pointer.size()) {
-        std::size_t slash = pointer.find('/', start);
-        std::string raw = pointer.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
-        std::string token;
-        for (std::size_t k = 0; k < raw.size(); ++k) {
-            if (raw[k] == '~' && k + 1 < raw.size()) {
-                token += raw[k + 1] == '1' ? '/' : '~';
-                ++k;
-            } else {
-                token += raw[k];
-            }
-        }
-        tokens.push_back(token);
-        if (slash == std::string::npos) break;
-        start = slash + 1;
-    }
-    return tokens;
 }
 
 }  // namespace
@@ -315,6 +293,29 @@ void JsonObject::finish() const {
     for (auto it = value_->begin(); it != value_->end(); ++it) {
         if (known_.count(it.key()) == 0) fail(it.key(), "unknown key '" + it.key() + "'" + did_you_mean(it.key(), known));
     }
+}
+
+std::vector<std::string> split_pointer(const std::string& pointer) {
+    std::vector<std::string> tokens;
+    if (pointer.empty()) return tokens;
+    std::size_t start = 1;
+    while (start <= pointer.size()) {
+        std::size_t slash = pointer.find('/', start);
+        std::string raw = pointer.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        std::string token;
+        for (std::size_t k = 0; k < raw.size(); ++k) {
+            if (raw[k] == '~' && k + 1 < raw.size()) {
+                token += raw[k + 1] == '1' ? '/' : '~';
+                ++k;
+            } else {
+                token += raw[k];
+            }
+        }
+        tokens.push_back(token);
+        if (slash == std::string::npos) break;
+        start = slash + 1;
+    }
+    return tokens;
 }
 
 }  // namespace eclat

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 
 namespace eclat::cli {
 
@@ -18,14 +19,7 @@ Shard parse_shard(const std::string& text) {
     return s;
 }
 
-std::uint64_t name_hash(const std::string& name) {
-    std::uint64_t h = 14695981039346656037ull;
-    for (unsigned char c : name) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
-}
+std::uint64_t name_hash(const std::string& name) { return fnv1a64(name); }
 
 bool in_shard(const std::string& name, const Shard& shard) {
     return static_cast<int>(name_hash(name) % static_cast<std::uint64_t>(shard.count)) == shard.index - 1;
