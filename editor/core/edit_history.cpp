@@ -24,10 +24,11 @@ bool EditHistory::can_redo() const { return !redo_.empty(); }
 
 DocJson EditHistory::undo() {
     if (undo_.empty()) throw Error("nothing to undo");
-    Step step = std::move(undo_.back());
     // Applying the inverse returns the inverse of the inverse, which carries the spans to put
-    // the edited text back: redo is byte-identical too.
-    DocJson redo_patch = doc_->apply(step.inverse);
+    // the edited text back: redo is byte-identical too. The step leaves the stack only once it
+    // applied, so a failing apply leaves the history as it was.
+    DocJson redo_patch = doc_->apply(undo_.back().inverse);
+    Step step = std::move(undo_.back());
     DocJson applied = without_text_hints(step.inverse);
     undo_.pop_back();
     redo_.push_back({std::move(redo_patch), std::move(step.inverse), std::move(step.label)});
@@ -38,8 +39,8 @@ DocJson EditHistory::undo() {
 
 DocJson EditHistory::redo() {
     if (redo_.empty()) throw Error("nothing to redo");
+    DocJson inverse = doc_->apply(redo_.back().patch);  // as in undo(): off the stack only once applied
     Step step = std::move(redo_.back());
-    DocJson inverse = doc_->apply(step.patch);
     DocJson applied = without_text_hints(step.patch);
     redo_.pop_back();
     undo_.push_back({applied, std::move(inverse), std::move(step.label)});
