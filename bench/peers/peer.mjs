@@ -189,7 +189,12 @@ async function batch(o, server, work) {
   for (let r = 0; r < o.repeat; ++r) for (const m of o.models) cases.push(m);
   const goldens = path.join(work, 'goldens'), out = path.join(work, 'snap-out');
   mkdirSync(goldens, { recursive: true });
-  const args = ['snapshot', ...cases, '--goldens', goldens, '--out', out, '--size', o.size];
+  // A suite file names each repetition apart (`eclat snapshot` refuses two cases with one name:
+  // their goldens would be the same file), as bench/snapshot_batch.sh does.
+  const suite = path.join(work, 'batch.snapshots.json');
+  const named = cases.map((m, k) => ({ name: `${path.basename(m, path.extname(m))}-${k}`, subject: path.resolve(m) }));
+  writeFileSync(suite, JSON.stringify({ options: { size: o.size }, cases: named }, null, 1));
+  const args = ['snapshot', suite, '--goldens', goldens, '--out', out];
   const first = await run(o.eclat, [...args, '--update']);
   if (first.code !== 0) throw new Error(`eclat snapshot --update failed (${first.code}): ${first.stderr}${first.stdout}`);
   const eclat = [], three = [], threeInPage = [];
