@@ -221,3 +221,17 @@ add_test(NAME cli.graph_editor
 if(XVFB_RUN)
   add_subdirectory(editor/app)
 endif()
+
+# Animation agreement with three.js (issue 11 item 8): CesiumMan and RiggedFigure posed by three's
+# AnimationMixer and by eclat at three times each, silhouette IoU ≥ 0.98 (bench/peers/anim.mjs).
+# Needs Node, Debian's Chromium, bench/peers/node_modules (npm ci) and ../shared: skipped (77)
+# when one is absent, and labelled `peer` so CI can leave it out (ctest -LE peer).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  set(anim_samples "${PROJECT_SOURCE_DIR}/../shared/gltf-samples")
+  add_test(NAME peer.animation_agreement
+           COMMAND "${NODE_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/bench/peers/anim.mjs" --skip-missing --eclat $<TARGET_FILE:eclat>
+                   "${anim_samples}/CesiumMan/glTF-Binary/CesiumMan.glb" "${anim_samples}/RiggedFigure/glTF-Binary/RiggedFigure.glb")
+  set_tests_properties(peer.animation_agreement PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77
+                                                           LABELS peer)
+endif()
