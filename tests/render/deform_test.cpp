@@ -7,8 +7,13 @@
 // the given times; what is tested is the shader and the per-draw upload (gpu_scene).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "render/frame/shader_interface.hpp"
 #include "render/gpu_scene.hpp"
@@ -245,6 +250,82 @@ TEST(Skinning, EightInfluencesOnTheGpu) {
     // (100, 100, 100), undone by the joint matrices).
     const glm::mat4 world = scene.world.get<WorldTransform>(e).matrix;
     EXPECT_NEAR((world * glm::vec4(gpu.positions[1], 1.0f)).x, 4.5f, 1e-4f);
+}
+
+// tests/data/animation/long_skin.gltf (make_long_skin.py): one skin of 300 joints, a chain along
+// +x (joint k child of k - 1, translated by 1; inverse bind = translate(-k, 0, 0)), every joint
+// rotated by the clip "curl" from identity at 0 s to 1.2° about (0.2, 0.1, 1) at 1 s; eight
+// influences per vertex, JOINTS_0 and JOINTS_1 unsigned short, indices up to 299.
+namespace long_skin {
+constexpr int kJoints = 300;
+constexpr double kCurlRadians = 1.2 * 3.14159265358979323846 / 180.0;
+const glm::dvec3 kCurlAxis = glm::normalize(glm::dvec3(0.2, 0.1, 1.0));
+
+// Joint k's matrix by hand, in double: the ribbon entity's inverse world (translate(0, 0, -5))
+// × joint k's world (R, then k × (translate(1, 0, 0) R)) × its inverse bind matrix. LINEAR
+// slerp from identity to R(θ) at fraction t is R(tθ) about the same axis.
+std::vector<glm::dmat4> joint_matrices(double t) {
+    const glm::dmat4 rotation = glm::mat4_cast(glm::angleAxis(t * kCurlRadians, kCurlAxis));
+    const glm::dmat4 step = glm::translate(glm::dmat4(1.0), glm::dvec3(1.0, 0.0, 0.0));
+    const glm::dmat4 to_ribbon = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.0, -5.0));
+    std::vector<glm::dmat4> out;
+    glm::dmat4 world = rotation;
+    for (int k = 0; k < kJoints; ++k) {
+        if (k > 0) world = world * step * rotation;
+        out.push_back(to_ribbon * world * glm::translate(glm::dmat4(1.0), glm::dvec3(-k, 0.0, 0.0)));
+    }
+    return out;
+}
+}  // namespace long_skin
+
+// The ECS's joint matrices of the 300-joint chain equal the chain composed by hand, at two times
+// (the GPU test below trusts them as its CPU reference).
+TEST(Skinning, LongChainJointMatricesEqualTheChainByHand) {
+    Scene scene = scene_from_gltf(source_path("tests/data/animation/long_skin.gltf"));
+    const Entity e = first_with_mesh_of(scene, true);
+    ASSERT_TRUE(e);
+    for (float t : {0.35f, 0.9f}) {
+        choose_animation(scene.world, AnimationChoice{"curl", t});
+        pose_scene(scene);
+        const Skin& skin = scene.world.get<Skin>(e);
+        ASSERT_EQ(skin.joint_matrices.size(), static_cast<std::size_t>(long_skin::kJoints));
+        const std::vector<glm::dmat4> expected = long_skin::joint_matrices(t);
+        double worst_linear = 0.0, worst_translation = 0.0;
+        for (int k = 0; k < long_skin::kJoints; ++k)
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 3; ++r) {
+                    const double d = std::abs(static_cast<double>(skin.joint_matrices[static_cast<std::size_t>(k)][c][r]) -
+                                              expected[static_cast<std::size_t>(k)][c][r]);
+                    double& worst = c < 3 ? worst_linear : worst_translation;
+                    worst = std::max(worst, d);
+                }
+        // Float composition of 300 joints against double: 1e-4 of a rotation's unit entries and
+        // of the 300-unit chain's extent.
+        EXPECT_LT(worst_linear, 1e-4) << "at " << t << " s";
+        EXPECT_LT(worst_translation, 1e-4 * long_skin::kJoints) << "at " << t << " s";
+    }
+}
+
+// 300 joints and eight influences on the GPU (phong.vert through transform feedback) against the
+// CPU formula, at two times; vertices near the end hang on joints past 255 only.
+TEST(Skinning, LongChainOnTheGpuEqualsCpuReference) {
+    Scene scene = scene_from_gltf(source_path("tests/data/animation/long_skin.gltf"));
+    const Entity e = first_with_mesh_of(scene, true);
+    ASSERT_TRUE(e);
+    const MeshData& m = scene.meshes[scene.world.get<MeshRenderer>(e).mesh];
+    ASSERT_FALSE(m.joints1.empty());
+    EXPECT_EQ(m.joints1.back(), glm::u16vec4(long_skin::kJoints - 1));  // the tip: joint 299 on all four
+    const float size = glm::length(m.bounds_max - m.bounds_min);
+    for (float t : {0.35f, 0.9f}) {
+        choose_animation(scene.world, AnimationChoice{"curl", t});
+        pose_scene(scene);
+        const Captured gpu = run_on_gpu(scene, e);
+        expect_same(gpu, run_on_cpu(scene, e), size, "long_skin.gltf at " + std::to_string(t) + " s");
+        // The tip really moved: at 0.9 s the chain has curled through 0.9 × 360°, so the tip
+        // (x = 300 at rest) lies within the helix's few tens of units of the root.
+        const glm::vec3 tip = gpu.positions.back();
+        EXPECT_GT(glm::length(tip - m.positions.back()), 0.1f * size) << "at " << t << " s";
+    }
 }
 
 }  // namespace
