@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <utility>
@@ -33,6 +34,7 @@
 #include "platform/graphics_context.hpp"
 #include "render/renderer.hpp"
 #include "scene/animation.hpp"
+#include "scene/bounds.hpp"
 #include "scene/gltf_instance.hpp"
 #include "scene/gltf_scene.hpp"
 #include "scene/scene_loader.hpp"
@@ -89,8 +91,10 @@ struct FrameScene {
 enum class Pose { stored, bind, walk, walk_baked };
 
 // The glTF skinning formula on the CPU (the eight influences, normals by the inverse transpose,
-// tangents by the linear part), written into the mesh; the entity's Skin is removed after.
+// tangents by the linear part), written into the mesh; the entity's Skin is removed after. The
+// mesh keeps the skinned pose's (conservative) box, so the shadow fit is the skinned frame's.
 void bake_skins(Scene& scene) {
+    const Bounds skinned_box = world_bounds(scene);
     std::vector<Entity> skinned;
     scene.world.view<Skin, MeshRenderer>().each([&](Entity e, const Skin&, const MeshRenderer&) { skinned.push_back(e); });
     for (Entity e : skinned) {
@@ -108,21 +112,34 @@ void bake_skins(Scene& scene) {
                 m.tangents[v] = glm::vec4(glm::normalize(glm::mat3(s) * glm::vec3(m.tangents[v])), m.tangents[v].w);
         }
         m.displacement_normals.clear();
-        compute_bounds(m);
+        const glm::mat4 to_mesh = glm::inverse(scene.world.get<WorldTransform>(e).matrix);
+        m.bounds_min = glm::vec3(std::numeric_limits<float>::max());
+        m.bounds_max = glm::vec3(-std::numeric_limits<float>::max());
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 world(corner & 1 ? skinned_box.hi.x : skinned_box.lo.x,
+                                  corner & 2 ? skinned_box.hi.y : skinned_box.lo.y,
+                                  corner & 4 ? skinned_box.hi.z : skinned_box.lo.z);
+            const glm::vec3 local(to_mesh * glm::vec4(world, 1.0f));
+            m.bounds_min = glm::min(m.bounds_min, local);
+            m.bounds_max = glm::max(m.bounds_max, local);
+        }
         scene.world.remove<Skin>(e);
     }
 }
 
-FrameScene& frame_scene(Pose pose) {
+// `shadows`: every light casts (as --shadows does; CesiumMan's default key light does not), so
+// the shadow pass draws the character too.
+FrameScene& frame_scene(Pose pose, bool shadows = false) {
     static std::unique_ptr<HeadlessContext> context = create_headless_context({{1280, 720}, false});
-    static std::map<Pose, std::unique_ptr<FrameScene>> cache;
-    auto& slot = cache[pose];
+    static std::map<std::pair<Pose, bool>, std::unique_ptr<FrameScene>> cache;
+    auto& slot = cache[{pose, shadows}];
     if (!slot) {
         slot = std::make_unique<FrameScene>();
         slot->scene = scene_from_gltf(kCesiumMan);
         if (pose == Pose::walk || pose == Pose::walk_baked) choose_animation(slot->scene.world, AnimationChoice{"0", 1.0f});
         pose_scene(slot->scene);
         if (pose == Pose::walk_baked) bake_skins(slot->scene);
+        if (shadows) slot->scene.world.view<Light>().each([](Entity, Light& light) { light.cast_shadows = true; });
         if (pose == Pose::stored) {
             std::vector<Entity> skins;
             slot->scene.world.view<Skin>().each([&](Entity e, const Skin&) { skins.push_back(e); });
@@ -173,7 +190,8 @@ double median_of(std::vector<double> xs) {
     return n % 2 ? xs[n / 2] : 0.5 * (xs[n / 2 - 1] + xs[n / 2]);
 }
 
-// Arg 0 (pair): 0 bind vs stored, 1 walk vs walk_baked, 2 walk vs stored; arg 1: shadow map on.
+// Arg 0 (pair): 0 bind vs stored, 1 walk vs walk_baked, 2 walk vs stored; arg 1: the key light
+// casts a shadow (a shadow pass that skins too).
 void BM_SkinningOverhead(benchmark::State& state) {
     if (!std::filesystem::exists(kCesiumMan)) {
         state.SkipWithError("no glTF samples (../shared/gltf-samples)");
@@ -183,10 +201,10 @@ void BM_SkinningOverhead(benchmark::State& state) {
                                                   {Pose::walk_baked, Pose::walk},
                                                   {Pose::stored, Pose::walk}};
     const auto [base, skinned] = pairs[state.range(0)];
-    FrameScene* scenes[2] = {&frame_scene(base), &frame_scene(skinned)};
+    const bool shadows = state.range(1) != 0;
+    FrameScene* scenes[2] = {&frame_scene(base, shadows), &frame_scene(skinned, shadows)};
     FrameSettings settings;
     settings.view = scenes[0]->scene.view;
-    settings.shadows = state.range(1) != 0;
     std::vector<double> cpu[2], real[2], cpu_ratio, real_ratio;
     bool skinned_first = false;
     for (auto _ : state) {
