@@ -8,9 +8,16 @@ namespace eclat {
 
 glm::mat4 local_matrix(const Transform& t) {
     if (t.matrix) return *t.matrix;
-    const glm::mat4 translate = glm::translate(glm::mat4(1.0f), t.translation);
-    const glm::mat4 scale = glm::scale(glm::mat4(1.0f), t.scale);
-    return translate * glm::mat4_cast(t.rotation) * scale;
+    // T · R · S written out: the rotation's columns scaled, the translation as the last column.
+    // The same bits as multiplying the three matrices (every product it skips is by 0 or 1), at
+    // a fraction of the cost, which the frame's transform pass pays per entity.
+    const glm::mat3 r = glm::mat3_cast(t.rotation);
+    glm::mat4 m(1.0f);
+    m[0] = glm::vec4(r[0] * t.scale.x, 0.0f);
+    m[1] = glm::vec4(r[1] * t.scale.y, 0.0f);
+    m[2] = glm::vec4(r[2] * t.scale.z, 0.0f);
+    m[3] = glm::vec4(t.translation, 1.0f);
+    return m;
 }
 
 namespace {
@@ -97,24 +104,39 @@ void destroy_subtree(World& world, Entity root) {
 }
 
 void update_world_transforms(World& world) {
-    // Roots: transformed entities without a parent, and parentless pass-through hierarchy nodes.
-    std::vector<std::pair<Entity, glm::mat4>> pending;  // entity, its parent's world matrix
+    // Every transformed entity gets its WorldTransform first, so the references taken below
+    // stay valid (no emplace reallocates the pool while the walk holds them).
     for (Entity e : world.view<Transform>())
-        if (!parent_of(world, e)) pending.emplace_back(e, glm::mat4(1.0f));
-    for (Entity e : world.view<Hierarchy>())
-        if (!world.get<Hierarchy>(e).parent && !world.has<Transform>(e)) pending.emplace_back(e, glm::mat4(1.0f));
+        if (!world.has<WorldTransform>(e)) world.emplace<WorldTransform>(e);
+    const auto transforms = world.view<Transform>();
+    const auto worlds = world.view<WorldTransform>();
+    const auto links = world.view<Hierarchy>();
 
-    while (!pending.empty()) {
-        auto [e, parent_world] = pending.back();
-        pending.pop_back();
-        glm::mat4 world_matrix = parent_world;
-        if (const auto* t = world.try_get<Transform>(e)) {
-            world_matrix = parent_world * local_matrix(*t);
-            world.emplace_or_replace<WorldTransform>(e, world_matrix);
+    // Depth first from the roots: transformed entities without a parent, and parentless
+    // pass-through hierarchy nodes. Each pending entry points at its parent's world matrix.
+    static const glm::mat4 identity(1.0f);
+    std::vector<std::pair<Entity, const glm::mat4*>> pending;
+    pending.reserve(64);
+    auto walk = [&](Entity root) {
+        pending.emplace_back(root, &identity);
+        while (!pending.empty()) {
+            auto [e, parent_world] = pending.back();
+            pending.pop_back();
+            const glm::mat4* world_matrix = parent_world;
+            if (transforms.contains(e)) {
+                glm::mat4& out = worlds.get<WorldTransform>(e).matrix;
+                out = *parent_world * local_matrix(transforms.get<Transform>(e));
+                world_matrix = &out;
+            }
+            if (links.contains(e))
+                for (Entity c = links.get<Hierarchy>(e).first_child; c; c = links.get<Hierarchy>(c).next_sibling)
+                    pending.emplace_back(c, world_matrix);
         }
-        if (const auto* h = world.try_get<Hierarchy>(e))
-            for (Entity c = h->first_child; c; c = world.get<Hierarchy>(c).next_sibling) pending.emplace_back(c, world_matrix);
-    }
+    };
+    for (Entity e : transforms)
+        if (!links.contains(e) || !links.get<Hierarchy>(e).parent) walk(e);
+    for (Entity e : links)
+        if (!links.get<Hierarchy>(e).parent && !transforms.contains(e)) walk(e);
 }
 
 }  // namespace eclat

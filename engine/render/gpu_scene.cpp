@@ -89,6 +89,20 @@ GLuint GpuScene::instance_buffer(Entity entity) const {
     return found == instance_buffers_.end() ? 0 : found->second.get();
 }
 
+GLuint GpuScene::stream_instances(const glm::mat4* matrices, std::size_t count) {
+    if (!stream_instances_) {
+        GLuint name = 0;
+        glCreateBuffers(1, &name);
+        stream_instances_ = GlBuffer(name);
+    }
+    // Grown by doubling so a settled scene reallocates nothing; orphaned (same size) otherwise.
+    if (count > stream_capacity_) stream_capacity_ = std::max(count, 2 * stream_capacity_);
+    const auto bytes = static_cast<GLsizeiptr>(stream_capacity_ * sizeof(glm::mat4));
+    glNamedBufferData(stream_instances_.get(), bytes, nullptr, GL_STREAM_DRAW);
+    glNamedBufferSubData(stream_instances_.get(), 0, static_cast<GLsizeiptr>(count * sizeof(glm::mat4)), matrices);
+    return stream_instances_.get();
+}
+
 void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& options) {
     auto drop = [](auto& vector) { release_buffer(vector); };  // its pages too, so RSS falls now
     auto freed_before = [&](const std::string& what) {

@@ -47,6 +47,9 @@ public:
     GLuint instance_buffer(Entity entity) const;
     // One identity matrix, bound for uninstanced draws.
     GLuint identity_instance() const { return identity_instance_.get(); }
+    // `count` matrices in a buffer of this frame's automatic instanced draws (draw_list.hpp),
+    // orphaned at each call so draws still reading the previous contents never stall this one.
+    GLuint stream_instances(const glm::mat4* matrices, std::size_t count);
 
     // `slot`'s image as an sRGB or linear texture; a map upload() did not see (the materials
     // changed since) is uploaded now.
@@ -66,6 +69,8 @@ private:
     std::map<std::tuple<GLenum, GLenum, GLenum, GLenum>, GlSampler> samplers_;  // wrap s, wrap t, min, mag
     std::map<std::uint32_t, GlBuffer> instance_buffers_;  // by entity bits
     GlBuffer identity_instance_;
+    GlBuffer stream_instances_;
+    std::size_t stream_capacity_ = 0;  // matrices stream_instances_ holds
     GlBuffer deform_buffer_;     // this draw's joint matrices and morph weights
     GlTexture deform_texture_;   // deform_buffer_ as an RGBA32F buffer texture
     std::vector<glm::vec4> deform_scratch_;

@@ -24,6 +24,12 @@ struct FrameSettings {
     std::vector<Entity> selected;
     // Measure each pass with GL timer queries (Renderer::pass_timings()).
     bool gpu_timings = false;
+    // Draw-list stages (render/frame/draw_list.hpp), each on by default; off for comparisons
+    // (the images are the same) and benchmarks: frustum culling per view (camera, each light's),
+    // automatic instancing of repeated (mesh, material) pairs, state sorting of opaque draws.
+    bool cull = true;
+    bool auto_instance = true;
+    bool sort_draws = true;
 };
 
 }  // namespace eclat

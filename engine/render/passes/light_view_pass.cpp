@@ -76,7 +76,7 @@ void render_light_views(PassContext& context) {
             glViewport(0, 0, map.size.x, map.size.y);
         }
         glNamedBufferSubData(objects.light_frame_ubo.get(), 0, sizeof(FrameBlock), &render.block);
-        draw_meshes(context, render.block.view);
+        draw_meshes(context, render.block.view, render.block.projection);  // culled to the light's frustum
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects.frame_ubo.get());
@@ -85,7 +85,7 @@ void render_light_views(PassContext& context) {
 
 void draw_meshes_from_pass_view(PassContext& context) {
     if (context.pass.light_view) render_light_views(context);
-    else draw_meshes(context, context.frame.camera.view);
+    else draw_meshes(context, context.frame.camera.view, context.frame.camera.projection);
 }
 
 }  // namespace eclat

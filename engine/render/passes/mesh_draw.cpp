@@ -1,24 +1,62 @@
 #include "render/passes/mesh_draw.hpp"
 
+#include "graph/editor_passes.hpp"
 #include "render/frame/draw_list.hpp"
 #include "render/frame/object_block.hpp"
 #include "render/frame/shader_interface.hpp"
 
 namespace eclat {
 
-void draw_meshes(PassContext& context, const glm::mat4& view) {
+namespace {
+
+std::uint64_t draw_calls = 0;
+
+// Reused by every pass of every frame (drawing is single-threaded, on the GL thread), so a
+// settled scene allocates nothing per frame for its draw list.
+DrawList& scratch_list() {
+    static DrawList list;
+    return list;
+}
+
+}  // namespace
+
+std::uint64_t mesh_draw_calls() { return draw_calls; }
+
+void draw_meshes(PassContext& context, const glm::mat4& view, const glm::mat4& projection) {
     const PassDesc& pass = *context.pass.desc;
     const Scene& scene = context.scene;
+    const FrameSettings& settings = context.settings;
     GpuScene& gpu = context.gpu;
     const bool points = pass.draw == DrawMode::points;
     const RasterState& st = pass.state;
-    for (const DrawItem& d : build_draw_list(scene, pass.filter, view, gpu.mesh_count())) {
+
+    DrawListOptions options;
+    options.projection = settings.cull ? &projection : nullptr;
+    // The TBN lines reach past the surface by their view-space length.
+    options.margin = context.pass.kind == PassKind::debug ? settings.tbn_line_length : 0.0f;
+    options.sort = settings.sort_draws;
+    // Instancing needs a vertex stage that reads the per-instance matrix (a custom shader may
+    // not), and the editor's ID pass writes one id per draw, so it keeps one draw per entity.
+    // (A scene with nothing to draw asks for no program, as before.)
+    const bool any = scene.world.view<MeshRenderer>().size_hint() > 0;
+    const GLuint plain_program = any ? context.programs.get(context.pass.program, false) : 0;
+    options.instance = any && settings.auto_instance && context.pass.program != kEditorIdPass &&
+                       glGetAttribLocation(plain_program, "a_instance") >= 0;
+    DrawList& list = scratch_list();
+    build_draw_list(scene, pass.filter, view, gpu.mesh_count(), options, list);
+    const GLuint streamed = list.instances.empty() ? 0 : gpu.stream_instances(list.instances.data(), list.instances.size());
+
+    for (const DrawItem& d : list.items) {
         const MeshRenderer& renderer = *d.renderer;
         const Material& material = scene.materials[renderer.material];
-        const GLuint instances = gpu.instance_buffer(d.entity);
-        const bool instanced = instances != 0;
-        ObjectDraw object = pack_object_block(material, d.model_view, context.frame.maps, context.frame.displacement, instanced);
-        object.block.deform = gpu.bind_deformation(scene, d.entity, renderer.mesh);
+        const bool automatic = d.instance_count > 0;
+        const GLuint own = automatic ? 0 : gpu.instance_buffer(d.entity);
+        const bool instanced = automatic || own != 0;
+        // An automatic instanced draw carries each entity's model-view matrix per instance; the
+        // object's is the identity, so instance_model_view() (instancing.glsl) gives it exactly.
+        ObjectDraw object = pack_object_block(material, automatic ? glm::mat4(1.0f) : d.model_view, context.frame.maps,
+                                              context.frame.displacement, instanced);
+        object.block.deform = automatic ? glm::ivec4(0) : gpu.bind_deformation(scene, d.entity, renderer.mesh);
         object.block.mode.w = static_cast<int>(d.entity.index()) + 1;  // editor_id.frag writes it
         for (int k = 0; k < kMapCount; ++k) {
             if (!object.bound[static_cast<std::size_t>(k)]) continue;
@@ -42,12 +80,16 @@ void draw_meshes(PassContext& context, const glm::mat4& view) {
 
         const GpuMesh& mesh = gpu.mesh(renderer.mesh);
         glBindVertexArray(mesh.vao.get());
-        glVertexArrayVertexBuffer(mesh.vao.get(), attribute::instance_binding, instanced ? instances : gpu.identity_instance(), 0,
+        const GLuint instance_buffer = automatic ? streamed : own != 0 ? own : gpu.identity_instance();
+        const GLintptr instance_offset = automatic ? static_cast<GLintptr>(d.first_instance * sizeof(glm::mat4)) : 0;
+        glVertexArrayVertexBuffer(mesh.vao.get(), attribute::instance_binding, instance_buffer, instance_offset,
                                   sizeof(glm::mat4));
-        const GLsizei count = instanced ? static_cast<GLsizei>(scene.world.get<Instances>(d.entity).matrices.size()) : 1;
+        const GLsizei count = automatic  ? static_cast<GLsizei>(d.instance_count)
+                              : own != 0 ? static_cast<GLsizei>(scene.world.get<Instances>(d.entity).matrices.size())
+                                         : 1;
         const bool tessellate = !points && object.displacement == Displacement::tessellated &&
                                 context.programs.has_tessellation(context.pass.program);
-        glUseProgram(context.programs.get(context.pass.program, tessellate));
+        glUseProgram(tessellate ? context.programs.get(context.pass.program, true) : plain_program);
         if (points) {
             glDrawArraysInstanced(GL_POINTS, 0, mesh.vertex_count, count);
         } else if (tessellate) {
@@ -56,6 +98,7 @@ void draw_meshes(PassContext& context, const glm::mat4& view) {
         } else {
             glDrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, count);
         }
+        ++draw_calls;
         if (blend) {
             if (st.blend == Blend::none) glDisable(GL_BLEND);
             glDepthMask(st.depth_write ? GL_TRUE : GL_FALSE);
