@@ -85,6 +85,7 @@ std::uint32_t pair_index(DrawList& out, std::uint64_t key) {
     }
     out.pair_keys.push_back(key);
     out.pair_counts.push_back(0);
+    out.pair_batchable.push_back(0);
     out.slots[s] = static_cast<std::uint32_t>(out.pair_keys.size());
     return static_cast<std::uint32_t>(out.pair_keys.size() - 1);
 }
@@ -117,9 +118,7 @@ void emit_grouped(const Scene& scene, const DrawListOptions& options, DrawList& 
     std::size_t begin = 0;
     for (std::uint32_t p : out.pair_order) {
         const std::size_t end = begin + out.pair_counts[p];
-        std::size_t batchable = 0;
-        if (options.instance)
-            for (std::size_t i = begin; i < end; ++i) batchable += out.opaque[out.ordered[i]].batchable ? 1 : 0;
+        const std::size_t batchable = options.instance ? out.pair_batchable[p] : 0;
         if (batchable >= 2) {
             DrawItem batch = out.opaque[out.ordered[begin]].item;
             batch.first_instance = static_cast<std::uint32_t>(out.instances.size());
@@ -152,6 +151,7 @@ void build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& vie
     out.blended.clear();
     out.pair_keys.clear();
     out.pair_counts.clear();
+    out.pair_batchable.clear();
     std::fill(out.slots.begin(), out.slots.end(), 0u);
     out.considered = out.culled = 0;
 
@@ -197,6 +197,7 @@ void build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& vie
         if (grouped) {
             c.pair = pair_index(out, (static_cast<std::uint64_t>(r.mesh) << 32) | r.material);
             ++out.pair_counts[c.pair];
+            out.pair_batchable[c.pair] += c.batchable ? 1 : 0;
         }
         out.opaque.push_back(c);
     });

@@ -58,7 +58,7 @@ struct DrawList {
     std::vector<Candidate> opaque, blended;
     std::vector<std::uint32_t> ordered;  // indices into opaque, grouped by pair
     std::vector<std::uint64_t> pair_keys;  // (mesh << 32) | material, first seen first
-    std::vector<std::uint32_t> pair_counts, pair_order, pair_start;
+    std::vector<std::uint32_t> pair_counts, pair_batchable, pair_order, pair_start;
     std::vector<std::uint32_t> slots;  // open-addressing table: pair index + 1, 0 = empty
 };
 
