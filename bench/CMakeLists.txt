@@ -39,3 +39,11 @@ add_executable(eclat_bench_reload reload_bench.cpp)
 target_link_libraries(eclat_bench_reload PRIVATE eclat_cli_support eclat_render benchmark::benchmark)
 target_compile_definitions(eclat_bench_reload PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_bench_reload)
+# Scale (issue 15 item 4): transform + cull + draw list per entity at 10k/100k/1M (no GL), and
+# the generated 100k-rock field (bench/scenes/gen_rocks.py, written into the build folder on
+# first use) rendered with the draw-list stages on and off, its load time and memory.
+add_executable(eclat_bench_scale scale_bench.cpp)
+target_link_libraries(eclat_bench_scale PRIVATE eclat_render benchmark::benchmark)
+target_compile_definitions(eclat_bench_scale PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     ECLAT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+eclat_warnings(eclat_bench_scale)
