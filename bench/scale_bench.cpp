@@ -230,8 +230,8 @@ void BM_RocksLoad(benchmark::State& state) {
         state.ResumeTiming();
     }
     state.counters["entities"] = entities;
-    state.counters["us_per_entity"] = benchmark::Counter(entities * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                                                              benchmark::Counter::kInvert);
+    state.counters["s_per_entity"] = benchmark::Counter(entities, benchmark::Counter::kIsIterationInvariantRate |
+                                                                      benchmark::Counter::kInvert);
     state.counters["rss_bytes_per_entity"] = kib * 1024.0 / std::max(1.0, entities);
 }
 BENCHMARK(BM_RocksLoad)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
