@@ -17,6 +17,8 @@ packages=(
   # cli.snapshot_runner reads --json with jq and the JUnit file with xmllint; cli.snapshot_report
   # opens the HTML report in headless chromium (and skips when it is absent).
   jq libxml2-utils chromium
+  # eclat-editor's scripted mouse/drag/key ops send real X events through XTEST (docs/editor.md, "Input").
+  libxtst-dev
 )
 
 missing=()

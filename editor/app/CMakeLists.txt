@@ -25,7 +25,14 @@ target_compile_options(eclat_imgui_backends PRIVATE "SHELL:-include epoxy/gl.h" 
 target_include_directories(eclat_imgui_backends SYSTEM PUBLIC "${ECLAT_IMGUI_BACKEND_HEADERS}")
 target_link_libraries(eclat_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
 
+# Scripted input (mouse, drag, key ops) is sent as real X events through the XTEST extension
+# (x11_input.hpp): libX11 and libXtst (Debian: libx11-dev, libxtst-dev).
+find_package(X11 REQUIRED)
+if(NOT X11_XTest_FOUND)
+  message(FATAL_ERROR "eclat-editor needs libXtst (XTEST) for scripted input: apt-get install libxtst-dev (scripts/install-deps.sh)")
+endif()
+
 file(GLOB eclat_editor_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(eclat-editor ${eclat_editor_sources})
-target_link_libraries(eclat-editor PRIVATE eclat_imgui_backends eclat_editor_core eclat_cli_support eclat_render)
+target_link_libraries(eclat-editor PRIVATE eclat_imgui_backends eclat_editor_core eclat_cli_support eclat_render X11::X11 X11::Xtst)
 eclat_warnings(eclat-editor)

@@ -86,6 +86,7 @@ void draw_asset_panel(Editor& editor) {
             if (gltf) {
                 ImGui::PushID(f.c_str());
                 if (ImGui::SmallButton("place")) place(editor, list.root / f);
+                editor.note_widget("place:" + f.generic_string());
                 ImGui::PopID();
                 ImGui::SameLine();
             }

@@ -2,11 +2,15 @@
 
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include "assets/image.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
+#include "core/suggest.hpp"
 #include "panels.hpp"
 
 namespace eclat::editor {
@@ -35,7 +39,8 @@ Editor::Editor(Window& window, SceneDocument doc, const EditorOptions& options)
     imgui_ = std::make_unique<ImGuiLayer>();
     world_ = std::make_unique<EditorWorld>(window_, doc_, world_options(options_));
     orbit_ = cli::OrbitCamera(world_->scene().camera);
-    if (!options_.no_watch && !options_.scripted()) {
+    file_camera_ = world_->scene().camera;
+    if (!options_.no_watch && (!options_.scripted() || options_.watch_in_script)) {
         watcher_ = std::make_unique<FileWatcher>();
         watch_dependencies();
     }
@@ -87,13 +92,148 @@ void Editor::document_changed(const DocJson& applied_patch) {
             user_camera.reset();
 }
 
+// ---- input ----
+
+X11Input& Editor::x11() {
+    if (!x11_) x11_ = std::make_unique<X11Input>();
+    return *x11_;
+}
+
+void Editor::note_widget(const std::string& name) {
+    if (!ImGui::IsItemVisible()) return;
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    // Clipped by its panel: only the part inside can be clicked.
+    const ImVec2 wa = ImGui::GetWindowPos();
+    const ImVec2 wb{wa.x + ImGui::GetWindowSize().x, wa.y + ImGui::GetWindowSize().y};
+    WidgetRect r{{std::max(a.x, wa.x), std::max(a.y, wa.y)}, {std::min(b.x, wb.x), std::min(b.y, wb.y)}};
+    if (r.max.x > r.min.x && r.max.y > r.min.y) widgets_next_[name] = r;
+}
+
+glm::ivec2 Editor::pointer_position(const PointerTarget& at) const {
+    if (!at.widget.empty()) {
+        auto it = widgets_.find(at.widget);
+        if (it == widgets_.end()) {
+            std::vector<std::string> names;
+            std::string list;
+            for (const auto& [name, rect] : widgets_) {
+                names.push_back(name);
+                if (list.size() < 600) list += (list.empty() ? "" : ", ") + name;
+            }
+            throw Error("no widget '" + at.widget + "' on screen" + did_you_mean(at.widget, names) +
+                        (list.empty() ? "" : "; the widgets now are: " + list));
+        }
+        const glm::vec2 centre = (it->second.min + it->second.max) * 0.5f;
+        return {static_cast<int>(centre.x), static_cast<int>(centre.y)};
+    }
+    glm::ivec2 origin{0};
+    if (at.panel == "hierarchy") origin = layout_.hierarchy.pos;
+    else if (at.panel == "assets") origin = layout_.assets.pos;
+    else if (at.panel == "toolbar") origin = layout_.toolbar.pos;
+    else if (at.panel == "viewport") origin = layout_.viewport.pos;
+    else if (at.panel == "inspector") origin = layout_.inspector.pos;
+    else if (at.panel == "pass-graph") origin = layout_.pass_graph.pos;
+    else if (at.panel == "errors") origin = layout_.errors.pos;
+    return origin + glm::ivec2{at.x, at.y};
+}
+
+void Editor::input(const Command& command) {
+    X11Input& x = x11();
+    input_sent_ = true;
+    // One frame after each event: Dear ImGui sees a button go down in one frame and up in a
+    // later one, as with a hand on the mouse.
+    if (const auto* mouse = std::get_if<MouseCommand>(&command)) {
+        x.move(pointer_position(mouse->at));
+        frame();
+        if (mouse->action == "click" || mouse->action == "press") {
+            x.button(mouse->button, true);
+            frame();
+        }
+        if (mouse->action == "click" || mouse->action == "release") {
+            x.button(mouse->button, false);
+            frame();
+        }
+    } else if (const auto* drag = std::get_if<DragCommand>(&command)) {
+        const glm::ivec2 from = pointer_position(drag->from);
+        x.move(from);
+        frame();
+        x.button(drag->button, true);
+        frame();
+        for (int i = 1; i <= drag->steps; ++i) {
+            x.move(from + glm::ivec2{drag->dx * i / drag->steps, drag->dy * i / drag->steps});
+            frame();
+        }
+        x.button(drag->button, false);
+        frame();
+    } else if (const auto* key = std::get_if<KeyCommand>(&command)) {
+        for (const std::string& m : key->mods) x.key(m, true);
+        x.key(key->key, true);
+        frame();
+        x.key(key->key, false);
+        for (auto m = key->mods.rbegin(); m != key->mods.rend(); ++m) x.key(*m, false);
+        frame();
+    }
+}
+
+void Editor::wait(const WaitCommand& command) {
+    if (!watcher_) throw Error("wait: files are not watched in this run (--no-watch)");
+    const int before = changes_handled_;
+    // The line a test (or a person) waits for before changing a file.
+    std::printf("eclat-editor: waiting for a change on disk\n");
+    std::fflush(stdout);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(command.timeout_s);
+    while (changes_handled_ == before) {
+        if (std::chrono::steady_clock::now() > deadline)
+            throw Error("wait: no file the scene uses changed on disk within " + std::to_string(command.timeout_s) + " s");
+        frame();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+}
+
+void Editor::write_report(const fs::path& file) {
+    nlohmann::ordered_json r;
+    r["scene"] = doc_.path().string();
+    if (selection_) {
+        nlohmann::ordered_json sel{{"file", selection_->file}, {"pointer", selection_->pointer}};
+        const Entity e = world_->find(*selection_);
+        if (e)
+            if (const Name* name = world_->scene().world.try_get<Name>(e)) sel["name"] = name->value;
+        r["selection"] = sel;
+    } else {
+        r["selection"] = nullptr;
+    }
+    const CameraSettings camera = user_camera.value_or(world_->scene().camera);
+    const CameraSettings& scene_camera = file_camera_;
+    r["camera"] = {{"position", {camera.position.x, camera.position.y, camera.position.z}},
+                   {"target", {camera.target.x, camera.target.y, camera.target.z}},
+                   {"moved", camera.position != scene_camera.position || camera.target != scene_camera.target}};
+    r["dirty"] = history_.dirty();
+    r["undo_steps"] = history_.size();
+    r["can_redo"] = history_.can_redo();
+    r["disk_conflict"] = disk_conflict_;
+    r["world_error"] = world_error_;
+    nlohmann::ordered_json errors = nlohmann::ordered_json::array();
+    for (const ErrorLine& e : errors_) errors.push_back(e.text);
+    r["errors"] = errors;
+    nlohmann::ordered_json off = nlohmann::ordered_json::array();
+    for (const auto& [name, on] : world_->live().pass_enabled())
+        if (!on) off.push_back(name);
+    r["passes_off"] = off;
+    nlohmann::ordered_json widgets = nlohmann::ordered_json::array();
+    for (const auto& [name, rect] : widgets_) widgets.push_back(name);
+    r["widgets"] = widgets;
+    write_text_file_durably(file, r.dump(2) + "\n");
+}
+
 // ---- commands ----
 
 void Editor::run_script(const std::vector<ScriptStep>& steps) {
     for (const ScriptStep& step : steps) {
+        const bool loaded_before = world_error_.empty();
         commands_.run(step);
         update_world();
-        if (!world_error_.empty()) {
+        // A bad external edit a "wait" saw is shown, not a failure of the script; a command
+        // that made the scene unloadable is.
+        if (!world_error_.empty() && loaded_before && !std::holds_alternative<WaitCommand>(step.command)) {
             SourceLocation where = step.where;
             where.pointer = step.pointer;
             throw Error(where, "the scene no longer loads after this command: " + world_error_);
@@ -139,7 +279,10 @@ void Editor::pick(glm::ivec2 pixel) {
 
 void Editor::resolve_disk_conflict(bool reload) {
     disk_conflict_ = false;
-    if (!reload) return;  // keep mine: the next save overwrites the file (save asks again)
+    if (!reload) {
+        doc_.keep_mine();  // the next save replaces the disk's version without asking again
+        return;
+    }
     try {
         doc_.reload_from_disk();
         history_.clear();
@@ -158,6 +301,7 @@ void Editor::update_world() {
     last_rebuild_ms_ = r.ms;
     world_error_ = r.ok ? std::string{} : r.error;
     if (!r.ok) report(r.error);
+    if (r.ok) file_camera_ = world_->scene().camera;
     if (r.ok && !user_camera) orbit_ = cli::OrbitCamera(world_->scene().camera);
     if (watcher_) watch_dependencies();
 }
@@ -172,6 +316,7 @@ void Editor::poll_files() {
     if (!watcher_) return;
     std::vector<fs::path> changed = watcher_->poll();
     if (changed.empty()) return;
+    ++changes_handled_;
     const fs::path own = normal_absolute(doc_.path());
     std::vector<fs::path> others;
     for (const fs::path& c : changed) {
@@ -233,7 +378,9 @@ void Editor::frame(const fs::path& screenshot) {
     world_->target().resize(layout_.viewport.size);
 
     imgui_->begin_frame();
+    widgets_next_.clear();
     draw_panels(*this, input);
+    widgets_.swap(widgets_next_);
     update_world();  // what the panels edited shows in this frame already
     // The view, map switches and selection are set again after every rebuild (it resets them).
     const FrameSettings kept = world_->settings();
@@ -260,14 +407,17 @@ int run_editor(const EditorOptions& options) {
     SceneDocument doc = SceneDocument::load(options.scene);
     std::vector<ScriptStep> steps;
     if (!options.script.empty()) steps = load_script(options.script);
+    EditorOptions run_options = options;
+    for (const ScriptStep& step : steps) run_options.watch_in_script |= std::holds_alternative<WaitCommand>(step.command);
     WindowOptions wo;
     wo.size = size;
     wo.title = "Éclat editor — " + options.scene;
     auto window = create_window(wo);
-    Editor editor(*window, std::move(doc), options);
+    Editor editor(*window, std::move(doc), run_options);
     editor.frame();
     editor.run_script(steps);
     if (!options.screenshot.empty()) editor.frame(options.screenshot);
+    if (!options.report.empty()) editor.write_report(options.report);
     if (options.quit) return cli::kExitOk;
     editor.run();
     return cli::kExitOk;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +21,7 @@
 #include "orbit_camera.hpp"
 #include "platform/file_watcher.hpp"
 #include "platform/window.hpp"
+#include "x11_input.hpp"
 
 namespace eclat::editor {
 
@@ -39,6 +41,9 @@ public:
     void view(const std::string& mode) override;
     void frames(int count) override;
     void document_changed(const DocJson& applied_patch) override;
+    // Mouse, drag and key commands: real X events (x11_input.hpp), a frame after each.
+    void input(const Command& command) override;
+    void wait(const WaitCommand& command) override;
 
     // Runs each step through the command layer and draws at least one frame after it. A failing
     // step throws Error naming its index and pointer (the document keeps its earlier state).
@@ -83,12 +88,28 @@ public:
     // Picks the entity under a viewport pixel (top-left origin) and selects its placement.
     void pick(glm::ivec2 pixel);
     double last_rebuild_ms() const { return last_rebuild_ms_; }
+    // Whether the viewport's camera follows the mouse and keys: always in an interactive run; in a
+    // scripted one only once the script sent input (so a script without it shows the scene's camera
+    // whatever the display's pointer does).
+    bool camera_input() const { return !scripted() || input_sent_; }
+
+    // Widgets a script can point at by name ({"op": "mouse", "widget": "pass:ssao"}): the panels
+    // name them as they draw; a frame's names replace the previous frame's.
+    void note_widget(const std::string& name);
+    // The UI state a test or a user reads after a scripted run (--report).
+    void write_report(const std::filesystem::path& file);
 
 private:
     void update_world();
     void poll_files();
     void watch_dependencies();
     void apply_frame_state();
+    glm::ivec2 pointer_position(const PointerTarget& at) const;
+    X11Input& x11();
+
+    struct WidgetRect {
+        glm::vec2 min{0.0f}, max{0.0f};
+    };
 
     Window& window_;
     EditorOptions options_;
@@ -110,6 +131,12 @@ private:
     int frame_count_ = 0;
     double last_rebuild_ms_ = 0;
     std::string world_error_;      // why the current document does not load (empty when it does)
+    std::unique_ptr<X11Input> x11_;
+    CameraSettings file_camera_;   // the scene's camera as the world was last built (before the user's orbit)
+    bool input_sent_ = false;
+    int changes_handled_ = 0;      // external changes poll_files() dealt with (for "wait")
+    std::map<std::string, WidgetRect> widgets_;       // named in the last frame
+    std::map<std::string, WidgetRect> widgets_next_;  // being named in this one
 };
 
 // Loads the document and the script, opens the window and runs (eclat-editor's main).

@@ -6,9 +6,13 @@ void add_editor_options(CLI::App& app, EditorOptions& o) {
     app.add_option("scene", o.scene, "Scene file to edit (.json)")->required();
     app.add_option("--script", o.script,
                    "Run this JSON array of commands (JSON Patch operations on the scene, select, undo, redo, view, frames, "
-                   "save) through the editor's command layer, one frame or more each");
+                   "save, and the input events mouse, drag, key, and wait for a change on disk) through the editor's "
+                   "command layer, one frame or more each");
     app.add_option("--screenshot", o.screenshot,
                    "After the last command, save the whole window (panels and viewport) to this PNG");
+    app.add_option("--report", o.report,
+                   "After the last command, write the editor's state as JSON to this file: selection, camera, unsaved "
+                   "changes, undo depth, disk conflict, errors, passes switched off, widgets");
     app.add_flag("--quit", o.quit, "Exit after the last command (and the screenshot)");
     app.add_option("--size", o.size, "Window size WIDTHxHEIGHT")->capture_default_str();
     app.add_flag("--no-watch", o.no_watch,

@@ -17,6 +17,8 @@ struct EditorOptions {
     bool quit = false;
     std::string size = "1280x720";
     bool no_watch = false;
+    std::string report;          // --report: the UI state after the last command, as JSON
+    bool watch_in_script = false;  // a script with a "wait" op watches files like an interactive run
     cli::FrameOptions frame;
     cli::PipelineOptions pipeline;
     cli::CameraOptions camera;

@@ -12,8 +12,10 @@ void draw_error_panel(Editor& editor) {
         if (editor.disk_conflict()) {
             ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s changed on disk.", editor.doc().path().filename().c_str());
             if (ImGui::Button("Reload")) editor.resolve_disk_conflict(true);
+            editor.note_widget("reload");
             ImGui::SameLine();
             if (ImGui::Button("Keep mine")) editor.resolve_disk_conflict(false);
+            editor.note_widget("keep-mine");
             ImGui::Separator();
         }
         if (editor.errors().empty()) ImGui::TextDisabled("No errors.");

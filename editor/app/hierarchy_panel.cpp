@@ -41,6 +41,7 @@ void draw_row(Editor& editor, const World& world, Entity e, const std::string& d
     const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::uintptr_t>(e.bits())), flags, "%s",
                                         row_label(world, e, doc_file).c_str());
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) editor.select_ref(owner);
+    if (const Name* name = world.try_get<Name>(e); name && !name->value.empty()) editor.note_widget("row:" + name->value);
     if (open && !leaf) {
         for (Entity c = h->first_child; c; c = world.get<Hierarchy>(c).next_sibling)
             draw_row(editor, world, c, doc_file, depth + 1);

@@ -32,6 +32,12 @@ const DocJson* param_value(const DocJson& material, const MaterialParam& row) {
     return &(*group)[std::string(row.scene_key)];
 }
 
+// The pointer `row` writes in the material at `base` (also the name its field goes by in scripts).
+std::string param_pointer(const std::string& base, const MaterialParam& row) {
+    const std::string key(row.scene_key), group(row.scene_group);
+    return (group.empty() ? base : base + "/" + pointer_token(group)) + "/" + pointer_token(key);
+}
+
 // Writes `value` for `row`: replace, add the key, or add its group object with the key in it.
 void write_param(Editor& editor, const DocJson& material, const std::string& base, const MaterialParam& row, DocJson value,
                  bool drag) {
@@ -70,12 +76,14 @@ void material_fields(Editor& editor, const std::string& name) {
                 double d = v && v->is_number() ? v->get<double>() : std::get<float>(row.fallback);
                 if (ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &d, 0.005f, &row.min, &row.max, "%.3f"))
                     write_param(editor, material, base, row, d, true);
+                editor.note_widget("field:" + param_pointer(base, row));
                 if (ImGui::IsItemDeactivated()) editor.end_gesture();
                 break;
             }
             case ParamType::boolean: {
                 bool b = v && v->is_boolean() ? v->get<bool>() : std::get<bool>(row.fallback);
                 if (ImGui::Checkbox(label.c_str(), &b)) write_param(editor, material, base, row, b, false);
+                editor.note_widget("field:" + param_pointer(base, row));
                 break;
             }
             case ParamType::rgb:

@@ -36,6 +36,7 @@ void edit_leaf(Editor& editor, const std::string& key, const DocJson& v, const s
     if (v.is_boolean()) {
         bool b = v.get<bool>();
         if (ImGui::Checkbox(key.c_str(), &b)) editor.edit(op(true, pointer, b));
+        editor.note_widget("field:" + pointer);
     } else if (v.is_number()) {
         double d = v.get<double>();
         edit_number(editor, key.c_str(), pointer, d, true, 0.005 * std::max(1.0, std::abs(d)));
@@ -80,6 +81,7 @@ bool edit_number(Editor& editor, const char* label, const std::string& pointer, 
     const bool changed = ImGui::DragScalar(label, ImGuiDataType_Double, &value, static_cast<float>(speed),
                                            min < max ? &min : nullptr, min < max ? &max : nullptr, "%.3f");
     if (changed) editor.edit(op(present, pointer, number_json(value)), pointer);
+    editor.note_widget("field:" + pointer);
     finish_item(editor);
     return changed;
 }

@@ -47,6 +47,7 @@ void draw_pass_graph_panel(Editor& editor) {
                 bool on = live;
                 ImGui::PushID(pass.name.c_str());
                 if (ImGui::Checkbox("##on", &on)) toggled = pass.name;
+                editor.note_widget("pass:" + pass.name);
                 ImGui::PopID();
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(pass.name.c_str());

@@ -112,14 +112,15 @@ void draw_viewport_panel(Editor& editor, const InputState& input) {
         const bool any_button = input.left_button || input.right_button || input.middle_button;
         if (!any_button) dragging = false;
         else if (hovered && (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1) || ImGui::IsMouseClicked(2))) dragging = true;
-        if (!editor.scripted()) {
+        if (editor.camera_input()) {
             InputState own = input;
             if (!dragging) own.left_button = own.right_button = own.middle_button = false;
             if (!hovered) own.scroll = 0.0;
             CameraSettings camera = editor.world().scene().camera;
             editor.orbit().update(own, rect.size, camera);
             bool moved = editor.orbit().moved();
-            if (hovered && fly(camera, io.DeltaTime)) {
+            // Ctrl+S is a save, not a step back: fly keys count only without Ctrl (or Alt).
+            if (hovered && !io.KeyCtrl && !io.KeyAlt && !io.WantTextInput && fly(camera, io.DeltaTime)) {
                 editor.orbit() = cli::OrbitCamera(camera);
                 moved = true;
             }

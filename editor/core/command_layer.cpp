@@ -25,6 +25,9 @@ std::string label_of(const DocJson& op) {
 
 }  // namespace
 
+void UiHandler::input(const Command&) { throw Error("input events need the editor's window (eclat-editor)"); }
+void UiHandler::wait(const WaitCommand&) { throw Error("waiting for a change on disk needs the editor (eclat-editor)"); }
+
 CommandLayer::CommandLayer(SceneDocument& doc, EditHistory& history, UiHandler& ui) : doc_(&doc), history_(&history), ui_(&ui) {}
 
 void CommandLayer::run(const ScriptStep& step) { execute(step.command, &step); }
@@ -67,6 +70,10 @@ void CommandLayer::execute(const Command& command, const ScriptStep* step) {
                                                 std::filesystem::weakly_canonical(doc_->path(), ec);
             doc_->save(own ? std::filesystem::path{} : *save->file);
             if (own) history_->mark_saved();
+        } else if (const auto* wait = std::get_if<WaitCommand>(&command)) {
+            ui_->wait(*wait);
+        } else {
+            ui_->input(command);  // mouse, drag, key
         }
     } catch (const Error& e) {
         // Errors already placed in the script pass as they are; others (the app's select, a

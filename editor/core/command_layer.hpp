@@ -17,6 +17,10 @@ struct UiHandler {  // the app implements these (tests use a recording fake)
     virtual void view(const std::string& mode) = 0;
     virtual void frames(int count) = 0;
     virtual void document_changed(const DocJson& applied_patch) = 0;  // update the world from it
+    // Raw input (a MouseCommand, DragCommand or KeyCommand) and waiting for a change on disk: only
+    // an app with a window takes them; the default refuses.
+    virtual void input(const Command& command);
+    virtual void wait(const WaitCommand& command);
 };
 
 class CommandLayer {

@@ -269,6 +269,8 @@ void SceneDocument::reload_from_disk() {
     style_ = fresh.style_;
 }
 
+void SceneDocument::keep_mine() { stamp_ = stamp_of(path_); }
+
 }  // namespace eclat::editor
 
 namespace eclat::editor {

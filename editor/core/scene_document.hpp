@@ -63,6 +63,9 @@ public:
     // Refuses (throws Error) when the file changed on disk since load/save unless `overwrite_external`.
     void save(const std::filesystem::path& to = {}, bool overwrite_external = false);
     void reload_from_disk();  // "reload": the disk version replaces ours (history cleared by the caller)
+    // "keep mine": the version now on disk is known and given up, so the next save replaces it
+    // without asking (a later external change is detected again).
+    void keep_mine();
 
     // How many operations fell back to a full re-serialisation because a splice did not
     // reproduce the value (an odd layout); tests read it.

@@ -12,8 +12,13 @@ namespace eclat::editor {
 
 namespace {
 
-const std::vector<std::string> kOps = {"add",    "remove", "replace", "move", "copy",   "test",
-                                       "select", "undo",   "redo",    "view", "frames", "save"};
+const std::vector<std::string> kOps = {"add",  "remove", "replace", "move", "copy",  "test", "select", "undo",
+                                       "redo", "view",   "frames",  "save", "mouse", "drag", "key",    "wait"};
+const std::vector<std::string> kMouseActions = {"click", "press", "release", "move"};
+const std::vector<std::string> kButtons = {"left", "right", "middle"};
+const std::vector<std::string> kMods = {"ctrl", "shift", "alt"};
+constexpr int kMaxCoordinate = 1 << 15;
+constexpr int kMaxDragSteps = 1000;
 const std::vector<std::string> kPatchOps = {"add", "remove", "replace", "move", "copy", "test"};
 
 constexpr int kMaxFrames = 1000000;
@@ -35,6 +40,29 @@ void check_pointer(JsonObject& command, const std::string& key) {
     std::string pointer = command.string(key);
     std::string problem = pointer_problem(pointer);
     if (!problem.empty()) command.fail(key, problem);
+}
+
+MouseButton button_of(JsonObject& command) {
+    const std::string b = command.choice("button", "left", kButtons);
+    return b == "right" ? MouseButton::right : b == "middle" ? MouseButton::middle : MouseButton::left;
+}
+
+// "widget": a name, or "x"/"y" (and optionally "panel") in pixels.
+PointerTarget target_of(JsonObject& command) {
+    PointerTarget at;
+    if (command.has("widget")) {
+        at.widget = command.string("widget");
+        if (at.widget.empty()) command.fail("widget", "the widget name is empty");
+        if (command.has("x") || command.has("y") || command.has("panel"))
+            command.fail("widget", "give either 'widget' or 'x'/'y' (with 'panel'), not both");
+        return at;
+    }
+    if (!command.has("x") || !command.has("y"))
+        command.doc().fail(command.pointer(), "missing 'x' and 'y' (pixels) or 'widget' (a name the panels give)");
+    at.panel = command.has("panel") ? command.choice("panel", "", input_panel_names()) : std::string{};
+    at.x = command.integer("x", 0, -kMaxCoordinate, kMaxCoordinate);
+    at.y = command.integer("y", 0, -kMaxCoordinate, kMaxCoordinate);
+    return at;
 }
 
 Command parse_command(JsonObject& command, const DocJson& ordered) {
@@ -75,6 +103,41 @@ Command parse_command(JsonObject& command, const DocJson& ordered) {
             save.file = file;
         }
         out = save;
+    } else if (op == "mouse") {
+        MouseCommand mouse;
+        mouse.action = command.choice("action", "click", kMouseActions);
+        mouse.button = button_of(command);
+        mouse.at = target_of(command);
+        out = mouse;
+    } else if (op == "drag") {
+        DragCommand drag;
+        drag.button = button_of(command);
+        drag.from = target_of(command);
+        drag.dx = command.integer("dx", 0, -kMaxCoordinate, kMaxCoordinate);
+        drag.dy = command.integer("dy", 0, -kMaxCoordinate, kMaxCoordinate);
+        drag.steps = command.integer("steps", 10, 1, kMaxDragSteps);
+        out = drag;
+    } else if (op == "key") {
+        KeyCommand key;
+        command.at("key");  // required
+        key.key = command.choice("key", "", input_key_names());
+        if (command.has("mods")) {
+            const Json& mods = command.at("mods");
+            if (!mods.is_array()) command.fail("mods", "mods is an array of ctrl, shift, alt");
+            for (std::size_t i = 0; i < mods.size(); ++i) {
+                const std::string member = "mods/" + std::to_string(i);
+                if (!mods[i].is_string()) command.fail(member, "a modifier is a string: ctrl, shift or alt");
+                const std::string m = mods[i].get<std::string>();
+                if (std::find(kMods.begin(), kMods.end(), m) == kMods.end())
+                    command.fail(member, "unknown modifier '" + m + "'" + did_you_mean(m, kMods) + "; one of ctrl, shift, alt");
+                key.mods.push_back(m);
+            }
+        }
+        out = key;
+    } else if (op == "wait") {
+        WaitCommand wait;
+        wait.timeout_s = command.number("timeout", wait.timeout_s, 0.001, 3600);
+        out = wait;
     } else {
         command.fail("op", "unknown op '" + op + "'" + did_you_mean(op, kOps) + "; the ops are " + op_list());
     }
@@ -83,6 +146,26 @@ Command parse_command(JsonObject& command, const DocJson& ordered) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& input_key_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (char c = 'A'; c <= 'Z'; ++c) out.emplace_back(1, c);
+        for (char c = '0'; c <= '9'; ++c) out.emplace_back(1, c);
+        for (const char* n :
+             {"Escape", "Return", "Tab", "BackSpace", "Delete", "space", "Left", "Right", "Up", "Down", "Home", "End",
+              "F1",     "F2",     "F3",  "F4",        "F5",     "F6",    "F7",   "F8",    "F9", "F10",  "F11",  "F12"})
+            out.emplace_back(n);
+        return out;
+    }();
+    return names;
+}
+
+const std::vector<std::string>& input_panel_names() {
+    static const std::vector<std::string> names = {"hierarchy", "assets",     "toolbar", "viewport",
+                                                   "inspector", "pass-graph", "errors"};
+    return names;
+}
 
 std::vector<ScriptStep> parse_script(std::string text, const std::string& file_name) {
     JsonDocument doc = JsonDocument::parse(text, file_name);

@@ -30,7 +30,43 @@ struct FramesCommand {
 struct SaveCommand {
     std::optional<std::filesystem::path> file;  // relative to the working directory
 };
-using Command = std::variant<PatchCommand, SelectCommand, UndoCommand, RedoCommand, ViewCommand, FramesCommand, SaveCommand>;
+
+// Raw input (mouse, drag, key): the app injects it as real window-system events, so it reaches
+// the same callbacks and handlers a person's mouse and keyboard reach (docs/editor.md, "Input").
+enum class MouseButton { left, right, middle };
+// Where the pointer goes: a widget the panels named in the last frame (its centre), or a pixel
+// of the window or of one panel (`panel` empty = the window; top-left origin).
+struct PointerTarget {
+    std::string widget;
+    std::string panel;
+    int x = 0, y = 0;
+};
+struct MouseCommand {
+    std::string action;  // click, press, release, move
+    MouseButton button = MouseButton::left;
+    PointerTarget at;
+};
+struct DragCommand {
+    MouseButton button = MouseButton::left;
+    PointerTarget from;
+    int dx = 0, dy = 0;  // window pixels
+    int steps = 10;      // pointer moves, one frame each
+};
+struct KeyCommand {
+    std::string key;                // a key name of input_key_names()
+    std::vector<std::string> mods;  // ctrl, shift, alt
+};
+// Draws frames until a file the world depends on changes on disk and the change is handled
+// (reloaded, refused with an error, or waiting for reload / keep mine), at most `timeout_s`.
+struct WaitCommand {
+    double timeout_s = 30;
+};
+using Command = std::variant<PatchCommand, SelectCommand, UndoCommand, RedoCommand, ViewCommand, FramesCommand, SaveCommand,
+                             MouseCommand, DragCommand, KeyCommand, WaitCommand>;
+
+// The names a script may use: keys (a letter or digit, or a named key), panels (layout.hpp's).
+const std::vector<std::string>& input_key_names();
+const std::vector<std::string>& input_panel_names();
 
 struct ScriptStep {
     Command command;
