@@ -125,11 +125,11 @@ Command parse_command(JsonObject& command, const DocJson& ordered) {
             const Json& mods = command.at("mods");
             if (!mods.is_array()) command.fail("mods", "mods is an array of ctrl, shift, alt");
             for (std::size_t i = 0; i < mods.size(); ++i) {
-                const std::string member = "mods/" + std::to_string(i);
-                if (!mods[i].is_string()) command.fail(member, "a modifier is a string: ctrl, shift or alt");
+                const std::string at = command.pointer_of("mods") + "/" + std::to_string(i);
+                if (!mods[i].is_string()) command.doc().fail(at, "a modifier is a string: ctrl, shift or alt");
                 const std::string m = mods[i].get<std::string>();
                 if (std::find(kMods.begin(), kMods.end(), m) == kMods.end())
-                    command.fail(member, "unknown modifier '" + m + "'" + did_you_mean(m, kMods) + "; one of ctrl, shift, alt");
+                    command.doc().fail(at, "unknown modifier '" + m + "'" + did_you_mean(m, kMods) + "; one of ctrl, shift, alt");
                 key.mods.push_back(m);
             }
         }

@@ -55,10 +55,51 @@ TEST(EditorScript, ParsesEveryKindOfCommand) {
 TEST(EditorScript, UnknownOpSuggestsTheNearestOne) {
     EXPECT_EQ(error_of("[\n  {\"op\": \"undo\"},\n  {\"op\": \"replase\", \"path\": \"/a\", \"value\": 1}\n]"),
               "actions.json:3:10: /1/op: unknown op 'replase' (did you mean 'replace'?); the ops are add, remove, replace, "
-              "move, copy, test, select, undo, redo, view, frames, save");
+              "move, copy, test, select, undo, redo, view, frames, save, mouse, drag, key, wait");
     EXPECT_EQ(error_of(R"([{"op": "frobnicate"}])"),
               "actions.json:1:9: /0/op: unknown op 'frobnicate'; the ops are add, remove, replace, move, copy, test, select, "
-              "undo, redo, view, frames, save");
+              "undo, redo, view, frames, save, mouse, drag, key, wait");
+}
+
+// The input ops: defaults, both ways of saying where, and each bad member named by its pointer.
+TEST(EditorScript, InputOpsParseWithDefaultsAndNameTheirErrors) {
+    const auto steps = eclat::editor::parse_script(R"([{"op": "mouse", "panel": "viewport", "x": 3, "y": 4},
+        {"op": "drag", "widget": "field:/a", "dx": -5}, {"op": "key", "key": "Z", "mods": ["ctrl", "shift"]},
+        {"op": "wait"}])",
+                                                   "actions.json");
+    ASSERT_EQ(steps.size(), 4u);
+    const auto& mouse = std::get<eclat::editor::MouseCommand>(steps[0].command);
+    EXPECT_EQ(mouse.action, "click");
+    EXPECT_EQ(mouse.button, eclat::editor::MouseButton::left);
+    EXPECT_EQ(mouse.at.panel, "viewport");
+    EXPECT_EQ(mouse.at.x, 3);
+    EXPECT_EQ(mouse.at.y, 4);
+    const auto& drag = std::get<eclat::editor::DragCommand>(steps[1].command);
+    EXPECT_EQ(drag.from.widget, "field:/a");
+    EXPECT_EQ(drag.dx, -5);
+    EXPECT_EQ(drag.dy, 0);
+    EXPECT_EQ(drag.steps, 10);
+    const auto& key = std::get<eclat::editor::KeyCommand>(steps[2].command);
+    EXPECT_EQ(key.key, "Z");
+    EXPECT_EQ(key.mods, (std::vector<std::string>{"ctrl", "shift"}));
+    EXPECT_EQ(std::get<eclat::editor::WaitCommand>(steps[3].command).timeout_s, 30.0);
+
+    EXPECT_NE(error_of(R"([{"op": "mouse", "x": 1}])").find("/0: missing 'x' and 'y'"), std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "mouse", "x": 1, "y": 2, "panel": "viewprot"}])")
+                  .find("/0/panel: unknown value 'viewprot' (did you mean 'viewport'?)"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "mouse", "widget": "a", "x": 1, "y": 2}])").find("/0/widget: give either"), std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "mouse", "x": 1, "y": 2, "action": "clik"}])").find("/0/action: unknown value 'clik'"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "key", "key": "S", "mods": ["crtl"]}])")
+                  .find("actions.json:1:37: /0/mods/0: unknown modifier 'crtl' (did you mean 'ctrl'?)"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "key"}])").find("/0: missing required key 'key'"), std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "drag", "x": 1, "y": 2, "steps": 0}])").find("/0/steps"), std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "wait", "timeout": 0}])").find("/0/timeout"), std::string::npos);
+    EXPECT_NE(error_of(R"([{"op": "mouse", "x": 1, "y": 2, "buton": "left"}])")
+                  .find("/0/buton: unknown key 'buton' (did you mean 'button'?)"),
+              std::string::npos);
 }
 
 TEST(EditorScript, MissingMembersAreNamed) {
