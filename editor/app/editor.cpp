@@ -211,6 +211,7 @@ void Editor::write_report(const fs::path& file) {
     r["can_redo"] = history_.can_redo();
     r["disk_conflict"] = disk_conflict_;
     r["world_error"] = world_error_;
+    r["last_rebuild_ms"] = last_rebuild_ms_;  // the last world build from the document's text
     nlohmann::ordered_json errors = nlohmann::ordered_json::array();
     for (const ErrorLine& e : errors_) errors.push_back(e.text);
     r["errors"] = errors;

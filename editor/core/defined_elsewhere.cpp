@@ -54,9 +54,10 @@ std::string defined_elsewhere(const SceneDocument& doc, const std::vector<std::s
         find_in_includes(doc.path(), doc.path().parent_path(), tokens[0], tokens[1], 0, seen, found);
         if (found.empty()) return "";
         const std::string what = tokens[0] == "materials" ? "material" : "camera";
+        // An include's tables have the scene's layout: the same pointer addresses the value there.
         return "the " + what + " '" + tokens[1] + "' is defined in " + found + ", included by " + doc.path().string() +
-               "; the editor writes only the file it edits: edit " + found + ", or add '" + tokens[1] + "' to this file's " +
-               tokens[0] + " to replace it";
+               "; the editor writes only the file it edits: edit " + join_pointer(tokens, tokens.size()) + " in " + found +
+               ", or add '" + tokens[1] + "' to this file's " + tokens[0] + " to replace it";
     }
     // /entities/i(/children/j)*/children/...: an entity that places a prefab or a glTF has no
     // children of its own in this file; what it shows under it is defined in the placed file.

@@ -156,13 +156,16 @@ TEST(EditorCommands, AnEditToAnIncludedMaterialIsRefusedNamingTheInclude) {
         return std::string("no error");
     };
     const std::string main = (dir / "main.json").string();
-    EXPECT_EQ(error(R"({"op": "replace", "path": "/materials/stone/phong/ks", "value": 0.05})"),
-              "actions.json:1:2: /0/path: the material 'stone' is defined in parts/stone.json, included by " + main +
-                  "; the editor writes only the file it edits: edit parts/stone.json, or add 'stone' to this file's materials to "
-                  "replace it");
+    EXPECT_EQ(
+        error(R"({"op": "replace", "path": "/materials/stone/phong/ks", "value": 0.05})"),
+        "actions.json:1:2: /0/path: the material 'stone' is defined in parts/stone.json, included by " + main +
+            "; the editor writes only the file it edits: edit /materials/stone/phong/ks in parts/stone.json, or add 'stone' to "
+            "this file's materials to "
+            "replace it");
     EXPECT_EQ(error(R"({"op": "remove", "path": "/cameras/top"})"),
               "actions.json:1:2: /0/path: the camera 'top' is defined in parts/all.json, included by " + main +
-                  "; the editor writes only the file it edits: edit parts/all.json, or add 'top' to this file's cameras to "
+                  "; the editor writes only the file it edits: edit /cameras/top in parts/all.json, or add 'top' to this file's "
+                  "cameras to "
                   "replace it");
     // A name no file defines is an ordinary missing path.
     EXPECT_EQ(error(R"({"op": "replace", "path": "/materials/nope/ks", "value": 1})"),
