@@ -211,7 +211,8 @@ void Editor::write_report(const fs::path& file) {
     r["can_redo"] = history_.can_redo();
     r["disk_conflict"] = disk_conflict_;
     r["world_error"] = world_error_;
-    r["last_rebuild_ms"] = last_rebuild_ms_;  // the last world build from the document's text
+    // World builds from the document's text (each patch, undo, redo or reload of the scene file).
+    r["rebuilds"] = {{"count", rebuilds_}, {"total_ms", rebuild_ms_total_}, {"last_ms", last_rebuild_ms_}};
     nlohmann::ordered_json errors = nlohmann::ordered_json::array();
     for (const ErrorLine& e : errors_) errors.push_back(e.text);
     r["errors"] = errors;
@@ -300,6 +301,8 @@ void Editor::update_world() {
     world_dirty_ = scene_file_changed_ = false;
     ReloadResult r = world_->rebuild({doc_.path()});
     last_rebuild_ms_ = r.ms;
+    ++rebuilds_;
+    rebuild_ms_total_ += r.ms;
     world_error_ = r.ok ? std::string{} : r.error;
     if (!r.ok) report(r.error);
     if (r.ok) file_camera_ = world_->scene().camera;

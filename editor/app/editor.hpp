@@ -130,6 +130,8 @@ private:
     bool in_frame_ = false;
     int frame_count_ = 0;
     double last_rebuild_ms_ = 0;
+    int rebuilds_ = 0;             // world builds from the document's text after patches (for --report)
+    double rebuild_ms_total_ = 0;
     std::string world_error_;      // why the current document does not load (empty when it does)
     std::unique_ptr<X11Input> x11_;
     CameraSettings file_camera_;   // the scene's camera as the world was last built (before the user's orbit)
