@@ -221,3 +221,10 @@ add_test(NAME cli.graph_editor
 if(XVFB_RUN)
   add_subdirectory(editor/app)
 endif()
+
+# PNG goldens are compared without OpenImageIO (assets/pixel_compare.hpp): a run with the
+# module made unloadable still passes, fails with diffs, and updates; only the Yee metric needs it.
+add_test(NAME cli.snapshot_no_oiio
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_no_oiio.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-no-oiio-out")
+set_tests_properties(cli.snapshot_no_oiio PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)

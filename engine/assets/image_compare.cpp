@@ -1,9 +1,13 @@
 #include "assets/image_compare.hpp"
 
 #include <cstdio>
+#include <fstream>
+#include <optional>
 
 #include "assets/image.hpp"
+#include "assets/image_codecs.hpp"
 #include "assets/oiio_module.hpp"
+#include "assets/pixel_compare.hpp"
 #include "core/error.hpp"
 
 namespace eclat {
@@ -31,13 +35,97 @@ void require_file(const std::filesystem::path& path) {
     if (!std::filesystem::exists(path, ec)) throw Error({path.string()}, "image file not found");
 }
 
-// `actual_rgba8` null: the file `actual`. The heat map, when the module made one, is written
-// here (atomically; by its extension, PNG through libspng).
+// The heat map, when the comparison made one, goes here (atomically; by its extension, PNG
+// through libspng).
+void save_diff(const std::filesystem::path& diff_path, int width, int height, const std::vector<std::uint8_t>& rgba8) {
+    try {
+        save_image_rgba8(diff_path, width, height, rgba8);
+    } catch (const Error& e) {
+        throw Error({diff_path.string()}, "cannot write diff image: " + e.message());
+    }
+}
+
+// `file` decoded by libspng when OpenImageIO would read the very same values: an 8-bit RGBA
+// PNG with every pixel opaque. (OpenImageIO premultiplies a PNG's colour by its alpha on read,
+// and reads grey or RGB files with fewer channels, which compare() calls a size mismatch.)
+// Empty otherwise, and for a file libspng refuses: OpenImageIO then reads it, or says why.
+std::optional<ImageData> opaque_rgba8_png(const std::filesystem::path& file) {
+    std::uint8_t head[8] = {};
+    {
+        std::ifstream in(file, std::ios::binary);
+        in.read(reinterpret_cast<char*>(head), sizeof head);
+        if (!has_png_signature(head, static_cast<std::size_t>(in.gcount()))) return std::nullopt;
+    }
+    std::optional<ImageData> image;
+    try {
+        image = load_image(file);
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+    if (image->type != PixelType::u8 || image->source_channels != 4) return std::nullopt;
+    for (std::size_t i = 3; i < image->pixels.size(); i += 4)
+        if (image->pixels[i] != 255) return std::nullopt;
+    return image;
+}
+
+CompareResult finished(const CompareTolerance& tolerance, CompareBackend backend, int width, int height, double max_error,
+                       double mean_error, long long failing) {
+    CompareResult result;
+    result.metric = tolerance.metric;
+    result.backend = backend;
+    result.max_error = max_error;
+    result.mean_error = mean_error;
+    result.failing_pixels = failing;
+    result.total_pixels = static_cast<long long>(width) * height;
+    result.passed = static_cast<double>(result.failing_pixels) <= tolerance.max_failing_fraction * result.total_pixels;
+    return result;
+}
+
+// The threshold metric without OpenImageIO, when both images qualify (opaque_rgba8_png).
+std::optional<CompareResult> compare_in_process(const std::filesystem::path& actual, const std::uint8_t* actual_rgba8, int width,
+                                                int height, const std::filesystem::path& expected,
+                                                const CompareTolerance& tolerance, const std::filesystem::path& diff_path) {
+    std::optional<ImageData> actual_file;
+    if (!actual_rgba8) {
+        actual_file = opaque_rgba8_png(actual);
+        if (!actual_file) return std::nullopt;
+        actual_rgba8 = actual_file->pixels.data();
+        width = actual_file->width;
+        height = actual_file->height;
+    }
+    std::optional<ImageData> golden = opaque_rgba8_png(expected);
+    if (!golden) return std::nullopt;
+    if (golden->width != width || golden->height != height) {
+        CompareResult result;
+        result.metric = tolerance.metric;
+        result.backend = CompareBackend::in_process;
+        result.size_mismatch = true;
+        return result;
+    }
+    const std::size_t pixels = static_cast<std::size_t>(width) * height;
+    const PixelCompareStats stats = compare_rgba8_pixels(actual_rgba8, golden->pixels.data(), pixels, tolerance.threshold);
+    CompareResult result = finished(tolerance, CompareBackend::in_process, width, height, stats.max_error, stats.mean_error,
+                                    stats.failing);
+    if (!result.passed && !diff_path.empty()) {
+        std::vector<std::uint8_t> heat(pixels * 4);
+        rgba8_diff_heat_map(actual_rgba8, golden->pixels.data(), pixels, tolerance.threshold, heat.data());
+        save_diff(diff_path, width, height, heat);
+    }
+    return result;
+}
+
+// `actual_rgba8` null: the file `actual`.
 CompareResult compare(const std::filesystem::path& actual, const std::uint8_t* actual_rgba8, int width, int height,
                       const std::filesystem::path& expected, const std::string& actual_name, const CompareTolerance& tolerance,
-                      const std::filesystem::path& diff_path) {
+                      const std::filesystem::path& diff_path, CompareBackend backend) {
     if (!actual_rgba8) require_file(actual);
     require_file(expected);
+    // Yee's perceptual metric stays OpenImageIO's (compare_Yee); so does any golden whose
+    // values only OpenImageIO's reader gives.
+    if (backend != CompareBackend::oiio && tolerance.metric == CompareMetric::threshold)
+        if (std::optional<CompareResult> result = compare_in_process(actual, actual_rgba8, width, height, expected, tolerance,
+                                                                     diff_path))
+            return *result;
     const oiio_module::Api& api = load_oiio_module(actual_name);
     oiio_module::CompareRequest request;
     request.threshold = tolerance.threshold;
@@ -53,39 +141,31 @@ CompareResult compare(const std::filesystem::path& actual, const std::uint8_t* a
                                                           : actual_name;
         throw Error({name}, error);
     }
-    CompareResult result;
-    result.metric = tolerance.metric;
     if (report.size_mismatch) {
+        CompareResult result;
+        result.metric = tolerance.metric;
+        result.backend = CompareBackend::oiio;
         result.size_mismatch = true;
         return result;
     }
-    result.max_error = report.max_error;
-    result.mean_error = report.mean_error;
-    result.failing_pixels = report.failing;
-    result.total_pixels = static_cast<long long>(report.width) * report.height;
-    result.passed = static_cast<double>(result.failing_pixels) <= tolerance.max_failing_fraction * result.total_pixels;
-    if (!result.passed && !report.diff_rgba8.empty()) {
-        try {
-            save_image_rgba8(diff_path, report.width, report.height, report.diff_rgba8);
-        } catch (const Error& e) {
-            throw Error({diff_path.string()}, "cannot write diff image: " + e.message());
-        }
-    }
+    CompareResult result = finished(tolerance, CompareBackend::oiio, report.width, report.height, report.max_error,
+                                    report.mean_error, report.failing);
+    if (!result.passed && !report.diff_rgba8.empty()) save_diff(diff_path, report.width, report.height, report.diff_rgba8);
     return result;
 }
 }  // namespace
 
 CompareResult compare_images(const std::filesystem::path& actual, const std::filesystem::path& expected,
-                             const CompareTolerance& tolerance, const std::filesystem::path& diff_path) {
-    return compare(actual, nullptr, 0, 0, expected, actual.string(), tolerance, diff_path);
+                             const CompareTolerance& tolerance, const std::filesystem::path& diff_path, CompareBackend backend) {
+    return compare(actual, nullptr, 0, 0, expected, actual.string(), tolerance, diff_path, backend);
 }
 
 CompareResult compare_rgba8(const std::vector<std::uint8_t>& actual, int width, int height, const std::filesystem::path& expected,
-                            const CompareTolerance& tolerance, const std::filesystem::path& diff_path) {
+                            const CompareTolerance& tolerance, const std::filesystem::path& diff_path, CompareBackend backend) {
     if (actual.size() != static_cast<std::size_t>(width) * height * 4)
         throw Error({expected.string()}, "compare_rgba8: buffer size does not match " + std::to_string(width) + "x" +
                                              std::to_string(height) + " RGBA8");
-    return compare({}, actual.data(), width, height, expected, "render of " + expected.string(), tolerance, diff_path);
+    return compare({}, actual.data(), width, height, expected, "render of " + expected.string(), tolerance, diff_path, backend);
 }
 
 }  // namespace eclat

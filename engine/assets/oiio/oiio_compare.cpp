@@ -1,6 +1,7 @@
 // Snapshot comparison inside the module: ImageBufAlgo::compare for the threshold metric and
-// compare_Yee for the perceptual one, and the diff heat map, as assets/image_compare.hpp
-// describes. The caller checks the files exist and writes the heat map (atomically).
+// compare_Yee for the perceptual one, and the diff heat map (assets/diff_heat_map.hpp), as
+// assets/image_compare.hpp describes; 8-bit PNG goldens under the threshold metric are compared
+// in process instead (assets/pixel_compare.hpp). The caller checks the files exist and writes the heat map (atomically).
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -9,6 +10,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include "assets/diff_heat_map.hpp"
 #include "assets/oiio/oiio_parts.hpp"
 
 namespace eclat::oiio_module {
@@ -41,36 +43,14 @@ OIIO::ImageBuf linear_rgb(const OIIO::ImageBuf& encoded) {
     return OIIO::ImageBufAlgo::pow(rgb, 2.2f);
 }
 
-// A heat map of the difference: pixels within the threshold show the expected image dimmed to
-// a quarter (so the eye finds its place), failing pixels go red → yellow → white as the largest
-// channel difference grows from the threshold to 1/2.
 std::vector<std::uint8_t> diff_heat_map(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, double threshold) {
     const OIIO::ImageSpec& spec = a.spec();
-    const int w = spec.width, h = spec.height, n = spec.nchannels;
-    std::vector<float> pa(static_cast<std::size_t>(w) * h * n), pb(pa.size());
+    const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
+    std::vector<float> pa(pixels * spec.nchannels), pb(pa.size());
     a.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pa.data());
     b.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pb.data());
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * h * 4);
-    for (std::size_t p = 0; p < static_cast<std::size_t>(w) * h; ++p) {
-        float e = 0;
-        for (int c = 0; c < n; ++c) e = std::max(e, std::abs(pa[p * n + c] - pb[p * n + c]));
-        float r, g, bl;
-        if (e <= threshold) {
-            const float y = n >= 3 ? 0.25f * (0.2126f * pb[p * n] + 0.7152f * pb[p * n + 1] + 0.0722f * pb[p * n + 2])
-                                   : 0.25f * pb[p * n];
-            r = g = bl = y;
-        } else {
-            const float t = std::sqrt(
-                std::clamp((e - static_cast<float>(threshold)) / (0.5f - static_cast<float>(threshold)), 0.0f, 1.0f));
-            r = std::min(1.0f, 0.5f + 1.5f * t);
-            g = std::clamp(2.0f * t - 0.3f, 0.0f, 1.0f);
-            bl = std::clamp(3.0f * t - 2.0f, 0.0f, 1.0f);
-        }
-        out[p * 4 + 0] = static_cast<std::uint8_t>(std::lround(r * 255.0f));
-        out[p * 4 + 1] = static_cast<std::uint8_t>(std::lround(g * 255.0f));
-        out[p * 4 + 2] = static_cast<std::uint8_t>(std::lround(bl * 255.0f));
-        out[p * 4 + 3] = 255;
-    }
+    std::vector<std::uint8_t> out(pixels * 4);
+    eclat::diff_heat_map(pa.data(), pb.data(), pixels, spec.nchannels, threshold, out.data());
     return out;
 }
 
