@@ -37,17 +37,25 @@ RenderedCase CaseRunner::render(const SnapshotCase& c) {
         OffscreenRequest request;
         request.size = parse_size(c.options.size);
         apply_pipeline_options(c.options.pipeline, request);
+        auto load_start = Clock::now();
         const SceneCache::Entry& entry = cache_.get(c.subject, scene_variant(c.options), [&](Scene& scene) {
             apply_scene_options(c.options.frame, scene);
             apply_animation_options(c.options.animation, scene);
             apply_camera_options(c.options.camera, scene);
         });
         std::shared_ptr<const Scene> scene = entry.scene;
+        out.result.phases.load_ms = ms_since(load_start);
         request.frame = frame_settings(c.options.frame, *scene);
         apply_display_options(c.options.display, request.frame);
         request.scene_id = entry.id;
-        if (!renderer_) renderer_.emplace();
+        const bool first = !renderer_;
+        if (first) renderer_.emplace();
         RenderedImage image = renderer_->render(*scene, request);
+        // The context (first case of a worker) and the pass graph's programs (first case of a graph).
+        out.result.phases.setup_ms = (first ? image.times.context_ms : 0.0) + image.times.pipeline_ms + image.times.shaders_ms;
+        out.result.phases.upload_ms = image.times.upload_ms;
+        out.result.phases.draw_ms = image.times.draw_ms;
+        out.result.phases.readback_ms = image.times.readback_ms;
         out.size = image.size;
         out.rgba8 = std::move(image.rgba8);
         out.rendered = true;
@@ -113,7 +121,8 @@ CaseResult CaseRunner::finish(RenderedCase r) const {
         result.status = CaseStatus::error;
         result.message = e.what();
     }
-    result.ms = r.render_ms + ms_since(start);
+    result.phases.finish_ms = ms_since(start);
+    result.ms = r.render_ms + result.phases.finish_ms;
     return result;
 }
 

@@ -17,6 +17,8 @@ Json CaseResult::to_json() const {
               {"message", message}, {"ms", ms},
               {"subject", subject}, {"golden", golden},
               {"render", render},   {"diff", diff}};
+    j["phases"] = {{"setupMs", phases.setup_ms}, {"loadMs", phases.load_ms},         {"uploadMs", phases.upload_ms},
+                   {"drawMs", phases.draw_ms},   {"readbackMs", phases.readback_ms}, {"finishMs", phases.finish_ms}};
     if (!metric.empty())
         j["comparison"] = {{"metric", metric},
                            {"failingPixels", failing_pixels},
@@ -40,6 +42,11 @@ CaseResult CaseResult::from_json(const Json& j) {
     r.golden = j.at("golden").get<std::string>();
     r.render = j.at("render").get<std::string>();
     r.diff = j.at("diff").get<std::string>();
+    if (j.contains("phases")) {
+        const Json& p = j["phases"];
+        r.phases = {p.at("setupMs").get<double>(), p.at("loadMs").get<double>(),     p.at("uploadMs").get<double>(),
+                    p.at("drawMs").get<double>(),  p.at("readbackMs").get<double>(), p.at("finishMs").get<double>()};
+    }
     if (j.contains("comparison")) {
         const Json& c = j["comparison"];
         r.metric = c.at("metric").get<std::string>();

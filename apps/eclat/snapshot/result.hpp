@@ -19,6 +19,13 @@ struct CaseResult {
     CaseStatus status = CaseStatus::error;
     std::string message;  // the comparison's numbers, or the error (file:line: what)
     double ms = 0;        // load + render + compare, in the worker
+    // Where `ms` went (--json's "phases"): context and program set-up, scene load or cache hit,
+    // upload, draw, readback, and
+    // the finishing half (golden decode and comparison, PNG encodes), which overlaps the next
+    // case's render on the worker's second thread.
+    struct Phases {
+        double setup_ms = 0, load_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0, finish_ms = 0;
+    } phases;
     std::string subject;  // the file drawn ("" for MISSING)
     std::string golden;   // GOLDENS/<name>.png
     std::string render;   // the render when written (FAIL, NEW), else ""
