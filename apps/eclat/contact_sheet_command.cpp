@@ -90,6 +90,8 @@ int run_contact_sheet(const SheetOptions& o) {
             OffscreenRequest request;
             request.size = cell;
             apply_display_options(o.display, request.frame);
+            // Each file is drawn once: its pixels and mesh arrays go as they reach the GPU.
+            request.release_cpu_copies = true;
             RenderedImage image = renderer.render(scene, request);
             sheet.paste(image.rgba8, cell.x, cell.y, x, y);
         } catch (const Error& e) {

@@ -91,3 +91,22 @@ TEST(SceneCache, BoundEvictsTheLeastRecentlyUsed) {
     cache.get(p.b, "", nothing);
     EXPECT_EQ(cache.hits(), 1u);
 }
+
+// contains() answers what get() would do, without loading or counting: the worker asks it to
+// decide whether a subject's last case may draw a scene of its own and free its CPU copies.
+TEST(SceneCache, ContainsMatchesWhatGetWouldHitAndCountsNothing) {
+    Project p;
+    SceneCache cache(std::size_t{1} << 30);
+    EXPECT_FALSE(cache.contains(p.a, ""));
+    cache.get(p.a, "", nothing);
+    EXPECT_TRUE(cache.contains(p.a, ""));
+    EXPECT_FALSE(cache.contains(p.a, "other variant"));
+    EXPECT_FALSE(cache.contains(p.b, ""));
+    EXPECT_EQ(cache.hits(), 0u);
+    EXPECT_EQ(cache.misses(), 1u);
+    // An edited file is another key: contains() and get() both miss it.
+    std::ofstream(p.a, std::ios::app) << " ";
+    EXPECT_FALSE(cache.contains(p.a, ""));
+    cache.release(p.a);
+    EXPECT_FALSE(cache.contains(p.a, ""));
+}

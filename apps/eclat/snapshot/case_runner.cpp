@@ -4,6 +4,7 @@
 
 #include "assets/image.hpp"
 #include "core/error.hpp"
+#include "scene/gltf_scene.hpp"
 
 namespace eclat::cli {
 
@@ -26,7 +27,7 @@ void save_png(const std::filesystem::path& path, const RenderedCase& r) {
 
 CaseRunner::CaseRunner(const RunSettings& settings) : settings_(settings), cache_(settings.cache_bytes) {}
 
-RenderedCase CaseRunner::render(const SnapshotCase& c) {
+RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject) {
     auto start = Clock::now();
     RenderedCase out;
     out.result.name = c.name;
@@ -38,24 +39,38 @@ RenderedCase CaseRunner::render(const SnapshotCase& c) {
         request.size = parse_size(c.options.size);
         apply_pipeline_options(c.options.pipeline, request);
         auto load_start = Clock::now();
-        const SceneCache::Entry& entry = cache_.get(c.subject, scene_variant(c.options), [&](Scene& scene) {
+        const std::string variant = scene_variant(c.options);
+        auto prepare = [&](Scene& scene) {
             apply_scene_options(c.options.frame, scene);
             apply_animation_options(c.options.animation, scene);
             apply_camera_options(c.options.camera, scene);
-        });
-        std::shared_ptr<const Scene> scene = entry.scene;
+        };
+        // A scene no later case draws (its subject's last case, not cached) bypasses the cache
+        // and frees its pixels and mesh arrays as they reach the GPU, as `eclat render` does:
+        // the CPU and GPU copies of a scene are then never held at once (issue 15 item 5).
+        std::shared_ptr<const Scene> cached;
+        std::unique_ptr<Scene> once;
+        if (last_of_subject && !cache_.contains(c.subject, variant)) {
+            once = std::make_unique<Scene>(load_any_scene(c.subject));
+            prepare(*once);
+            request.release_cpu_copies = true;
+        } else {
+            const SceneCache::Entry& entry = cache_.get(c.subject, variant, prepare);
+            cached = entry.scene;
+            request.scene_id = entry.id;
+        }
+        const Scene& scene = once ? *once : *cached;
         out.result.phases.load_ms = ms_since(load_start);
-        request.frame = frame_settings(c.options.frame, *scene);
+        request.frame = frame_settings(c.options.frame, scene);
         apply_display_options(c.options.display, request.frame);
-        request.scene_id = entry.id;
         const bool first = !renderer_;
         if (first) renderer_.emplace();
-        RenderedImage image = renderer_->render(*scene, request);
-        // The context (first case of a worker) and the pass graph's programs (first case of a graph).
-        out.result.phases.setup_ms = (first ? image.times.context_ms : 0.0) + image.times.pipeline_ms + image.times.shaders_ms;
+        RenderedImage image = once ? renderer_->render(*once, request) : renderer_->render(scene, request);
         out.result.phases.upload_ms = image.times.upload_ms;
         out.result.phases.draw_ms = image.times.draw_ms;
         out.result.phases.readback_ms = image.times.readback_ms;
+        // The context (first case of a worker) and the pass graph's programs (first case of a graph).
+        out.result.phases.setup_ms = (first ? image.times.context_ms : 0.0) + image.times.pipeline_ms + image.times.shaders_ms;
         out.size = image.size;
         out.rgba8 = std::move(image.rgba8);
         out.rendered = true;

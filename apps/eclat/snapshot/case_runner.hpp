@@ -40,7 +40,9 @@ struct RenderedCase {
 class CaseRunner {
 public:
     explicit CaseRunner(const RunSettings& settings);
-    RenderedCase render(const SnapshotCase& c);
+    // `last_of_subject`: no case after this one draws c.subject (the runner knows; it says so
+    // with each case), so a scene not already cached is drawn once and its CPU copies freed.
+    RenderedCase render(const SnapshotCase& c, bool last_of_subject = false);
     // Never throws: a failure to write or compare becomes ERROR.
     CaseResult finish(RenderedCase rendered) const;
     // No case left will draw `subject` in this run: its cached scenes go now, not at the bound.

@@ -1,5 +1,7 @@
 #include "snapshot/scene_cache.hpp"
 
+#include <algorithm>
+
 #include "scene/gltf_scene.hpp"
 
 namespace eclat::cli {
@@ -19,16 +21,24 @@ std::filesystem::path normalised(const std::filesystem::path& file) {
     std::error_code ec;
     return std::filesystem::absolute(file, ec).lexically_normal();
 }
+
+std::string cache_key(const std::filesystem::path& absolute, const std::string& variant) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(absolute, ec);
+    const auto mtime = std::filesystem::last_write_time(absolute, ec).time_since_epoch().count();
+    return absolute.string() + "|" + std::to_string(ec ? 0 : size) + "|" + std::to_string(ec ? 0 : mtime) + "|" + variant;
+}
 }  // namespace
+
+bool SceneCache::contains(const std::filesystem::path& file, const std::string& variant) const {
+    const std::string key = cache_key(normalised(file), variant);
+    return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
+}
 
 const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, const std::string& variant,
                                          const std::function<void(Scene&)>& prepare) {
-    std::error_code ec;
     const std::filesystem::path absolute = normalised(file);
-    const auto size = std::filesystem::file_size(absolute, ec);
-    const auto mtime = std::filesystem::last_write_time(absolute, ec).time_since_epoch().count();
-    const std::string key = absolute.string() + "|" + std::to_string(ec ? 0 : size) + "|" + std::to_string(ec ? 0 : mtime) + "|" +
-                            variant;
+    const std::string key = cache_key(absolute, variant);
     for (auto it = entries_.begin(); it != entries_.end(); ++it)
         if (it->key == key) {
             ++hits_;

@@ -34,6 +34,9 @@ public:
     // throws and leaves nothing cached.
     const Entry& get(const std::filesystem::path& file, const std::string& variant, const std::function<void(Scene&)>& prepare);
 
+    // Whether get() would hit (no load, no count).
+    bool contains(const std::filesystem::path& file, const std::string& variant) const;
+
     // Forgets every cached scene of `file` (all variants); a later get() loads it again.
     void release(const std::filesystem::path& file);
 

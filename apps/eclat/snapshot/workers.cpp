@@ -99,7 +99,7 @@ private:
             if (n < 0 && errno == EINTR) continue;
             if (n != static_cast<ssize_t>(sizeof command) || command.index >= cases.size()) break;
             const SnapshotCase& c = cases[command.index];
-            RenderedCase rendered = runner.render(c);
+            RenderedCase rendered = runner.render(c, command.last_of_subject != 0);
             if (command.last_of_subject) runner.release_subject(c.subject);
             finisher.push(command.index, std::move(rendered));
         }
