@@ -2,9 +2,9 @@
 // The one door to OpenImageIO (internal to engine/assets). OpenImageIO and the ~260 shared
 // libraries it pulls in are not linked into eclat: they live in a module, libeclat_oiio.so
 // (built from engine/assets/oiio/), that load_oiio_module() dlopen()s the first time a process needs
-// it (EXR/HDR/TIFF and other formats beyond PNG and JPEG, snapshot comparisons, text). A start
-// that needs none of that (eclat --help, info, graph, check, and a render of PNG/JPEG textures
-// to PNG) never loads it.
+// it (EXR/HDR/TIFF and other formats beyond PNG and JPEG, Yee and non-PNG snapshot comparisons,
+// text). A start that needs none of that (eclat --help, info, graph, check, a render of PNG/JPEG
+// textures to PNG, a snapshot run against PNG goldens) never loads it.
 //
 // The table below is the whole interface. Both sides are built by the same build with the same
 // compiler and standard library, so std::string crosses it; exceptions and eclat's own symbols
