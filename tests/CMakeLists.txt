@@ -221,3 +221,17 @@ add_test(NAME cli.graph_editor
 if(XVFB_RUN)
   add_subdirectory(editor/app)
 endif()
+
+# eclat check reads glTF images from their headers only (issue 12): a truncated PNG passes check
+# and fails render; missing, non-image and over-limit images are still check errors.
+add_test(NAME cli.check_images COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/check_images.sh" $<TARGET_FILE:eclat>
+                                       "${CMAKE_BINARY_DIR}/check-images-test")
+set_tests_properties(cli.check_images PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 120)
+# A live reload keeps the animation clock: an edit mid-run of `view --frames --watch` ends at the
+# same time as a run without it (issue 12).
+if(XVFB_RUN)
+  add_test(NAME window.view_reload_keeps_time
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/window/view_reload_keeps_time.sh" $<TARGET_FILE:eclat>
+                   "${CMAKE_CURRENT_SOURCE_DIR}/data/animation" "${CMAKE_BINARY_DIR}/view-reload-time-test")
+  set_tests_properties(window.view_reload_keeps_time PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 180)
+endif()

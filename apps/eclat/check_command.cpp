@@ -1,6 +1,7 @@
 // eclat check FILE...: everything a render would check, without GL (unless --shaders), every
 // error printed (one line each, the format main uses), exit 2 if any. Quick enough for an
-// editor's save hook: textures are checked from their headers, never decoded.
+// editor's save hook: textures and glTF images are checked from their headers, never decoded
+// (docs/scenes.md says what that checks).
 #include <cstdio>
 
 #include "assets/gltf_asset.hpp"
@@ -78,7 +79,11 @@ void check_file(const std::filesystem::path& file, const CheckOptions& o, std::v
             if (o.shaders && errors.empty()) attempt([&] { render_tiny(gl(), Scene{}, file); });
             break;
         case FileKind::gltf:
-            attempt([&] { load_gltf(file); });
+            attempt([&] {
+                GltfLoadOptions headers_only;
+                headers_only.decode_images = false;
+                load_gltf(file, headers_only);
+            });
             if (o.shaders && errors.empty())
                 attempt([&] {
                     Scene scene = scene_from_gltf(file);

@@ -101,6 +101,10 @@ struct GltfLoadOptions {
     // Where the files the glTF names may be (core/path_policy.hpp); null = the roots for `file`
     // as the file a user named (PathPolicy::for_file). A scene passes its own.
     const PathPolicy* paths = nullptr;
+    // false (eclat check): every image is read from its header only, after the same checks
+    // (format, size, channels, bit depth, the image limits); GltfAsset::images then hold no
+    // pixels, and a metallic-roughness texture's mean is taken as 1 (the factors alone).
+    bool decode_images = true;
 };
 
 // Loads .gltf (external files and data: URIs) or .glb. Throws Error naming the file and the

@@ -28,6 +28,15 @@ std::future<ImageDecoder::DecodedImage> ImageDecoder::decode_async(bool mean, De
     }
 }
 
+// Pixels, or (GltfLoadOptions::decode_images false) the header alone.
+ImageData ImageDecoder::read_file(const std::filesystem::path& path) const {
+    return source_.decode_images ? load_image(path) : load_image_header(path);
+}
+
+ImageData ImageDecoder::read_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) const {
+    return source_.decode_images ? load_image_from_memory(bytes, name) : load_image_header_from_memory(bytes, name);
+}
+
 void ImageDecoder::start_external() {
     const Json& root = source_.json.root();
     const Json* images = member_array(root, "images");
@@ -58,7 +67,7 @@ void ImageDecoder::start_external() {
         const std::string text = uri->get<std::string>();
         if (text.empty() || text.rfind("data:", 0) == 0) continue;
         std::filesystem::path path = uri_path(source_, text, "/images/" + std::to_string(i) + "/uri");
-        image_jobs_[i] = decode_async(wants_mean_[i] != 0, [path] { return load_image(path); });
+        image_jobs_[i] = decode_async(wants_mean_[i] != 0, [path, this] { return read_file(path); });
     }
 }
 
@@ -84,11 +93,11 @@ void ImageDecoder::start(const GltfContext& ctx) {
             // The encoded bytes stay in the model, which outlives the task: no copy.
             const std::vector<std::uint8_t>* bytes = &img.image;
             if (!image_jobs_[i].valid())
-                image_jobs_[i] = decode_async(mean, [bytes, name] { return load_image_from_memory(*bytes, name); });
+                image_jobs_[i] = decode_async(mean, [bytes, name, this] { return read_memory(*bytes, name); });
         } else if (!img.uri.empty()) {
             asset.image_names[i] = img.uri;
             std::filesystem::path path = uri_path(source_, img.uri, pointer + "/uri");
-            if (!image_jobs_[i].valid()) image_jobs_[i] = decode_async(mean, [path] { return load_image(path); });
+            if (!image_jobs_[i].valid()) image_jobs_[i] = decode_async(mean, [path, this] { return read_file(path); });
         } else {
             ctx.fail(pointer, "image has neither a uri nor a bufferView");
         }

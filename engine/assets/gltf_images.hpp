@@ -44,6 +44,8 @@ private:
     };
     template <typename Decode>
     std::future<DecodedImage> decode_async(bool mean, Decode decode);
+    ImageData read_file(const std::filesystem::path& path) const;
+    ImageData read_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) const;
 
     const GltfSource& source_;
     GltfLoadOptions options_;

@@ -25,6 +25,7 @@ using namespace gltf_detail;
 GltfAsset load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
     GltfSource read = read_gltf_source(file);
     read.paths = options.paths ? *options.paths : PathPolicy::for_file(file);
+    read.decode_images = options.decode_images;
     const GltfSource& source = read;
     check_named_paths(source);  // before anything the file names is opened
     check_count_limits(source);

@@ -96,6 +96,8 @@ PhongParameters phong_from_metallic_roughness(float metallic, float roughness, f
 }
 
 glm::vec4 mean_texel(const ImageData& img) {
+    // Read from its header only (eclat check): the factors alone, as a white texture gives.
+    if (img.pixels.empty()) return glm::vec4(1.0f);
     glm::dvec4 sum(0.0);
     const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
     const std::size_t step = std::max<std::size_t>(1, n / 65536);  // a sample is plenty for a mean
@@ -181,7 +183,7 @@ void read_height_parameters(GltfContext& ctx, const tinygltf::Material& m, Mater
         auto known = extra_images.find(path.string());
         if (known == extra_images.end()) {
             try {
-                ctx.asset.images.push_back(load_image(path));
+                ctx.asset.images.push_back(ctx.source.decode_images ? load_image(path) : load_image_header(path));
             } catch (const Error& e) {
                 ctx.fail(p + "/extras/height_texture", e.what());
             }

@@ -24,6 +24,7 @@ struct GltfSource {
     std::optional<GlbLayout> glb;   // set for .glb
     JsonDocument json;              // the .gltf, or the .glb's JSON chunk
     PathPolicy paths;               // where the files it names may be (gltf_paths.hpp)
+    bool decode_images = true;      // GltfLoadOptions::decode_images
 
     // Throws Error naming the file, line:col and `pointer`.
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const { json.fail(pointer, message); }

@@ -88,6 +88,16 @@ ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const s
     return oiio_decode_memory(bytes.data(), bytes.size(), name);
 }
 
+ImageData load_image_header_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    if (bytes.empty()) throw Error({name}, "image data is empty");
+    if (has_png_signature(bytes.data(), bytes.size())) return read_png_header(bytes.data(), bytes.size(), name);
+    if (has_jpeg_signature(bytes.data(), bytes.size()))
+        if (auto header = read_jpeg_header(bytes.data(), bytes.size(), name)) return std::move(*header);
+    ImageData image = oiio_decode_memory(bytes.data(), bytes.size(), name);
+    image.pixels = {};  // the promise is a header: no pixels
+    return image;
+}
+
 void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
     const std::string ext = lowercase_extension(path);
     if (ext.empty() || ext == ".png") return write_bytes(path, encode_png_rgba8(path.string(), width, height, rgba.data()));

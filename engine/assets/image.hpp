@@ -31,6 +31,9 @@ ImageData load_image_from_memory(const std::vector<std::uint8_t>& bytes, const s
 // What decoding `path` would give, from its header alone (eclat check): size, channels and
 // pixel type, after the same checks; `pixels` stays empty. Throws Error as load_image does.
 ImageData load_image_header(const std::filesystem::path& path);
+// The same for encoded bytes (a glTF data: URI or bufferView); PNG and JPEG from their headers,
+// other formats (through OpenImageIO) decoded, as OpenImageIO reads no header from memory.
+ImageData load_image_header_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
 // Writes RGBA8 (`.png`, `.jpg`) or float RGBA (`.exr`) atomically: a failed write leaves no file.
 void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba);

@@ -75,6 +75,7 @@ void SceneReader::place_gltf(JsonObject& o, Entity e) {
         try {
             GltfLoadOptions gltf_options;
             gltf_options.paths = &state_.paths;  // the scene's roots, not the glTF's own project
+            gltf_options.decode_images = state_.options.decode_images;  // eclat check reads headers only
             loaded.asset = std::make_unique<GltfAsset>(load_gltf(path, gltf_options));
         } catch (const Error& err) {
             o.fail("gltf", err.what());
