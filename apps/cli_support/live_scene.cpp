@@ -92,6 +92,7 @@ ReloadResult LiveScene::reload(const std::vector<fs::path>& changed) {
         if (scene) {
             before.scene = std::move(scene_);
             scene_ = std::move(scene);
+            ++scene_version_;
         }
         settings_ = settings;
         if (renderer) {
@@ -132,7 +133,10 @@ ReloadResult LiveScene::choose_pipeline(std::optional<fs::path> pipeline, std::m
 void LiveScene::restore_previous() {
     Previous p = std::move(*previous_);
     previous_.reset();
-    if (p.scene) scene_ = std::move(p.scene);
+    if (p.scene) {
+        scene_ = std::move(p.scene);
+        ++scene_version_;
+    }
     settings_ = p.settings;
     if (p.renderer) {
         // The earlier renderer still holds the earlier scene's upload.

@@ -3,6 +3,7 @@
 // the reload logic of `eclat view` without the window, so the reload benchmark runs it too.
 // A reload that fails (a syntax error, a missing file, a shader that does not compile) leaves
 // the last good scene and renderer in place, and the caller keeps drawing them.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -51,6 +52,9 @@ public:
     // replaces them with what `prepare` returns.
     FrameSettings& settings() { return settings_; }
     Renderer& renderer() { return *renderer_; }
+    // Changes whenever scene() becomes another Scene (a reload, or the one before coming back):
+    // what holds a reference into the scene compares it to know when to let go.
+    std::uint64_t scene_version() const { return scene_version_; }
 
     // Every file the current scene and pipeline were made from (what to watch).
     std::vector<std::filesystem::path> dependencies() const;
@@ -93,6 +97,7 @@ private:
     std::vector<std::filesystem::path> pipeline_files_;
     std::optional<Previous> previous_;  // until the first frame after a reload has drawn
     bool rebuild_renderer_ = false;     // inside choose_pipeline()
+    std::uint64_t scene_version_ = 0;
 };
 
 }  // namespace eclat::cli

@@ -6,15 +6,27 @@
 
 namespace eclat::cli {
 
-ViewAnimation::ViewAnimation(Scene& scene, const AnimationOptions& options, bool scripted) : scene_(scene), scripted_(scripted) {
+ViewAnimation::ViewAnimation(Scene& scene, const AnimationOptions& options, bool scripted, ViewClock clock)
+    : scene_(scene), scripted_(scripted), clock_(clock) {
     apply_animation_options(options, scene);
     // The viewer plays: a placement nothing chose a clip for plays its first.
-    scene.world.view<AnimationPlayer>().each([&](Entity, AnimationPlayer& p) {
+    scene.world.view<AnimationPlayer>().each([&](Entity e, AnimationPlayer& p) {
         if (p.clip < 0 && !p.clips->empty()) p.clip = 0;
-        time_ = p.time;
+        starts_.emplace_back(e, p.time);
+        title_start_ = p.time;
         animated_ = true;
     });
-    pose_scene(scene);
+    pose_at_clock();
+}
+
+void ViewAnimation::pose_at_clock() {
+    for (const auto& [e, start] : starts_) {
+        AnimationPlayer& p = scene_.world.get<AnimationPlayer>(e);
+        // In double, then rounded once: start + 0 is start, and start + k/60 is what
+        // `eclat render --time` of that sum gives.
+        if (p.playing) p.time = static_cast<float>(static_cast<double>(start) + clock_.played * static_cast<double>(p.speed));
+    }
+    pose_scene(scene_);
 }
 
 void ViewAnimation::before_frame(int frame, const InputState& input, double elapsed_seconds) {
@@ -23,20 +35,19 @@ void ViewAnimation::before_frame(int frame, const InputState& input, double elap
     if (scripted_) {
         step = frame == 0 ? 0.0 : kFrameStep;
     } else {
-        if (input.pause_toggles % 2 != 0) paused_ = !paused_;
-        if (!paused_ && frame > 0) step += elapsed_seconds;
+        if (input.pause_toggles % 2 != 0) clock_.paused = !clock_.paused;
+        if (!clock_.paused && frame > 0) step += elapsed_seconds;
         step += input.frame_steps * kFrameStep;
     }
     if (step == 0.0) return;
-    time_ += step;
-    advance_animations(scene_.world, static_cast<float>(step));  // each player at its own speed
-    pose_scene(scene_);
+    clock_.played += step;
+    pose_at_clock();
 }
 
 std::string ViewAnimation::title() const {
     if (!animated_) return {};
     char text[64];
-    std::snprintf(text, sizeof text, " — t %.3f s%s", time_, paused_ ? " (paused)" : "");
+    std::snprintf(text, sizeof text, " — t %.3f s%s", title_start_ + clock_.played, clock_.paused ? " (paused)" : "");
     return text;
 }
 

@@ -33,11 +33,13 @@ bool ViewReload::poll() {
     return result.ok && result.scene;
 }
 
-void ViewReload::render() {
+bool ViewReload::render() {
+    const std::uint64_t drawn = live_.scene_version();
     if (std::optional<ReloadResult> failed = live_.render()) {
         report(*failed);
         if (watcher_) watch_dependencies(failed->error_file);
     }
+    return live_.scene_version() != drawn;
 }
 
 void ViewReload::report(const ReloadResult& r) {

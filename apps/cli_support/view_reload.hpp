@@ -20,8 +20,10 @@ public:
     // Reloads what changed on disk since the last call. True when the scene was replaced, so
     // the caller can restart an orbit the user has not moved from the new file's camera.
     bool poll();
-    // Draws a frame; a failed first frame after a reload is reported like a failed reload.
-    void render();
+    // Draws a frame; a failed first frame after a reload is reported like a failed reload. True
+    // when that brought the scene before the reload back (what referred to the reloaded scene,
+    // such as the view's animation, must be made again for live.scene()).
+    bool render();
     // The error line over the image, while the last reload has failed.
     void draw_overlay() const { overlay_.draw(window_.output()); }
 

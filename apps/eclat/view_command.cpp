@@ -28,6 +28,7 @@ struct ViewOptions {
     int frames = 0;
     std::string screenshot;
     bool no_watch = false;
+    bool watch = false;
     std::string screenshot_on_signal;
 };
 
@@ -63,16 +64,17 @@ int run_view(const ViewOptions& o) {
     wo.title = "Éclat — " + o.scene;
     auto window = create_window(wo);
     LiveScene live(*window, std::move(live_options));
-    // --frames and --screenshot render a fixed number of frames of the scene as loaded.
+    // --frames and --screenshot render a fixed number of frames of the scene as loaded (unless
+    // --watch asks for reloads there too).
     bool scripted = o.frames > 0 || !o.screenshot.empty();
-    ViewReload reload(live, *window, wo.title, !o.no_watch && !scripted);
+    ViewReload reload(live, *window, wo.title, scripted ? o.watch : !o.no_watch);
     std::optional<ScreenshotOnSignal> trigger;
     if (!o.screenshot_on_signal.empty()) trigger.emplace(o.screenshot_on_signal);
 
     // With --frames or --screenshot the camera stays as the scene says, so the image is
     // reproducible; otherwise the mouse drives it.
     OrbitCamera orbit(live.scene().camera);
-    // Plays the scene's animations; a reloaded scene starts again from --time.
+    // Plays the scene's animations; a reloaded scene goes on from the time played so far.
     std::optional<ViewAnimation> animation(std::in_place, live.scene(), o.animation, scripted);
     int frame = 0;
     int last_frame = o.frames > 0 ? o.frames : 1;
@@ -82,14 +84,18 @@ int run_view(const ViewOptions& o) {
         if (reload.poll()) {
             // The user's orbit survives a reload; an orbit not yet moved follows the file's camera.
             if (!orbit.moved()) orbit = OrbitCamera(live.scene().camera);
-            animation.emplace(live.scene(), o.animation, scripted);
+            ViewClock clock = animation->clock();  // emplace() destroys the old one first
+            animation.emplace(live.scene(), o.animation, scripted, clock);
         }
         if (!scripted) orbit.update(input, window->output().size, live.scene().camera);
         const auto now = std::chrono::steady_clock::now();
         animation->before_frame(frame, input, std::chrono::duration<double>(now - last_time).count());
         last_time = now;
         if (!animation->title().empty()) window->set_title(wo.title + animation->title());
-        reload.render();
+        if (reload.render()) {  // the reloaded scene's first frame failed: the one before is back
+            ViewClock clock = animation->clock();
+            animation.emplace(live.scene(), o.animation, scripted, clock);
+        }
         ++frame;
         // Screenshots are the image without the error line drawn over it.
         if (trigger && trigger->requested()) {
@@ -124,8 +130,12 @@ Action add_view_command(CLI::App& app) {
                     "Quit after this many frames (camera fixed as in the scene; animations advance 1/60 s per frame)")
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot, "Save the last frame's window contents to this PNG, then quit");
-    cmd->add_flag("--no-watch", o->no_watch,
-                  "Do not reload when the scene, its glTF files, textures, pipeline or shaders change on disk");
+    CLI::Option* no_watch = cmd->add_flag(
+        "--no-watch", o->no_watch, "Do not reload when the scene, its glTF files, textures, pipeline or shaders change on disk");
+    cmd->add_flag("--watch", o->watch,
+                  "Reload on changes also with --frames / --screenshot (which do not watch otherwise); the animation "
+                  "clock goes on across a reload")
+        ->excludes(no_watch);
     cmd->add_option("--screenshot-on-signal", o->screenshot_on_signal,
                     "Save the next frame to this PNG on each SIGUSR1 (kill -USR1 PID), and keep running");
     return [o] { return run_view(*o); };
