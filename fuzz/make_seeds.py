@@ -8,6 +8,8 @@ and tests/data/animation (STEP, CUBICSPLINE, eight-influence skins), plus, for e
 fuzzer mutates JSON text far better than a GLB, whose chunk lengths break with any edit, so this
 is how its mutations reach Draco, bufferView and accessor indices of binary samples.
 OUT_DIR/pipeline: scenes/pipelines/**/*.json and tests/data/pipelines/*.json.
+OUT_DIR/scene: the shipped scene files, scenes/**/*.json outside pipelines/ and schema/ (the
+scene fuzzer's other seeds, tests/data/bad-scenes, compose and schema-corpus, are passed as they are).
 
 Nothing here is committed: the Khronos samples stay where they are (fuzz/corpus holds only
 inputs the fuzzer generated).
@@ -71,7 +73,14 @@ def main():
     for path in sorted(list((ROOT / "scenes" / "pipelines").rglob("*.json")) +
                        list((ROOT / "tests" / "data" / "pipelines").glob("*.json"))):
         shutil.copyfile(path, pipeline_out / "_".join(path.relative_to(ROOT).parts))
-    print(f"{count} glTF seeds in {gltf_out}, {len(list(pipeline_out.iterdir()))} pipeline seeds in {pipeline_out}")
+    scene_out = out / "scene"
+    scene_out.mkdir(parents=True, exist_ok=True)
+    for path in sorted((ROOT / "scenes").rglob("*.json")):
+        if path.relative_to(ROOT / "scenes").parts[0] in ("pipelines", "schema"):
+            continue
+        shutil.copyfile(path, scene_out / "_".join(path.relative_to(ROOT).parts))
+    print(f"{count} glTF seeds in {gltf_out}, {len(list(pipeline_out.iterdir()))} pipeline seeds in {pipeline_out}, "
+          f"{len(list(scene_out.iterdir()))} scene seeds in {scene_out}")
 
 
 if __name__ == "__main__":
