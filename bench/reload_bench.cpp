@@ -17,6 +17,7 @@
 
 #include "bench_common.hpp"
 #include "core/file_io.hpp"
+#include "core/path_policy.hpp"
 #include "live_scene.hpp"
 #include "platform/file_watcher.hpp"
 
@@ -32,8 +33,8 @@ HeadlessContext& reload_context() {
     return *g_context;
 }
 
-// showcase.json in a temporary directory, its relative paths made absolute so the copy loads
-// the same files; `lacquer` is the material the edits change.
+// showcase.json in a temporary directory, its relative paths rewritten so the copy loads the
+// same files; `lacquer` is the material the edits change.
 struct ShowcaseCopy {
     fs::path dir, file;
     nlohmann::json doc;
@@ -44,12 +45,16 @@ struct ShowcaseCopy {
         file = dir / "showcase.json";
         fs::path scenes = source_path("scenes");
         doc = nlohmann::json::parse(read_text_file(scenes / "showcase.json"));
-        doc["pipeline"] = (scenes / doc["pipeline"].get<std::string>()).lexically_normal().string();
+        // Relative to the copy, as confinement (docs/security.md) refuses absolute paths; the
+        // textures are outside the copy's folder, so their folder is allowed as --allow-path would.
+        set_allowed_paths({source_path("assets").string()});
+        auto from_copy = [&](const std::string& named) { return fs::relative(scenes / named, dir).string(); };
+        doc["pipeline"] = from_copy(doc["pipeline"].get<std::string>());
         for (auto& [name, material] : doc["materials"].items()) {
             if (!material.contains("baseColorTexture")) continue;
             auto& t = material["baseColorTexture"];
             auto& f = t.is_string() ? t : t["file"];
-            f = (scenes / f.get<std::string>()).lexically_normal().string();
+            f = from_copy(f.get<std::string>());
         }
         save(0);
     }
