@@ -241,3 +241,16 @@ add_test(NAME cli.snapshot_no_oiio
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_no_oiio.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-no-oiio-out")
 set_tests_properties(cli.snapshot_no_oiio PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# eclat check reads glTF images from their headers only (issue 12): a truncated PNG passes check
+# and fails render; missing, non-image and over-limit images are still check errors.
+add_test(NAME cli.check_images COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/check_images.sh" $<TARGET_FILE:eclat>
+                                       "${CMAKE_BINARY_DIR}/check-images-test")
+set_tests_properties(cli.check_images PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 120)
+# A live reload keeps the animation clock: an edit mid-run of `view --frames --watch` ends at the
+# same time as a run without it (issue 12).
+if(XVFB_RUN)
+  add_test(NAME window.view_reload_keeps_time
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/window/view_reload_keeps_time.sh" $<TARGET_FILE:eclat>
+                   "${CMAKE_CURRENT_SOURCE_DIR}/data/animation" "${CMAKE_BINARY_DIR}/view-reload-time-test")
+  set_tests_properties(window.view_reload_keeps_time PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 180)
+endif()
