@@ -1,5 +1,6 @@
 #include "assets/gltf_images.hpp"
 
+#include <algorithm>
 #include <system_error>
 
 #include "assets/gltf_materials.hpp"
@@ -7,6 +8,23 @@
 #include "core/error.hpp"
 
 namespace eclat::gltf_detail {
+
+namespace {
+bool png_or_jpeg(const std::vector<std::uint8_t>& b) {
+    static const std::uint8_t png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (b.size() >= 8 && std::equal(png, png + 8, b.begin())) return true;
+    return b.size() >= 3 && b[0] == 0xff && b[1] == 0xd8 && b[2] == 0xff;
+}
+
+// An image that is not there: every material map sampling it is unbound, which is what glTF
+// defines for an absent texture (the factor alone: base colour and emissive × 1, no occlusion,
+// the geometric normal), and a metallic-roughness mean of 1 (the factors as they are).
+void drop_image(GltfAsset& asset, int image) {
+    for (Material& m : asset.materials)
+        for (TextureSlot& slot : m.maps)
+            if (slot.image == image) slot.image = -1;
+}
+}  // namespace
 
 // Decoded on worker threads, one task per image; a metallic-roughness texture's mean (all its
 // material needs of it) is taken there too, while the pixels are still in cache.
@@ -67,6 +85,7 @@ void ImageDecoder::start(const GltfContext& ctx) {
     GltfAsset& asset = ctx.asset;
     image_jobs_.resize(model.images.size());
     wants_mean_.resize(model.images.size(), 0);
+    unrecognised_.assign(model.images.size(), 0);
     asset.image_names.resize(model.images.size());
     asset.images.resize(model.images.size());  // filled by finish(); height maps from extras go after
     for (std::size_t i = 0; i < model.images.size(); ++i) {
@@ -74,6 +93,7 @@ void ImageDecoder::start(const GltfContext& ctx) {
         std::string pointer = "/images/" + std::to_string(i);
         const bool mean = wants_mean_[i] != 0;
         if (!img.image.empty()) {
+            unrecognised_[i] = png_or_jpeg(img.image) ? 0 : 1;
             std::string hint = img.mimeType == "image/jpeg" ? ".jpg" : img.mimeType == "image/png" ? ".png" : "";
             if (hint.empty() && !img.uri.empty()) hint = std::filesystem::path(img.uri).extension().string();
             if (hint.empty()) hint = ".png";
@@ -103,6 +123,16 @@ void ImageDecoder::finish(GltfAsset& asset) {
             asset.images[i] = std::move(d.image);
             if (d.mean) image_means_[static_cast<int>(i)] = *d.mean;
         } catch (const Error& e) {
+            if (i < unrecognised_.size() && unrecognised_[i]) {
+                // A warning, as the validator's: drawn without it, as peers do.
+                asset.warnings.push_back("/images/" + std::to_string(i) +
+                                         ": unrecognised image format (neither PNG nor JPEG), textures using it drawn as if "
+                                         "absent (" +
+                                         e.what() + ")");
+                drop_image(asset, static_cast<int>(i));
+                image_means_[static_cast<int>(i)] = glm::vec4(1.0f);
+                continue;
+            }
             for (std::size_t k = i + 1; k < image_jobs_.size(); ++k)
                 if (image_jobs_[k].valid()) image_jobs_[k].wait();
             source_.fail("/images/" + std::to_string(i), e.what());

@@ -58,6 +58,10 @@ private:
     std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
     std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
     std::map<int, glm::vec4> image_means_;               // by image, computed while decoding
+    // By image: embedded bytes that are neither PNG nor JPEG (glTF's two image formats). If such
+    // an image fails to decode it is the validator's IMAGE_UNRECOGNIZED_FORMAT, a warning: the
+    // textures using it draw as if absent.
+    std::vector<char> unrecognised_;
 };
 
 }  // namespace eclat::gltf_detail
