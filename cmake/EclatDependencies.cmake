@@ -11,6 +11,7 @@ find_package(Threads REQUIRED)
 # OpenImageIO's CMake target drags in /usr/include/opencv4 (absent without libopencv-dev);
 # its pkg-config module does not, so we use that.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)  # Filmic's tables, in the module only
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 # PNG and JPEG, the formats every start-up decodes, go through libspng and TurboJPEG: small
 # libraries with no dependency tree, where OpenImageIO loads ~260 shared libraries.

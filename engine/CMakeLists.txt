@@ -28,7 +28,8 @@ eclat_layer(assets DEPS eclat_core PkgConfig::SPNG PkgConfig::TURBOJPEG draco::d
 file(GLOB oiio_module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/assets/oiio/*.cpp")
 add_library(eclat_oiio MODULE ${oiio_module_sources})
 target_include_directories(eclat_oiio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(eclat_oiio PRIVATE PkgConfig::OIIO)
+# OpenColorIO (which OpenImageIO links already) bakes Blender's Filmic view (oiio_filmic.cpp).
+target_link_libraries(eclat_oiio PRIVATE PkgConfig::OIIO PkgConfig::OCIO)
 set_target_properties(eclat_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME "eclat_oiio" CXX_VISIBILITY_PRESET hidden
                                             VISIBILITY_INLINES_HIDDEN ON)
 eclat_warnings(eclat_oiio)

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "core/suggest.hpp"
+#include "graph/camera_exposure.hpp"
 #include "platform/graphics_context.hpp"
 #include "scene/animation.hpp"
 #include "scene/gltf_instance.hpp"
@@ -129,8 +130,17 @@ void apply_animation_options(const AnimationOptions& o, Scene& scene, bool lenie
 namespace eclat::cli {
 
 void add_display_options(CLI::App& cmd, DisplayOptions& o) {
-    cmd.add_option("--exposure", o.exposure, "Exposure in stops (linear × 2^STOPS), like Blender's Film exposure")
-        ->check(CLI::Range(-kMaxExposureStops, kMaxExposureStops));
+    CLI::Option* stops = cmd.add_option("--exposure", o.exposure,
+                                        "Exposure in stops (linear × 2^STOPS), like Blender's Film exposure")
+                             ->check(CLI::Range(-kMaxExposureStops, kMaxExposureStops));
+    cmd.add_option("--exposure-camera", o.exposure_camera,
+                   "Exposure of a physical camera, APERTURE,SHUTTER,ISO (f/8,1/125,100): EV100 = log2(N²/t) − log2(ISO/100), "
+                   "Blender's Film exposure 0 = EV100 9.15")
+        ->check([](const std::string& text) {
+            std::string why;
+            return parse_camera_exposure(text, &why) ? std::string() : why;
+        })
+        ->excludes(stops);
     std::string names;
     for (const auto& n : tone_mapper_names()) names += (names.empty() ? "" : "|") + n;
     cmd.add_option("--tonemap", o.tonemap, "Tone mapper: " + names + " (none clips, Blender's Standard view)")
@@ -140,6 +150,9 @@ void add_display_options(CLI::App& cmd, DisplayOptions& o) {
 
 void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
     if (o.exposure) settings.display.exposure = static_cast<float>(*o.exposure);
+    std::string why;
+    if (!o.exposure_camera.empty())
+        settings.display.exposure = static_cast<float>(camera_exposure_stops(*parse_camera_exposure(o.exposure_camera, &why)));
     if (!o.tonemap.empty()) settings.display.tonemap = parse_tone_mapper(o.tonemap);
     if (o.no_shadows) settings.shadows = false;
 }

@@ -80,10 +80,11 @@ void apply_animation_options(const AnimationOptions& options, Scene& scene, bool
 namespace eclat::cli {
 
 // The display transform and shadow switch every verb that renders takes: --exposure STOPS,
-// --tonemap none|neutral|aces|agx (over the scene's "exposure"/"tonemap", which are over the
+// --tonemap none|neutral|aces|agx|filmic (over the scene's "exposure"/"tonemap", which are over the
 // pass graph's) and --no-shadows (no shadow map at all, whatever the lights ask).
 struct DisplayOptions {
     std::optional<double> exposure;
+    std::string exposure_camera;  // --exposure-camera f/N,T,ISO (graph/camera_exposure.hpp)
     std::string tonemap;
     bool no_shadows = false;
 };

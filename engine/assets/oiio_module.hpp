@@ -19,7 +19,7 @@
 namespace eclat::oiio_module {
 
 // Bumped whenever the table changes, so a stale module from another build is refused.
-inline constexpr int kApiVersion = 1;
+inline constexpr int kApiVersion = 2;
 
 // What a file's header says. `type`: 0 = 8-bit, 1 = 16-bit, 2 = float (half, float and double
 // are read as float), the order of PixelType in image.hpp.
@@ -52,6 +52,20 @@ struct CompareReport {
     std::vector<std::uint8_t> diff_rgba8;  // heat map, width × height RGBA8, when asked for
 };
 
+// Blender 3's Filmic view ("Filmic" on display "sRGB", look None) as OpenColorIO runs it, split
+// into its two stages so a shader can repeat them exactly: a log2 shaper over [log2_min,
+// log2_max] indexing a cube_size³ RGB cube (the config's Linear → "Filmic Log" stage, its nodes
+// sampled through OCIO; OCIO interpolates it tetrahedrally), then a curve_size-entry 1D curve over
+// [0, 1] (the view's base-contrast file, linear interpolation) whose output is the display value
+// (sRGB-encoded). Cube index: (b × n + g) × n + r.
+struct FilmicTables {
+    float log2_min = 0.0f;
+    float log2_max = 0.0f;
+    int cube_size = 0;
+    std::vector<float> cube;  // cube_size³ × 3
+    std::vector<float> curve;
+};
+
 struct Api {
     int version = kApiVersion;
     // Opens `name` (a file when `data` is null; else `size` encoded bytes whose format `name`'s
@@ -72,6 +86,12 @@ struct Api {
     // named `font` (a path or a name in OpenImageIO's font path) can be used.
     bool (*draw_text)(std::uint8_t* rgba8, int width, int height, int x, int y, const char* text, int font_px, const char* font,
                       const float* colour, int colour_channels, bool centre_y, std::string* error);
+    // Reads Blender's OCIO config at `config_path` and fills `tables` (see FilmicTables); false
+    // when the config has no sRGB/Filmic view of that two-stage shape.
+    bool (*bake_filmic)(const char* config_path, FilmicTables* tables, std::string* error);
+    // The whole view through OCIO's own processor, in place on `count` linear RGB triples (the
+    // reference the tables are tested against).
+    bool (*apply_filmic)(const char* config_path, float* rgb, std::size_t count, std::string* error);
 };
 
 }  // namespace eclat::oiio_module

@@ -5,6 +5,7 @@
 #include "core/json.hpp"
 #include "core/limits.hpp"
 #include "core/path_policy.hpp"
+#include "graph/camera_exposure.hpp"
 #include "graph/graph_text.hpp"
 #include "graph/pass_graph_items.hpp"
 #include "graph/tone_mapping.hpp"
@@ -60,6 +61,7 @@ private:
         // The display defaults; the including file's value wins (read after its includes).
         if (root.has("exposure"))
             desc_.display.exposure = static_cast<float>(root.number("exposure", -kMaxExposureStops, kMaxExposureStops));
+        if (root.has("exposure_camera")) desc_.display.exposure = read_exposure_camera(root);
         if (root.has("tonemap")) desc_.display.tonemap = parse_tone_mapper(root.choice("tonemap", "none", tone_mapper_names()));
         chain_.pop_back();
     }

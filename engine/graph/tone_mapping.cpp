@@ -3,7 +3,7 @@
 namespace eclat {
 
 const std::vector<std::string>& tone_mapper_names() {
-    static const std::vector<std::string> names = {"none", "neutral", "aces", "agx"};
+    static const std::vector<std::string> names = {"none", "neutral", "aces", "agx", "filmic"};
     return names;
 }
 

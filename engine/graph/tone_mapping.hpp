@@ -14,11 +14,17 @@ enum class ToneMapper {
     neutral = 1,  // Khronos PBR Neutral
     aces = 2,     // ACES RRT + ODT, Stephen Hill's fit
     agx = 3,      // AgX base contrast (Blender 4's default view), the Filament/three.js fit
+    filmic = 4,   // Blender 3's Filmic view, look None: OpenColorIO tables (assets/filmic_tables.hpp)
 };
 
-const std::vector<std::string>& tone_mapper_names();  // "none", "neutral", "aces", "agx"
+const std::vector<std::string>& tone_mapper_names();  // "none", "neutral", "aces", "agx", "filmic"
 std::optional<ToneMapper> parse_tone_mapper(const std::string& name);
 std::string tone_mapper_name(ToneMapper mapper);
+
+// A pure function of the pixel (no table): these may be merged into another pass's shader.
+// Filmic samples its OpenColorIO table on a texture unit of its own, so it keeps the separate
+// tone-map pass.
+inline bool tone_mapper_is_analytic(ToneMapper mapper) { return mapper != ToneMapper::filmic; }
 
 // What one layer (pass graph, scene or command line) says; unset = the layer below decides.
 struct DisplaySettings {

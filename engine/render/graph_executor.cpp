@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "graph/editor_passes.hpp"
+#include "render/filmic_texture.hpp"
 #include "render/frame/shader_interface.hpp"
 #include "render/passes/light_view_pass.hpp"
 #include "render/passes/pass_executors.hpp"
@@ -225,10 +226,12 @@ void GraphExecutor::bind_reads(PassRuntime& runtime) {
         }
         runtime.read_units_known = true;
     }
+    bool filmic_unit_taken = false;
     for (std::size_t i = 0; i < pass.read.size(); ++i) {
         GLuint texture = targets_.at(pass.read[i]).texture.get();
         int unit = runtime.read_units[i];
         GLuint target_unit = unit >= 0 ? static_cast<GLuint>(unit) : kUnitPassInput0 + static_cast<GLuint>(i);
+        filmic_unit_taken = filmic_unit_taken || target_unit == kUnitFilmicLut;
         glBindTextureUnit(target_unit, texture);
         const bool shadow_unit = target_unit == kUnitShadowMaps || target_unit == kUnitPointShadowMaps;
         glBindSampler(target_unit, shadow_unit ? objects_.shadow_sampler.get() : 0);
@@ -240,6 +243,11 @@ void GraphExecutor::bind_reads(PassRuntime& runtime) {
         glBindTextureUnit(kUnitPointShadowMaps, light_maps_->cube_texture());
         glBindSampler(kUnitPointShadowMaps, objects_.shadow_sampler.get());
     }
+    // Filmic's tables on their own unit, unless this pass's seventh input took it.
+    if (filmic_lut_ && !filmic_unit_taken) {
+        glBindTextureUnit(kUnitFilmicLut, filmic_lut_.get());
+        glBindSampler(kUnitFilmicLut, 0);
+    }
 }
 
 void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, const Frame& frame, GpuScene& gpu,
@@ -248,6 +256,8 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects_.frame_ubo.get());
     glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, objects_.object_ubo.get());
     if (editor_) upload_selection(scene, settings);
+    if (!filmic_lut_ && static_cast<int>(frame.camera.display.y + 0.5f) == static_cast<int>(ToneMapper::filmic))
+        filmic_lut_ = make_filmic_texture(filmic_tables());
 
     timer_.collect();
     if (settings.gpu_timings) timer_.begin_frame();

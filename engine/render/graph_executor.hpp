@@ -66,6 +66,7 @@ private:
     bool editor_ = false;       // the graph has the editor's passes (graph/editor_passes.hpp)
     GlBuffer selection_;        // the outline's selection bit set (editor_outline.frag)
     std::vector<std::uint32_t> selection_words_;
+    GlTexture filmic_lut_;  // made the first time a frame asks for filmic (render/filmic_texture.hpp)
 };
 
 }  // namespace eclat

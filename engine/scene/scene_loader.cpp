@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/paths.hpp"
+#include "graph/camera_exposure.hpp"
 #include "scene/animation.hpp"
 #include "scene/scene_cameras.hpp"
 #include "scene/scene_reader.hpp"
@@ -152,6 +153,7 @@ void SceneReader::read_settings() {
             scene_.display.exposure = static_cast<float>(root.number("exposure", -kMaxExposureStops, kMaxExposureStops));
         });
     }
+    if (root.has("exposure_camera")) state_.attempt([&] { scene_.display.exposure = read_exposure_camera(root); });
     if (root.has("tonemap"))
         state_.attempt([&] { scene_.display.tonemap = parse_tone_mapper(root.choice("tonemap", "none", tone_mapper_names())); });
     if (root.has("shadows")) state_.attempt([&] { scene_.shadows = root.boolean("shadows", true); });

@@ -43,7 +43,8 @@ layout(std140, binding = 0) uniform Frame {
     ivec4 u_frame_params; // x = view mode, y = light count, z = 1 if the view shows data
     vec4 u_viewport;      // xy = output size (px), z = tessellated edge target (px), w = TBN line length
     Light u_lights[MAX_LIGHTS];
-    vec4 u_display;       // x = exposure factor 2^stops, y = tone mapper (TONEMAP_*, include/tonemap.glsl)
+    vec4 u_display;       // x = exposure factor 2^stops, y = tone mapper (TONEMAP_*, include/tonemap.glsl),
+                          // zw = Filmic's log2 shaper range when y = TONEMAP_FILMIC
     // Sun and spot shadows, per layer of u_shadow_maps: view space → the layer's texture space
     // ([0,1]³ inside the map), and x = depth bias, y = normal offset (view units; per unit of
     // distance from the light when w = 1, a perspective map), z = PCF radius (texels).
@@ -106,6 +107,9 @@ int map_uv_set(int map) { return u_material_maps[map].state.y; }
 // each) followed by its morph weights (4 per texel); the mesh's morph deltas.
 #define UNIT_JOINT_MATRICES 12
 #define UNIT_MORPH_TARGETS 13
+// Filmic's tables (sampler3D, include/tonemap.glsl): the first unit no pass input reaches in the
+// shipped graphs (inputs 5–10 at most).
+#define UNIT_FILMIC_LUT 11
 
 // Vertex inputs.
 #define ATTR_POSITION 0

@@ -1,12 +1,14 @@
 #ifndef ECLAT_TONEMAP_GLSL
 #define ECLAT_TONEMAP_GLSL
-// Tone-mapping curves for the output pass; engine/render/frame/tone_curves.cpp is their CPU
+// Tone-mapping curves for the output pass (include interface.glsl first: Filmic reads u_display
+// and its table's unit); engine/render/frame/tone_curves.cpp is their CPU
 // mirror (same constants; the unit and render tests compare the two). Input is linear RGB with
 // the exposure applied, output linear display RGB in [0, 1], sRGB-encoded afterwards.
 #define TONEMAP_NONE 0
 #define TONEMAP_NEUTRAL 1
 #define TONEMAP_ACES 2
 #define TONEMAP_AGX 3
+#define TONEMAP_FILMIC 4
 
 // Khronos PBR Neutral.
 vec3 tonemap_neutral(vec3 c) {
@@ -56,10 +58,62 @@ vec3 tonemap_agx(vec3 c) {
     return clamp(rec2020_to_srgb * v, 0.0, 1.0);
 }
 
+// Blender 3's Filmic view (look None), OpenColorIO's two stages from its tables
+// (assets/filmic_tables.hpp), repeated as OCIO runs them so the result is OCIO's, not a fit:
+// slices 0–64 of u_filmic_lut hold the 65³ cube (Linear → Filmic Log at the nodes of a log2
+// shaper over `log2_range` stops), slice 65 the 4096-entry base-contrast curve, entry i at texel
+// (i % 65, i / 65). Tetrahedral cube interpolation and a linear curve, OCIO's choices; texelFetch
+// throughout, so no texture filtering's reduced-precision weights enter.
+layout(binding = UNIT_FILMIC_LUT) uniform sampler3D u_filmic_lut;
+
+vec3 filmic_cube_node(ivec3 i) { return texelFetch(u_filmic_lut, i, 0).rgb; }
+
+float filmic_curve_node(int i) { return texelFetch(u_filmic_lut, ivec3(i % 65, i / 65, 65), 0).r; }
+
+float filmic_curve(float x) {
+    float p = clamp(x, 0.0, 1.0) * 4095.0;
+    int i = min(int(p), 4094);
+    return mix(filmic_curve_node(i), filmic_curve_node(i + 1), p - float(i));
+}
+
+vec3 tonemap_filmic(vec3 c, vec2 log2_range) {
+    vec3 s = clamp((log2(max(c, vec3(1e-10))) - log2_range.x) / (log2_range.y - log2_range.x), 0.0, 1.0) * 64.0;
+    ivec3 i = min(ivec3(s), ivec3(63));
+    vec3 f = s - vec3(i);
+    vec3 c000 = filmic_cube_node(i), c111 = filmic_cube_node(i + ivec3(1));
+    vec3 v;
+    if (f.r > f.g) {
+        if (f.g > f.b)
+            v = (1.0 - f.r) * c000 + (f.r - f.g) * filmic_cube_node(i + ivec3(1, 0, 0)) +
+                (f.g - f.b) * filmic_cube_node(i + ivec3(1, 1, 0)) + f.b * c111;
+        else if (f.r > f.b)
+            v = (1.0 - f.r) * c000 + (f.r - f.b) * filmic_cube_node(i + ivec3(1, 0, 0)) +
+                (f.b - f.g) * filmic_cube_node(i + ivec3(1, 0, 1)) + f.g * c111;
+        else
+            v = (1.0 - f.b) * c000 + (f.b - f.r) * filmic_cube_node(i + ivec3(0, 0, 1)) +
+                (f.r - f.g) * filmic_cube_node(i + ivec3(1, 0, 1)) + f.g * c111;
+    } else {
+        if (f.b > f.g)
+            v = (1.0 - f.b) * c000 + (f.b - f.g) * filmic_cube_node(i + ivec3(0, 0, 1)) +
+                (f.g - f.r) * filmic_cube_node(i + ivec3(0, 1, 1)) + f.r * c111;
+        else if (f.b > f.r)
+            v = (1.0 - f.g) * c000 + (f.g - f.b) * filmic_cube_node(i + ivec3(0, 1, 0)) +
+                (f.b - f.r) * filmic_cube_node(i + ivec3(0, 1, 1)) + f.r * c111;
+        else
+            v = (1.0 - f.g) * c000 + (f.g - f.r) * filmic_cube_node(i + ivec3(0, 1, 0)) +
+                (f.r - f.b) * filmic_cube_node(i + ivec3(1, 1, 0)) + f.b * c111;
+    }
+    // The curve's output is the display value (sRGB-encoded); decoded here so the caller's
+    // sRGB encoding gives it back, as for the other curves.
+    vec3 display = clamp(vec3(filmic_curve(v.r), filmic_curve(v.g), filmic_curve(v.b)), 0.0, 1.0);
+    return mix(pow((display + 0.055) / 1.055, vec3(2.4)), display / 12.92, lessThanEqual(display, vec3(0.04045)));
+}
+
 vec3 tone_map(int mapper, vec3 c) {
     if (mapper == TONEMAP_NEUTRAL) return clamp(tonemap_neutral(c), 0.0, 1.0);
     if (mapper == TONEMAP_ACES) return tonemap_aces(c);
     if (mapper == TONEMAP_AGX) return tonemap_agx(c);
+    if (mapper == TONEMAP_FILMIC) return tonemap_filmic(c, u_display.zw);
     return clamp(c, 0.0, 1.0);
 }
 #endif

@@ -1,4 +1,5 @@
 // The render pass graph: pipeline JSON parsing and the graph compiler, on JSON strings alone.
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -655,8 +656,21 @@ TEST(PassGraphParse, DisplaySettingsAreOptionalTopLevelKeys) {
     PassGraph set = parse_pass_graph(R"({"exposure": 0.5, "tonemap": "neutral", )" + passes + "}", "test.json");
     EXPECT_FLOAT_EQ(set.display.exposure.value_or(0.0f), 0.5f);
     EXPECT_EQ(set.display.tonemap, ToneMapper::neutral);
+    // A physical camera instead: f/4, 1/8 s, ISO 200 is EV100 log2(16·8) − 1 = 6, 9.1526 − 6 stops.
+    PassGraph camera = parse_pass_graph(
+        R"({"exposure_camera": {"aperture": 4, "shutter": 0.125, "iso": 200}, "tonemap": "filmic", )" + passes + "}",
+        "test.json");
+    EXPECT_NEAR(camera.display.exposure.value_or(0.0f), std::log2(683.0 / 1.2) - 6.0, 1e-5);
+    EXPECT_EQ(camera.display.tonemap, ToneMapper::filmic);
     try {
-        parse_pass_graph(R"({"tonemap": "filmic", )" + passes + "}", "test.json");
+        parse_pass_graph(R"({"exposure": 1, "exposure_camera": {"aperture": 4, "shutter": 0.125, "iso": 200}, )" + passes + "}",
+                         "test.json");
+        FAIL() << "exposure beside exposure_camera must be refused";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/exposure_camera"), std::string::npos) << e.what();
+    }
+    try {
+        parse_pass_graph(R"({"tonemap": "filmick", )" + passes + "}", "test.json");
         FAIL() << "an unknown curve must be refused";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("/tonemap"), std::string::npos) << e.what();

@@ -551,15 +551,16 @@ TEST(SceneLoaderShipped, EveryShippedSceneLoads) {
 
 // The keys the loader accepts in each object, read off scene_loader.cpp. When a key is added to
 // the loader, add it here and to scenes/schema/scene.schema.json.
-const std::set<std::string> kTopLevelKeys = {"$schema",   "description", "include",  "pipeline", "camera",
-                                             "cameras",   "ambient",     "view",     "maps",     "displacement",
-                                             "materials", "entities",    "exposure", "tonemap",  "shadows"};
+const std::set<std::string> kTopLevelKeys = {"$schema",  "description", "include", "pipeline",       "camera",    "cameras",
+                                             "ambient",  "view",        "maps",    "displacement",   "materials", "entities",
+                                             "exposure", "tonemap",     "shadows", "exposure_camera"};
 const std::set<std::string> kMaterialKeys = {
     "baseColor",   "baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture", "occlusionStrength", "normalScale",
     "heightScale", "heightOffset",     "displacement",     "phong",         "emissive",      "emissiveTexture"};
 const std::map<std::string, std::set<std::string>> kOtherObjectKeys = {
     {"camera", {"position", "target", "up", "fovY", "near", "far"}},
     {"ambient", {"color", "intensity"}},
+    {"exposure_camera", {"aperture", "shutter", "iso"}},
     {"maps", {"occlusion", "normal", "height"}},
     {"phong", {"ka", "kd", "ks", "shininess"}},
     {"textureObject", {"file", "uvSet", "enabled", "wrap", "filter", "mipmaps"}},
@@ -656,6 +657,9 @@ TEST_F(SceneLoaderDisplay, ExposureTonemapAndShadowsAreRead) {
     EXPECT_FLOAT_EQ(*scene.display.exposure, -1.5f);
     EXPECT_EQ(scene.display.tonemap, eclat::ToneMapper::agx);
     EXPECT_FALSE(scene.shadows);
+    // A physical camera: f/8, 1/125 s, ISO 100 is EV100 log2(64 · 125) = 12.966, so 9.1526 − 12.966 stops.
+    Scene camera = load(R"({"exposure_camera": {"aperture": 8, "shutter": 0.008, "iso": 100}})");
+    EXPECT_NEAR(camera.display.exposure.value_or(0.0f), std::log2(683.0 / 1.2) - std::log2(64.0 / 0.008), 1e-5);
     Scene plain = load("{}");  // unset: the pass graph decides; shadows on
     EXPECT_FALSE(plain.display.exposure.has_value());
     EXPECT_FALSE(plain.display.tonemap.has_value());

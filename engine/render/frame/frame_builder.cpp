@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "assets/filmic_tables.hpp"
 #include "render/frame/lights.hpp"
 #include "scene/bounds.hpp"
 
@@ -33,8 +34,14 @@ glm::mat4 camera_projection(const CameraSettings& cam, glm::ivec2 output_size) {
 float camera_aspect(const CameraSettings& cam) { return cam.aspect_ratio > 0.0f ? cam.aspect_ratio : 16.0f / 9.0f; }
 
 glm::vec4 display_block(const DisplaySettings& display) {
-    return glm::vec4(std::exp2(display.exposure.value_or(0.0f)), static_cast<float>(display.tonemap.value_or(ToneMapper::none)),
-                     0.0f, 0.0f);
+    const ToneMapper mapper = display.tonemap.value_or(ToneMapper::none);
+    glm::vec4 block(std::exp2(display.exposure.value_or(0.0f)), static_cast<float>(mapper), 0.0f, 0.0f);
+    if (mapper == ToneMapper::filmic) {  // bakes the tables the first time (throws without a config)
+        const FilmicTables& tables = filmic_tables();
+        block.z = tables.log2_min;
+        block.w = tables.log2_max;
+    }
+    return block;
 }
 
 namespace {

@@ -20,6 +20,9 @@ inline constexpr unsigned kUnitShadowMaps = 14;       // sampler2DArrayShadow: s
 inline constexpr unsigned kUnitPointShadowMaps = 15;  // samplerCubeArrayShadow: point lights
 inline constexpr unsigned kUnitJointMatrices = 12;  // the draw's joint matrices, then its morph weights
 inline constexpr unsigned kUnitMorphTargets = 13;   // the mesh's morph deltas
+// sampler3D: Filmic's OpenColorIO tables (include/tonemap.glsl). Pass inputs start at 5 and the
+// shipped graphs use at most 6 (deferred lighting: 5–10), so 11 is the first unit nobody uses.
+inline constexpr unsigned kUnitFilmicLut = 11;
 inline constexpr unsigned kMaxTextureUnits = 16;
 
 struct LightBlock {
@@ -36,7 +39,7 @@ struct FrameBlock {
     glm::ivec4 params;  // x = view mode, y = light count, z = 1 if the view shows data (no sRGB)
     glm::vec4 viewport; // x, y = output size in pixels; z = target tessellated edge length (px); w = TBN line length
     LightBlock lights[kMaxLights];
-    glm::vec4 display{1.0f, 0.0f, 0.0f, 0.0f};  // x = exposure factor 2^stops, y = ToneMapper
+    glm::vec4 display{1.0f, 0.0f, 0.0f, 0.0f};  // x = exposure factor 2^stops, y = ToneMapper; filmic: zw = log2 range
     glm::mat4 shadow_matrices[kMaxShadowedLights]{};  // per 2D layer: view space → its texture space
     glm::vec4 shadow_params[kMaxShadowedLights]{};    // x depth bias, y normal offset, z PCF radius, w 1 = perspective
     glm::vec4 point_shadow_params[kMaxShadowedLights]{};  // per cube: x near, y far, z PCF radius, w normal offset

@@ -69,11 +69,50 @@ glm::vec3 tone_map_agx(glm::vec3 c) {
     return glm::clamp(rec2020_to_srgb * v, 0.0f, 1.0f);
 }
 
+glm::vec3 tone_map_filmic(const FilmicTables& t, glm::vec3 c) {
+    const int n = t.cube_size;
+    auto node = [&](glm::ivec3 i) {
+        const float* p = &t.cube[((static_cast<std::size_t>(i.z) * n + i.y) * n + i.x) * 3];
+        return glm::vec3(p[0], p[1], p[2]);
+    };
+    glm::vec3 s = glm::clamp((glm::log2(glm::max(c, glm::vec3(1e-10f))) - t.log2_min) / (t.log2_max - t.log2_min), 0.0f, 1.0f) *
+                  float(n - 1);
+    glm::ivec3 i = glm::min(glm::ivec3(s), glm::ivec3(n - 2));
+    glm::vec3 f = s - glm::vec3(i);
+    glm::vec3 c000 = node(i), c111 = node(i + glm::ivec3(1));
+    // The six tetrahedra of the cell, as OCIO's Lut3D "best" interpolation picks them.
+    glm::ivec3 a, b;
+    glm::vec3 w;  // weights of c000, a, b (c111 takes the last)
+    float w111;
+    if (f.x > f.y) {
+        if (f.y > f.z) a = {1, 0, 0}, b = {1, 1, 0}, w = {1 - f.x, f.x - f.y, f.y - f.z}, w111 = f.z;
+        else if (f.x > f.z) a = {1, 0, 0}, b = {1, 0, 1}, w = {1 - f.x, f.x - f.z, f.z - f.y}, w111 = f.y;
+        else a = {0, 0, 1}, b = {1, 0, 1}, w = {1 - f.z, f.z - f.x, f.x - f.y}, w111 = f.y;
+    } else {
+        if (f.z > f.y) a = {0, 0, 1}, b = {0, 1, 1}, w = {1 - f.z, f.z - f.y, f.y - f.x}, w111 = f.x;
+        else if (f.z > f.x) a = {0, 1, 0}, b = {0, 1, 1}, w = {1 - f.y, f.y - f.z, f.z - f.x}, w111 = f.x;
+        else a = {0, 1, 0}, b = {1, 1, 0}, w = {1 - f.y, f.y - f.x, f.x - f.z}, w111 = f.z;
+    }
+    glm::vec3 v = w.x * c000 + w.y * node(i + a) + w.z * node(i + b) + w111 * c111;
+    const int m = static_cast<int>(t.curve.size());
+    glm::vec3 display;
+    for (int k = 0; k < 3; ++k) {
+        float p = std::clamp(v[k], 0.0f, 1.0f) * float(m - 1);
+        int j = std::min(static_cast<int>(p), m - 2);
+        display[k] = std::clamp(glm::mix(t.curve[j], t.curve[j + 1], p - float(j)), 0.0f, 1.0f);
+    }
+    glm::vec3 linear;
+    for (int k = 0; k < 3; ++k)
+        linear[k] = display[k] <= 0.04045f ? display[k] / 12.92f : std::pow((display[k] + 0.055f) / 1.055f, 2.4f);
+    return linear;
+}
+
 glm::vec3 tone_map(ToneMapper mapper, glm::vec3 c) {
     switch (mapper) {
         case ToneMapper::neutral: return glm::clamp(tone_map_neutral(c), 0.0f, 1.0f);
         case ToneMapper::aces: return tone_map_aces(c);
         case ToneMapper::agx: return tone_map_agx(c);
+        case ToneMapper::filmic: return tone_map_filmic(filmic_tables(), c);
         case ToneMapper::none: break;
     }
     return glm::clamp(c, 0.0f, 1.0f);

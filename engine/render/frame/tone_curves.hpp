@@ -3,6 +3,7 @@
 // check the formulas without GL and render tests compare a pixel with them.
 #include <glm/vec3.hpp>
 
+#include "assets/filmic_tables.hpp"
 #include "graph/tone_mapping.hpp"
 
 namespace eclat {
@@ -12,6 +13,9 @@ glm::vec3 tone_map(ToneMapper mapper, glm::vec3 linear);
 glm::vec3 tone_map_neutral(glm::vec3 c);
 glm::vec3 tone_map_aces(glm::vec3 c);
 glm::vec3 tone_map_agx(glm::vec3 c);
+// Blender's Filmic from its OCIO tables, as include/tonemap.glsl's tonemap_filmic runs it
+// (tetrahedral cube, linear curve); tone_map(filmic, …) bakes the tables on first use.
+glm::vec3 tone_map_filmic(const FilmicTables& tables, glm::vec3 c);
 
 // The exact sRGB transfer function (IEC 61966-2-1) on [0, 1]-clamped input.
 glm::vec3 linear_to_srgb(glm::vec3 c);

@@ -1,0 +1,92 @@
+// `--tonemap filmic` against Blender 3.4's own Filmic render: assets/blender/make_filmic_reference.py
+// rendered 48 emission patches of known linear radiance with Cycles (view Filmic, look None,
+// exposure 0, no dither) to filmic.cycles.png. Each radiance goes through Éclat's output pass (the
+// GLSL Filmic on its OCIO tables) as the HDR value of an ambient-lit plane; every channel must be
+// within 2/255 of the patch's pixels in Blender's image, and within 1/255 of the CPU mirror.
+// Skipped without Blender's OCIO config (Debian's blender-data).
+#include "render_fixture.hpp"
+
+#include "assets/filmic_tables.hpp"
+#include "core/json.hpp"
+#include "render/frame/tone_curves.hpp"
+
+namespace eclat::test {
+namespace {
+
+bool have_config() {
+    try {
+        find_filmic_config();
+        return true;
+    } catch (const Error&) {
+        return false;
+    }
+}
+
+// ambient 1024 (a power of two, so ambient × colour is exact) reaches Blender's brightest patch.
+Scene radiance_plane(glm::vec3 linear) {
+    constexpr float ambient = 1024.0f;
+    Scene scene = empty_scene();
+    scene.camera.position = {0, 0, 1.5f};
+    scene.ambient = {glm::vec3(1), ambient};
+    Material m;
+    m.base_color = glm::vec4(linear / ambient, 1.0f);
+    m.phong = {1.0f, 0.0f, 0.0f, 2.0f};
+    add_mesh(scene, make_plane(4.0f, 4.0f), m);
+    update_world_transforms(scene.world);
+    return scene;
+}
+
+TEST(ToneMapping, FilmicMatchesBlendersFilmicRender) {
+    if (!have_config()) GTEST_SKIP() << "no Blender OCIO config (blender-data)";
+    JsonDocument doc = JsonDocument::load(source_path("assets/blender/filmic.patches.json"));
+    ImageData blender = load_image(source_path("assets/blender/") / doc.root().at("image").get<std::string>());
+    ASSERT_EQ(blender.type, PixelType::u8);
+    float max_vs_blender = 0.0f, max_vs_cpu = 0.0f;
+    for (const Json& patch : doc.root().at("patches")) {
+        glm::vec3 linear(patch["linear"][0].get<float>(), patch["linear"][1].get<float>(), patch["linear"][2].get<float>());
+        const int x0 = patch["rect"][0], y0 = patch["rect"][1], w = patch["rect"][2], h = patch["rect"][3];
+        // Blender's patch, its centre half (the edges see the neighbour through the pixel filter):
+        // uniform, as Cycles gives an emitter seen directly.
+        glm::vec3 want(-1.0f);
+        for (int y = y0 + h / 4; y < y0 + 3 * h / 4; ++y)
+            for (int x = x0 + w / 4; x < x0 + 3 * w / 4; ++x) {
+                const std::uint8_t* p = &blender.pixels[(static_cast<std::size_t>(y) * blender.width + x) * 4];
+                glm::vec3 v(p[0], p[1], p[2]);
+                if (want.r < 0.0f) want = v;
+                ASSERT_LE(glm::length(v - want), 1.0f) << "Blender's patch at " << x0 << "," << y0 << " is not uniform";
+            }
+        OffscreenRequest request;
+        request.size = {8, 8};
+        request.want_linear = true;
+        request.frame.display = {0.0f, ToneMapper::filmic};
+        RenderedImage image = shared_renderer().render(radiance_plane(linear), request);
+        glm::vec3 hdr = linear_pixel(image, 4, 4);
+        ASSERT_NEAR(hdr.g, linear.g, 1e-3f * std::max(1.0f, linear.g)) << "the HDR input is not the patch's radiance";
+        glm::vec3 got = pixel(image, 4, 4);
+        glm::vec3 cpu = linear_to_srgb(tone_map(ToneMapper::filmic, hdr)) * 255.0f;
+        for (int k = 0; k < 3; ++k) {
+            max_vs_blender = std::max(max_vs_blender, std::abs(got[k] - want[k]));
+            max_vs_cpu = std::max(max_vs_cpu, std::abs(got[k] - cpu[k]));
+            EXPECT_NEAR(got[k], want[k], 2.0f)
+                << "linear (" << linear.r << ", " << linear.g << ", " << linear.b << ") channel " << k << " vs Blender";
+            EXPECT_NEAR(got[k], cpu[k], 1.0f)
+                << "linear (" << linear.r << ", " << linear.g << ", " << linear.b << ") channel " << k << " vs the CPU mirror";
+        }
+    }
+    std::printf("filmic vs Blender 3.4: max difference %.0f/255 (vs the CPU mirror %.2f/255)\n", max_vs_blender, max_vs_cpu);
+}
+
+TEST(ToneMapping, FilmicDiffersFromTheAnalyticCurves) {
+    if (!have_config()) GTEST_SKIP() << "no Blender OCIO config (blender-data)";
+    // Middle grey 0.18: Filmic puts it at display ~0.5 (sRGB byte ~128), where clamp gives 118.
+    OffscreenRequest request;
+    request.size = {8, 8};
+    request.frame.display = {0.0f, ToneMapper::filmic};
+    glm::vec3 grey = pixel(shared_renderer().render(radiance_plane(glm::vec3(0.18f)), request), 4, 4);
+    EXPECT_NEAR(grey.g, 127.5f, 3.0f);
+    request.frame.display = {0.0f, ToneMapper::none};
+    EXPECT_NEAR(pixel(shared_renderer().render(radiance_plane(glm::vec3(0.18f)), request), 4, 4).g, 118.0f, 1.0f);
+}
+
+}  // namespace
+}  // namespace eclat::test
