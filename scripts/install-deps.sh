@@ -17,6 +17,9 @@ packages=(
   # cli.snapshot_runner reads --json with jq and the JUnit file with xmllint; cli.snapshot_report
   # opens the HTML report in headless chromium (and skips when it is absent).
   jq libxml2-utils chromium
+  # --tonemap filmic: OpenColorIO's headers for the OIIO module (OIIO links the library already)
+  # and Blender's own OCIO config with its Filmic LUTs (docs/gltf.md, "Exposure and tone mapping").
+  libopencolorio-dev blender-data
 )
 
 missing=()
