@@ -43,8 +43,8 @@ private:
 
         JsonObject root(doc, doc.root(), "");
         // "$schema" lets editors find the JSON Schema; the engine ignores it.
-        expect_keys(root,
-                    {"$schema", "include", "resources", "programs", "passes", "linearOutput", "views", "exposure", "tonemap"});
+        expect_keys(root, {"$schema", "include", "resources", "programs", "passes", "linearOutput", "views", "exposure",
+                           "tonemap", "exposure_camera"});
         if (root.has("include")) read_includes(doc, root);
         if (root.has("resources")) read_resources(doc, root);
         if (root.has("programs")) read_programs(doc, root);
