@@ -19,6 +19,9 @@ packages=(
   jq libxml2-utils chromium
   # eclat-editor's scripted mouse/drag/key ops send real X events through XTEST (docs/editor.md, "Input").
   libxtst-dev
+  # --tonemap filmic: OpenColorIO's headers for the OIIO module (OIIO links the library already)
+  # and Blender's own OCIO config with its Filmic LUTs (docs/gltf.md, "Exposure and tone mapping").
+  libopencolorio-dev blender-data
 )
 
 missing=()
