@@ -2,6 +2,9 @@
 #include "include/interface.glsl"
 #include "include/material.glsl"
 #include "include/lighting.glsl"
+#ifdef ECLAT_DIRECT_OUTPUT
+#include "include/direct_output.glsl"
+#endif
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
@@ -115,6 +118,10 @@ void main() {
         case VIEW_BASE_COLOR: color = c_mat; break;
         default: color = t.ambient + t.diffuse + t.specular + emission; break;
     }
+#ifdef ECLAT_DIRECT_OUTPUT
+    o_color = vec4(direct_display_color(color), 1.0);  // opaque and masked only: blending needs the HDR target
+#else
     o_color = vec4(color, base.a);
+#endif
 #endif
 }

@@ -136,12 +136,16 @@ void add_display_options(CLI::App& cmd, DisplayOptions& o) {
     cmd.add_option("--tonemap", o.tonemap, "Tone mapper: " + names + " (none clips, Blender's Standard view)")
         ->check(CLI::IsMember(tone_mapper_names()));
     cmd.add_flag("--no-shadows", o.no_shadows, "No shadow maps, whatever the lights ask (glTF lights cast by default)");
+    cmd.add_flag("--no-direct", o.no_direct,
+                 "Draw the whole pass graph (scene pass into its HDR target, then the tone map) where the graph has a "
+                 "direct path (`eclat graph` says), to compare");
 }
 
 void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
     if (o.exposure) settings.display.exposure = static_cast<float>(*o.exposure);
     if (!o.tonemap.empty()) settings.display.tonemap = parse_tone_mapper(o.tonemap);
     if (o.no_shadows) settings.shadows = false;
+    if (o.no_direct) settings.direct_path = false;
 }
 
 }  // namespace eclat::cli

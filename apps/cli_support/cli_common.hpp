@@ -81,11 +81,13 @@ namespace eclat::cli {
 
 // The display transform and shadow switch every verb that renders takes: --exposure STOPS,
 // --tonemap none|neutral|aces|agx (over the scene's "exposure"/"tonemap", which are over the
-// pass graph's) and --no-shadows (no shadow map at all, whatever the lights ask).
+// pass graph's) and --no-shadows (no shadow map at all, whatever the lights ask); --no-direct
+// draws the full pass graph where it has a direct path (graph/direct_path.hpp), to compare.
 struct DisplayOptions {
     std::optional<double> exposure;
     std::string tonemap;
     bool no_shadows = false;
+    bool no_direct = false;
 };
 void add_display_options(CLI::App& cmd, DisplayOptions& options);
 // Writes the options into the frame settings (they override the scene and the pass graph there).

@@ -2,6 +2,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "graph/direct_path.hpp"
 #include "graph/editor_passes.hpp"
 #include "graph/graph_alias.hpp"
 #include "graph/graph_compiler.hpp"
@@ -48,6 +49,15 @@ Action add_graph_command(CLI::App& app) {
             std::printf("%s", graph_to_dot(desc, graph, plan, size).c_str());
         } else {
             std::printf("%s%s", graph.describe().c_str(), describe_aliases(desc, plan, size).c_str());
+            // What a steady headless frame runs instead, when the graph allows it (--no-direct: the above).
+            const DirectPathPlan direct = plan_direct_path(desc);
+            std::printf("%s\n", describe_direct_path(direct).c_str());
+            if (direct.direct) {
+                const CompiledPassGraph rewritten = compile(direct.direct->graph);
+                std::string order;
+                for (int pass : rewritten.order) order += (order.empty() ? "" : " -> ") + rewritten.pass_names[pass];
+                std::printf("direct order: %s\n", order.c_str());
+            }
         }
         return kExitOk;
     };

@@ -178,7 +178,7 @@ void check_pass_views(const PassDesc& pass) {
 void check_output_attachment(const PassDesc& pass) {
     auto output = std::find(pass.color.begin(), pass.color.end(), kOutputResource);
     if (output == pass.color.end()) return;
-    if (!pass.depth.empty())
+    if (!pass.depth.empty() && !pass.direct_output)
         fail(pass.where.depth, "pass " + quoted(pass.name) +
                                    " writes $output, which has no depth buffer; draw into a resource and copy it to "
                                    "$output in a fullscreen pass");

@@ -109,6 +109,9 @@ struct PassDesc {
     // Set by apply_pass_throughs(): this pass was disabled and now runs as a copy of its input
     // (its type is then "blit").
     bool pass_through = false;
+    // Set by plan_direct_path() (direct_path.hpp): this scene pass writes $output with a depth
+    // attachment, the tone map merged into its program. Never set from JSON.
+    bool direct_output = false;
     DrawMode draw = DrawMode::triangles;  // the pass type's default unless "draw" is given
     DrawFilter filter = DrawFilter::all;  // scene and debug passes only
     // Run only when the frame shows one of these view modes (empty = always). A skipped pass

@@ -16,6 +16,16 @@ std::optional<ToneMapper> parse_tone_mapper(const std::string& name) {
 
 std::string tone_mapper_name(ToneMapper mapper) { return tone_mapper_names().at(static_cast<std::size_t>(mapper)); }
 
+bool tone_mapper_is_analytic(ToneMapper mapper) {
+    switch (mapper) {
+        case ToneMapper::none:
+        case ToneMapper::neutral:
+        case ToneMapper::aces:
+        case ToneMapper::agx: return true;
+    }
+    return false;
+}
+
 DisplaySettings layered(const DisplaySettings& over, const DisplaySettings& under) {
     DisplaySettings d = under;
     if (over.exposure) d.exposure = over.exposure;

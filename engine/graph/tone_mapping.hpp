@@ -20,6 +20,10 @@ const std::vector<std::string>& tone_mapper_names();  // "none", "neutral", "ace
 std::optional<ToneMapper> parse_tone_mapper(const std::string& name);
 std::string tone_mapper_name(ToneMapper mapper);
 
+// Whether the curve is a pure function of the pixel (tonemap.glsl), so the direct path can merge
+// it into the scene pass (graph/direct_path.hpp); a curve that needs a LUT keeps its own pass.
+bool tone_mapper_is_analytic(ToneMapper mapper);
+
 // What one layer (pass graph, scene or command line) says; unset = the layer below decides.
 struct DisplaySettings {
     std::optional<float> exposure;  // stops, like Blender's Film ▸ Exposure: linear × 2^exposure

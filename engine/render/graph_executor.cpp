@@ -22,7 +22,7 @@ namespace {
     for (int index : compiled.order) {
         const PassDesc& pass = graph.passes[static_cast<std::size_t>(index)];
         const bool writes_output = std::find(pass.color.begin(), pass.color.end(), kOutputResource) != pass.color.end();
-        if (writes_output && (!pass.depth.empty() || pass.color.size() != 1)) return false;
+        if (writes_output && ((!pass.depth.empty() && !pass.direct_output) || pass.color.size() != 1)) return false;
         if (pass.view.kind == ViewRef::Kind::light && (pass.depth.empty() || ++light_passes > 1)) return false;
         for (const auto& name : pass.only_in_views)
             if (!parse_view_mode(name)) return false;
@@ -149,7 +149,42 @@ void GraphExecutor::check_view(ViewMode view) const {
 }
 
 void GraphExecutor::prepare(glm::ivec2 output_size) {
-    if (targets_.allocate(graph_, compiled_, output_size)) build_framebuffers(output_size);
+    if (targets_.allocate(graph_, compiled_, output_size)) {
+        build_framebuffers(output_size);
+        direct_.framebuffer.reset();
+    }
+}
+
+// The direct path's scene pass draws into the output's own colour buffer with the graph's depth
+// texture (graph/direct_path.hpp): a framebuffer of its own holding both, rebuilt when the
+// output's colour buffer changes (a headless resize makes a new one).
+GLuint GraphExecutor::direct_framebuffer(const PassRuntime& runtime, const OutputTarget& output) {
+    if (output.framebuffer == 0)
+        throw Error(runtime.desc->where.pass, "pass '" + runtime.desc->name +
+                                                  "' (direct path) cannot draw into a window's back buffer with a depth "
+                                                  "texture; Renderer uses the full graph there");
+    GLint type = GL_NONE, name = 0;
+    glGetNamedFramebufferAttachmentParameteriv(output.framebuffer, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
+                                               &type);
+    glGetNamedFramebufferAttachmentParameteriv(output.framebuffer, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+                                               &name);
+    const GLuint color = static_cast<GLuint>(name);
+    if (direct_.framebuffer && direct_.output == output.framebuffer && direct_.color == color && direct_.size == output.size)
+        return direct_.framebuffer.get();
+    GLuint fbo = 0;
+    glCreateFramebuffers(1, &fbo);
+    direct_.framebuffer = GlFramebuffer(fbo);
+    if (type == GL_RENDERBUFFER) glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    else glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
+    const RenderTarget& depth = targets_.at(runtime.desc->depth);
+    GLenum attachment = depth.desc->format == Format::depth24_stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+    glNamedFramebufferTexture(fbo, attachment, depth.texture.get(), 0);
+    glNamedFramebufferDrawBuffer(fbo, GL_COLOR_ATTACHMENT0);
+    if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE || depth.size != output.size)
+        throw Error(runtime.desc->where.pass, "pass '" + runtime.desc->name + "' (direct path): the output and depth '" +
+                                                  runtime.desc->depth + "' do not form a complete framebuffer");
+    direct_ = DirectTarget{std::move(direct_.framebuffer), output.framebuffer, color, output.size};
+    return direct_.framebuffer.get();
 }
 
 std::optional<ShadowPassRequest> GraphExecutor::shadow_pass() const {
@@ -260,7 +295,9 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
         if (runtime->light_view && frame.shadow_renders.empty()) continue;
         ran_[i] = 1;
         if (settings.gpu_timings) timer_.begin_pass(i);
-        const GLuint framebuffer = runtime->to_output ? output.framebuffer : runtime->framebuffer.get();
+        const GLuint framebuffer = runtime->desc->direct_output ? direct_framebuffer(*runtime, output)
+                                   : runtime->to_output         ? output.framebuffer
+                                                                : runtime->framebuffer.get();
         const glm::ivec2 size = runtime->to_output ? output.size : runtime->size;
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
         glViewport(0, 0, size.x, size.y);

@@ -51,6 +51,7 @@ public:
 private:
     void build_framebuffers(glm::ivec2 output_size);
     void bind_reads(PassRuntime& runtime);
+    GLuint direct_framebuffer(const PassRuntime& runtime, const OutputTarget& output);
     void upload_selection(const Scene& scene, const FrameSettings& settings);
 
     const PassGraph& graph_;
@@ -66,6 +67,13 @@ private:
     bool editor_ = false;       // the graph has the editor's passes (graph/editor_passes.hpp)
     GlBuffer selection_;        // the outline's selection bit set (editor_outline.frag)
     std::vector<std::uint32_t> selection_words_;
+    struct DirectTarget {
+        GlFramebuffer framebuffer;  // the output's colour buffer + the direct scene pass's depth
+        GLuint output = 0;          // for this output framebuffer,
+        GLuint color = 0;           // its colour attachment
+        glm::ivec2 size{0};
+    };
+    DirectTarget direct_;
 };
 
 }  // namespace eclat

@@ -101,13 +101,16 @@ RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release
     image.times.upload_ms = ms_since(start);
     image.gpu_bytes = renderer.gpu_bytes();
 
+    // The linear image lives in the full graph's HDR target, which the direct path never draws.
+    FrameSettings frame = request.frame;
+    if (request.want_linear) frame.direct_path = false;
     start = Clock::now();
-    renderer.render(scene, request.frame);
+    renderer.render(scene, frame);
     glFinish();
     image.times.draw_ms = ms_since(start);
     for (int f = 1; f < request.frames; ++f) {
         start = Clock::now();
-        renderer.render(scene, request.frame);
+        renderer.render(scene, frame);
         glFinish();
         image.frame_ms.push_back(ms_since(start));
     }
@@ -115,6 +118,7 @@ RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release
     start = Clock::now();
     image.size = request.size;
     image.rgba8 = renderer.read_output();
+    image.direct = renderer.last_frame_direct();
     if (request.want_linear) image.linear_rgba = renderer.read_linear_output();
     image.times.readback_ms = ms_since(start);
     return image;

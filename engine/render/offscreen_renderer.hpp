@@ -24,6 +24,7 @@ struct RenderedImage {
     PhaseTimes times;
     std::vector<double> frame_ms;  // every frame after the first when OffscreenRequest::frames > 1
     std::size_t gpu_bytes = 0;  // what the upload put on the GPU (Renderer::gpu_bytes)
+    bool direct = false;        // the last frame took the pass graph's direct path (graph/direct_path.hpp)
 };
 
 struct OffscreenRequest {

@@ -12,6 +12,7 @@
 #include <glm/vec2.hpp>
 
 #include "graph/graph_alias.hpp"
+#include "graph/direct_path.hpp"
 #include "graph/graph_compiler.hpp"
 #include "graph/pass_graph.hpp"
 #include "platform/graphics_context.hpp"
@@ -52,8 +53,14 @@ public:
     std::vector<float> read_linear_output() const;
     glm::ivec2 output_size() const { return context_.output().size; }
 
+    // The full graph (what the file says, after pass-throughs); graph() and compiled() are it even
+    // when frames take the direct path.
     const PassGraph& graph() const { return graph_; }
     const CompiledPassGraph& compiled() const { return compiled_; }
+    // The direct-path rewrite of graph() (graph/direct_path.hpp), or why there is none.
+    const DirectPathPlan& direct_path() const { return direct_plan_; }
+    // Whether the last render() drew through the direct path.
+    bool last_frame_direct() const { return last_direct_; }
     // Which transients share a texture at the current output size, and the bytes saved.
     const AliasPlan& alias_plan() const;
 
@@ -71,7 +78,17 @@ private:
     GraphicsContext& context_;
     PassGraph graph_;
     CompiledPassGraph compiled_;
-    std::unique_ptr<GraphExecutor> executor_;  // refers to graph_ and compiled_
+    // Whether a frame with these settings can take the direct path (direct_path.hpp lists when not).
+    bool wants_direct(const Scene& scene, const FrameSettings& settings) const;
+    GraphExecutor& full_executor();
+    GraphExecutor& direct_executor();
+    GraphExecutor& last_executor() const;
+
+    std::unique_ptr<GraphExecutor> executor_;  // refers to graph_ and compiled_; built on first use
+    DirectPathPlan direct_plan_;
+    std::optional<CompiledPassGraph> direct_compiled_;
+    std::unique_ptr<GraphExecutor> direct_executor_;  // refers to direct_plan_.direct->graph; built on first use
+    bool last_direct_ = false;
     GpuScene gpu_;
     // The last frame's entities with meshes, by index: what an ID (index + 1) picks.
     std::vector<Entity> drawn_by_index_;

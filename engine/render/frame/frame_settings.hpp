@@ -24,6 +24,9 @@ struct FrameSettings {
     std::vector<Entity> selected;
     // Measure each pass with GL timer queries (Renderer::pass_timings()).
     bool gpu_timings = false;
+    // Let a frame take the pass graph's direct path when it has one (graph/direct_path.hpp);
+    // false (--no-direct, or a render that reads the linear image) draws the full graph.
+    bool direct_path = true;
 };
 
 }  // namespace eclat
