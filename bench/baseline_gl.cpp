@@ -1,10 +1,14 @@
 // The floor for BM_SteadyFramePhong: scenes/lab/phong.json drawn by hand with plain GL, no pass
-// graph, no ECS, no scene file. Same shaders (built with build_program), same std140 blocks
-// refilled every frame, same targets (rgba16f + depth24, then the sRGB-encoding fullscreen pass
-// into the context's RGBA8 output), same sphere and texture. Setup reuses engine helpers
-// (make_uv_sphere, load_image, build_mip_chain, build_program); only the per-frame path is raw
-// GL, and that is what engine / baseline compares. The first run checks the image equals the
-// engine's (counter bytes_differing_from_engine, 0 = the same frame).
+// graph, no ECS, no scene file, the simplest correct program: one pass into an sRGB8 target
+// with depth (GL_SRGB8_ALPHA8 + depth24, GL_FRAMEBUFFER_SRGB: the hardware encodes), no float
+// target and no tone-map pass, as three.js draws into its canvas. Same phong shaders (built
+// with build_program), same std140 blocks refilled every frame, same sphere and texture. Setup
+// reuses engine helpers (make_uv_sphere, load_image, build_mip_chain, build_program); only the
+// per-frame path is raw GL, and that is what engine / baseline compares. The first run checks
+// the image against the engine's (counters bytes_differing_from_engine and
+// max_difference_from_engine: the driver's sRGB encode may round a value 1/255 away from the
+// engine's exact one; more than 1 means the two draw different frames).
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -34,11 +38,11 @@ struct Vertex {
 };
 
 struct MinimalGl {
-    GlTexture hdr, depth, base_color;
-    GlFramebuffer hdr_fbo;
+    GlTexture color, depth, base_color;
+    GlFramebuffer fbo;
     GlBuffer vertices, indices, frame_ubo, object_ubo;
-    GlVertexArray mesh_vao, empty_vao;
-    GlProgram phong, tonemap;
+    GlVertexArray mesh_vao;
+    GlProgram phong;
     GLsizei index_count = 0;
 
     MinimalGl() {
@@ -56,13 +60,11 @@ struct MinimalGl {
         };
         GLuint n = 0;
 
-        hdr = texture(GL_RGBA16F, kFrameSize, 1);
-        glTextureParameteri(hdr.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(hdr.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        color = texture(GL_SRGB8_ALPHA8, kFrameSize, 1);
         depth = texture(GL_DEPTH_COMPONENT24, kFrameSize, 1);
         glCreateFramebuffers(1, &n);
-        hdr_fbo = GlFramebuffer(n);
-        glNamedFramebufferTexture(n, GL_COLOR_ATTACHMENT0, hdr.get(), 0);
+        fbo = GlFramebuffer(n);
+        glNamedFramebufferTexture(n, GL_COLOR_ATTACHMENT0, color.get(), 0);
         glNamedFramebufferTexture(n, GL_DEPTH_ATTACHMENT, depth.get(), 0);
 
         MeshData sphere = make_uv_sphere(128, 64);
@@ -84,8 +86,6 @@ struct MinimalGl {
             glVertexArrayAttribFormat(n, a, components[a], GL_FLOAT, GL_FALSE, offsets[a]);
             glVertexArrayAttribBinding(n, a, 0);
         }
-        glCreateVertexArrays(1, &n);
-        empty_vao = GlVertexArray(n);
 
         // Mips built on the CPU as the engine does (llvmpipe's glGenerateMipmap is slow and
         // rounds differently, which would make the two images differ).
@@ -104,12 +104,13 @@ struct MinimalGl {
 
         frame_ubo = buffer(sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
         object_ubo = buffer(sizeof(ObjectBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
+        // phong.frag writes linear colour; the sRGB target clamps it to [0, 1] and encodes it,
+        // which is the engine's default display transform (0 stops, tone mapper "none").
         phong = build_program({"phong", "phong.vert", "", "", "", "phong.frag", {}});
-        tonemap = build_program({"tonemap", "fullscreen.vert", "", "", "", "tonemap.frag", {}});
     }
 
     // One frame of phong.json: camera, ambient, material and light copied from the scene file.
-    void draw(const OutputTarget& output) {
+    void draw() {
         FrameBlock frame{};
         frame.view = glm::lookAt(glm::vec3(0, 0, 3.2f), glm::vec3(0), glm::vec3(0, 1, 0));
         frame.projection = glm::perspective(glm::radians(45.0f), 1280.0f / 720.0f, 0.05f, 100.0f);
@@ -134,7 +135,8 @@ struct MinimalGl {
         glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo.get());
         glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, object_ubo.get());
 
-        glBindFramebuffer(GL_FRAMEBUFFER, hdr_fbo.get());
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+        glEnable(GL_FRAMEBUFFER_SRGB);
         glViewport(0, 0, kFrameSize.x, kFrameSize.y);
         glEnable(GL_DEPTH_TEST);
         glDepthMask(GL_TRUE);
@@ -147,53 +149,55 @@ struct MinimalGl {
         glBindTextureUnit(kUnitBaseColor, base_color.get());
         glBindVertexArray(mesh_vao.get());
         glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
-
-        glBindFramebuffer(GL_FRAMEBUFFER, output.framebuffer);
-        glDisable(GL_DEPTH_TEST);
-        glDisable(GL_CULL_FACE);
-        glUseProgram(tonemap.get());
-        glBindTextureUnit(kUnitPassInput0, hdr.get());
-        glBindVertexArray(empty_vao.get());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDisable(GL_FRAMEBUFFER_SRGB);
     }
 };
 
-std::vector<std::uint8_t> read_output_bottom_up(const OutputTarget& output) {
-    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(output.size.x) * output.size.y * 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, output.framebuffer);
+std::vector<std::uint8_t> read_bottom_up(GLuint framebuffer) {
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(kFrameSize.x) * kFrameSize.y * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, output.size.x, output.size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    glReadPixels(0, 0, kFrameSize.x, kFrameSize.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
     return pixels;
 }
 
-// Bytes that differ between the baseline's image and the engine's (0 = the same frame drawn).
-std::size_t bytes_differing_from_engine(MinimalGl& gl, const OutputTarget& output) {
+struct Agreement {
+    std::size_t bytes_differing = 0;  // 0 = the same frame drawn
+    int max_difference = 0;           // in 1/255
+};
+
+// The baseline's image against the engine's.
+Agreement compare_with_engine(MinimalGl& gl, const OutputTarget& output) {
     EngineScene& s = engine_scene("scenes/lab/phong.json");
     s.renderer->render(s.scene, frame_settings(s.scene));
-    std::vector<std::uint8_t> engine = read_output_bottom_up(output);
-    gl.draw(output);
-    std::vector<std::uint8_t> ours = read_output_bottom_up(output);
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < ours.size(); ++i) differ += ours[i] != engine[i];
+    std::vector<std::uint8_t> engine = read_bottom_up(output.framebuffer);
+    gl.draw();
+    std::vector<std::uint8_t> ours = read_bottom_up(gl.fbo.get());
+    Agreement a;
+    for (std::size_t i = 0; i < ours.size(); ++i) {
+        a.bytes_differing += ours[i] != engine[i];
+        a.max_difference = std::max(a.max_difference, std::abs(int(ours[i]) - int(engine[i])));
+    }
     if (const char* dump = std::getenv("ECLAT_BENCH_DUMP")) {  // both images, bottom row first, to compare by eye
         save_image_rgba8(std::string(dump) + "-engine.png", output.size.x, output.size.y, engine);
         save_image_rgba8(std::string(dump) + "-baseline.png", output.size.x, output.size.y, ours);
     }
-    return differ;
+    return a;
 }
 
 void BM_SteadyFrameMinimalGL(benchmark::State& state) {
     const OutputTarget output = context().output();
     MinimalGl gl;
-    static const std::size_t differ = bytes_differing_from_engine(gl, output);
+    static const Agreement agreement = compare_with_engine(gl, output);
     // llvmpipe JIT-compiles shader variants at the first draw of a state; keep that untimed.
-    gl.draw(output);
+    gl.draw();
     glFinish();
     for (auto _ : state) {
-        gl.draw(output);
+        gl.draw();
         glFinish();
     }
-    state.counters["bytes_differing_from_engine"] = static_cast<double>(differ);
+    state.counters["bytes_differing_from_engine"] = static_cast<double>(agreement.bytes_differing);
+    state.counters["max_difference_from_engine"] = static_cast<double>(agreement.max_difference);
 }
 BENCHMARK(BM_SteadyFrameMinimalGL)
     ->Unit(benchmark::kMillisecond)
@@ -204,14 +208,14 @@ BENCHMARK(BM_SteadyFrameMinimalGL)
 
 // The ratio itself, measured paired: engine frame and baseline frame alternate, so a neighbour
 // stealing CPU (2 cores, shared with llvmpipe's threads) slows both sides alike instead of
-// whichever benchmark happened to run at the time. Target: ratio <= 1.05.
+// whichever benchmark happened to run at the time. Target: ratio <= 1.05 (the engine's frame
+// takes its direct path, graph/direct_path.hpp; the baseline is one pass into sRGB8).
 void BM_EngineOverMinimalGL(benchmark::State& state) {
     using Clock = std::chrono::steady_clock;
-    const OutputTarget output = context().output();
     EngineScene& s = engine_scene("scenes/lab/phong.json");
     const FrameSettings settings = frame_settings(s.scene);
     MinimalGl gl;
-    gl.draw(output);
+    gl.draw();
     glFinish();
     double engine_s = 0, baseline_s = 0;
     for (auto _ : state) {
@@ -219,7 +223,7 @@ void BM_EngineOverMinimalGL(benchmark::State& state) {
         s.renderer->render(s.scene, settings);
         glFinish();
         auto t1 = Clock::now();
-        gl.draw(output);
+        gl.draw();
         glFinish();
         auto t2 = Clock::now();
         engine_s += std::chrono::duration<double>(t1 - t0).count();

@@ -43,9 +43,10 @@ void release_gl() {
 
 namespace {
 
-void run_frames(benchmark::State& state, const std::string& scene_path, bool readback) {
+void run_frames(benchmark::State& state, const std::string& scene_path, bool readback, bool direct = true) {
     EngineScene& s = engine_scene(scene_path);
-    const FrameSettings settings = frame_settings(s.scene);
+    FrameSettings settings = frame_settings(s.scene);
+    settings.direct_path = direct;
     for (auto _ : state) {
         s.renderer->render(s.scene, settings);
         if (readback) {
@@ -61,6 +62,10 @@ void run_frames(benchmark::State& state, const std::string& scene_path, bool rea
 void BM_SteadyFramePhong(benchmark::State& state) { run_frames(state, "scenes/lab/phong.json", false); }
 void BM_SteadyFramePhongReadback(benchmark::State& state) { run_frames(state, "scenes/lab/phong.json", true); }
 void BM_SteadyFrameShowcase(benchmark::State& state) { run_frames(state, "scenes/showcase.json", false); }
+// The same frames through the full graph (scene pass into rgba16f, then the tone-map pass), as
+// --no-direct draws them: what the direct path (graph/direct_path.hpp) saves.
+void BM_SteadyFramePhongFullGraph(benchmark::State& state) { run_frames(state, "scenes/lab/phong.json", false, false); }
+void BM_SteadyFrameShowcaseFullGraph(benchmark::State& state) { run_frames(state, "scenes/showcase.json", false, false); }
 
 // 5 repetitions of >= 0.5 s each: the median is what we report, the spread says how noisy.
 #define ECLAT_FRAME_BENCH(fn) \
@@ -68,6 +73,8 @@ void BM_SteadyFrameShowcase(benchmark::State& state) { run_frames(state, "scenes
 ECLAT_FRAME_BENCH(BM_SteadyFramePhong);
 ECLAT_FRAME_BENCH(BM_SteadyFramePhongReadback);
 ECLAT_FRAME_BENCH(BM_SteadyFrameShowcase);
+ECLAT_FRAME_BENCH(BM_SteadyFramePhongFullGraph);
+ECLAT_FRAME_BENCH(BM_SteadyFrameShowcaseFullGraph);
 
 }  // namespace
 }  // namespace eclat::bench

@@ -24,8 +24,11 @@ bool ends_with(const std::string& s, std::string_view tail) {
 
 // tonemap.frag as shipped (by name in the shader library or beside a graph), with no variant.
 bool is_plain_tone_map(const ProgramDesc& program) {
-    return (program.fragment == "tonemap.frag" || ends_with(program.fragment, "/tonemap.frag")) && program.vertex.size() > 0 &&
-           program.defines.empty() && program.geometry.empty() && program.tess_control.empty();
+    auto shipped = [](const std::string& file, std::string_view name) {
+        return file == name || ends_with(file, "/" + std::string(name));
+    };
+    return shipped(program.fragment, "tonemap.frag") && shipped(program.vertex, "fullscreen.vert") && program.defines.empty() &&
+           program.geometry.empty() && program.tess_control.empty();
 }
 
 DirectPathPlan refuse(std::string reason) { return DirectPathPlan{std::nullopt, std::move(reason)}; }
@@ -45,7 +48,12 @@ DirectPathPlan plan_direct_path(const PassGraph& graph) {
     if (tone_map->type != "fullscreen" || !tone_program || !is_plain_tone_map(*tone_program) || tone_map->read.size() != 1 ||
         !tone_map->only_in_views.empty())
         return refuse("the pass writing $output ('" + tone_map->name +
-                      "') is not the plain tone map (tonemap.frag reading one resource)");
+                      "') is not the plain tone map (fullscreen.vert + tonemap.frag reading one resource)");
+    // A sampler name other than tonemap.frag's is an error only the executor finds (GL): the
+    // full graph must run to report it.
+    if (tone_map->read_samplers.size() == 1 && !tone_map->read_samplers[0].empty() && tone_map->read_samplers[0] != "u_hdr")
+        return refuse("the tone map binds '" + tone_map->read[0] + "' to sampler '" + tone_map->read_samplers[0] +
+                      "', which tonemap.frag does not declare");
     const std::string hdr = tone_map->read[0];
 
     const PassDesc* scene = nullptr;

@@ -4,9 +4,9 @@
 // tone-map pass that reads it back (docs/pass-graph.md, "Direct path").
 //
 // It applies when (and only when)
-// - exactly one pass writes $output, and it is a fullscreen pass whose program is tonemap.frag
-//   with no defines (debug.json's data-view variant is left alone), reading one resource (the
-//   HDR target);
+// - exactly one pass writes $output, and it is a fullscreen pass whose program is
+//   fullscreen.vert + tonemap.frag with no defines (debug.json's data-view variant is left
+//   alone), reading one resource (the HDR target) by position or as u_hdr;
 // - that HDR target is written by exactly one pass that runs in every view: a camera-view
 //   scene pass drawing into it alone, with a depth attachment and clearing it to black (the
 //   tone mappers map black to black, so the cleared background is the same either way);

@@ -76,7 +76,11 @@ struct Drawn {
 Drawn draw(Renderer& renderer, const Scene& scene, const FrameSettings& settings = {}) {
     shared_renderer().context().resize(kSize);
     renderer.upload(scene);
-    renderer.render(scene, settings);
+    // The linear image is the full graph's HDR target, which the direct path (graph/direct_path.hpp)
+    // never draws; both graphs compared here then draw the same passes.
+    FrameSettings full = settings;
+    full.direct_path = false;
+    renderer.render(scene, full);
     // A frame presented: the GPU is done with it before the next one starts (as after a swap
     // with vsync), so the next render() finds its timer queries available.
     glFinish();

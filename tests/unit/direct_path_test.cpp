@@ -123,6 +123,13 @@ TEST(DirectPathPlan, EachConditionRefuses) {
         EXPECT_THAT(refused(g), HasSubstr("not the plain tone map"));
     }
     {
+        // A sampler tonemap.frag lacks is an error the full graph's executor reports.
+        PassGraph g = shipped("forward");
+        for (PassDesc& p : g.passes)
+            if (p.name == "tonemap") p.read_samplers = {"u_hrd"};
+        EXPECT_THAT(refused(g), HasSubstr("to sampler 'u_hrd', which tonemap.frag does not declare"));
+    }
+    {
         PassGraph g = shipped("forward");
         for (PassDesc& p : g.passes)
             if (p.name == "forward") p.state.blend = Blend::alpha;
