@@ -30,6 +30,9 @@ struct FrameSettings {
     bool cull = true;
     bool auto_instance = true;
     bool sort_draws = true;
+    // Let a frame take the pass graph's direct path when it has one (graph/direct_path.hpp);
+    // false (--no-direct, or a render that reads the linear image) draws the full graph.
+    bool direct_path = true;
 };
 
 }  // namespace eclat
