@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "assets/animation_clip.hpp"
 #include "assets/gltf_asset.hpp"
@@ -144,8 +145,18 @@ void check_animation(const GltfAsset& a) {
 void check_asset(const GltfAsset& a) {
     if (a.image_names.size() != a.images.size())
         broken(std::to_string(a.images.size()) + " images but " + std::to_string(a.image_names.size()) + " image names");
+    std::vector<bool> referenced(a.images.size(), false);
+    for (const auto& material : a.materials)
+        for (const TextureSlot& s : material.maps)
+            if (valid_index(s.image, a.images.size())) referenced[static_cast<std::size_t>(s.image)] = true;
     for (std::size_t i = 0; i < a.images.size(); ++i) {
         const ImageData& img = a.images[i];
+        // An image of unknown format is dropped with a warning (gltf_images.cpp): it stays an
+        // empty placeholder, so image indices keep their meaning, and nothing may sample it.
+        if (img.width == 0 && img.height == 0 && img.pixels.empty()) {
+            if (referenced[i]) broken("image " + std::to_string(i) + " is empty but a material samples it");
+            continue;
+        }
         const auto max_edge = static_cast<int>(eclat::limit(eclat::Limit::image_edge));
         if (img.width < 1 || img.height < 1 || img.width > max_edge || img.height > max_edge)
             broken("image " + std::to_string(i) + " is " + std::to_string(img.width) + "x" + std::to_string(img.height));

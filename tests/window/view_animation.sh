@@ -8,8 +8,8 @@ mkdir -p "$out"
 size=320x180
 xvfb-run -a -s "-screen 0 1024x768x24" "$eclat" view "$scene" --size "$size" --frames 31 --time 0.25 \
   --screenshot "$out/window.png"
-"$eclat" render "$scene" --size "$size" --time 0.75 -o "$out/at-0.75.png" >/dev/null
-"$eclat" render "$scene" --size "$size" --time 0.25 -o "$out/at-0.25.png" >/dev/null
+"$eclat" render "$scene" --no-direct --size "$size" --time 0.75 -o "$out/at-0.75.png" >/dev/null
+"$eclat" render "$scene" --no-direct --size "$size" --time 0.25 -o "$out/at-0.25.png" >/dev/null
 idiff -fail 0 -failpercent 0 "$out/window.png" "$out/at-0.75.png"
 if idiff -fail 0 -failpercent 0 "$out/window.png" "$out/at-0.25.png" >/dev/null; then
   echo "the window still shows the first frame's pose"; exit 1

@@ -77,7 +77,7 @@ shot() {  # shot NAME: a screenshot of the running view as $out/NAME.png
   cp "$out/shot.png" "$out/$1.png"
 }
 same() { idiff -fail 0 -failpercent 0 "$1" "$2" >/dev/null; }
-headless() { "$eclat" render "$scene" --size "$size" -o "$out/$1.png" >/dev/null; }
+headless() { "$eclat" render "$scene" --no-direct --size "$size" -o "$out/$1.png" >/dev/null; }
 
 wait_count "eclat view: watching" 1
 shot before

@@ -42,8 +42,8 @@ grep -q "eclat view: reloaded scene" "$log" || {
   echo "FAIL: the run ended before the edit reloaded (raise frames):"; cat "$log"; exit 1
 }
 
-"$eclat" render "$scene" --size "$size" --time "$end" -o "$out/edited-at-end.png" >/dev/null
-"$eclat" render "$scene" --size "$size" --time "$start" -o "$out/edited-at-start.png" >/dev/null
+"$eclat" render "$scene" --no-direct --size "$size" --time "$end" -o "$out/edited-at-end.png" >/dev/null
+"$eclat" render "$scene" --no-direct --size "$size" --time "$start" -o "$out/edited-at-start.png" >/dev/null
 same() { idiff -fail 0 -failpercent 0 "$1" "$2" >/dev/null; }
 same "$out/edited.png" "$out/edited-at-end.png" || {
   echo "FAIL: after the reload the view did not end at t = $end"; idiff "$out/edited.png" "$out/edited-at-end.png" || true; exit 1

@@ -322,7 +322,9 @@ def _():
 
 @case("image-garbage.gltf", ["/images/0: ", "cannot read image"])
 def _():
-    garbage = bytes((i * 37 + 11) % 256 for i in range(64))
+    # A PNG signature before the garbage: a recognised format that does not decode is refused,
+    # while bytes of no known format are a warning (tests/data/gltf-corpus, ok-image-unknown-format).
+    garbage = b"\x89PNG\r\n\x1a\n" + bytes((i * 37 + 11) % 256 for i in range(56))
     return edit(lambda g: g["images"][0].update(uri=data_uri("image/png", garbage)))
 
 

@@ -22,7 +22,7 @@ TEST(EditorApp, ScreenshotHasPanelsAndTheSceneInTheViewport) {
     const Crop viewport = crop(image, kLayout.viewport);
     const PanelRect& v = kLayout.viewport;
     const std::string size = std::to_string(v.size.x) + "x" + std::to_string(v.size.y);
-    const std::string render = "'" ECLAT_CLI "' render " + quoted(kScene) + " --size " + size + " -o " +
+    const std::string render = "'" ECLAT_CLI "' render --no-direct " + quoted(kScene) + " --size " + size + " -o " +
                                quoted(dir / "render.png") + " >/dev/null";
     ASSERT_EQ(std::system(render.c_str()), 0);
     eclat::ImageData reference = eclat::load_image(dir / "render.png");

@@ -49,8 +49,8 @@ Crop rendered(const fs::path& dir, const fs::path& scene, const std::string& ext
     const PanelRect& v = kLayout.viewport;
     const std::string size = std::to_string(v.size.x) + "x" + std::to_string(v.size.y);
     const fs::path out = dir / "render.png";
-    const std::string command = "cd '" + dir.string() + "' && '" ECLAT_CLI "' render " + quoted(scene) + " --size " + size + " " +
-                                extra + " -o " + quoted(out) + " >/dev/null";
+    const std::string command = "cd '" + dir.string() + "' && '" ECLAT_CLI "' render --no-direct " + quoted(scene) + " --size " +
+                                size + " " + extra + " -o " + quoted(out) + " >/dev/null";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     eclat::ImageData image = eclat::load_image(out);
     return crop(image, {{0, 0}, v.size});

@@ -37,8 +37,8 @@ LiveRun live(const fs::path& dir, const std::string& actions, const std::vector<
 // `eclat render` of `scene` at the viewport's size, into `png`.
 Crop rendered(const fs::path& scene, const fs::path& png) {
     const PanelRect& v = kLayout.viewport;
-    const std::string command = "'" ECLAT_CLI "' render " + quoted(scene) + " --size " + std::to_string(v.size.x) + "x" +
-                                std::to_string(v.size.y) + " -o " + quoted(png) + " >/dev/null";
+    const std::string command = "'" ECLAT_CLI "' render --no-direct " + quoted(scene) + " --size " + std::to_string(v.size.x) +
+                                "x" + std::to_string(v.size.y) + " -o " + quoted(png) + " >/dev/null";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     return crop(eclat::load_image(png), {{0, 0}, v.size});
 }
