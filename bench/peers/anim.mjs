@@ -16,11 +16,12 @@
 // is absent.
 // Options: --eclat PATH, --chromium PATH, --json (one object per comparison). See README.md.
 import { spawn } from 'node:child_process';
-import { createServer } from 'node:http';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { launchBrowser, startServer, writeDataUrl } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repo = path.resolve(here, '../..');
@@ -80,37 +81,6 @@ function missingPrerequisite(o) {
   return null;
 }
 
-const mime = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.json': 'application/json',
-  '.gltf': 'model/gltf+json', '.glb': 'model/gltf-binary', '.bin': 'application/octet-stream', '.png': 'image/png',
-  '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg' };
-
-// /models/<k>/... serves model k's folder (a .gltf's relative URIs resolve as on disk),
-// /work/... the folder Éclat's images are written to.
-function startServer(models, work) {
-  const dirs = models.map((m) => path.dirname(m));
-  const server = createServer((req, res) => {
-    const url = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-    let file = null;
-    const m = url.match(/^\/models\/(\d+)\/(.*)$/);
-    if (m && dirs[+m[1]]) file = path.join(dirs[+m[1]], m[2]);
-    else if (url.startsWith('/work/')) file = path.join(work, url.slice('/work/'.length));
-    else if (url.startsWith('/node_modules/') || url.startsWith('/threejs/')) file = path.join(here, url);
-    if (!file || !existsSync(file) || !statSync(file).isFile()) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': mime[path.extname(file).toLowerCase()] ?? 'application/octet-stream',
-                         'Cache-Control': 'no-store' });
-    res.end(readFileSync(file));
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
-
-async function launchBrowser(o) {
-  const { chromium } = await import('playwright-core');
-  // The same flags as peer.mjs: WebGL through ANGLE on Mesa's EGL (llvmpipe, like Éclat).
-  return chromium.launch({ executablePath: o.chromium, headless: true,
-    args: ['--use-gl=angle', '--use-angle=gl-egl', '--ignore-gpu-blocklist', '--ozone-platform=headless', '--no-sandbox'],
-    env: { ...process.env, GALLIUM_DRIVER: 'llvmpipe', LIBGL_ALWAYS_SOFTWARE: '1' } });
-}
-
 function run(cmd, args) {
   return new Promise((resolve, reject) => {
     const child = spawn(cmd, args, { env: { ...process.env, GALLIUM_DRIVER: 'llvmpipe', LIBGL_ALWAYS_SOFTWARE: '1' } });
@@ -155,10 +125,6 @@ async function renderEclat(o, model, camera, time, work, name) {
   return png;
 }
 
-function writeDataUrl(dataUrl, file) {
-  writeFileSync(file, Buffer.from(dataUrl.slice(dataUrl.indexOf(',') + 1), 'base64'));
-}
-
 async function main() {
   const o = parseArgs(process.argv.slice(2));
   const missing = missingPrerequisite(o);
@@ -169,7 +135,7 @@ async function main() {
   const work = mkdtempSync(path.join(tmpdir(), 'eclat-anim-'));
   const server = await startServer(o.models, work);
   const port = server.address().port;
-  const browser = await launchBrowser(o);
+  const browser = await launchBrowser(o.chromium);
   let worst = 1;
   try {
     const page = await browser.newPage({ viewport: { width: o.width, height: o.height } });

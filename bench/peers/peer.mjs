@@ -11,11 +11,12 @@
 // Options: --eclat PATH (default build/apps/eclat/eclat), --chromium PATH (default
 // /usr/bin/chromium), --json (one JSON object per measurement on stdout). See README.md.
 import { spawn } from 'node:child_process';
-import { createServer } from 'node:http';
-import { mkdtempSync, readFileSync, rmSync, statSync, writeFileSync, existsSync, mkdirSync } from 'node:fs';
+import { mkdtempSync, rmSync, writeFileSync, existsSync, mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { launchBrowser, startServer, writeDataUrl } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repo = path.resolve(here, '../..');
@@ -57,40 +58,8 @@ const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const n = s.le
 const fmt = (x) => (x >= 100 ? x.toFixed(0) : x.toFixed(1));
 const range = (xs) => `${fmt(Math.min(...xs))}–${fmt(Math.max(...xs))}`;
 
-// ---- a static server for the page, three's modules and the models -------------------------
-const mime = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.json': 'application/json',
-  '.wasm': 'application/wasm', '.gltf': 'model/gltf+json', '.glb': 'model/gltf-binary', '.bin': 'application/octet-stream',
-  '.png': 'image/png', '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.ktx2': 'image/ktx2', '.webp': 'image/webp' };
-
-function startServer(models) {
-  // /models/<k>/... serves model k's folder, so a .gltf's relative URIs resolve as on disk.
-  const dirs = models.map((m) => path.dirname(m));
-  const server = createServer((req, res) => {
-    const url = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-    let file = null;
-    const m = url.match(/^\/models\/(\d+)\/(.*)$/);
-    if (m && dirs[+m[1]]) file = path.join(dirs[+m[1]], m[2]);
-    else if (url.startsWith('/node_modules/') || url.startsWith('/threejs/')) file = path.join(here, url);
-    if (!file || !existsSync(file) || !statSync(file).isFile()) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': mime[path.extname(file).toLowerCase()] ?? 'application/octet-stream',
-                         'Cache-Control': 'no-store' });
-    res.end(readFileSync(file));
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
-
+// ---- three.js in Chromium (the server and browser: browser.mjs) ---------------------------
 const modelUrl = (server, models, k) => `http://127.0.0.1:${server.address().port}/models/${k}/${path.basename(models[k])}`;
-
-// ---- three.js in Chromium -------------------------------------------------------------------
-async function launchBrowser(o) {
-  const { chromium } = await import('playwright-core');
-  // ANGLE over Mesa's EGL (GLES 3.2 on llvmpipe, like Éclat; checked by peer.info()). Without
-  // --use-angle=gl-egl and the headless Ozone platform, Chromium 156 falls back to SwiftShader.
-  return chromium.launch({ executablePath: o.chromium, headless: true,
-    args: ['--use-gl=angle', '--use-angle=gl-egl', '--ignore-gpu-blocklist', '--ozone-platform=headless',
-           '--disable-gpu-vsync', '--disable-frame-rate-limit', '--no-sandbox'],
-    env: { ...process.env, GALLIUM_DRIVER: 'llvmpipe', LIBGL_ALWAYS_SOFTWARE: '1' } });
-}
 
 async function openPage(browser, server, o) {
   const page = await browser.newPage({ viewport: { width: o.width, height: o.height } });
@@ -100,14 +69,10 @@ async function openPage(browser, server, o) {
   return page;
 }
 
-function writeDataUrl(dataUrl, file) {
-  writeFileSync(file, Buffer.from(dataUrl.slice(dataUrl.indexOf(',') + 1), 'base64'));
-}
-
 // Process start → PNG on disk, as a user of three.js in CI waits for it.
 async function threeCold(o, server, models, outPng) {
   const t0 = performance.now();
-  const browser = await launchBrowser(o);
+  const browser = await launchBrowser(o.chromium);
   try {
     const page = await openPage(browser, server, o);
     const r = await page.evaluate(([u, w, h]) => window.peer.snapshot(u, w, h, true), [modelUrl(server, models, 0), o.width, o.height]);
@@ -169,7 +134,7 @@ async function cold(o, server, work) {
 async function steady(o, server, work) {
   const model = o.models[0];
   const eclat = [], three = [];
-  const browser = await launchBrowser(o);
+  const browser = await launchBrowser(o.chromium);
   try {
     const page = await openPage(browser, server, o);
     await page.evaluate(([u, w, h]) => window.peer.snapshot(u, w, h, false), [modelUrl(server, [model], 0), o.width, o.height]);
@@ -204,7 +169,7 @@ async function batch(o, server, work) {
     if (e.code !== 0) throw new Error(`eclat snapshot failed (${e.code}): ${e.stdout}`);
     eclat.push(e.wall_ms / cases.length);
     const t0 = performance.now();
-    const browser = await launchBrowser(o);
+    const browser = await launchBrowser(o.chromium);
     let inPage = 0;
     try {
       const page = await openPage(browser, server, o);
@@ -222,7 +187,7 @@ async function batch(o, server, work) {
 }
 
 async function shot(o, server) {
-  const browser = await launchBrowser(o);
+  const browser = await launchBrowser(o.chromium);
   try {
     const page = await openPage(browser, server, o);
     const info = await page.evaluate(() => window.peer.info());
@@ -240,7 +205,7 @@ async function main() {
   const work = mkdtempSync(path.join(tmpdir(), 'eclat-peer-'));
   try {
     if (o.mode === 'shot') return await shot(o, server);
-    const browser = await launchBrowser(o);
+    const browser = await launchBrowser(o.chromium);
     const page = await openPage(browser, server, o);
     const info = await page.evaluate(() => window.peer.info());
     await browser.close();

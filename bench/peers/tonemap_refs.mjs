@@ -5,10 +5,11 @@
 // render.ToneMapping.AgreesWithThreeJs reads them, so the test needs no Chromium.
 //
 //   node bench/peers/tonemap_refs.mjs [--chromium PATH] [--out DIR]
-import { createServer } from 'node:http';
-import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync, renameSync } from 'node:fs';
+import { existsSync, mkdirSync, writeFileSync, renameSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { launchBrowser, startServer } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repo = path.resolve(here, '../..');
@@ -43,26 +44,11 @@ function parseArgs(argv) {
   return o;
 }
 
-function startServer() {
-  const server = createServer((req, res) => {
-    const url = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-    const file = url.startsWith('/node_modules/') || url.startsWith('/threejs/') ? path.join(here, url) : null;
-    if (!file || !existsSync(file) || !statSync(file).isFile()) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'Content-Type': file.endsWith('.html') ? 'text/html' : 'text/javascript' });
-    res.end(readFileSync(file));
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
-}
-
 async function main() {
   const o = parseArgs(process.argv.slice(2));
   if (!existsSync(o.chromium)) { process.stderr.write(`tonemap_refs.mjs: no Chromium at ${o.chromium}\n`); process.exit(2); }
-  const { chromium } = await import('playwright-core');
   const server = await startServer();
-  // peer.mjs's flags: ANGLE over Mesa's EGL, i.e. llvmpipe, as Éclat's tests render.
-  const browser = await chromium.launch({ executablePath: o.chromium, headless: true,
-    args: ['--use-gl=angle', '--use-angle=gl-egl', '--ignore-gpu-blocklist', '--ozone-platform=headless', '--no-sandbox'],
-    env: { ...process.env, GALLIUM_DRIVER: 'llvmpipe', LIBGL_ALWAYS_SOFTWARE: '1' } });
+  const browser = await launchBrowser(o.chromium);
   try {
     const page = await browser.newPage();
     page.on('pageerror', (e) => process.stderr.write(`three.js page: ${e}\n`));
