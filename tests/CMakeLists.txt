@@ -50,6 +50,11 @@ add_test(NAME snapshot.gltf_samples
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/snapshot_gltf_samples.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-out/gltf-samples")
 set_tests_properties(snapshot.gltf_samples PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# Animated samples posed at chosen times against reviewed goldens (tests/snapshots/animation).
+add_test(NAME snapshot.animation
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/snapshot_animation.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-out/animation")
+set_tests_properties(snapshot.animation PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # eclat render --frames N --timings: the last frame is the image, and the frame-time line.
 add_test(NAME cli.render_frames
