@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include "scene/animation.hpp"
 #include "scene/gltf_scene.hpp"
 
 namespace eclat::test {
@@ -99,6 +100,55 @@ INSTANTIATE_TEST_SUITE_P(Samples, GltfSamples,
                          ::testing::Values("NormalTangentMirrorTest/glTF-Binary/NormalTangentMirrorTest.glb",
                                            "AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb"),
                          [](const auto& test_info) { return test_info.param.substr(0, test_info.param.find('/')); });
+
+// Animated meshes on every path (issue 11 item 5): skinned (CesiumMan) and morphed
+// (AnimatedMorphCube) samples posed at a chosen time draw alike forward and deferred, and the
+// debug pipeline's normal view equals the forward one, so the G-buffer and debug passes deform
+// as the forward pass does.
+struct AnimatedSample {
+    std::string file;
+    float time;
+};
+
+class AnimatedSamples : public ::testing::TestWithParam<AnimatedSample> {};
+
+Scene posed_sample(const AnimatedSample& sample) {
+    Scene scene = scene_from_gltf(source_path("../shared/gltf-samples/" + sample.file));
+    choose_animation(scene.world, AnimationChoice{"0", sample.time});
+    pose_scene(scene);
+    return scene;
+}
+
+TEST_P(AnimatedSamples, ForwardEqualsDeferredAndDebugNormalsEqualForward) {
+    const AnimatedSample& sample = GetParam();
+    if (!std::filesystem::exists(source_path("../shared/gltf-samples/" + sample.file)))
+        GTEST_SKIP() << "no glTF sample " << sample.file << " (../shared is outside the repo)";
+    Scene posed = posed_sample(sample);
+    Scene rest = scene_from_gltf(source_path("../shared/gltf-samples/" + sample.file));
+    // The pose must change the image, or agreeing pipelines would prove nothing about deforming.
+    RenderedImage posed_forward = render_pipeline(posed, "forward");
+    RenderedImage rest_forward = render_pipeline(rest, "forward");
+    ASSERT_NE(posed_forward.rgba8, rest_forward.rgba8) << sample.file << ": the pose at " << sample.time << " s changes nothing";
+    expect_pipelines_agree(posed, sample.file);
+
+    OffscreenRequest forward;
+    forward.size = kSize;
+    forward.frame.view = ViewMode::normal;
+    forward.pipeline = source_path("scenes/pipelines/forward.json");
+    OffscreenRequest debug;
+    debug.size = kSize;
+    debug.pipeline = source_path("scenes/pipelines/debug.json");
+    RenderedImage a = shared_renderer().render(posed, forward);
+    RenderedImage b = shared_renderer().render(posed, debug);
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.rgba8.size(); ++i) differing += std::abs(int(a.rgba8[i]) - int(b.rgba8[i])) > 1;
+    EXPECT_EQ(differing, 0u) << sample.file << ": debug.json's normal view differs from forward's";
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, AnimatedSamples,
+                         ::testing::Values(AnimatedSample{"CesiumMan/glTF-Binary/CesiumMan.glb", 1.1f},
+                                           AnimatedSample{"AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb", 0.6f}),
+                         [](const auto& test_info) { return test_info.param.file.substr(0, test_info.param.file.find('/')); });
 
 // debug.json draws each data view with its own program (chosen by switching passes on and off);
 // each must show what the forward pipeline's --view shows.
