@@ -44,6 +44,20 @@ inline Entity add_mesh(Scene& scene, MeshData mesh, const Material& material, gl
     return e;
 }
 
+// A plane lit by ambient alone, so its HDR value is `color` × `ambient` exactly (a power-of-two
+// ambient keeps the product exact in float): the tone-map tests' known input.
+inline Scene ambient_plane(glm::vec3 color, float ambient) {
+    Scene scene = empty_scene();
+    scene.camera.position = {0, 0, 1.5f};
+    scene.ambient = {glm::vec3(1), ambient};
+    Material m;
+    m.base_color = glm::vec4(color, 1.0f);
+    m.phong = {1.0f, 0.0f, 0.0f, 2.0f};  // ambient only
+    add_mesh(scene, make_plane(4.0f, 4.0f), m);
+    update_world_transforms(scene.world);
+    return scene;
+}
+
 inline Entity add_light(Scene& scene, const Light& light, glm::vec3 position = glm::vec3(0)) {
     Entity e = scene.world.create();
     scene.world.emplace<Transform>(e).translation = position;

@@ -23,18 +23,7 @@ bool have_config() {
 }
 
 // ambient 1024 (a power of two, so ambient × colour is exact) reaches Blender's brightest patch.
-Scene radiance_plane(glm::vec3 linear) {
-    constexpr float ambient = 1024.0f;
-    Scene scene = empty_scene();
-    scene.camera.position = {0, 0, 1.5f};
-    scene.ambient = {glm::vec3(1), ambient};
-    Material m;
-    m.base_color = glm::vec4(linear / ambient, 1.0f);
-    m.phong = {1.0f, 0.0f, 0.0f, 2.0f};
-    add_mesh(scene, make_plane(4.0f, 4.0f), m);
-    update_world_transforms(scene.world);
-    return scene;
-}
+Scene radiance_plane(glm::vec3 linear) { return ambient_plane(linear / 1024.0f, 1024.0f); }
 
 TEST(ToneMapping, FilmicMatchesBlendersFilmicRender) {
     if (!have_config()) GTEST_SKIP() << "no Blender OCIO config (blender-data)";

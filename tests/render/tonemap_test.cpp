@@ -9,18 +9,6 @@
 namespace eclat::test {
 namespace {
 
-Scene ambient_plane(glm::vec3 color, float ambient) {
-    Scene scene = empty_scene();
-    scene.camera.position = {0, 0, 1.5f};
-    scene.ambient = {glm::vec3(1), ambient};
-    Material m;
-    m.base_color = glm::vec4(color, 1.0f);
-    m.phong = {1.0f, 0.0f, 0.0f, 2.0f};  // ambient only: HDR = colour × ambient exactly
-    add_mesh(scene, make_plane(4.0f, 4.0f), m);
-    update_world_transforms(scene.world);
-    return scene;
-}
-
 struct Case {
     ToneMapper mapper;
     float exposure;

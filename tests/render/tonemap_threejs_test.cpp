@@ -12,18 +12,7 @@ namespace {
 
 // A plane whose HDR value is exactly `linear`: ambient 64 (a power of two) × base colour
 // linear/64, so the product is exact in float and the inputs (float16 values) survive rgba16f.
-Scene patch_scene(glm::vec3 linear) {
-    constexpr float ambient = 64.0f;
-    Scene scene = empty_scene();
-    scene.camera.position = {0, 0, 1.5f};
-    scene.ambient = {glm::vec3(1), ambient};
-    Material m;
-    m.base_color = glm::vec4(linear / ambient, 1.0f);
-    m.phong = {1.0f, 0.0f, 0.0f, 2.0f};
-    add_mesh(scene, make_plane(4.0f, 4.0f), m);
-    update_world_transforms(scene.world);
-    return scene;
-}
+Scene patch_scene(glm::vec3 linear) { return ambient_plane(linear / 64.0f, 64.0f); }
 
 void expect_agreement(const std::string& file, ToneMapper mapper) {
     JsonDocument doc = JsonDocument::load(source_path("tests/data/tonemap-refs/" + file));
