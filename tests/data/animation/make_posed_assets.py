@@ -25,8 +25,20 @@ tests/render/animated_paths_test.cpp restates the constants below (in its `arm`,
   instanced_slider.gltf  the slider node with EXT_mesh_gpu_instancing (SLIDER_INSTANCES:
       translation, rotation about +z and scale per instance).
 
-Run: python3 tests/data/animation/make_posed_assets.py   (rewrites the four .gltf files beside it)
+And scene files placing them (fixed camera looking down -z, a sun, ambient; no shadows):
+  slider_copies.json     SLIDER_COPIES: four placements of slider.gltf, each at its own root
+                         translation and its own "animation" time (automatic instancing merges them)
+  caster_copies.json     CASTER_COPIES: three placements of posed_casters.gltf, likewise (skinned
+                         and morphed: never merged)
+  instanced_casters.json           instanced_casters.gltf at CASTERS_TIME
+  instanced_casters_expected.json  posed_casters.gltf placed once per CASTER_INSTANCES entry, its
+                         root transform the instance's, at CASTERS_TIME: what the instanced file
+                         must draw (the instance matrix applies in the skinned entity's space, which
+                         here is the file's root space: the "arm" and "flap" nodes have no transform)
+
+Run: python3 tests/data/animation/make_posed_assets.py   (rewrites the .gltf and .json files beside it)
 """
+import json
 import math
 import os
 
@@ -47,13 +59,20 @@ FLAP_NORMAL_DELTA = (-0.4, 0.0, 0.0)
 # (translation, degrees about +z) per instance
 CASTER_INSTANCES = [((0.0, 0.0, 0.0), 0.0), ((3.0, 0.5, 0.0), 20.0)]
 
-SLIDER_EDGE = 0.4
+SLIDER_EDGE = 0.6
 SLIDE_FROM = (-1.0, 0.0, 0.0)
 SLIDE_TO = (1.0, 0.5, 0.0)
 # (translation, degrees about +z, scale) per instance
 SLIDER_INSTANCES = [((0.0, 0.0, 0.0), 0.0, (1.0, 1.0, 1.0)),
                     ((0.0, 1.0, 0.0), 30.0, (0.5, 0.5, 0.5)),
                     ((0.5, -1.0, 0.2), -45.0, (1.0, 2.0, 1.0))]
+
+
+# (root translation, clip time) per placement; times stay below the clip's end, which a looping
+# clip wraps to 0 (docs/gltf.md)
+SLIDER_COPIES = [((-1.0, -2.4, 0.0), 0.2), ((0.0, -0.8, 0.0), 0.8), ((-0.5, 0.8, 0.0), 1.4), ((0.5, 2.4, 0.0), 1.9)]
+CASTER_COPIES = [((-2.2, 1.6, 0.0), 0.2), ((2.0, 1.6, 0.0), 0.6), ((0.0, -1.6, 0.0), 0.95)]
+CASTERS_TIME = 0.6
 
 
 def z_rotation(degrees):
@@ -205,9 +224,37 @@ def slider(instanced):
     return b.finish(gltf)
 
 
+def scene_file(description, camera, placements):
+    """placements: (name, gltf, clip, time, translation, degrees about +z)"""
+    entities = [{"name": "sun", "light": {"type": "directional", "direction": [-0.3, -0.5, -1.0], "intensity": 1.0}}]
+    for name, gltf, clip, time, translation, degrees in placements:
+        transform = {"translation": list(translation)}
+        if degrees:
+            transform["rotationEuler"] = [0.0, 0.0, degrees]
+        entities.append({"name": name, "gltf": gltf, "transform": transform, "animation": {"clip": clip, "time": time}})
+    top = [("description", description + " (written by make_posed_assets.py)"),
+           ("camera", {"position": [camera[0], camera[1], camera[2]], "target": [camera[0], camera[1], 0.0]}),
+           ("ambient", {"color": [0.4, 0.4, 0.45], "intensity": 1.0})]
+    lines = ['  "%s": %s,' % (key, json.dumps(value)) for key, value in top]
+    lines.append('  "entities": [\n' + ",\n".join("    " + json.dumps(e) for e in entities) + "\n  ]")
+    return "{\n" + "\n".join(lines) + "\n}\n"
+
+
 def main():
     files = {"posed_casters.gltf": casters(False), "instanced_casters.gltf": casters(True),
              "slider.gltf": slider(False), "instanced_slider.gltf": slider(True)}
+    files["slider_copies.json"] = scene_file(
+        "four copies of a node-animated cube, each at its own time: automatic instancing merges them", (0.0, 0.0, 9.0),
+        [("copy %d" % k, "slider.gltf", "slide", t, p, 0.0) for k, (p, t) in enumerate(SLIDER_COPIES)])
+    files["caster_copies.json"] = scene_file(
+        "three copies of a skinned arm and a morphed flap, each at its own time: never merged", (0.0, 0.2, 10.0),
+        [("copy %d" % k, "posed_casters.gltf", "pose", t, p, 0.0) for k, (p, t) in enumerate(CASTER_COPIES)])
+    files["instanced_casters.json"] = scene_file(
+        "a skinned and a morphed mesh with EXT_mesh_gpu_instancing", (1.6, 0.3, 9.0),
+        [("instanced", "instanced_casters.gltf", "pose", CASTERS_TIME, (0.0, 0.0, 0.0), 0.0)])
+    files["instanced_casters_expected.json"] = scene_file(
+        "instanced_casters.json's instances as separate placements", (1.6, 0.3, 9.0),
+        [("instance %d" % k, "posed_casters.gltf", "pose", CASTERS_TIME, p, d) for k, (p, d) in enumerate(CASTER_INSTANCES)])
     for name, text in files.items():
         with open(os.path.join(HERE, name), "w", encoding="utf-8", newline="\n") as f:
             f.write(text)
