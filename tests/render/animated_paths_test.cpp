@@ -54,7 +54,10 @@ struct Instance {
 const Instance kInstances[] = {{{0.0f, 0.0f, 0.0f}, 0.0f, {1.0f, 1.0f, 1.0f}},
                                {{0.0f, 1.0f, 0.0f}, 30.0f, {0.5f, 0.5f, 0.5f}},
                                {{0.5f, -1.0f, 0.2f}, -45.0f, {1.0f, 2.0f, 1.0f}}};
-const Placement kCopies[] = {{{-1.0f, -2.4f, 0.0f}, 0.2f}, {{0.0f, -0.8f, 0.0f}, 0.8f}, {{-0.5f, 0.8f, 0.0f}, 1.4f}, {{0.5f, 2.4f, 0.0f}, 1.9f}};
+const Placement kCopies[] = {{{-1.0f, -2.4f, 0.0f}, 0.2f},
+                             {{0.0f, -0.8f, 0.0f}, 0.8f},
+                             {{-0.5f, 0.8f, 0.0f}, 1.4f},
+                             {{0.5f, 2.4f, 0.0f}, 1.9f}};
 
 glm::mat4 rotate_z(float degrees) { return glm::mat4_cast(glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1))); }
 
@@ -173,7 +176,8 @@ void expect_composite(const RenderedImage& together, const std::vector<RenderedI
                 owner = &a;
             }
         int d = 0;
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(together.rgba8[i * 4 + c]) - int(owner ? owner->rgba8[i * 4 + c] : 0)));
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(together.rgba8[i * 4 + c]) - int(owner ? owner->rgba8[i * 4 + c] : 0)));
         worst = std::max(worst, d);
         off += d > 1;
     }
@@ -245,7 +249,8 @@ TEST(AnimatedInstancing, InstancedAnimatedNodeEqualsItsInstancesDrawnApart) {
         ASSERT_EQ(instances.matrices.size(), std::size(slider::kInstances));
         for (std::size_t i = 0; i < instances.matrices.size(); ++i)
             EXPECT_LT(max_difference(instances.matrices[i], slider::instance(slider::kInstances[i])), 1e-6f) << "instance " << i;
-        EXPECT_LT(max_difference(s.instanced.world.get<WorldTransform>(node).matrix, slider::node_at(t)), 1e-6f) << "at " << t << " s";
+        EXPECT_LT(max_difference(s.instanced.world.get<WorldTransform>(node).matrix, slider::node_at(t)), 1e-6f)
+            << "at " << t << " s";
 
         const Drawn instanced = draw(s.instanced, kInstancingSize);
         const Drawn separate = draw(s.separate, kInstancingSize, false);
@@ -271,13 +276,14 @@ TEST(AnimatedInstancing, AutoInstancedAnimatedCopiesEqualEachCopyDrawnAlone) {
         ASSERT_TRUE(copy);
         const std::vector<Entity> cubes = meshes_under(scene, copy);
         ASSERT_EQ(cubes.size(), 1u);
-        const glm::mat4 want = glm::translate(glm::mat4(1.0f), slider::kCopies[k].root) * slider::node_at(slider::kCopies[k].time);
+        const glm::mat4 want = glm::translate(glm::mat4(1.0f), slider::kCopies[k].root) *
+                               slider::node_at(slider::kCopies[k].time);
         EXPECT_LT(max_difference(scene.world.get<WorldTransform>(cubes[0]).matrix, want), 1e-5f) << "copy " << k;
     }
     const Drawn merged = draw(scene, kInstancingSize, true);
     const Drawn apart = draw(scene, kInstancingSize, false);
     EXPECT_EQ(apart.draw_calls, std::size(slider::kCopies) * merged.draw_calls) << "each pass draws the four copies in one call";
-    EXPECT_EQ(merged.image.rgba8, apart.image.rgba8) << "automatic instancing changed the image";
+    EXPECT_EQ(difference(merged.image, apart.image).worst, 0) << "automatic instancing changed the image";
 
     std::vector<RenderedImage> alone;
     for (std::size_t k = 0; k < std::size(slider::kCopies); ++k)
@@ -305,7 +311,7 @@ TEST(AnimatedInstancing, SkinnedAndMorphedCopiesAreNeverMerged) {
     options.sort = true;
     DrawList list;
     build_draw_list(scene, DrawFilter::opaque_and_masked, camera_view(scene.camera), scene.meshes.size(), options, list);
-    ASSERT_EQ(list.items.size(), 6u);
+    EXPECT_EQ(list.items.size(), 6u);
     for (const DrawItem& item : list.items)
         EXPECT_EQ(item.instance_count, 0u) << "a skinned or morphed entity was merged into an instanced draw";
     EXPECT_TRUE(list.instances.empty());
@@ -313,10 +319,11 @@ TEST(AnimatedInstancing, SkinnedAndMorphedCopiesAreNeverMerged) {
     const Drawn merged = draw(scene, kInstancingSize, true);
     const Drawn apart = draw(scene, kInstancingSize, false);
     EXPECT_EQ(merged.draw_calls, apart.draw_calls);
-    EXPECT_EQ(merged.image.rgba8, apart.image.rgba8);
+    EXPECT_EQ(difference(merged.image, apart.image).worst, 0) << "automatic instancing changed the image";
 
     std::vector<RenderedImage> alone;
-    for (std::size_t k = 0; k < 3; ++k) alone.push_back(draw(only_placement(file, "copy " + std::to_string(k)), kInstancingSize).image);
+    for (std::size_t k = 0; k < 3; ++k)
+        alone.push_back(draw(only_placement(file, "copy " + std::to_string(k)), kInstancingSize).image);
     expect_composite(merged.image, alone, "caster_copies.json");
     // Each copy is posed at its own time: its arm's tip ring (CPU reference of the skin) is
     // centred where the hand-posed skeleton puts it.
@@ -330,8 +337,9 @@ TEST(AnimatedInstancing, SkinnedAndMorphedCopiesAreNeverMerged) {
         for (std::size_t v = posed.positions.size() - arm::kSegments; v < posed.positions.size(); ++v)
             centre += glm::vec3(world * glm::vec4(posed.positions[v], 1.0f)) / float(arm::kSegments);
         const glm::vec3 want = kCasterCopies[k].root + arm::tip_at(kCasterCopies[k].time);
-        EXPECT_LT(glm::length(centre - want), 1e-4f) << "copy " << k << ": tip at (" << centre.x << ", " << centre.y << ", " << centre.z
-                                                    << "), want (" << want.x << ", " << want.y << ", " << want.z << ")";
+        EXPECT_LT(glm::length(centre - want), 1e-4f)
+            << "copy " << k << ": tip at (" << centre.x << ", " << centre.y << ", " << centre.z << "), want (" << want.x << ", "
+            << want.y << ", " << want.z << ")";
     }
 }
 
@@ -352,6 +360,266 @@ TEST(AnimatedInstancing, InstancedSkinnedAndMorphedMeshesEqualSeparatePlacements
     const Difference d = difference(got.image, want.image);
     EXPECT_EQ(d.above_one, 0u) << "instanced and separate placements differ by up to " << d.worst << "/255";
     EXPECT_GT(covered_pixels(got.image), 1000u);
+}
+
+// --- shadows -------------------------------------------------------------------------------
+
+namespace shadow {
+constexpr glm::ivec2 kSize{257, 257};
+const glm::vec3 kFloorColour{0.8f, 0.5f, 0.3f};
+const glm::vec3 kAmbient{0.3f, 0.35f, 0.4f};
+const PhongParameters kDiffuseOnly{0.2f, 0.7f, 0.0f, 8.0f};  // no specular: no view dependence
+constexpr float kFloorHalf = 3.0f;                           // the floor is 6 × 6 at z = 0, facing +z
+const glm::vec3 kSun = glm::normalize(glm::vec3(0.5f, 0.3f, -1.0f));
+// Floor points this close to a footprint's edge are not judged: PCF's soft edge and the normal
+// offset are a few millimetres with the shipped 2048² map fitted to this 6 × 6 floor
+// (render.Shadows.* judges box footprints with the same margin).
+constexpr float kEdgeMargin = 0.03f;
+
+struct Triangle {
+    glm::vec3 a, b, c;
+};
+
+// The posed casters' triangles in world space: every skinned or morphed mesh of the scene
+// through the CPU reference of its deformation (vertex_capture.hpp), then its world matrix.
+std::vector<Triangle> posed_triangles(const Scene& scene) {
+    std::vector<Triangle> out;
+    scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity e, const MeshRenderer& r, const WorldTransform& w) {
+        if (!scene.world.has<Skin>(e) && !scene.world.has<MorphWeights>(e)) return;
+        const Captured posed = run_on_cpu(scene, e);
+        std::vector<glm::vec3> p;
+        for (const glm::vec3& v : posed.positions) p.push_back(glm::vec3(w.matrix * glm::vec4(v, 1.0f)));
+        const std::vector<std::uint32_t>& idx = scene.meshes[r.mesh].indices;
+        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) out.push_back({p[idx[i]], p[idx[i + 1]], p[idx[i + 2]]});
+    });
+    return out;
+}
+
+// Whether o + s·d, s ∈ (0, s_max), crosses any triangle (Möller–Trumbore, either side).
+bool hits(const std::vector<Triangle>& triangles, glm::vec3 o, glm::vec3 d, float s_max) {
+    for (const Triangle& t : triangles) {
+        const glm::vec3 e1 = t.b - t.a, e2 = t.c - t.a, q = glm::cross(d, e2);
+        const float det = glm::dot(e1, q);
+        if (std::abs(det) < 1e-12f) continue;
+        const glm::vec3 to = o - t.a;
+        const float u = glm::dot(to, q) / det;
+        if (u < 0.0f || u > 1.0f) continue;
+        const glm::vec3 r = glm::cross(to, e1);
+        const float v = glm::dot(d, r) / det;
+        if (v < 0.0f || u + v > 1.0f) continue;
+        const float s = glm::dot(e2, r) / det;
+        if (s > 1e-5f && s < s_max) return true;
+    }
+    return false;
+}
+
+Material floor_material() {
+    Material m;
+    m.base_color = glm::vec4(kFloorColour, 1.0f);
+    m.phong = kDiffuseOnly;
+    return m;
+}
+
+// posed_casters.gltf at time t over a floor, under a shadow-casting sun (instead of the key
+// light a file without lights gets), seen from above.
+Scene casters_over_floor(float t) {
+    Scene scene = scene_from_gltf(asset("posed_casters.gltf"));
+    std::vector<Entity> lights;
+    scene.world.view<Light>().each([&](Entity e, const Light&) { lights.push_back(e); });
+    for (Entity e : lights) scene.world.destroy(e);
+    scene.camera_automatic = false;
+    scene.camera = CameraSettings{};
+    scene.camera.position = {0.0f, 0.0f, 7.0f};
+    scene.ambient = {kAmbient, 1.0f};
+    choose_animation(scene.world, AnimationChoice{"pose", t});
+    pose_scene(scene);
+    add_mesh(scene, make_plane(2.0f * kFloorHalf, 2.0f * kFloorHalf), floor_material());
+    Light sun;
+    sun.type = LightType::directional;
+    sun.direction = kSun;
+    sun.cast_shadows = true;
+    add_light(scene, sun);
+    update_world_transforms(scene.world);
+    return scene;
+}
+
+enum class Reach { lit, shadowed, unjudged };
+
+struct Judged {
+    std::vector<Reach> reach;  // per pixel, row 0 at the top
+    int shadowed = 0, lit = 0, failures = 0;
+};
+
+// Every pixel that sees the floor, and sees it away from the casters and from a footprint's edge
+// (the same answer at its floor point and at eight points kEdgeMargin around it), must be the
+// floor's ambient term alone where the ray towards the sun hits a posed triangle and ambient +
+// diffuse where it does not, within 1/255 in linear light.
+Judged judge(const Scene& scene, const RenderedImage& image, const std::string& what) {
+    const std::vector<Triangle> triangles = posed_triangles(scene);
+    const glm::mat4 inverse = glm::inverse(camera_projection(scene.camera, kSize) * camera_view(scene.camera));
+    const glm::vec3 eye = scene.camera.position;
+    const glm::vec3 ambient = kDiffuseOnly.ka * kFloorColour * kAmbient;
+    const glm::vec3 diffuse = kDiffuseOnly.kd * -kSun.z * kFloorColour;
+    Judged j;
+    j.reach.assign(static_cast<std::size_t>(kSize.x * kSize.y), Reach::unjudged);
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            const glm::vec2 ndc((x + 0.5f) / kSize.x * 2.0f - 1.0f, 1.0f - (y + 0.5f) / kSize.y * 2.0f);
+            const glm::vec4 near_point = inverse * glm::vec4(ndc, -1.0f, 1.0f), far_point = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+            const glm::vec3 o = glm::vec3(near_point) / near_point.w, d = glm::vec3(far_point) / far_point.w - o;
+            if (d.z >= 0.0f) continue;
+            const glm::vec3 p = o - o.z / d.z * d;
+            if (std::abs(p.x) > kFloorHalf - kEdgeMargin || std::abs(p.y) > kFloorHalf - kEdgeMargin) continue;
+            int in_shadow = 0, seen = 0;
+            for (int k = 0; k < 9; ++k) {
+                const float a = 0.25f * glm::pi<float>() * static_cast<float>(k);
+                const glm::vec3 q = k == 8 ? p : p + kEdgeMargin * glm::vec3(std::cos(a), std::sin(a), 0.0f);
+                seen += !hits(triangles, eye, q - eye, 1.0f);
+                in_shadow += hits(triangles, q, -kSun, 100.0f);
+            }
+            if (seen < 9 || (in_shadow != 0 && in_shadow != 9)) continue;
+            const bool shadowed = in_shadow == 9;
+            j.reach[static_cast<std::size_t>(y * kSize.x + x)] = shadowed ? Reach::shadowed : Reach::lit;
+            ++(shadowed ? j.shadowed : j.lit);
+            const glm::vec3 want = shadowed ? ambient : ambient + diffuse;
+            const glm::vec3 got = linear_pixel(image, x, y);
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(got[c] - want[c]) > 1.0f / 255.0f && j.failures++ < 10)
+                    ADD_FAILURE() << what << ": pixel (" << x << ", " << y << ") at floor (" << p.x << ", " << p.y << "), "
+                                  << (shadowed ? "shadowed" : "lit") << ": channel " << c << " is " << got[c] << ", want "
+                                  << want[c];
+        }
+    return j;
+}
+}  // namespace shadow
+
+class AnimatedShadows : public ::testing::TestWithParam<std::string> {};
+
+// A skinned arm and a morphed flap cast their POSED shadows: at two times of the clip the floor is
+// shadowed exactly where the posed triangles block the sun (so the shadow pass skins and morphs,
+// and the light's view is fitted to the posed bounds), and the footprints differ between the times.
+TEST_P(AnimatedShadows, FootprintFollowsThePose) {
+    std::vector<shadow::Judged> judged;
+    for (float t : {0.45f, 0.9f}) {
+        Scene scene = shadow::casters_over_floor(t);
+        OffscreenRequest request;
+        request.size = shadow::kSize;
+        request.want_linear = true;
+        request.pipeline = source_path("scenes/pipelines/" + GetParam() + ".json");
+        const RenderedImage image = shared_renderer().render(scene, request);
+        const std::string what = GetParam() + " at " + std::to_string(t) + " s";
+        shadow::Judged j = shadow::judge(scene, image, what);
+        EXPECT_EQ(j.failures, 0) << what << ": floor pixels off the posed shadow";
+        EXPECT_GT(j.shadowed, 800) << what << ": too few shadowed pixels judged";
+        EXPECT_GT(j.lit, 20000) << what << ": too few lit pixels judged";
+        RecordProperty("shadowed_pixels_" + std::to_string(judged.size()), j.shadowed);
+        judged.push_back(std::move(j));
+    }
+    // The pose moved the footprint: many pixels are shadowed at one time and lit at the other.
+    int moved_in = 0, moved_out = 0;
+    for (std::size_t i = 0; i < judged[0].reach.size(); ++i) {
+        moved_out += judged[0].reach[i] == shadow::Reach::shadowed && judged[1].reach[i] == shadow::Reach::lit;
+        moved_in += judged[0].reach[i] == shadow::Reach::lit && judged[1].reach[i] == shadow::Reach::shadowed;
+    }
+    EXPECT_GT(moved_out, 300);
+    EXPECT_GT(moved_in, 300);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pipelines, AnimatedShadows, ::testing::Values("forward", "deferred"),
+                         [](const auto& param_info) { return param_info.param; });
+
+// --- displacement --------------------------------------------------------------------------
+
+// posed_casters.gltf with a white height map (height 1) on the mesh `entity` draws, at the
+// default scale and offset and the default vertex displacement.
+void add_white_height_map(Scene& scene, Entity entity) {
+    ImageData white;
+    white.width = white.height = 4;
+    white.source_channels = 4;
+    white.type = PixelType::u8;
+    white.pixels.assign(4 * 4 * 4, 255);
+    scene.images.push_back(std::move(white));
+    scene.image_files.push_back("(generated)");
+    Material& m = scene.materials[scene.world.get<MeshRenderer>(entity).material];
+    m.map(MapKind::height).image = static_cast<int>(scene.images.size() - 1);
+}
+
+Entity first_mesh(const Scene& scene, bool skinned) {
+    Entity found;
+    scene.world.view<MeshRenderer>().each([&](Entity e, const MeshRenderer&) {
+        if (!found && (skinned ? scene.world.has<Skin>(e) : scene.world.has<MorphWeights>(e))) found = e;
+    });
+    return found;
+}
+
+// The skinned arm with a height map: phong.vert moves each posed vertex by (height - offset) ×
+// scale = 0.2 along its SKINNED normal (the rest normal through the inverse transpose of its skin
+// matrix; the tube has no split normals, so its displacement normals are its normals), at two
+// times. The poses turn the normals far from the rest ones, so displacing along the rest normal
+// (or not at all) is off by much more than the tolerance.
+TEST(AnimatedDisplacement, SkinnedArmDisplacesAlongItsSkinnedNormal) {
+    Scene scene = scene_from_gltf(asset("posed_casters.gltf"));
+    const Entity arm = first_mesh(scene, true);
+    ASSERT_TRUE(arm);
+    add_white_height_map(scene, arm);
+    const Material& material = scene.materials[scene.world.get<MeshRenderer>(arm).material];
+    EXPECT_FLOAT_EQ(material.height_scale, 0.2f) << "the default scale";
+    EXPECT_FLOAT_EQ(material.height_offset, 0.0f);
+    EXPECT_EQ(material.displacement, Displacement::vertex);
+    const MeshData& mesh = scene.meshes[scene.world.get<MeshRenderer>(arm).mesh];
+    EXPECT_EQ(displacement_normals(mesh), mesh.normals);
+    for (float t : {0.3f, 0.8f}) {
+        choose_animation(scene.world, AnimationChoice{"pose", t});
+        pose_scene(scene);
+        const Skin& skin = scene.world.get<Skin>(arm);
+        const Captured cpu = run_on_cpu(scene, arm);
+        const Captured gpu = run_on_gpu(scene, arm, true);
+        ASSERT_EQ(gpu.positions.size(), mesh.vertex_count());
+        float worst = 0.0f, turned = 0.0f;
+        for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+            const glm::mat3 s(skin_matrix(mesh, skin, v));
+            const glm::vec3 n = glm::normalize(glm::transpose(glm::inverse(s)) * mesh.normals[v]);
+            worst = std::max(worst, glm::length(gpu.positions[v] - (cpu.positions[v] + 0.2f * n)));
+            turned = std::max(turned, glm::length(n - mesh.normals[v]));
+        }
+        EXPECT_LT(worst, 1e-4f) << "at " << t << " s: displaced positions differ from the reference by up to " << worst;
+        EXPECT_GT(0.2f * turned, 100.0f * 1e-4f) << "at " << t << " s the pose must turn the normals";
+        // Undisplaced, the same capture is the posed arm itself: the 0.2 comes from the height map.
+        const Captured plain = run_on_gpu(scene, arm);
+        for (std::size_t v = 0; v < mesh.vertex_count(); v += 7)
+            EXPECT_NEAR(glm::length(gpu.positions[v] - plain.positions[v]), 0.2f, 1e-4f) << "vertex " << v << " at " << t << " s";
+    }
+}
+
+// The morphed flap with a height map: the morphed vertex moves by 0.2 along its displacement
+// normal, which morph deltas leave as it is (phong.vert: they belong to each vertex's own
+// normal), while the shading normal is the morphed one ((-0.4 w, 0, 1) normalised).
+TEST(AnimatedDisplacement, MorphedFlapDisplacesTheMorphedSurface) {
+    Scene scene = scene_from_gltf(asset("posed_casters.gltf"));
+    const Entity flap = first_mesh(scene, false);
+    ASSERT_TRUE(flap);
+    add_white_height_map(scene, flap);
+    const MeshData& mesh = scene.meshes[scene.world.get<MeshRenderer>(flap).mesh];
+    for (float t : {0.25f, 0.75f}) {
+        choose_animation(scene.world, AnimationChoice{"pose", t});
+        pose_scene(scene);
+        const float w = scene.world.get<MorphWeights>(flap).weights[0];
+        EXPECT_NEAR(w, t, 1e-6f) << "LINEAR weights 0 → 1 over 1 s";
+        const Captured cpu = run_on_cpu(scene, flap);
+        const Captured gpu = run_on_gpu(scene, flap, true);
+        ASSERT_EQ(gpu.positions.size(), mesh.vertex_count());
+        float worst = 0.0f, worst_normal = 0.0f;
+        for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+            worst = std::max(worst, glm::length(gpu.positions[v] - (cpu.positions[v] + glm::vec3(0.0f, 0.0f, 0.2f))));
+            worst_normal = std::max(worst_normal, glm::length(gpu.normals[v] - glm::normalize(glm::vec3(-0.4f * w, 0.0f, 1.0f))));
+        }
+        EXPECT_LT(worst, 1e-4f) << "at " << t << " s: displaced positions differ from the reference by up to " << worst;
+        EXPECT_LT(worst_normal, 1e-4f) << "at " << t << " s: the shading normal is the morphed one";
+        // The morph moved the far edge (x = 1.6) by w × (0, -1, 0.4).
+        const std::size_t far_corner = 4;  // column 4 of row 0
+        EXPECT_NEAR(gpu.positions[far_corner].y, 0.6f - w, 1e-5f);
+        EXPECT_NEAR(gpu.positions[far_corner].z, 0.8f + 0.4f * w + 0.2f, 1e-5f);
+    }
 }
 
 }  // namespace

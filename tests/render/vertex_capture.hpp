@@ -64,8 +64,8 @@ inline Captured run_on_gpu(const Scene& scene, Entity entity, bool with_material
     object.model_view = object.normal_matrix = glm::mat4(1.0f);
     if (with_material) {
         const Material& material = scene.materials[r.material];
-        const ObjectDraw draw =
-            pack_object_block(material, glm::mat4(1.0f), frame_map_switches(scene.maps, MapToggles{}), scene.displacement, false);
+        const ObjectDraw draw = pack_object_block(material, glm::mat4(1.0f), frame_map_switches(scene.maps, MapToggles{}),
+                                                  scene.displacement, false);
         object = draw.block;
         for (int k = 0; k < kMapCount; ++k) {
             if (!draw.bound[static_cast<std::size_t>(k)]) continue;
