@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes the glTF assets of the "every path with animated meshes" render tests (issue 11 item 5).
 
-tests/render/animated_paths_test.cpp restates the constants below (in its `arm`, `flap` and
-`slider` namespaces) and works out the poses by hand from them.
+tests/render/animated_paths_test.cpp restates the constants below that it needs (namespaces `arm`
+and `slider`, the copies' placements, the flap's shear in its displacement test) and works out the
+poses by hand from them.
 
   posed_casters.gltf  two animated meshes that move far over the clip "pose" (LINEAR, 0..1 s):
       "arm"   a skinned open tube (radius ARM_RADIUS, SEGMENTS around, rings every 0.5 along +x,
