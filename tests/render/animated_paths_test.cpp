@@ -380,24 +380,64 @@ struct Triangle {
     glm::vec3 a, b, c;
 };
 
+struct Casters {
+    std::vector<Triangle> triangles;
+    glm::vec3 lo{1e30f}, hi{-1e30f};  // their box
+};
+
 // The posed casters' triangles in world space: every skinned or morphed mesh of the scene
 // through the CPU reference of its deformation (vertex_capture.hpp), then its world matrix.
-std::vector<Triangle> posed_triangles(const Scene& scene) {
-    std::vector<Triangle> out;
+Casters posed_casters(const Scene& scene) {
+    Casters out;
     scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity e, const MeshRenderer& r, const WorldTransform& w) {
         if (!scene.world.has<Skin>(e) && !scene.world.has<MorphWeights>(e)) return;
         const Captured posed = run_on_cpu(scene, e);
         std::vector<glm::vec3> p;
-        for (const glm::vec3& v : posed.positions) p.push_back(glm::vec3(w.matrix * glm::vec4(v, 1.0f)));
+        for (const glm::vec3& v : posed.positions) {
+            p.push_back(glm::vec3(w.matrix * glm::vec4(v, 1.0f)));
+            out.lo = glm::min(out.lo, p.back());
+            out.hi = glm::max(out.hi, p.back());
+        }
         const std::vector<std::uint32_t>& idx = scene.meshes[r.mesh].indices;
-        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) out.push_back({p[idx[i]], p[idx[i + 1]], p[idx[i + 2]]});
+        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) out.triangles.push_back({p[idx[i]], p[idx[i + 1]], p[idx[i + 2]]});
     });
     return out;
 }
 
-// Whether o + s·d, s ∈ (0, s_max), crosses any triangle (Möller–Trumbore, either side).
-bool hits(const std::vector<Triangle>& triangles, glm::vec3 o, glm::vec3 d, float s_max) {
-    for (const Triangle& t : triangles) {
+// The casters' triangles binned by where they project onto the floor plane (z = 0), along the
+// sun or from the eye: the ray between a floor point and the sun (or the eye) can only cross the
+// triangles of that point's cell (each triangle lies in every cell its projection's box touches).
+class FloorGrid {
+public:
+    static constexpr float kCell = 0.05f;
+    static constexpr int kCells = static_cast<int>(2.0f * kFloorHalf / kCell);
+
+    FloorGrid(const Casters& casters, const std::function<glm::vec2(glm::vec3)>& project) : cells_(kCells * kCells) {
+        for (std::uint32_t i = 0; i < casters.triangles.size(); ++i) {
+            const Triangle& t = casters.triangles[i];
+            const glm::vec2 a = project(t.a), b = project(t.b), c = project(t.c);
+            const glm::ivec2 lo = cell(glm::min(a, glm::min(b, c))), hi = cell(glm::max(a, glm::max(b, c)));
+            for (int y = lo.y; y <= hi.y; ++y)
+                for (int x = lo.x; x <= hi.x; ++x) cells_[static_cast<std::size_t>(y * kCells + x)].push_back(i);
+        }
+    }
+    const std::vector<std::uint32_t>& at(glm::vec3 floor_point) const {
+        const glm::ivec2 c = cell(glm::vec2(floor_point));
+        return cells_[static_cast<std::size_t>(c.y * kCells + c.x)];
+    }
+
+private:
+    static glm::ivec2 cell(glm::vec2 p) {
+        return glm::clamp(glm::ivec2(glm::floor((p + glm::vec2(kFloorHalf)) / kCell)), glm::ivec2(0), glm::ivec2(kCells - 1));
+    }
+    std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+// Whether o + s·d, s ∈ (0, s_max), crosses any of the candidate triangles (Möller–Trumbore,
+// either side).
+bool hits(const Casters& casters, const std::vector<std::uint32_t>& candidates, glm::vec3 o, glm::vec3 d, float s_max) {
+    for (std::uint32_t i : candidates) {
+        const Triangle& t = casters.triangles[i];
         const glm::vec3 e1 = t.b - t.a, e2 = t.c - t.a, q = glm::cross(d, e2);
         const float det = glm::dot(e1, q);
         if (std::abs(det) < 1e-12f) continue;
@@ -420,18 +460,21 @@ Material floor_material() {
     return m;
 }
 
-// posed_casters.gltf at time t over a floor, under a shadow-casting sun (instead of the key
-// light a file without lights gets), seen from above.
-Scene casters_over_floor(float t) {
-    Scene scene = scene_from_gltf(asset("posed_casters.gltf"));
+// A glTF file posed at `clip`, time t, its placement's root at `root`, over a floor, under a
+// shadow-casting sun (instead of the key light a file without lights gets), seen from above.
+Scene casters_over_floor(const fs::path& file, const std::string& clip, float t, const Transform& root) {
+    Scene scene = scene_from_gltf(file);
     std::vector<Entity> lights;
     scene.world.view<Light>().each([&](Entity e, const Light&) { lights.push_back(e); });
     for (Entity e : lights) scene.world.destroy(e);
+    const Entity placement = named(scene, file.filename().string());
+    EXPECT_TRUE(placement) << "no placement root for " << file;
+    if (placement) scene.world.get<Transform>(placement) = root;
     scene.camera_automatic = false;
     scene.camera = CameraSettings{};
     scene.camera.position = {0.0f, 0.0f, 7.0f};
     scene.ambient = {kAmbient, 1.0f};
-    choose_animation(scene.world, AnimationChoice{"pose", t});
+    choose_animation(scene.world, AnimationChoice{clip, t});
     pose_scene(scene);
     add_mesh(scene, make_plane(2.0f * kFloorHalf, 2.0f * kFloorHalf), floor_material());
     Light sun;
@@ -455,9 +498,13 @@ struct Judged {
 // floor's ambient term alone where the ray towards the sun hits a posed triangle and ambient +
 // diffuse where it does not, within 1/255 in linear light.
 Judged judge(const Scene& scene, const RenderedImage& image, const std::string& what) {
-    const std::vector<Triangle> triangles = posed_triangles(scene);
-    const glm::mat4 inverse = glm::inverse(camera_projection(scene.camera, kSize) * camera_view(scene.camera));
+    const Casters casters = posed_casters(scene);
     const glm::vec3 eye = scene.camera.position;
+    EXPECT_GT(casters.lo.z, 0.0f) << what << ": the casters must float above the floor";
+    EXPECT_LT(casters.hi.z, eye.z) << what << ": and below the eye";
+    const FloorGrid towards_sun(casters, [](glm::vec3 p) { return glm::vec2(p - p.z / kSun.z * kSun); });
+    const FloorGrid towards_eye(casters, [&](glm::vec3 p) { return glm::vec2(eye + (p - eye) * (eye.z / (eye.z - p.z))); });
+    const glm::mat4 inverse = glm::inverse(camera_projection(scene.camera, kSize) * camera_view(scene.camera));
     const glm::vec3 ambient = kDiffuseOnly.ka * kFloorColour * kAmbient;
     const glm::vec3 diffuse = kDiffuseOnly.kd * -kSun.z * kFloorColour;
     Judged j;
@@ -474,8 +521,8 @@ Judged judge(const Scene& scene, const RenderedImage& image, const std::string& 
             for (int k = 0; k < 9; ++k) {
                 const float a = 0.25f * glm::pi<float>() * static_cast<float>(k);
                 const glm::vec3 q = k == 8 ? p : p + kEdgeMargin * glm::vec3(std::cos(a), std::sin(a), 0.0f);
-                seen += !hits(triangles, eye, q - eye, 1.0f);
-                in_shadow += hits(triangles, q, -kSun, 100.0f);
+                seen += !hits(casters, towards_eye.at(q), eye, q - eye, 1.0f);
+                in_shadow += hits(casters, towards_sun.at(q), q, -kSun, 100.0f);
             }
             if (seen < 9 || (in_shadow != 0 && in_shadow != 9)) continue;
             const bool shadowed = in_shadow == 9;
@@ -493,36 +540,62 @@ Judged judge(const Scene& scene, const RenderedImage& image, const std::string& 
 }
 }  // namespace shadow
 
-class AnimatedShadows : public ::testing::TestWithParam<std::string> {};
-
-// A skinned arm and a morphed flap cast their POSED shadows: at two times of the clip the floor is
-// shadowed exactly where the posed triangles block the sun (so the shadow pass skins and morphs,
-// and the light's view is fitted to the posed bounds), and the footprints differ between the times.
-TEST_P(AnimatedShadows, FootprintFollowsThePose) {
+// At each of two times the floor is judged against the posed casters (no pixel off, enough
+// shadowed and lit pixels judged), and the footprint moved between the times: many pixels are
+// shadowed at one time and lit at the other, both ways.
+void expect_posed_shadows(const fs::path& file, const std::string& clip, float t0, float t1, const Transform& root,
+                          const std::string& pipeline, int min_shadowed, int min_moved) {
     std::vector<shadow::Judged> judged;
-    for (float t : {0.45f, 0.9f}) {
-        Scene scene = shadow::casters_over_floor(t);
+    for (float t : {t0, t1}) {
+        Scene scene = shadow::casters_over_floor(file, clip, t, root);
         OffscreenRequest request;
         request.size = shadow::kSize;
         request.want_linear = true;
-        request.pipeline = source_path("scenes/pipelines/" + GetParam() + ".json");
+        request.pipeline = source_path("scenes/pipelines/" + pipeline + ".json");
         const RenderedImage image = shared_renderer().render(scene, request);
-        const std::string what = GetParam() + " at " + std::to_string(t) + " s";
+        const std::string what = file.filename().string() + ", " + pipeline + ", at " + std::to_string(t) + " s";
         shadow::Judged j = shadow::judge(scene, image, what);
         EXPECT_EQ(j.failures, 0) << what << ": floor pixels off the posed shadow";
-        EXPECT_GT(j.shadowed, 800) << what << ": too few shadowed pixels judged";
+        EXPECT_GT(j.shadowed, min_shadowed) << what << ": too few shadowed pixels judged";
         EXPECT_GT(j.lit, 20000) << what << ": too few lit pixels judged";
-        RecordProperty("shadowed_pixels_" + std::to_string(judged.size()), j.shadowed);
+        ::testing::Test::RecordProperty("shadowed_pixels_" + std::to_string(judged.size()), j.shadowed);
         judged.push_back(std::move(j));
     }
-    // The pose moved the footprint: many pixels are shadowed at one time and lit at the other.
     int moved_in = 0, moved_out = 0;
     for (std::size_t i = 0; i < judged[0].reach.size(); ++i) {
         moved_out += judged[0].reach[i] == shadow::Reach::shadowed && judged[1].reach[i] == shadow::Reach::lit;
         moved_in += judged[0].reach[i] == shadow::Reach::lit && judged[1].reach[i] == shadow::Reach::shadowed;
     }
-    EXPECT_GT(moved_out, 300);
-    EXPECT_GT(moved_in, 300);
+    ::testing::Test::RecordProperty("moved_out", moved_out);
+    ::testing::Test::RecordProperty("moved_in", moved_in);
+    EXPECT_GT(moved_out, min_moved) << file << ": the footprint must move with the pose";
+    EXPECT_GT(moved_in, min_moved) << file << ": the footprint must move with the pose";
+}
+
+class AnimatedShadows : public ::testing::TestWithParam<std::string> {};
+
+// A skinned arm and a morphed flap cast their POSED shadows: at 0.45 and 0.9 s the floor is
+// shadowed exactly where the posed triangles block the sun (so the shadow pass skins and morphs),
+// and the footprints differ between the times.
+TEST_P(AnimatedShadows, FootprintFollowsThePose) {
+    expect_posed_shadows(asset("posed_casters.gltf"), "pose", 0.45f, 0.9f, Transform{}, GetParam(), 800, 300);
+}
+
+// CesiumMan (19 joints, a walk) stood on the floor (its +y up turned to +z, twice its size, feet
+// 0.2 above the floor so the whole shadow lies apart from it), at two times of the walk. Skipped
+// without ../shared.
+TEST(AnimatedShadows, CesiumManFootprintFollowsTheWalk) {
+    const fs::path file = source_path("../shared/gltf-samples/CesiumMan/glTF-Binary/CesiumMan.glb");
+    if (!fs::exists(file)) GTEST_SKIP() << "no glTF samples at " << file.parent_path();
+    Transform root;
+    root.rotation = glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
+    root.scale = glm::vec3(2.0f);  // so the legs' swing moves many pixels of the shadow
+    // Centre the rest pose over the floor, its lowest point 0.2 above it.
+    const shadow::Casters rest = shadow::posed_casters(shadow::casters_over_floor(file, "0", 0.0f, root));
+    ASSERT_FALSE(rest.triangles.empty());
+    const glm::vec3 centre = 0.5f * (rest.lo + rest.hi);
+    root.translation = {-centre.x - 0.4f, -centre.y - 0.3f, 0.2f - rest.lo.z};
+    expect_posed_shadows(file, "0", 0.5f, 1.5f, root, "forward", 800, 200);
 }
 
 INSTANTIATE_TEST_SUITE_P(Pipelines, AnimatedShadows, ::testing::Values("forward", "deferred"),
