@@ -3,19 +3,22 @@
 // flap that move far over the clip "pose", a node-animated cube, and the same with
 // EXT_mesh_gpu_instancing); each test checks against something worked out here, not a golden:
 //   - shadows: the floor under a sun is lit or shadowed exactly where a ray from it towards the
-//     sun hits the posed triangles (the CPU reference of the deformation), at two times;
+//     sun hits the posed triangles (the CPU reference of the deformation), at two times; also
+//     CesiumMan's walk when ../shared has it;
 //   - instancing: an instanced animated node equals its instances drawn as separate entities at
 //     matrices composed by hand; copies of an animated node merged by automatic instancing equal
 //     each copy drawn alone; skinned and morphed copies are never merged and still draw alike;
 //     a skinned and a morphed mesh with EXT_mesh_gpu_instancing equal separate placements;
 //   - displacement: phong.vert displaces the posed surface along the skinned normal by height ×
-//     scale (0.2 by default), read back with transform feedback (vertex_capture.hpp).
+//     scale (0.2 by default), read back with transform feedback (vertex_capture.hpp); tessellated
+//     displacement of the posed arm has the vertex-displaced silhouette.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,7 +81,8 @@ namespace arm {
 const glm::vec3 kShoulder{-1.2f, -0.6f, 1.0f};
 constexpr std::size_t kSegments = 16;  // vertices per ring; the last ring is the tip's
 // The clip turns the shoulder by 90° × t about +z and the elbow back by as much (LINEAR slerp
-// from identity, t in [0, 1) s: the clip loops, so 1 s wraps to the rest pose): the upper arm is at 90t°, the forearm along +x.
+// from identity, t in [0, 1) s: the clip loops, so 1 s wraps to the rest pose): the upper arm is
+// at 90t°, the forearm along +x.
 glm::vec3 tip_at(float t) {
     const float a = glm::radians(90.0f * std::clamp(t, 0.0f, 1.0f));
     return kShoulder + glm::vec3(std::cos(a), std::sin(a), 0.0f) + glm::vec3(1.0f, 0.0f, 0.0f);
@@ -136,7 +140,7 @@ Drawn draw(const Scene& scene, glm::ivec2 size, bool auto_instance = true, const
     return d;
 }
 
-std::size_t covered(const RenderedImage& image, std::size_t i) {
+bool covered(const RenderedImage& image, std::size_t i) {
     return (image.rgba8[i * 4] | image.rgba8[i * 4 + 1] | image.rgba8[i * 4 + 2]) != 0;
 }
 
@@ -181,6 +185,7 @@ void expect_composite(const RenderedImage& together, const std::vector<RenderedI
         worst = std::max(worst, d);
         off += d > 1;
     }
+    ::testing::Test::RecordProperty("composite_worst_difference", worst);
     EXPECT_EQ(overlaps, 0u) << what << ": copies overlap; the composite cannot be judged there";
     EXPECT_EQ(off, 0u) << what << ": pixels differ from the copy drawn alone by more than 1/255 (worst " << worst << ")";
     for (std::size_t k = 0; k < alone.size(); ++k)
@@ -257,6 +262,7 @@ TEST(AnimatedInstancing, InstancedAnimatedNodeEqualsItsInstancesDrawnApart) {
         EXPECT_EQ(instanced.draw_calls, 1u) << "the three instances are one draw";
         EXPECT_EQ(separate.draw_calls, 3u);
         const Difference d = difference(instanced.image, separate.image);
+        RecordProperty("worst_difference_at_" + std::to_string(images.size()), d.worst);
         EXPECT_EQ(d.above_one, 0u) << "at " << t << " s: instanced and separate differ by up to " << d.worst << "/255";
         EXPECT_GT(covered_pixels(instanced.image), 1000u);
         images.push_back(instanced.image);
@@ -358,6 +364,7 @@ TEST(AnimatedInstancing, InstancedSkinnedAndMorphedMeshesEqualSeparatePlacements
     const Drawn want = draw(expected, kInstancingSize);
     EXPECT_EQ(got.draw_calls, 2u) << "one instanced draw each for the arm and the flap";
     const Difference d = difference(got.image, want.image);
+    RecordProperty("worst_difference", d.worst);
     EXPECT_EQ(d.above_one, 0u) << "instanced and separate placements differ by up to " << d.worst << "/255";
     EXPECT_GT(covered_pixels(got.image), 1000u);
 }
@@ -693,6 +700,69 @@ TEST(AnimatedDisplacement, MorphedFlapDisplacesTheMorphedSurface) {
         EXPECT_NEAR(gpu.positions[far_corner].y, 0.6f - w, 1e-5f);
         EXPECT_NEAR(gpu.positions[far_corner].z, 0.8f + 0.4f * w + 0.2f, 1e-5f);
     }
+}
+
+// Tessellated displacement of the posed arm (phong.tesc/tese refine each triangle, then move the
+// refined points along the interpolated skinned displacement normal). Phong tessellation rounds
+// the bend at the elbow (its ring's normals are blended between the two bones) where the vertex
+// mode keeps a sharp crease, so the two silhouettes from above are compared away from the elbow
+// (outside 0.7 of it): there each bone's tube is straight and equal in both modes (IoU ≥ 0.97;
+// the refined tube is rounder than the 16-sided one). The displaced arm is much wider than the
+// undisplaced one, and the pose at 0.8 s differs from the rest pose.
+TEST(AnimatedDisplacement, TessellatedArmFollowsThePose) {
+    constexpr glm::ivec2 kSize{256, 256};
+    CameraSettings camera;
+    camera.position = {0.0f, 0.0f, 7.0f};
+    auto silhouette = [&](float t, std::optional<Displacement> mode) {
+        Scene scene = scene_from_gltf(asset("posed_casters.gltf"));
+        const Entity arm = first_mesh(scene, true);
+        add_white_height_map(scene, arm);
+        scene.camera_automatic = false;
+        scene.camera = camera;
+        scene.displacement = mode;
+        // The flap draws no height map, so only the arm's pixels differ between the modes.
+        scene.world.remove<MeshRenderer>(first_mesh(scene, false));
+        choose_animation(scene.world, AnimationChoice{"pose", t});
+        pose_scene(scene);
+        const RenderedImage image = draw(scene, kSize).image;
+        std::vector<bool> mask(image.rgba8.size() / 4);
+        for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = covered(image, i);
+        return mask;
+    };
+    // Pixels within 0.7 of the elbow at 0.8 s (at the arm's depth, z = 1) are left out.
+    const glm::mat4 view_projection = camera_projection(camera, kSize) * camera_view(camera);
+    auto to_pixel = [&](glm::vec3 p) {
+        const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        return glm::vec2((ndc.x + 1.0f) * 0.5f * kSize.x, (1.0f - ndc.y) * 0.5f * kSize.y);
+    };
+    const glm::vec3 elbow = arm::tip_at(0.8f) - glm::vec3(1.0f, 0.0f, 0.0f);
+    const glm::vec2 elbow_pixel = to_pixel(elbow);
+    const float radius = glm::length(to_pixel(elbow + glm::vec3(0.7f, 0.0f, 0.0f)) - elbow_pixel);
+    auto iou = [&](const std::vector<bool>& a, const std::vector<bool>& b, bool skip_elbow) {
+        std::size_t both = 0, either = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const glm::vec2 centre(static_cast<float>(i % kSize.x) + 0.5f, static_cast<float>(i / kSize.x) + 0.5f);
+            if (skip_elbow && glm::length(centre - elbow_pixel) < radius) continue;
+            both += a[i] && b[i];
+            either += a[i] || b[i];
+        }
+        return either ? double(both) / double(either) : 0.0;
+    };
+    auto area = [](const std::vector<bool>& m) { return static_cast<double>(std::count(m.begin(), m.end(), true)); };
+    const std::vector<bool> tessellated = silhouette(0.8f, Displacement::tessellated);
+    const std::vector<bool> vertex = silhouette(0.8f, Displacement::vertex);
+    const std::vector<bool> off = silhouette(0.8f, Displacement::off);
+    const std::vector<bool> rest = silhouette(0.0f, Displacement::tessellated);
+    const double same = iou(tessellated, vertex, true), whole = iou(tessellated, vertex, false);
+    const double posed = iou(tessellated, rest, false);
+    RecordProperty("iou_tessellated_vertex_away_from_elbow_permille", static_cast<int>(1000 * same));
+    RecordProperty("iou_tessellated_vertex_whole_permille", static_cast<int>(1000 * whole));
+    RecordProperty("iou_posed_rest_permille", static_cast<int>(1000 * posed));
+    EXPECT_GE(same, 0.97) << "tessellated and vertex displacement of the posed arm, away from the elbow";
+    // The tube's radius grows from 0.15 to 0.35: its silhouette's width more than doubles.
+    EXPECT_GT(area(tessellated), 1.8 * area(off));
+    EXPECT_LT(posed, 0.8) << "the pose at 0.8 s must differ from the rest pose";
 }
 
 }  // namespace
