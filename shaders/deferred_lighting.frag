@@ -35,7 +35,12 @@ void main() {
     vec3 c_spec = mix(vec3(1.0), c_mat, g_normal.w);
     PhongTerms t = phong_lighting(P, N, geometric_n, c_mat, c_spec, g_phong, g_color.a);
     vec3 color;
-    switch (u_frame_params.x) {
+#ifdef ECLAT_VIEW_LIT
+    const int view = VIEW_LIT;  // the lit view's variant: no debug view compiled in
+#else
+    const int view = u_frame_params.x;
+#endif
+    switch (view) {
         case VIEW_AMBIENT: color = t.ambient; break;
         case VIEW_DIFFUSE: color = t.diffuse; break;
         case VIEW_SPECULAR: color = t.specular; break;

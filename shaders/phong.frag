@@ -69,8 +69,8 @@ void main() {
 
     vec4 base = u_base_color_factor * v_color;  // vertex colour is white unless the mesh has COLOR_0
     if (map_on(MAP_BASE_COLOR)) base *= texture(u_base_color_texture, uv_base);
-    if (u_mode.y == ALPHA_MASK && base.a < u_emissive.a) discard;
-    if (u_mode.y == ALPHA_OPAQUE) base.a = 1.0;
+    if (alpha_mode() == ALPHA_MASK && base.a < u_emissive.a) discard;
+    if (alpha_mode() == ALPHA_OPAQUE) base.a = 1.0;
     vec3 c_mat = base.rgb;
     float ao = map_on(MAP_OCCLUSION) ? texture(u_occlusion_texture, uv_ao).r : 1.0;
     float height = map_on(MAP_HEIGHT) ? height_at(uv_height) : 0.0;  // data for the height view
@@ -101,6 +101,8 @@ void main() {
     vec3 color;
 #ifdef ECLAT_FORCE_VIEW
     const int view = ECLAT_FORCE_VIEW;  // debug.json: one program per view, chosen as a pass
+#elif defined(ECLAT_VIEW_LIT)
+    const int view = VIEW_LIT;  // the lit view's variant: no debug view compiled in
 #else
     const int view = u_frame_params.x;
 #endif

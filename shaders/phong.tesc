@@ -50,7 +50,7 @@ void main() {
     c_color[gl_InvocationID] = v_color[gl_InvocationID];
     c_displacement_normal[gl_InvocationID] = v_displacement_normal[gl_InvocationID];
     if (gl_InvocationID == 0) {
-        bool refine = map_on(MAP_HEIGHT) && u_mode.x == DISPLACEMENT_TESSELLATED;
+        bool refine = map_on(MAP_HEIGHT) && displacement_mode() == DISPLACEMENT_TESSELLATED;
         float e0 = refine ? edge_level(v_position[1], v_position[2]) : 1.0;
         float e1 = refine ? edge_level(v_position[2], v_position[0]) : 1.0;
         float e2 = refine ? edge_level(v_position[0], v_position[1]) : 1.0;

@@ -9,7 +9,7 @@ layout(location = 4) in vec2 v_uv1;
 layout(location = 5) in vec4 v_color;
 
 void main() {
-    if (u_mode.y == ALPHA_MASK) {
+    if (alpha_mode() == ALPHA_MASK) {
         float alpha = u_base_color_factor.a * v_color.a;
         if (map_on(MAP_BASE_COLOR)) alpha *= texture(u_base_color_texture, map_uv(MAP_BASE_COLOR, v_uv0, v_uv1)).a;
         if (alpha < u_emissive.a) discard;

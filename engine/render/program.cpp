@@ -9,6 +9,8 @@ namespace eclat {
 
 namespace {
 
+std::size_t linked = 0;
+
 std::string shader_log(GLuint shader) {
     GLint length = 0;
     glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
@@ -63,7 +65,10 @@ GlProgram build_program(const ProgramFiles& files) {
                     "shader link failed (program '" + files.name + "'): " + log.c_str());
     }
     for (const auto& shader : compiled) glDetachShader(program.get(), shader.get());
+    ++linked;
     return program;
 }
+
+std::size_t linked_programs() { return linked; }
 
 }  // namespace eclat

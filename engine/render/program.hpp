@@ -1,6 +1,7 @@
 #pragma once
 // Compiles and links a GLSL program from our shader files; a compile or link error becomes an
 // Error whose text names our shader file and line (through the #include map).
+#include <cstddef>
 #include <map>
 #include <string>
 
@@ -15,5 +16,8 @@ struct ProgramFiles {
 };
 
 GlProgram build_program(const ProgramFiles& files);
+
+// Programs build_program() has linked in this process: tests read the difference around a frame.
+std::size_t linked_programs();
 
 }  // namespace eclat

@@ -22,12 +22,8 @@ ProgramCache::ProgramCache(const PassGraph& graph) : graph_(graph) {
 
 bool ProgramCache::has_tessellation(const std::string& name) const { return !programs_.at(name).desc->tess_control.empty(); }
 
-GLuint ProgramCache::get(const std::string& name, bool tessellated) {
-    Variants& v = programs_.at(name);
-    GlProgram& slot = tessellated ? v.tessellated : v.plain;
-    if (slot) return slot.get();
-    const ProgramDesc* p = v.desc;
-    if (tessellated && p->tess_control.empty()) return get(name, false);
+ProgramFiles ProgramCache::files_for(const Entry& entry, bool tessellated) const {
+    const ProgramDesc* p = entry.desc;
     // Each shader file is confined to the pass graph's roots (core/path_policy.hpp) before it
     // is opened: a shipped name resolves in shader_directory(), "./" and "../" by the graph.
     const PathPolicy paths = PathPolicy::for_file(graph_.file);
@@ -48,10 +44,64 @@ GLuint ProgramCache::get(const std::string& name, bool tessellated) {
         // The shader's clamp on every edge's level (--limits tessellation_level, docs/limits.md).
         files.defines["ECLAT_MAX_TESS_LEVEL"] = std::to_string(limit(Limit::tessellation_level));
     }
+    return files;
+}
+
+GlProgram ProgramCache::build(const Entry& entry, const ProgramFiles& files) {
     try {
-        slot = build_program(files);
+        return build_program(files);
     } catch (const Error& e) {
-        throw Error(p->where, e.what());
+        throw Error(entry.desc->where, e.what());
+    }
+}
+
+// What a program's shaders read of a variant key, from their assembled text (includes expanded):
+// the macros interface.glsl, lighting.glsl and the lit view test. Custom shaders that include
+// neither get the all-features program whatever the draw.
+VariantParts ProgramCache::parts_of(Entry& entry) {
+    if (entry.parts) return *entry.parts;
+    const ProgramFiles files = files_for(entry, !entry.desc->tess_control.empty());
+    VariantParts parts;
+    for (const std::string* f : {&files.vertex, &files.tess_control, &files.tess_eval, &files.geometry, &files.fragment}) {
+        if (f->empty()) continue;
+        std::string text;
+        try {
+            text = assemble_shader(*f, files.defines).text;
+        } catch (const Error& e) {
+            throw Error(entry.desc->where, e.what());
+        }
+        parts.object = parts.object || text.find("ECLAT_VARIANT_OBJECT") != std::string::npos;
+        parts.lights = parts.lights || text.find("ECLAT_VARIANT_LIGHTS") != std::string::npos;
+        parts.view = parts.view || text.find("ECLAT_VIEW_LIT") != std::string::npos;
+    }
+    // A G-buffer program lights nothing; a debug.json program shows the one view it is built for.
+    const auto& d = entry.desc->defines;
+    if (d.count("ECLAT_GBUFFER")) parts.lights = parts.view = false;
+    if (d.count("ECLAT_FORCE_VIEW")) parts.view = false;
+    entry.parts = parts;
+    return parts;
+}
+
+GLuint ProgramCache::get(const std::string& name, bool tessellated) {
+    Entry& e = programs_.at(name);
+    if (tessellated && e.desc->tess_control.empty()) tessellated = false;
+    GlProgram& slot = tessellated ? e.tessellated : e.plain;
+    if (!slot) slot = build(e, files_for(e, tessellated));
+    return slot.get();
+}
+
+GLuint ProgramCache::get_variant(const std::string& name, VariantKey key) {
+    Entry& e = programs_.at(name);
+    const bool tessellated = (key & variant::kTessellationStages) && !e.desc->tess_control.empty();
+    VariantKey reduced = reduce_variant(key, parts_of(e));
+    if (reduced == 0) return get(name, tessellated);
+    reduced = tessellated ? reduced | variant::kTessellationStages : reduced & ~variant::kTessellationStages;
+    GlProgram& slot = e.variants[reduced];
+    if (!slot) {
+        ProgramFiles files = files_for(e, tessellated);
+        for (auto& [define, value] : variant_defines(reduced)) files.defines[define] = value;
+        files.name += " [" + describe_variant(reduced) + "]";
+        slot = build(e, files);
     }
     return slot.get();
 }

@@ -33,7 +33,7 @@ float morph_weight(int target) {
 
 Deformed deform(vec3 position, vec3 normal, vec3 tangent) {
     Deformed d = Deformed(position, normal, tangent, mat3(1.0));
-    int targets = u_deform.z;
+    int targets = morphed() ? u_deform.z : 0;
     int stride = u_deform.w;
     for (int t = 0; t < targets; ++t) {
         float w = morph_weight(t);
@@ -43,10 +43,10 @@ Deformed deform(vec3 position, vec3 normal, vec3 tangent) {
         d.normal += w * texelFetch(u_morph_targets, base + stride).xyz;
         d.tangent += w * texelFetch(u_morph_targets, base + 2 * stride).xyz;
     }
-    if (u_deform.x > 0) {
+    if (skinned()) {
         mat4 skin = a_weights0.x * joint_matrix(a_joints0.x) + a_weights0.y * joint_matrix(a_joints0.y) +
                     a_weights0.z * joint_matrix(a_joints0.z) + a_weights0.w * joint_matrix(a_joints0.w);
-        if (u_deform.y != 0)
+        if (eight_influences())
             skin += a_weights1.x * joint_matrix(a_joints1.x) + a_weights1.y * joint_matrix(a_joints1.y) +
                     a_weights1.z * joint_matrix(a_joints1.z) + a_weights1.w * joint_matrix(a_joints1.w);
         d.position = (skin * vec4(d.position, 1.0)).xyz;

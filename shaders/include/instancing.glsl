@@ -5,11 +5,11 @@
 
 layout(location = ATTR_INSTANCE0) in mat4 a_instance;
 
-mat4 instance_model_view() { return u_mode.z != 0 ? u_model_view * a_instance : u_model_view; }
+mat4 instance_model_view() { return instanced() ? u_model_view * a_instance : u_model_view; }
 
 // inverse-transpose(MV · I) = inverse-transpose(MV) · inverse-transpose(I).
 mat3 instance_normal_matrix() {
-    return u_mode.z != 0 ? mat3(u_normal_matrix) * transpose(inverse(mat3(a_instance))) : mat3(u_normal_matrix);
+    return instanced() ? mat3(u_normal_matrix) * transpose(inverse(mat3(a_instance))) : mat3(u_normal_matrix);
 }
 
 #endif

@@ -85,12 +85,34 @@ layout(std140, binding = 1) uniform Object {
     ivec4 u_deform;
 };
 
-bool map_on(int map) { return u_material_maps[map].state.x != 0; }
 int map_uv_set(int map) { return u_material_maps[map].state.y; }
 
 #define ALPHA_OPAQUE 0
 #define ALPHA_MASK 1
 #define ALPHA_BLEND 2
+
+// What a draw uses. A shader variant (engine/render/frame/shader_variant.hpp) is compiled with
+// ECLAT_VARIANT_OBJECT and the draw's features as constants, which equal what the ObjectBlock
+// says for every draw that program is used for: each accessor folds to a constant and the code
+// behind a feature that is off is never compiled (llvmpipe would run both sides of a branch on
+// a uniform). Without it (the all-features program) they read the block, as one program for all.
+#ifdef ECLAT_VARIANT_OBJECT
+bool map_on(int map) { return ((ECLAT_MAPS >> map) & 1) != 0; }
+int alpha_mode() { return ECLAT_ALPHA_MODE; }
+int displacement_mode() { return ECLAT_DISPLACEMENT; }
+bool instanced() { return ECLAT_INSTANCED != 0; }
+bool skinned() { return ECLAT_SKINNED != 0; }
+bool eight_influences() { return ECLAT_EIGHT_INFLUENCES != 0; }
+bool morphed() { return ECLAT_MORPHED != 0; }
+#else
+bool map_on(int map) { return u_material_maps[map].state.x != 0; }
+int alpha_mode() { return u_mode.y; }
+int displacement_mode() { return u_mode.x; }
+bool instanced() { return u_mode.z != 0; }
+bool skinned() { return u_deform.x > 0; }
+bool eight_influences() { return u_deform.y != 0; }
+bool morphed() { return true; }  // the loop runs u_deform.z times
+#endif
 
 // Fixed texture units: 0 base colour (sRGB), 1 occlusion, 2 normal, 3 height (linear),
 // 4 emissive (sRGB); pass inputs from 5 on; the shadow maps on the last two units, so their

@@ -79,6 +79,15 @@ float shadow_visibility(Light light, vec3 P, vec3 geometric_n) {
                  : layer_shadow_visibility(layer, P, geometric_n, light.position.xyz);
 }
 
+// A light's kind and shadow kind, as a shader variant fixes them per light slot
+// (ECLAT_LIGHT0 … ECLAT_LIGHT7, engine/render/frame/shader_variant.hpp): bits of LIGHT_*, or
+// LIGHT_RUNTIME to read them from the light as the all-features program does.
+#define LIGHT_RUNTIME -1
+#define LIGHT_POSITIONAL 1    // position.w != 0
+#define LIGHT_SPOT 2          // spot.w != 0
+#define LIGHT_LAYER_SHADOW 4  // params.z >= 0, not a point light: a layer of u_shadow_maps
+#define LIGHT_CUBE_SHADOW 8   // params.z >= 0, a point light: a cube of u_point_shadow_maps
+
 // Phong in view space, linear light, as the seed states it:
 //   ambient  = k_a · C_mat · C_ambient · mix(1, ao, occlusionStrength)
 //   diffuse  = k_d · max(N·L, 0) · C_mat · C_light
@@ -86,39 +95,77 @@ float shadow_visibility(Light light, vec3 P, vec3 geometric_n) {
 //              (· C_spec for glTF metals; C_spec is white for scene-file materials)
 // Specular is dropped where N·L ≤ 0, so a light behind the surface adds nothing. C_light
 // includes the spot cone, the glTF range window and the shadow where they apply.
+void add_light(inout PhongTerms t, Light light, int code, vec3 P, vec3 N, vec3 V, vec3 geometric_n, vec3 c_mat,
+               vec3 c_spec, vec4 phong) {
+    float k_d = phong.y, k_s = phong.z, shininess = phong.w;
+    vec3 to_light = light.position.xyz - P;
+    bool positional = code == LIGHT_RUNTIME ? light.position.w != 0.0 : (code & LIGHT_POSITIONAL) != 0;
+    bool spot = code == LIGHT_RUNTIME ? light.spot.w != 0.0 : (code & LIGHT_SPOT) != 0;
+    vec3 L = positional ? normalize(to_light) : light.position.xyz;
+    vec3 c_light = light.color.rgb;
+    float d2 = dot(to_light, to_light);
+    if (positional && light.color.w != 0.0) c_light /= max(d2, 1e-8);
+    if (positional && light.params.y > 0.0) {
+        // KHR_lights_punctual's recommended window: clamp(1 − (d/range)⁴, 0, 1).
+        float q = d2 / (light.params.y * light.params.y);
+        c_light *= clamp(1.0 - q * q, 0.0, 1.0);
+    }
+    if (spot) {
+        float cd = dot(light.spot.xyz, -L);
+        float a = clamp(cd * light.spot.w + light.params.x, 0.0, 1.0);
+        c_light *= a * a;
+    }
+    if (code == LIGHT_RUNTIME) c_light *= shadow_visibility(light, P, geometric_n);
+    else if ((code & LIGHT_LAYER_SHADOW) != 0)
+        c_light *= layer_shadow_visibility(int(light.params.z), P, geometric_n, light.position.xyz);
+    else if ((code & LIGHT_CUBE_SHADOW) != 0)
+        c_light *= cube_shadow_visibility(int(light.params.z), P, geometric_n, light.position.xyz);
+    float n_dot_l = dot(N, L);
+    t.diffuse += k_d * max(n_dot_l, 0.0) * c_mat * c_light;
+    if (n_dot_l > 0.0) {
+        vec3 R = reflect(-L, N);
+        t.specular += k_s * pow(max(dot(R, V), 0.0), shininess) * c_light * c_spec;
+    }
+}
+
 PhongTerms phong_lighting(vec3 P, vec3 N, vec3 geometric_n, vec3 c_mat, vec3 c_spec, vec4 phong, float ao_term) {
-    float k_a = phong.x, k_d = phong.y, k_s = phong.z, shininess = phong.w;
+    float k_a = phong.x;
     PhongTerms t;
     t.ambient = k_a * c_mat * u_ambient.rgb * ao_term;
     t.diffuse = vec3(0.0);
     t.specular = vec3(0.0);
     vec3 V = normalize(-P);
-    for (int i = 0; i < u_frame_params.y; ++i) {
-        Light light = u_lights[i];
-        vec3 to_light = light.position.xyz - P;
-        bool positional = light.position.w != 0.0;
-        vec3 L = positional ? normalize(to_light) : light.position.xyz;
-        vec3 c_light = light.color.rgb;
-        float d2 = dot(to_light, to_light);
-        if (positional && light.color.w != 0.0) c_light /= max(d2, 1e-8);
-        if (positional && light.params.y > 0.0) {
-            // KHR_lights_punctual's recommended window: clamp(1 − (d/range)⁴, 0, 1).
-            float q = d2 / (light.params.y * light.params.y);
-            c_light *= clamp(1.0 - q * q, 0.0, 1.0);
-        }
-        if (light.spot.w != 0.0) {
-            float cd = dot(light.spot.xyz, -L);
-            float a = clamp(cd * light.spot.w + light.params.x, 0.0, 1.0);
-            c_light *= a * a;
-        }
-        c_light *= shadow_visibility(light, P, geometric_n);
-        float n_dot_l = dot(N, L);
-        t.diffuse += k_d * max(n_dot_l, 0.0) * c_mat * c_light;
-        if (n_dot_l > 0.0) {
-            vec3 R = reflect(-L, N);
-            t.specular += k_s * pow(max(dot(R, V), 0.0), shininess) * c_light * c_spec;
-        }
-    }
+#ifdef ECLAT_VARIANT_LIGHTS
+    // The frame's lights, one slot each with its kind fixed: nothing runs for a kind or a
+    // shadow the frame does not have, nor for slots past the light count.
+#if ECLAT_LIGHT_COUNT > 0
+    add_light(t, u_lights[0], ECLAT_LIGHT0, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#if ECLAT_LIGHT_COUNT > 1
+    add_light(t, u_lights[1], ECLAT_LIGHT1, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#if ECLAT_LIGHT_COUNT > 2
+    add_light(t, u_lights[2], ECLAT_LIGHT2, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#if ECLAT_LIGHT_COUNT > 3
+    add_light(t, u_lights[3], ECLAT_LIGHT3, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#if ECLAT_LIGHT_COUNT > 4
+    add_light(t, u_lights[4], ECLAT_LIGHT4, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#if ECLAT_LIGHT_COUNT > 5
+    add_light(t, u_lights[5], ECLAT_LIGHT5, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#if ECLAT_LIGHT_COUNT > 6
+    add_light(t, u_lights[6], ECLAT_LIGHT6, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#if ECLAT_LIGHT_COUNT > 7
+    add_light(t, u_lights[7], ECLAT_LIGHT7, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
+#else
+    for (int i = 0; i < u_frame_params.y; ++i)
+        add_light(t, u_lights[i], LIGHT_RUNTIME, P, N, V, geometric_n, c_mat, c_spec, phong);
+#endif
     return t;
 }
 

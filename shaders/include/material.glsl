@@ -8,7 +8,7 @@ layout(binding = UNIT_NORMAL) uniform sampler2D u_normal_texture;
 layout(binding = UNIT_HEIGHT) uniform sampler2D u_height_texture;
 layout(binding = UNIT_EMISSIVE) uniform sampler2D u_emissive_texture;
 
-bool displacement_on() { return map_on(MAP_HEIGHT) && u_mode.x != DISPLACEMENT_OFF; }
+bool displacement_on() { return map_on(MAP_HEIGHT) && displacement_mode() != DISPLACEMENT_OFF; }
 
 // The UV set a map samples, through its texture transform (identity unless the glTF says so).
 vec2 map_uv(int map, vec2 uv0, vec2 uv1) {

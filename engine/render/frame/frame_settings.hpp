@@ -33,6 +33,10 @@ struct FrameSettings {
     // Let a frame take the pass graph's direct path when it has one (graph/direct_path.hpp);
     // false (--no-direct, or a render that reads the linear image) draws the full graph.
     bool direct_path = true;
+    // Draw with the shader variant of each draw's features and the frame's light set
+    // (render/frame/shader_variant.hpp); false draws with each pass's all-features program, one
+    // program with runtime branches for everything (the fallback, and the reference in tests).
+    bool shader_variants = true;
 };
 
 }  // namespace eclat

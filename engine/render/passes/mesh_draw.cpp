@@ -4,6 +4,7 @@
 #include "render/frame/draw_list.hpp"
 #include "render/frame/object_block.hpp"
 #include "render/frame/shader_interface.hpp"
+#include "render/frame/shader_variant.hpp"
 
 namespace eclat {
 
@@ -45,6 +46,11 @@ void draw_meshes(PassContext& context, const glm::mat4& view, const glm::mat4& p
     DrawList& list = scratch_list();
     build_draw_list(scene, pass.filter, view, gpu.mesh_count(), options, list);
     const GLuint streamed = list.instances.empty() ? 0 : gpu.stream_instances(list.instances.data(), list.instances.size());
+    // The frame's part of every draw's shader variant: a light-view pass draws depth, which no
+    // light and no view changes.
+    const bool variants = settings.shader_variants;
+    const VariantKey frame_key = variants && !context.pass.light_view ? frame_variant(context.frame.camera) : 0;
+    GLuint bound_program = 0;  // draws come sorted by their features: most follow one of the same program
 
     for (const DrawItem& d : list.items) {
         const MeshRenderer& renderer = *d.renderer;
@@ -89,7 +95,15 @@ void draw_meshes(PassContext& context, const glm::mat4& view, const glm::mat4& p
                                          : 1;
         const bool tessellate = !points && object.displacement == Displacement::tessellated &&
                                 context.programs.has_tessellation(context.pass.program);
-        glUseProgram(tessellate ? context.programs.get(context.pass.program, true) : plain_program);
+        GLuint program = tessellate ? context.programs.get(context.pass.program, true) : plain_program;
+        if (variants) {
+            VariantKey key = object_variant(object.block);
+            if (context.pass.light_view) key = depth_variant(key);
+            if (tessellate) key |= variant::kTessellationStages;
+            program = context.programs.get_variant(context.pass.program, key | frame_key);
+        }
+        if (program != bound_program) glUseProgram(program);
+        bound_program = program;
         if (points) {
             glDrawArraysInstanced(GL_POINTS, 0, mesh.vertex_count, count);
         } else if (tessellate) {
