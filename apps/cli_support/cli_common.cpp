@@ -149,6 +149,9 @@ void add_display_options(CLI::App& cmd, DisplayOptions& o) {
     cmd.add_flag("--no-direct", o.no_direct,
                  "Draw the whole pass graph (scene pass into its HDR target, then the tone map) where the graph has a "
                  "direct path (`eclat graph` says), to compare");
+    cmd.add_flag("--no-shader-variants", o.no_shader_variants,
+                 "Draw with each pass's all-features program (one program, runtime branches for every map, light and "
+                 "view) instead of a shader variant per feature set and light set: the fallback, and to compare");
 }
 
 void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
@@ -159,6 +162,7 @@ void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
     if (!o.tonemap.empty()) settings.display.tonemap = parse_tone_mapper(o.tonemap);
     if (o.no_shadows) settings.shadows = false;
     if (o.no_direct) settings.direct_path = false;
+    if (o.no_shader_variants) settings.shader_variants = false;
 }
 
 }  // namespace eclat::cli

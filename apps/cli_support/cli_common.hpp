@@ -89,6 +89,7 @@ struct DisplayOptions {
     std::string tonemap;
     bool no_shadows = false;
     bool no_direct = false;
+    bool no_shader_variants = false;  // --no-shader-variants: each pass's all-features program
 };
 void add_display_options(CLI::App& cmd, DisplayOptions& options);
 // Writes the options into the frame settings (they override the scene and the pass graph there).
