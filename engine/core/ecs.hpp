@@ -29,6 +29,11 @@
 //    (membership in the other sets is checked when the cursor reaches an entity).
 //  * References to components are invalidated by adding or removing a component of the same type
 //    (the packed array may reallocate or swap). Re-fetch after such changes; entities stay valid.
+//
+// Caches over the packed arrays (transform propagation keeps positions into them): every pool has
+// a version, bumped whenever an entity enters or leaves it (so whenever positions or addresses may
+// have moved) and by World::touch<T>() for edits a cache must hear of that change no membership
+// (set_parent's links). World::context<T>() holds such a cache per World; it moves with the World.
 #include "core/error.hpp"
 
 #include <atomic>
@@ -117,6 +122,10 @@ public:
     }
     std::size_t size() const noexcept { return dense_.size(); }
     const std::vector<Entity>& entities() const noexcept { return dense_; }
+    std::uint32_t position(Entity e) const noexcept { return sparse_[e.index()]; }  // precondition: contains(e)
+    // Starts at 1 (0 means "no pool" to World::version), bumped by every push, swap_pop and touch.
+    std::uint64_t version() const noexcept { return version_; }
+    void touch() noexcept { ++version_; }
 
     virtual void before_remove(World& world, Entity e) = 0;
     virtual void erase(Entity e) = 0;  // precondition: contains(e)
@@ -124,11 +133,11 @@ public:
 protected:
     static constexpr std::uint32_t npos = 0xFFFFFFFFu;
 
-    std::uint32_t position(Entity e) const noexcept { return sparse_[e.index()]; }
     void push(Entity e) {  // strong guarantee: throws before changing anything
         if (e.index() >= sparse_.size()) sparse_.resize(e.index() + 1, npos);
         dense_.push_back(e);
         sparse_[e.index()] = static_cast<std::uint32_t>(dense_.size() - 1);
+        ++version_;
     }
     // Moves the last entity into e's place; the caller does the same to its component array.
     void swap_pop(Entity e) noexcept {
@@ -138,11 +147,13 @@ protected:
         sparse_[last.index()] = hole;
         sparse_[e.index()] = npos;
         dense_.pop_back();
+        ++version_;
     }
 
 private:
     std::vector<std::uint32_t> sparse_;
     std::vector<Entity> dense_;
+    std::uint64_t version_ = 1;
 };
 
 template <class T>
@@ -161,6 +172,8 @@ public:
     }
     T& get(Entity e) noexcept { return components_[position(e)]; }  // precondition: contains(e)
     const T& get(Entity e) const noexcept { return components_[position(e)]; }
+    T* data() noexcept { return components_.data(); }  // in the order of entities()
+    const T* data() const noexcept { return components_.data(); }
 
     void before_remove(World& world, Entity e) override {
         if constexpr (HasRemoveHook<T>) T::on_remove(world, e);
@@ -352,6 +365,7 @@ public:
         if (!pool.contains(e)) return pool.add(e, std::forward<A>(args)...);
         T replacement(std::forward<A>(args)...);  // built first: args may refer to the old value
         pool.before_remove(*this, e);
+        pool_for<T>().touch();  // a whole new value: caches keyed on the version look again
         T& slot = pool_for<T>().get(e);
         slot = std::move(replacement);
         return slot;
@@ -416,7 +430,57 @@ public:
         return View<const T...>(find_pool<std::remove_const_t<T>>()...);
     }
 
+    // T's packed array (size<T>() long, in the order of entities<T>()) and the entities that own
+    // it, for systems that walk or index it directly; invalidated as references are (above).
+    template <class T>
+    T* packed() {
+        return size<T>() ? pool_for<T>().data() : nullptr;
+    }
+    template <class T>
+    const T* packed() const {
+        const auto* pool = find_pool<T>();
+        return pool && pool->size() ? pool->data() : nullptr;
+    }
+    template <class T>
+    const std::vector<Entity>* entities() const {
+        const auto* pool = find_pool<T>();
+        return pool ? &pool->entities() : nullptr;
+    }
+    // Where e's T sits in packed<T>(); precondition: has<T>(e).
+    template <class T>
+    std::uint32_t position(Entity e) const {
+        return find_pool<T>()->position(e);
+    }
+
+    // 0 while no T was ever stored; changes whenever an entity gains or loses a T, and at touch<T>().
+    template <class T>
+    std::uint64_t version() const {
+        const auto* pool = find_pool<T>();
+        return pool ? pool->version() : 0;
+    }
+    template <class T>
+    void touch() {
+        pool_for<T>().touch();
+    }
+
+    // Per-World state of a system (a cache), default-constructed on first use.
+    template <class T>
+    T& context() {
+        const auto id = detail::type_id<T>();
+        if (id >= contexts_.size()) contexts_.resize(id + 1);
+        if (!contexts_[id]) contexts_[id] = std::make_unique<ContextHolder<T>>();
+        return static_cast<ContextHolder<T>&>(*contexts_[id]).value;
+    }
+
 private:
+    struct ContextSlot {
+        virtual ~ContextSlot() = default;
+    };
+    template <class T>
+    struct ContextHolder final : ContextSlot {
+        T value{};
+    };
+
     struct Slot {
         std::uint32_t generation;
         bool alive;
@@ -450,6 +514,7 @@ private:
     std::vector<std::uint32_t> free_;  // LIFO: the most recently destroyed slot is reused first
     std::size_t alive_ = 0;
     std::vector<std::unique_ptr<detail::SparseSet>> pools_;  // by detail::type_id<T>()
+    std::vector<std::unique_ptr<ContextSlot>> contexts_;    // by detail::type_id<T>()
 };
 
 }  // namespace eclat

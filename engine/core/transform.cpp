@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cstring>
 #include <utility>
 
 namespace eclat {
@@ -69,6 +71,7 @@ void set_parent(World& world, Entity child, Entity parent) {
     // Emplace both before taking references: emplacing may reallocate the Hierarchy array.
     ensure_hierarchy(world, child);
     if (parent) ensure_hierarchy(world, parent);
+    world.touch<Hierarchy>();  // the links change: update_world_transforms walks the tree again
     unlink_from_parent(world, child);
     if (!parent) return;
 
@@ -103,40 +106,109 @@ void destroy_subtree(World& world, Entity root) {
     for (Entity e : doomed) world.destroy(e);
 }
 
-void update_world_transforms(World& world) {
-    // Every transformed entity gets its WorldTransform first, so the references taken below
-    // stay valid (no emplace reallocates the pool while the walk holds them).
-    for (Entity e : world.view<Transform>())
-        if (!world.has<WorldTransform>(e)) world.emplace<WorldTransform>(e);
-    const auto transforms = world.view<Transform>();
-    const auto worlds = world.view<WorldTransform>();
-    const auto links = world.view<Hierarchy>();
+namespace {
 
-    // Depth first from the roots: transformed entities without a parent, and parentless
-    // pass-through hierarchy nodes. Each pending entry points at its parent's world matrix.
-    static const glm::mat4 identity(1.0f);
-    std::vector<std::pair<Entity, const glm::mat4*>> pending;
-    pending.reserve(64);
+constexpr std::uint32_t kNoParent = 0xFFFFFFFFu;
+
+// One transformed entity in propagation order (every parent before its children).
+struct PropagationNode {
+    std::uint32_t transform;  // position in World::packed<Transform>()
+    std::uint32_t world;      // position in World::packed<WorldTransform>()
+    std::uint32_t parent;     // index of the nearest transformed ancestor's node, kNoParent at a root
+};
+
+// update_world_transforms' state, one per World (World::context). The order is rebuilt when an
+// entity gains or loses a Transform, WorldTransform or Hierarchy, or set_parent relinks (the
+// pools' versions); otherwise each call only compares every local Transform with `seen`.
+struct TransformPropagation {
+    std::uint64_t transform_version = 0, world_version = 0, hierarchy_version = 0;
+    std::vector<PropagationNode> nodes;
+    std::vector<Transform> seen;        // the local transform each node's world matrix was made from
+    std::vector<std::uint8_t> changed;  // this call recomputed the node's world matrix
+};
+
+bool same_bits(const Transform& a, const Transform& b) {
+    // Bits, not ==: a NaN that stays NaN is no change, a -0 written over 0 is one (harmlessly).
+    if (std::memcmp(&a.translation, &b.translation, sizeof a.translation) != 0 ||
+        std::memcmp(&a.rotation, &b.rotation, sizeof a.rotation) != 0 || std::memcmp(&a.scale, &b.scale, sizeof a.scale) != 0)
+        return false;
+    if (a.matrix.has_value() != b.matrix.has_value()) return false;
+    return !a.matrix || std::memcmp(&*a.matrix, &*b.matrix, sizeof(glm::mat4)) == 0;
+}
+
+// Walks down from the roots (transformed entities without a parent, and parentless pass-through
+// hierarchy nodes), children in insertion order, recording each transformed entity once.
+void rebuild_order(World& world, TransformPropagation& p) {
+    // Every transformed entity gets its WorldTransform first, so the positions recorded below
+    // stay valid (no emplace moves the pool afterwards).
+    if (const auto* transformed = world.entities<Transform>()) {
+        std::vector<Entity> missing;
+        for (Entity e : *transformed)
+            if (!world.has<WorldTransform>(e)) missing.push_back(e);
+        for (Entity e : missing) world.emplace<WorldTransform>(e);
+    }
+    p.nodes.clear();
+    const auto transforms = world.view<Transform>();
+    const auto links = world.view<Hierarchy>();
+    std::vector<std::pair<Entity, std::uint32_t>> pending;  // entity, its parent's node
     auto walk = [&](Entity root) {
-        pending.emplace_back(root, &identity);
+        pending.emplace_back(root, kNoParent);
         while (!pending.empty()) {
-            auto [e, parent_world] = pending.back();
+            auto [e, parent_node] = pending.back();
             pending.pop_back();
-            const glm::mat4* world_matrix = parent_world;
+            std::uint32_t node = parent_node;  // a pass-through node hands its parent's on
             if (transforms.contains(e)) {
-                glm::mat4& out = worlds.get<WorldTransform>(e).matrix;
-                out = *parent_world * local_matrix(transforms.get<Transform>(e));
-                world_matrix = &out;
+                node = static_cast<std::uint32_t>(p.nodes.size());
+                p.nodes.push_back({world.position<Transform>(e), world.position<WorldTransform>(e), parent_node});
             }
-            if (links.contains(e))
-                for (Entity c = links.get<Hierarchy>(e).first_child; c; c = links.get<Hierarchy>(c).next_sibling)
-                    pending.emplace_back(c, world_matrix);
+            if (!links.contains(e)) continue;
+            // Pushed last child first, so children pop in insertion order (packed order, mostly).
+            const std::size_t first = pending.size();
+            for (Entity c = links.get<Hierarchy>(e).first_child; c; c = links.get<Hierarchy>(c).next_sibling)
+                pending.emplace_back(c, node);
+            std::reverse(pending.begin() + static_cast<std::ptrdiff_t>(first), pending.end());
         }
     };
-    for (Entity e : transforms)
-        if (!links.contains(e) || !links.get<Hierarchy>(e).parent) walk(e);
-    for (Entity e : links)
-        if (!links.get<Hierarchy>(e).parent && !transforms.contains(e)) walk(e);
+    // Roots in packed order (the views walk back to front).
+    if (const auto* transformed = world.entities<Transform>())
+        for (Entity e : *transformed)
+            if (!links.contains(e) || !links.get<Hierarchy>(e).parent) walk(e);
+    if (const auto* linked = world.entities<Hierarchy>())
+        for (Entity e : *linked)
+            if (!links.get<Hierarchy>(e).parent && !transforms.contains(e)) walk(e);
+    p.seen.resize(p.nodes.size());
+    p.changed.assign(p.nodes.size(), 0);
+    p.transform_version = world.version<Transform>();
+    p.world_version = world.version<WorldTransform>();
+    p.hierarchy_version = world.version<Hierarchy>();
+}
+
+}  // namespace
+
+std::size_t update_world_transforms(World& world) {
+    TransformPropagation& p = world.context<TransformPropagation>();
+    const bool rebuilt = p.transform_version != world.version<Transform>() ||
+                         p.world_version != world.version<WorldTransform>() || p.hierarchy_version != world.version<Hierarchy>();
+    if (rebuilt) rebuild_order(world, p);
+    if (p.nodes.empty()) return 0;
+
+    const Transform* locals = world.packed<Transform>();
+    WorldTransform* worlds = world.packed<WorldTransform>();
+    static const glm::mat4 identity(1.0f);
+    std::size_t recomputed = 0;
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+        const PropagationNode& n = p.nodes[i];
+        const Transform& local = locals[n.transform];
+        const bool parent_changed = n.parent != kNoParent && p.changed[n.parent];
+        const bool dirty = rebuilt || parent_changed || !same_bits(local, p.seen[i]);
+        p.changed[i] = dirty ? 1 : 0;
+        if (!dirty) continue;
+        p.seen[i] = local;
+        const glm::mat4& parent_world = n.parent == kNoParent ? identity : worlds[p.nodes[n.parent].world].matrix;
+        worlds[n.world].matrix = parent_world * local_matrix(local);
+        ++recomputed;
+    }
+    return recomputed;
 }
 
 }  // namespace eclat

@@ -64,8 +64,15 @@ void destroy_subtree(World& world, Entity root);
 
 // WorldTransform = parent's world matrix * local_matrix, parents before children, walking down
 // from the roots (so creation order and re-parenting don't matter). A hierarchy node without a
-// Transform counts as identity: its children get its parent's world matrix. Recomputes
-// everything each call (no dirty flags yet).
-void update_world_transforms(World& world);
+// Transform counts as identity: its children get its parent's world matrix.
+//
+// Incremental: only entities whose local Transform changed since the last call, or whose
+// ancestor's did, get a new world matrix; a settled scene recomputes nothing. A change is found
+// by comparing each Transform with the one last propagated (bit for bit), so whoever writes a
+// Transform (animation, the editor, a script, a test) needs to mark nothing. Adding or removing
+// a Transform, WorldTransform or Hierarchy, and set_parent, re-walk the hierarchy and recompute
+// everything once. The result is always the same bits as a full recomputation. Returns how many
+// world matrices it recomputed.
+std::size_t update_world_transforms(World& world);
 
 }  // namespace eclat
