@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/transform.hpp"
+#include "render/frame/box_math.hpp"
 #include "scene/animation.hpp"
 #include "scene/bounds.hpp"
 
@@ -45,16 +46,6 @@ struct Frustum {
             planes[2 * axis + 1] = row(3) - row(axis);
         }
     }
-    // Conservative: a box touching a plane within rounding stays in.
-    bool outside(const CentreExtent& box) const {
-        for (const glm::vec4& plane : planes) {
-            const glm::vec3 n(plane);
-            const float d = glm::dot(n, box.centre) + plane.w;
-            const float r = glm::dot(glm::abs(n), box.extent);
-            if (d + r < -1e-5f * (std::abs(d) + r + std::abs(plane.w))) return true;
-        }
-        return false;
-    }
 };
 
 // How far a height map moves a vertex along its view-space unit normal: |(h - offset) × scale| for h in
@@ -86,12 +77,14 @@ std::uint32_t pair_index(DrawList& out, std::uint64_t key) {
     out.pair_keys.push_back(key);
     out.pair_counts.push_back(0);
     out.pair_batchable.push_back(0);
+    out.pair_depth.push_back(0.0f);
     out.slots[s] = static_cast<std::uint32_t>(out.pair_keys.size());
     return static_cast<std::uint32_t>(out.pair_keys.size() - 1);
 }
 
-// Opaque candidates grouped by pair (counting sort, stable: world order inside a pair), pairs in
-// `pair_order`; each pair's batchable entities become one instanced item when `instance`.
+// The opaque items, grouped by pair (pairs in `pair_order`, world order inside a pair); each
+// pair's batchable entities become one instanced item when `instance`. Every item's and every
+// instance's slot is known from the counts, so one pass in world order writes them all.
 void emit_grouped(const Scene& scene, const DrawListOptions& options, DrawList& out) {
     const std::size_t pairs = out.pair_keys.size();
     out.pair_order.resize(pairs);
@@ -105,39 +98,44 @@ void emit_grouped(const Scene& scene, const DrawListOptions& options, DrawList& 
         std::sort(out.pair_order.begin(), out.pair_order.end(),
                   [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
     }
-    out.pair_start.assign(pairs, 0);
-    std::uint32_t at = 0;
+    auto batched = [&](std::uint32_t p) { return options.instance && out.pair_batchable[p] >= 2; };
+    out.pair_item.resize(pairs);
+    out.pair_instance.resize(pairs);
+    out.pair_batch.resize(pairs);
+    std::uint32_t items = 0, instances = 0;
     for (std::uint32_t p : out.pair_order) {
-        out.pair_start[p] = at;
-        at += out.pair_counts[p];
+        out.pair_item[p] = items;
+        out.pair_instance[p] = instances;
+        if (batched(p)) {
+            items += 1 + out.pair_counts[p] - out.pair_batchable[p];
+            instances += out.pair_batchable[p];
+        } else {
+            items += out.pair_counts[p];
+        }
     }
-    // Indices, not copies: a candidate is ~90 bytes, and this runs per visible entity.
-    out.ordered.resize(out.opaque.size());
-    for (std::uint32_t i = 0; i < out.opaque.size(); ++i) out.ordered[out.pair_start[out.opaque[i].pair]++] = i;
-
-    std::size_t begin = 0;
+    out.items.resize(items);
+    out.instances.resize(instances);
     for (std::uint32_t p : out.pair_order) {
-        const std::size_t end = begin + out.pair_counts[p];
-        const std::size_t batchable = options.instance ? out.pair_batchable[p] : 0;
-        if (batchable >= 2) {
-            DrawItem batch = out.opaque[out.ordered[begin]].item;
-            batch.first_instance = static_cast<std::uint32_t>(out.instances.size());
-            batch.instance_count = static_cast<std::uint32_t>(batchable);
-            bool first = true;
-            for (std::size_t i = begin; i < end; ++i) {
-                const DrawList::Candidate& c = out.opaque[out.ordered[i]];
-                if (!c.batchable) continue;
-                if (first) batch.entity = c.item.entity, batch.renderer = c.item.renderer, batch.model_view = c.item.model_view;
-                first = false;
-                out.instances.push_back(c.item.model_view);
-            }
-            out.items.push_back(batch);
+        if (!batched(p)) continue;
+        out.pair_batch[p] = out.pair_item[p]++;
+        DrawItem& batch = out.items[out.pair_batch[p]];
+        batch.depth = out.pair_depth[p];
+        batch.first_instance = out.pair_instance[p];
+        batch.instance_count = out.pair_batchable[p];
+    }
+    // pair_item / pair_instance are now each pair's write cursors.
+    for (std::size_t i = 0; i < out.opaque.size(); ++i) {
+        const DrawList::Candidate& c = out.opaque[i];
+        const glm::mat4& mv = out.opaque_model_view[i];
+        const std::uint32_t p = c.pair;
+        if (c.batchable && batched(p)) {
+            std::uint32_t& at = out.pair_instance[p];
+            DrawItem& batch = out.items[out.pair_batch[p]];
+            if (at == batch.first_instance) batch.entity = c.entity, batch.renderer = c.renderer, batch.model_view = mv;
+            out.instances[at++] = mv;
+        } else {
+            out.items[out.pair_item[p]++] = DrawItem{c.entity, c.renderer, mv, c.depth, 0, 0};
         }
-        for (std::size_t i = begin; i < end; ++i) {
-            const DrawList::Candidate& c = out.opaque[out.ordered[i]];
-            if (batchable < 2 || !c.batchable) out.items.push_back(c.item);
-        }
-        begin = end;
     }
 }
 
@@ -145,32 +143,45 @@ void emit_grouped(const Scene& scene, const DrawListOptions& options, DrawList& 
 
 void build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& view, std::size_t mesh_count,
                      const DrawListOptions& options, DrawList& out) {
-    out.items.clear();
-    out.instances.clear();
     out.opaque.clear();
+    out.opaque_model_view.clear();
     out.blended.clear();
     out.pair_keys.clear();
     out.pair_counts.clear();
     out.pair_batchable.clear();
+    out.pair_depth.clear();
     std::fill(out.slots.begin(), out.slots.end(), 0u);
     out.considered = out.culled = 0;
 
+    // What the loop asks of each material, once per material instead of once per entity.
+    out.materials.resize(scene.materials.size());
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& m = scene.materials[i];
+        out.materials[i] = {draws(filter, m.alpha_mode), m.alpha_mode == AlphaMode::blend,
+                            displacement_reach(m) + options.margin};
+    }
+
     const bool grouped = options.sort || options.instance;
-    const std::optional<Frustum> frustum = options.projection ? std::optional<Frustum>(*options.projection) : std::nullopt;
+    const bool cull = options.projection != nullptr;
+    const box_math::FrustumPlanes frustum(Frustum(cull ? *options.projection : glm::mat4(1.0f)).planes);
     // Views hold the pools once, so the per-entity checks are plain sparse-set lookups.
     const auto skins = scene.world.view<const Skin>();
     const auto morphs = scene.world.view<const MorphWeights>();
     const auto own_instances = scene.world.view<const Instances>();
+    const bool any_deformed = skins.size_hint() + morphs.size_hint() + own_instances.size_hint() > 0;
+    std::uint64_t last_key = ~0ull;
+    std::uint32_t last_pair = 0;
     scene.world.view<MeshRenderer, WorldTransform>().each([&](Entity e, const MeshRenderer& r, const WorldTransform& world) {
         if (r.mesh >= mesh_count || r.material >= scene.materials.size()) return;
-        const Material& material = scene.materials[r.material];
-        const AlphaMode alpha = material.alpha_mode;
-        if (!draws(filter, alpha)) return;
+        const DrawList::MaterialInfo& material = out.materials[r.material];
+        if (!material.drawn) return;
         ++out.considered;
-        const glm::mat4 mv = view * world.matrix;
+        const glm::mat4 mv = box_math::multiply(view, world.matrix);
         const MeshData& m = scene.meshes[r.mesh];
-        const bool deformed = skins.contains(e) || morphs.contains(e) || own_instances.contains(e);
-        if (frustum) {
+        const bool deformed = any_deformed && (skins.contains(e) || morphs.contains(e) || own_instances.contains(e));
+        // The mesh box's centre in view space: the depth, and (undeformed) the culling box's centre.
+        const glm::vec3 centre = box_math::transform_point(mv, 0.5f * (m.bounds_min + m.bounds_max));
+        if (cull) {
             CentreExtent box;
             if (deformed) {
                 // The posed box (skin, morph weights, instance matrices) in world space, then to view.
@@ -179,36 +190,45 @@ void build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& vie
                 const Bounds b = entity_world_bounds(scene, e, r, world.matrix);
                 box = b.empty ? CentreExtent{{}, glm::vec3(1e30f)} : transform_box(b.lo, b.hi, view);
             } else {
-                box = transform_box(m.bounds_min, m.bounds_max, mv);
+                // transform_box(bounds, mv), written out: the centre is already known.
+                const glm::vec3 half = 0.5f * (m.bounds_max - m.bounds_min);
+                box.centre = centre;
+                box.extent = box_math::box_extent(mv, half);
             }
             // phong.vert displaces along the view-space unit normal, so the reach is a view-space length.
-            box.extent += glm::vec3(displacement_reach(material) + options.margin);
-            if (frustum->outside(box)) {
+            box.extent += glm::vec3(material.reach);
+            if (frustum.outside(box.centre, box.extent)) {
                 ++out.culled;
                 return;
             }
         }
-        float depth = (mv * glm::vec4(0.5f * (m.bounds_min + m.bounds_max), 1.0f)).z;
-        DrawList::Candidate c{{e, &r, mv, depth, 0, 0}, 0, !deformed};
-        if (alpha == AlphaMode::blend) {
-            out.blended.push_back(c);
+        if (material.blended) {
+            out.blended.push_back(DrawItem{e, &r, mv, centre.z, 0, 0});
             return;
         }
+        DrawList::Candidate c{e, &r, centre.z, 0, !deformed};
         if (grouped) {
-            c.pair = pair_index(out, (static_cast<std::uint64_t>(r.mesh) << 32) | r.material);
-            ++out.pair_counts[c.pair];
+            const std::uint64_t key = (static_cast<std::uint64_t>(r.mesh) << 32) | r.material;
+            if (key != last_key) last_key = key, last_pair = pair_index(out, key);
+            c.pair = last_pair;
+            if (out.pair_counts[c.pair]++ == 0) out.pair_depth[c.pair] = c.depth;
             out.pair_batchable[c.pair] += c.batchable ? 1 : 0;
         }
         out.opaque.push_back(c);
+        out.opaque_model_view.push_back(mv);
     });
     if (grouped) {
         emit_grouped(scene, options, out);
     } else {
-        for (const DrawList::Candidate& c : out.opaque) out.items.push_back(c.item);
+        out.items.resize(out.opaque.size());
+        for (std::size_t i = 0; i < out.opaque.size(); ++i) {
+            const DrawList::Candidate& c = out.opaque[i];
+            out.items[i] = DrawItem{c.entity, c.renderer, out.opaque_model_view[i], c.depth, 0, 0};
+        }
     }
     std::stable_sort(out.blended.begin(), out.blended.end(),
-                     [](const DrawList::Candidate& a, const DrawList::Candidate& b) { return a.item.depth < b.item.depth; });
-    for (const DrawList::Candidate& c : out.blended) out.items.push_back(c.item);
+                     [](const DrawItem& a, const DrawItem& b) { return a.depth < b.depth; });
+    out.items.insert(out.items.end(), out.blended.begin(), out.blended.end());
 }
 
 std::vector<DrawItem> build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& view, std::size_t mesh_count) {

@@ -49,17 +49,29 @@ struct DrawList {
     std::size_t considered = 0;        // entities the filter passed, before culling
     std::size_t culled = 0;            // of those, left out by the frustum test
 
-    // Scratch kept between builds so a frame allocates nothing once the sizes settle.
+    // Scratch kept between builds so a frame allocates nothing once the sizes settle. Per
+    // visible opaque entity a small record and, beside it, its model-view matrix: the emit pass
+    // streams both once instead of gathering ~100-byte candidates in pair order.
     struct Candidate {
-        DrawItem item;
+        Entity entity;
+        const MeshRenderer* renderer = nullptr;
+        float depth = 0.0f;
         std::uint32_t pair = 0;  // index into pair_keys
         bool batchable = false;
     };
-    std::vector<Candidate> opaque, blended;
-    std::vector<std::uint32_t> ordered;  // indices into opaque, grouped by pair
+    std::vector<Candidate> opaque;
+    std::vector<glm::mat4> opaque_model_view;  // beside opaque
+    std::vector<DrawItem> blended;
     std::vector<std::uint64_t> pair_keys;  // (mesh << 32) | material, first seen first
-    std::vector<std::uint32_t> pair_counts, pair_batchable, pair_order, pair_start;
+    std::vector<std::uint32_t> pair_counts, pair_batchable, pair_order, pair_item, pair_instance, pair_batch;
+    std::vector<float> pair_depth;     // the pair's first candidate's depth (its batch's depth)
     std::vector<std::uint32_t> slots;  // open-addressing table: pair index + 1, 0 = empty
+    struct MaterialInfo {
+        bool drawn = false;  // by this pass's filter
+        bool blended = false;
+        float reach = 0.0f;  // view-space growth of its boxes: displacement and the margin
+    };
+    std::vector<MaterialInfo> materials;
 };
 
 // Whether a pass with `filter` draws a material with `alpha`.
