@@ -38,6 +38,8 @@ struct Field {
     Scene scene;
     glm::mat4 view{1.0f}, projection{1.0f};
     std::size_t rocks = 0;
+    std::vector<Entity> groups;
+    std::vector<glm::quat> group_rotations;  // as made
 };
 
 // `rocks` rocks in groups of kRocksPerGroup on a square grid 12 m apart, the camera low over one
@@ -63,6 +65,8 @@ Field make_field(std::size_t rocks) {
         gt.translation = glm::vec3((static_cast<float>(g % side) - 0.5f * static_cast<float>(side)) * spacing, 0.0f,
                                    (static_cast<float>(g / side) - 0.5f * static_cast<float>(side)) * spacing);
         gt.rotation = glm::angleAxis(6.2831853f * unit(rng), glm::vec3(0, 1, 0));
+        f.groups.push_back(group);
+        f.group_rotations.push_back(gt.rotation);
         s.world.emplace<WorldTransform>(group);
         for (int r = 0; r < kRocksPerGroup && placed < rocks; ++r, ++placed) {
             Entity rock = s.world.create();
@@ -138,9 +142,55 @@ void BM_FrameCpu(benchmark::State& state) {
     per_entity(state, f.rocks);
 }
 
+// The same with every group entity turned a little each frame, so every rock's world matrix is
+// recomputed (an animated field; BM_TransformPropagation is the settled one, which dirty flags
+// reduce to a compare per entity).
+void turn_groups(Field& f, int frame) {
+    for (std::size_t g = 0; g < f.groups.size(); ++g)
+        f.scene.world.get<Transform>(f.groups[g]).rotation = f.group_rotations[g] *
+                                                             glm::angleAxis(0.01f * static_cast<float>(frame % 600 + 1),
+                                                                            glm::vec3(0, 1, 0));
+}
+
+// Puts the field back as make_field left it, for the benchmarks that run after.
+void settle_groups(Field& f) {
+    for (std::size_t g = 0; g < f.groups.size(); ++g) f.scene.world.get<Transform>(f.groups[g]).rotation = f.group_rotations[g];
+    update_world_transforms(f.scene.world);
+}
+
+void BM_TransformAnimated(benchmark::State& state) {
+    Field& f = field(static_cast<std::size_t>(state.range(0)));
+    int frame = 0;
+    for (auto _ : state) {
+        turn_groups(f, ++frame);
+        benchmark::DoNotOptimize(update_world_transforms(f.scene.world));
+    }
+    settle_groups(f);
+    per_entity(state, f.rocks);
+}
+
 BENCHMARK(BM_TransformPropagation)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransformAnimated)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CullAndDrawList)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+// BM_FrameCpu with the groups turning: every world matrix recomputed each frame.
+void BM_FrameCpuAnimated(benchmark::State& state) {
+    Field& f = field(static_cast<std::size_t>(state.range(0)));
+    DrawList list;
+    const DrawListOptions options = all_stages(f.projection);
+    build_draw_list(f.scene, DrawFilter::all, f.view, f.scene.meshes.size(), options, list);
+    int frame = 0;
+    for (auto _ : state) {
+        turn_groups(f, ++frame);
+        update_world_transforms(f.scene.world);
+        build_draw_list(f.scene, DrawFilter::all, f.view, f.scene.meshes.size(), options, list);
+        benchmark::DoNotOptimize(list.items.data());
+    }
+    settle_groups(f);
+    per_entity(state, f.rocks);
+}
+
 BENCHMARK(BM_FrameCpu)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrameCpuAnimated)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
 // ---- The generated scene on llvmpipe ----
 
@@ -235,6 +285,71 @@ void BM_RocksLoad(benchmark::State& state) {
     state.counters["rss_bytes_per_entity"] = kib * 1024.0 / std::max(1.0, entities);
 }
 BENCHMARK(BM_RocksLoad)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+
+// ---- 40k `shape` cubes (bench/scenes/gen_cube_grid.py): shared meshes or one each ----
+
+std::filesystem::path cube_grid_scene() {
+    static std::filesystem::path path;
+    if (path.empty()) {
+        const std::filesystem::path dir = std::filesystem::path(ECLAT_BINARY_DIR) / "bench-scenes" / "cubes-40k";
+        path = dir / "cubes.json";
+        if (!std::filesystem::exists(path)) {
+            const std::string command = "python3 " + source_path("bench/scenes/gen_cube_grid.py").string() + " --out " +
+                                        dir.string() + " --side 200";
+            if (std::system(command.c_str()) != 0) throw Error("scale_bench: '" + command + "' failed");
+        }
+    }
+    return path;
+}
+
+SceneLoadOptions sharing(bool share) {
+    SceneLoadOptions o;
+    o.share_shapes = share;
+    return o;
+}
+
+// load_scene() of the grid: CPU µs and resident bytes per cube entity, and the meshes it made.
+void BM_CubeGridLoad(benchmark::State& state) {
+    const std::filesystem::path path = cube_grid_scene();
+    double kib = 0, entities = 0, meshes = 0;
+    for (auto _ : state) {
+        const long before = resident_kib();
+        Scene scene = load_scene(path, sharing(state.range(0) != 0));
+        kib = static_cast<double>(resident_kib() - before);
+        entities = static_cast<double>(scene.world.size<MeshRenderer>());
+        meshes = static_cast<double>(scene.meshes.size());
+        state.PauseTiming();
+        { Scene gone = std::move(scene); }
+        state.ResumeTiming();
+    }
+    state.counters["meshes"] = meshes;
+    state.counters["s_per_entity"] = benchmark::Counter(entities, benchmark::Counter::kIsIterationInvariantRate |
+                                                                      benchmark::Counter::kInvert);
+    state.counters["rss_bytes_per_entity"] = kib * 1024.0 / std::max(1.0, entities);
+}
+BENCHMARK(BM_CubeGridLoad)->ArgName("share")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+
+// A steady 1280×720 frame of the grid (cull, instance, sort on): draw calls and main-thread CPU.
+// Upload included once before timing; the shared build uploads one cube, the other 40k.
+void BM_CubeGridFrame(benchmark::State& state) {
+    Scene scene = load_scene(cube_grid_scene(), sharing(state.range(0) != 0));
+    Renderer renderer(context(), load_pass_graph(scene.pipeline));
+    renderer.upload(scene);
+    const FrameSettings settings = frame_settings(scene);
+    renderer.render(scene, settings);
+    glFinish();
+    const std::uint64_t before = mesh_draw_calls();
+    for (auto _ : state) {
+        renderer.render(scene, settings);
+        glFinish();
+    }
+    state.counters["draw_calls"] = static_cast<double>(mesh_draw_calls() - before) /
+                                   static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+    state.counters["ns_per_entity"] = benchmark::Counter(static_cast<double>(scene.world.size<MeshRenderer>()),
+                                                         benchmark::Counter::kIsIterationInvariantRate |
+                                                             benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CubeGridFrame)->ArgName("share")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 

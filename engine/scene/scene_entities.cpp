@@ -2,6 +2,9 @@
 // ("gltf") or another scene file as a prefab ("scene"), either with "overrides".
 #include <glm/gtc/quaternion.hpp>
 
+#include <bit>
+#include <string>
+
 #include "assets/shapes.hpp"
 #include "core/suggest.hpp"
 #include "core/transform.hpp"
@@ -182,24 +185,40 @@ void SceneReader::read_transform(JsonObject t, Transform& out) const {
 std::uint32_t SceneReader::read_mesh(JsonObject m) {
     m.at("shape");  // required: a missing shape is reported as such, at the mesh
     std::string shape = m.choice("shape", "", {"uvsphere", "plane", "cube", "mirrored-plane"});
-    MeshData mesh;
+    // The parameters as read (defaults filled in) name the mesh: equal keys build equal meshes.
+    std::string key = shape;
+    auto add_key = [&](auto value) { key += ' ' + std::to_string(value); };
+    int segments = 0, rings = 0, sub = 0;
+    float radius = 0.0f, cube = 0.0f;
+    glm::vec2 size{0.0f};
     if (shape == "uvsphere") {
-        int segments = m.integer("segments", 64, 3, 4096);
-        int rings = m.integer("rings", 32, 2, 4096);
-        mesh = make_uv_sphere(segments, rings, static_cast<float>(m.number("radius", 1.0, 1e-6, 1e6)));
+        segments = m.integer("segments", 64, 3, 4096);
+        rings = m.integer("rings", 32, 2, 4096);
+        radius = static_cast<float>(m.number("radius", 1.0, 1e-6, 1e6));
+        add_key(segments), add_key(rings), add_key(std::bit_cast<std::uint32_t>(radius));
     } else if (shape == "plane" || shape == "mirrored-plane") {
-        glm::vec2 size = m.vec2("size", {2.0f, 2.0f});
+        size = m.vec2("size", {2.0f, 2.0f});
         if (size.x <= 0 || size.y <= 0) m.fail("size", "plane size must be positive");
-        int sub = m.integer("subdivisions", shape == "plane" ? 1 : 2, 1, 4096);
+        sub = m.integer("subdivisions", shape == "plane" ? 1 : 2, 1, 4096);
         if (shape == "mirrored-plane" && sub % 2 != 0)
             m.fail("subdivisions", "a mirrored plane needs an even number of subdivisions (the mirror line is a grid line)");
-        mesh = shape == "plane" ? make_plane(size.x, size.y, sub) : make_mirrored_uv_plane(size.x, size.y, sub);
+        add_key(std::bit_cast<std::uint32_t>(size.x)), add_key(std::bit_cast<std::uint32_t>(size.y)), add_key(sub);
     } else {
-        mesh = make_cube(static_cast<float>(m.number("size", 1.0, 1e-6, 1e6)));
+        cube = static_cast<float>(m.number("size", 1.0, 1e-6, 1e6));
+        add_key(std::bit_cast<std::uint32_t>(cube));
     }
     m.finish();
+    if (state_.options.share_shapes)
+        if (auto it = state_.shape_meshes.find(key); it != state_.shape_meshes.end()) return it->second;
+    MeshData mesh;
+    if (shape == "uvsphere") mesh = make_uv_sphere(segments, rings, radius);
+    else if (shape == "plane") mesh = make_plane(size.x, size.y, sub);
+    else if (shape == "mirrored-plane") mesh = make_mirrored_uv_plane(size.x, size.y, sub);
+    else mesh = make_cube(cube);
     scene_.meshes.push_back(std::move(mesh));
-    return static_cast<std::uint32_t>(scene_.meshes.size() - 1);
+    const auto index = static_cast<std::uint32_t>(scene_.meshes.size() - 1);
+    if (state_.options.share_shapes) state_.shape_meshes.emplace(std::move(key), index);
+    return index;
 }
 
 Light SceneReader::read_light(JsonObject l) const {

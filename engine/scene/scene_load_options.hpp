@@ -13,6 +13,9 @@ struct SceneLoadOptions {
     // false reads only each texture's header (size, channels, pixel type), to check it without
     // decoding; the scene's image slots then hold no pixels.
     bool decode_images = true;
+    // Entities whose "mesh" names the same shape with the same parameters share one mesh (one
+    // upload, and automatic instancing can merge their draws); false gives each its own copy.
+    bool share_shapes = true;
 };
 
 }  // namespace eclat

@@ -51,6 +51,7 @@ struct LoadState {
     std::map<std::string, std::size_t> image_index;  // resolved path → index into pending
     std::vector<PendingImage> pending;
     std::map<std::string, LoadedGltf> gltf_cache;
+    std::map<std::string, std::uint32_t> shape_meshes;  // shape and its parameters → Scene::meshes index
     std::optional<std::uint32_t> default_material;
     std::map<std::uint32_t, std::string> material_pointer;  // material index → where it was defined
     // Entity names per level (parent entity's bits; null = the scene's roots) → where named first.

@@ -2,6 +2,8 @@
 // frustum test the scalar test's answer, on random inputs (culling and drawn matrices unchanged).
 #include "render/frame/box_math.hpp"
 
+#include "scene/bounds.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -45,6 +47,29 @@ TEST(BoxMath, MultiplyHasGlmBits) {
     }
 }
 
+// transform_box4 against scene/bounds' transform_box (Arvo) plus the growth, and the depth
+// against glm::vec3(m * vec4(centre, 1)).z, bit for bit.
+TEST(BoxMath, TransformedBoxHasTransformBoxBits) {
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<float> unit(-3.0f, 3.0f);
+    for (int i = 0; i < 2000; ++i) {
+        const glm::mat4 m = random_matrix(rng);
+        const glm::vec3 lo(unit(rng), unit(rng), unit(rng));
+        const glm::vec3 hi = lo + glm::abs(glm::vec3(unit(rng), unit(rng), unit(rng)));
+        const float grow = i % 3 == 0 ? 0.0f : std::abs(unit(rng));
+        const eclat::box_math::Box4 b = eclat::box_math::transform_box4(m, 0.5f * (lo + hi), 0.5f * (hi - lo), grow);
+        eclat::CentreExtent want = eclat::transform_box(lo, hi, m);
+        want.extent += glm::vec3(grow);
+        float got_c[4], got_e[4];
+        _mm_storeu_ps(got_c, b.centre);
+        _mm_storeu_ps(got_e, b.extent);
+        ASSERT_TRUE(same_bits(glm::vec3(got_c[0], got_c[1], got_c[2]), want.centre)) << "box " << i;
+        ASSERT_TRUE(same_bits(glm::vec3(got_e[0], got_e[1], got_e[2]), want.extent)) << "box " << i;
+        const float depth = (m * glm::vec4(0.5f * (lo + hi), 1.0f)).z;
+        ASSERT_TRUE(same_bits(b.depth(), depth)) << "box " << i;
+    }
+}
+
 TEST(BoxMath, FrustumTestAgreesWithScalarTest) {
     std::mt19937 rng(12);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
@@ -61,12 +86,12 @@ TEST(BoxMath, FrustumTestAgreesWithScalarTest) {
         const glm::vec3 c(60.0f * unit(rng), 40.0f * unit(rng), -60.0f + 80.0f * unit(rng));
         const glm::vec3 e = glm::abs(glm::vec3(unit(rng), unit(rng), unit(rng))) * 5.0f;
         const bool want = scalar_outside(planes, c, e);
-        ASSERT_EQ(fast.outside(c, e), want) << "box " << i;
+        ASSERT_EQ(fast.outside(eclat::box_math::to_box4(c, e)), want) << "box " << i;
         (want ? out : in)++;
     }
     EXPECT_GT(in, 1000);  // both answers were exercised
     EXPECT_GT(out, 1000);
     // A box exactly touching the near plane (z = -0.5) from in front stays in.
-    EXPECT_FALSE(fast.outside({0, 0, -0.25f}, {0.1f, 0.1f, 0.25f}));
-    EXPECT_TRUE(fast.outside({0, 0, 1.0f}, {0.1f, 0.1f, 0.25f}));
+    EXPECT_FALSE(fast.outside(eclat::box_math::to_box4({0, 0, -0.25f}, {0.1f, 0.1f, 0.25f})));
+    EXPECT_TRUE(fast.outside(eclat::box_math::to_box4({0, 0, 1.0f}, {0.1f, 0.1f, 0.25f})));
 }

@@ -37,15 +37,50 @@ inline glm::mat4 multiply(const glm::mat4& a, const glm::mat4& b) {
 #endif
 }
 
-// glm::vec3(m * glm::vec4(p, 1)) (GLM: (m0 * x + m1 * y) + (m2 * z + m3 * 1)).
-inline glm::vec3 transform_point(const glm::mat4& m, const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
+// A box in view space as centre and half extents, lane 3 unused.
+struct Box4 {
+#if defined(__SSE2__)
+    __m128 centre, extent;
+#else
+    glm::vec3 centre, extent;
+#endif
+    float depth() const {  // the centre's z
+#if defined(__SSE2__)
+        return _mm_cvtss_f32(_mm_shuffle_ps(centre, centre, _MM_SHUFFLE(2, 2, 2, 2)));
+#else
+        return centre.z;
+#endif
+    }
+};
 
-// The half extents of a box of half extents `half` through m's 3×3: |m0| hx + |m1| hy + |m2| hz,
-// summed in that order (transform_box's loop).
-inline glm::vec3 box_extent(const glm::mat4& m, const glm::vec3& half) {
-    glm::vec3 e(0.0f);
-    for (int col = 0; col < 3; ++col) e += glm::abs(glm::vec3(m[col])) * half[col];
-    return e;
+// The box `centre` ± `half` through the affine m, grown by `grow` on every axis: the centre as
+// glm::vec3(m * glm::vec4(centre, 1)) ((m0 x + m1 y) + (m2 z + m3 1)), the extents as
+// transform_box's loop (((0 + |m0| hx) + |m1| hy) + |m2| hz) + grow.
+inline Box4 transform_box4(const glm::mat4& m, const glm::vec3& centre, const glm::vec3& half, float grow) {
+#if defined(__SSE2__)
+    const __m128 m0 = load(m[0]), m1 = load(m[1]), m2 = load(m[2]), m3 = load(m[3]);
+    Box4 b;
+    b.centre = _mm_add_ps(_mm_add_ps(_mm_mul_ps(m0, splat(centre.x)), _mm_mul_ps(m1, splat(centre.y))),
+                          _mm_add_ps(_mm_mul_ps(m2, splat(centre.z)), _mm_mul_ps(m3, splat(1.0f))));
+    __m128 e = _mm_add_ps(_mm_setzero_ps(), _mm_mul_ps(abs(m0), splat(half.x)));
+    e = _mm_add_ps(e, _mm_mul_ps(abs(m1), splat(half.y)));
+    e = _mm_add_ps(e, _mm_mul_ps(abs(m2), splat(half.z)));
+    b.extent = _mm_add_ps(e, splat(grow));
+    return b;
+#else
+    Box4 b{glm::vec3(m * glm::vec4(centre, 1.0f)), glm::vec3(0.0f)};
+    for (int col = 0; col < 3; ++col) b.extent += glm::abs(glm::vec3(m[col])) * half[col];
+    b.extent += glm::vec3(grow);
+    return b;
+#endif
+}
+
+inline Box4 to_box4(const glm::vec3& centre, const glm::vec3& extent) {
+#if defined(__SSE2__)
+    return {_mm_setr_ps(centre.x, centre.y, centre.z, 0.0f), _mm_setr_ps(extent.x, extent.y, extent.z, 0.0f)};
+#else
+    return {centre, extent};
+#endif
 }
 
 // Planes a point p is inside of where dot(plane.xyz, p) + plane.w >= 0 (Gribb and Hartmann's
@@ -62,10 +97,13 @@ public:
     }
     // Wholly outside one plane, conservatively: a box touching a plane within rounding stays in
     // (d = dot(n, c) + w, r = dot(|n|, e); outside where d + r < -1e-5 (|d| + r + |w|)).
-    bool outside(const glm::vec3& c, const glm::vec3& e) const {
+    bool outside(const Box4& box) const {
 #if defined(__SSE2__)
-        const __m128 cx = splat(c.x), cy = splat(c.y), cz = splat(c.z);
-        const __m128 ex = splat(e.x), ey = splat(e.y), ez = splat(e.z);
+        const __m128 c = box.centre, e = box.extent;
+        const __m128 cx = _mm_shuffle_ps(c, c, _MM_SHUFFLE(0, 0, 0, 0)), cy = _mm_shuffle_ps(c, c, _MM_SHUFFLE(1, 1, 1, 1)),
+                     cz = _mm_shuffle_ps(c, c, _MM_SHUFFLE(2, 2, 2, 2));
+        const __m128 ex = _mm_shuffle_ps(e, e, _MM_SHUFFLE(0, 0, 0, 0)), ey = _mm_shuffle_ps(e, e, _MM_SHUFFLE(1, 1, 1, 1)),
+                     ez = _mm_shuffle_ps(e, e, _MM_SHUFFLE(2, 2, 2, 2));
         for (int g = 0; g < 8; g += 4) {
             const __m128 nx = _mm_loadu_ps(x_ + g), ny = _mm_loadu_ps(y_ + g), nz = _mm_loadu_ps(z_ + g);
             const __m128 w = _mm_loadu_ps(w_ + g);
@@ -80,8 +118,8 @@ public:
 #else
         for (int i = 0; i < 6; ++i) {
             const glm::vec3 n(x_[i], y_[i], z_[i]);
-            const float d = glm::dot(n, c) + w_[i];
-            const float r = glm::dot(glm::abs(n), e);
+            const float d = glm::dot(n, box.centre) + w_[i];
+            const float r = glm::dot(glm::abs(n), box.extent);
             if (d + r < -1e-5f * (std::abs(d) + r + std::abs(w_[i]))) return true;
         }
         return false;

@@ -179,42 +179,49 @@ void build_draw_list(const Scene& scene, DrawFilter filter, const glm::mat4& vie
         const glm::mat4 mv = box_math::multiply(view, world.matrix);
         const MeshData& m = scene.meshes[r.mesh];
         const bool deformed = any_deformed && (skins.contains(e) || morphs.contains(e) || own_instances.contains(e));
-        // The mesh box's centre in view space: the depth, and (undeformed) the culling box's centre.
-        const glm::vec3 centre = box_math::transform_point(mv, 0.5f * (m.bounds_min + m.bounds_max));
+        // The mesh's box in view space: its centre's z is the depth; undeformed, it is the box culled.
+        const glm::vec3 half = 0.5f * (m.bounds_max - m.bounds_min);
+        const box_math::Box4 mesh_box = box_math::transform_box4(mv, 0.5f * (m.bounds_min + m.bounds_max), half, material.reach);
+        const float depth = mesh_box.depth();
         if (cull) {
-            CentreExtent box;
+            bool outside;
             if (deformed) {
                 // The posed box (skin, morph weights, instance matrices) in world space, then to view.
                 // A box with nothing in it (a skin whose joints own no vertex) is not culled: there
                 // is nothing to prove outside.
                 const Bounds b = entity_world_bounds(scene, e, r, world.matrix);
-                box = b.empty ? CentreExtent{{}, glm::vec3(1e30f)} : transform_box(b.lo, b.hi, view);
+                CentreExtent box = b.empty ? CentreExtent{{}, glm::vec3(1e30f)} : transform_box(b.lo, b.hi, view);
+                // phong.vert displaces along the view-space unit normal, so the reach is a view-space length.
+                box.extent += glm::vec3(material.reach);
+                outside = frustum.outside(box_math::to_box4(box.centre, box.extent));
             } else {
-                // transform_box(bounds, mv), written out: the centre is already known.
-                const glm::vec3 half = 0.5f * (m.bounds_max - m.bounds_min);
-                box.centre = centre;
-                box.extent = box_math::box_extent(mv, half);
+                outside = frustum.outside(mesh_box);
             }
-            // phong.vert displaces along the view-space unit normal, so the reach is a view-space length.
-            box.extent += glm::vec3(material.reach);
-            if (frustum.outside(box.centre, box.extent)) {
+            if (outside) {
                 ++out.culled;
                 return;
             }
         }
         if (material.blended) {
-            out.blended.push_back(DrawItem{e, &r, mv, centre.z, 0, 0});
+            out.blended.push_back(DrawItem{e, &r, mv, depth, 0, 0});
             return;
         }
-        DrawList::Candidate c{e, &r, centre.z, 0, !deformed};
+        std::uint32_t pair = 0;
         if (grouped) {
             const std::uint64_t key = (static_cast<std::uint64_t>(r.mesh) << 32) | r.material;
             if (key != last_key) last_key = key, last_pair = pair_index(out, key);
-            c.pair = last_pair;
-            if (out.pair_counts[c.pair]++ == 0) out.pair_depth[c.pair] = c.depth;
-            out.pair_batchable[c.pair] += c.batchable ? 1 : 0;
+            pair = last_pair;
+            if (out.pair_counts[pair]++ == 0) out.pair_depth[pair] = depth;
+            out.pair_batchable[pair] += deformed ? 0 : 1;
         }
-        out.opaque.push_back(c);
+        // Field by field into the vector: a candidate built on the stack and copied stalls on
+        // store-to-load forwarding, per entity.
+        DrawList::Candidate& c = out.opaque.emplace_back();
+        c.entity = e;
+        c.renderer = &r;
+        c.depth = depth;
+        c.pair = pair;
+        c.batchable = !deformed;
         out.opaque_model_view.push_back(mv);
     });
     if (grouped) {
