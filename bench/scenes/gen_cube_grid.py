@@ -29,7 +29,8 @@ def main():
                                        "rotationEuler": [0, (i * 37) % 360, 0]}})
     scene = {
         "description": f"{args.side} x {args.side} shape cubes sharing one mesh (bench/scenes/gen_cube_grid.py)",
-        "camera": {"position": [0, 0.6 * args.side, 0.9 * args.side], "target": [0, 0, 0], "fovY": 50},
+        "camera": {"position": [0, 0.6 * args.side, 0.9 * args.side], "target": [0, 0, 0], "fovY": 50, "near": 0.5,
+                   "far": 3.0 * args.side},
         "ambient": {"color": [1, 1, 1], "intensity": 0.3},
         "materials": {"clay": {"baseColor": [0.7, 0.5, 0.4, 1]}},
         "entities": entities,
