@@ -1,6 +1,7 @@
 #include "assets/gltf_images.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <system_error>
 
 #include "assets/gltf_materials.hpp"
@@ -14,6 +15,22 @@ bool png_or_jpeg(const std::vector<std::uint8_t>& b) {
     static const std::uint8_t png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     if (b.size() >= 8 && std::equal(png, png + 8, b.begin())) return true;
     return b.size() >= 3 && b[0] == 0xff && b[1] == 0xd8 && b[2] == 0xff;
+}
+
+// An image whose bytes are neither PNG nor JPEG and that did not decode: the validator's
+// IMAGE_UNRECOGNIZED_FORMAT, a warning. Thrown by the decode task, caught by finish().
+struct UnrecognisedImage : Error {
+    using Error::Error;
+};
+
+// The file's first bytes, enough for png_or_jpeg; nullopt when it cannot be opened.
+std::optional<std::vector<std::uint8_t>> signature(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::vector<std::uint8_t> bytes(8, 0);
+    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    return bytes;
 }
 
 // An image that is not there: every material map sampling it is unbound, which is what glTF
@@ -52,7 +69,25 @@ ImageData ImageDecoder::read_file(const std::filesystem::path& path) const {
 }
 
 ImageData ImageDecoder::read_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) const {
-    return source_.decode_images ? load_image_from_memory(bytes, name) : load_image_header_from_memory(bytes, name);
+    try {
+        return source_.decode_images ? load_image_from_memory(bytes, name) : load_image_header_from_memory(bytes, name);
+    } catch (const Error& e) {
+        if (png_or_jpeg(bytes)) throw;
+        throw UnrecognisedImage(e.where(), e.message());
+    }
+}
+
+ImageData ImageDecoder::read_external(const std::filesystem::path& path) const {
+    try {
+        return read_file(path);
+    } catch (const Error& e) {
+        // Not there (or not readable) stays an error: the file the glTF names is missing.
+        std::error_code ec;
+        std::optional<std::vector<std::uint8_t>> head = std::filesystem::is_regular_file(path, ec) ? signature(path)
+                                                                                                   : std::nullopt;
+        if (!head || png_or_jpeg(*head)) throw;
+        throw UnrecognisedImage(e.where(), e.message());
+    }
 }
 
 void ImageDecoder::start_external() {
@@ -85,7 +120,7 @@ void ImageDecoder::start_external() {
         const std::string text = uri->get<std::string>();
         if (text.empty() || text.rfind("data:", 0) == 0) continue;
         std::filesystem::path path = uri_path(source_, text, "/images/" + std::to_string(i) + "/uri");
-        image_jobs_[i] = decode_async(wants_mean_[i] != 0, [path, this] { return read_file(path); });
+        image_jobs_[i] = decode_async(wants_mean_[i] != 0, [path, this] { return read_external(path); });
     }
 }
 
@@ -94,7 +129,6 @@ void ImageDecoder::start(const GltfContext& ctx) {
     GltfAsset& asset = ctx.asset;
     image_jobs_.resize(model.images.size());
     wants_mean_.resize(model.images.size(), 0);
-    unrecognised_.assign(model.images.size(), 0);
     asset.image_names.resize(model.images.size());
     asset.images.resize(model.images.size());  // filled by finish(); height maps from extras go after
     for (std::size_t i = 0; i < model.images.size(); ++i) {
@@ -102,7 +136,6 @@ void ImageDecoder::start(const GltfContext& ctx) {
         std::string pointer = "/images/" + std::to_string(i);
         const bool mean = wants_mean_[i] != 0;
         if (!img.image.empty()) {
-            unrecognised_[i] = png_or_jpeg(img.image) ? 0 : 1;
             std::string hint = img.mimeType == "image/jpeg" ? ".jpg" : img.mimeType == "image/png" ? ".png" : "";
             if (hint.empty() && !img.uri.empty()) hint = std::filesystem::path(img.uri).extension().string();
             if (hint.empty()) hint = ".png";
@@ -117,7 +150,7 @@ void ImageDecoder::start(const GltfContext& ctx) {
         } else if (!img.uri.empty()) {
             asset.image_names[i] = img.uri;
             std::filesystem::path path = uri_path(source_, img.uri, pointer + "/uri");
-            if (!image_jobs_[i].valid()) image_jobs_[i] = decode_async(mean, [path, this] { return read_file(path); });
+            if (!image_jobs_[i].valid()) image_jobs_[i] = decode_async(mean, [path, this] { return read_external(path); });
         } else {
             ctx.fail(pointer, "image has neither a uri nor a bufferView");
         }
@@ -131,17 +164,17 @@ void ImageDecoder::finish(GltfAsset& asset) {
             DecodedImage d = image_jobs_[i].get();
             asset.images[i] = std::move(d.image);
             if (d.mean) image_means_[static_cast<int>(i)] = *d.mean;
+        } catch (const UnrecognisedImage& e) {
+            // A warning, as the validator's: drawn without it, as peers do. The message names
+            // the file (or "image N (embedded)") and why the decoder gave up.
+            const std::string name = i < asset.image_names.size() ? asset.image_names[i] : std::string();
+            asset.warnings.push_back("/images/" + std::to_string(i) + ": unrecognised image format (neither PNG nor JPEG)" +
+                                     (name.empty() ? std::string() : " in " + name) + ", textures using it drawn as if absent (" +
+                                     e.what() + ")");
+            drop_image(asset, static_cast<int>(i));
+            image_means_[static_cast<int>(i)] = glm::vec4(1.0f);
+            continue;
         } catch (const Error& e) {
-            if (i < unrecognised_.size() && unrecognised_[i]) {
-                // A warning, as the validator's: drawn without it, as peers do.
-                asset.warnings.push_back("/images/" + std::to_string(i) +
-                                         ": unrecognised image format (neither PNG nor JPEG), textures using it drawn as if "
-                                         "absent (" +
-                                         e.what() + ")");
-                drop_image(asset, static_cast<int>(i));
-                image_means_[static_cast<int>(i)] = glm::vec4(1.0f);
-                continue;
-            }
             for (std::size_t k = i + 1; k < image_jobs_.size(); ++k)
                 if (image_jobs_[k].valid()) image_jobs_[k].wait();
             source_.fail("/images/" + std::to_string(i), e.what());

@@ -46,6 +46,10 @@ private:
     std::future<DecodedImage> decode_async(bool mean, Decode decode);
     ImageData read_file(const std::filesystem::path& path) const;
     ImageData read_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) const;
+    // read_file for a file the glTF names: bytes that are neither PNG nor JPEG (glTF's two image
+    // formats) and do not decode throw UnrecognisedImage, as read_memory's callers do for
+    // embedded bytes; a missing or unreadable file, or PNG/JPEG that does not decode, Error.
+    ImageData read_external(const std::filesystem::path& path) const;
 
     const GltfSource& source_;
     GltfLoadOptions options_;
@@ -60,10 +64,6 @@ private:
     std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
     std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
     std::map<int, glm::vec4> image_means_;               // by image, computed while decoding
-    // By image: embedded bytes that are neither PNG nor JPEG (glTF's two image formats). If such
-    // an image fails to decode it is the validator's IMAGE_UNRECOGNIZED_FORMAT, a warning: the
-    // textures using it draw as if absent.
-    std::vector<char> unrecognised_;
 };
 
 }  // namespace eclat::gltf_detail

@@ -4,8 +4,10 @@
 # not decode: a PNG whose header is valid but whose pixel data is cut short passes `check` (exit
 # 0, silent) and fails `render` (exit 2, the image named) — for an external image, an embedded
 # (data:) one and a metallic-roughness texture (whose mean a render takes from the pixels),
-# placed by a scene and checked as a glTF file. A missing image, a file that is not an image and
-# a header over the image_edge limit are still errors of `check`, each naming the image.
+# placed by a scene and checked as a glTF file. A missing image and a header over the image_edge
+# limit are still errors of `check`, each naming the image; a file of no image format (neither
+# PNG nor JPEG, and undecodable) is the validator's IMAGE_UNRECOGNIZED_FORMAT, a warning naming
+# /images/0 and the file, for check and render alike (docs/gltf.md).
 set -uo pipefail
 eclat=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
@@ -100,13 +102,23 @@ for name in truncated embedded-truncated; do
   fi
 done
 
+# Text bytes under a .png name: a warning, the texture drawn as absent; check and render agree.
+for f in not-an-image.json not-an-image.gltf; do
+  check "$work/$f"
+  if [[ $rc -eq 0 && "$err" == *"/images/0: unrecognised image format"* && "$err" == *"not-an-image.png"* ]]; then
+    ok "check $f: warned"
+  else
+    bad "check $f: exit $rc, want exit 0 and the warning: $err"
+  fi
+done
+render "$work/not-an-image.json"
+if [[ $rc -eq 0 && "$err" == *"/images/0: unrecognised image format"* ]]; then ok "render not-an-image.json: warned, drawn"; else bad "render not-an-image.json: exit $rc: $err"; fi
+
 want_missing="missing.png: image file not found"
-want_text="not-an-image.png"
 want_wide="limit image_edge"
-for name in missing not-an-image too-wide; do
+for name in missing too-wide; do
   case $name in
     missing) want=$want_missing ;;
-    not-an-image) want=$want_text ;;
     too-wide) want=$want_wide ;;
   esac
   for f in "$name.json" "$name.gltf"; do

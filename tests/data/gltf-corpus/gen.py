@@ -35,6 +35,10 @@ COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9
 PNG = png_rgba(2, 2, [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255])
 
 
+# Bytes of no image format (no PNG, JPEG, KTX2 or WebP signature; nothing OpenImageIO reads).
+UNKNOWN_IMAGE_BYTES = b"\x00ECLAT-UNKNOWN-IMAGE-FORMAT\x00\x00\x00\x00"
+
+
 def data_uri(mime, data):
     return "data:" + mime + ";base64," + base64.b64encode(data).decode("ascii")
 
@@ -520,9 +524,17 @@ def valid_cases():
     c["ok-buffer-without-uri-unused.gltf"] = a
     # An image whose bytes are in no format the validator knows (it warns): drawn without it.
     a = textured_quad()
-    a.g["images"][0] = {"bufferView": a.view(b"\x00ECLAT-UNKNOWN-IMAGE-FORMAT\x00\x00\x00\x00"),
+    a.g["images"][0] = {"bufferView": a.view(UNKNOWN_IMAGE_BYTES),
                         "mimeType": "image/png"}
     c["ok-image-unknown-format.gltf"] = a
+    # The same bytes in an external file, named with an extension no one knows and with ".png":
+    # the format is the bytes', not the name's.
+    for name, uri in (("image-external-unknown-format", "image-external-unknown-format.xyz"),
+                      ("image-external-png-name-unknown-bytes", "image-external-png-name-unknown-bytes.png")):
+        a = textured_quad()
+        a.g["images"][0] = {"uri": uri}
+        a.external_files = {uri: UNKNOWN_IMAGE_BYTES}
+        c["ok-%s.gltf" % name] = a
 
     # A node used as a camera and a mesh holder at once, and a named everything.
     a = triangle()
@@ -615,6 +627,16 @@ def broken_cases():
         texCoord=1), textured_quad)
     bad("bad-image-not-an-image", lambda a: a.g["images"][0].update(
         uri=data_uri("image/png", b"this is not a png at all")), textured_quad)
+
+    # External image files: one that is not there, one with a PNG signature and garbage after it.
+    bad("bad-image-external-missing", lambda a: a.g["images"][0].update(uri="bad-image-external-missing.png"),
+        textured_quad)
+    png_garbage = b"\x89PNG\r\n\x1a\n" + bytes((i * 37 + 11) % 256 for i in range(56))
+
+    def png_signature_garbage(a):
+        a.g["images"][0] = {"uri": "bad-image-external-png-garbage.png"}
+        a.external_files = {"bad-image-external-png-garbage.png": png_garbage}
+    bad("bad-image-external-png-garbage", png_signature_garbage, textured_quad)
     bad("bad-base-color-factor-range", lambda a: (a.add("materials", {
         "pbrMetallicRoughness": {"baseColorFactor": [2.0, 1.0, 1.0, 1.0]}}), prim(a).update(material=0)))
     bad("bad-alpha-cutoff-negative", lambda a: (a.add("materials", {"alphaMode": "MASK", "alphaCutoff": -0.5}),
@@ -693,6 +715,9 @@ def broken_cases():
 
 
 def write_case(out, name, asset):
+    for file_name, data in sorted(getattr(asset, "external_files", {}).items()):
+        with open(os.path.join(out, file_name), "wb") as f:
+            f.write(data)
     if getattr(asset, "raw_json", None):
         with open(os.path.join(out, name), "wb") as f:
             f.write(asset.raw_json + b"\n")
