@@ -7,7 +7,7 @@
 # placed by a scene and checked as a glTF file. A missing image and a header over the image_edge
 # limit are still errors of `check`, each naming the image; a file of no image format (neither
 # PNG nor JPEG, and undecodable) is the validator's IMAGE_UNRECOGNIZED_FORMAT, a warning naming
-# /images/0 and the file, for check and render alike (docs/gltf.md).
+# /images/0 and the file (`eclat info` lists it; check and render load it), docs/gltf.md.
 set -uo pipefail
 eclat=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
@@ -102,17 +102,20 @@ for name in truncated embedded-truncated; do
   fi
 done
 
-# Text bytes under a .png name: a warning, the texture drawn as absent; check and render agree.
+# Text bytes under a .png name: a warning, the texture drawn as absent. check and render pass
+# (exit 0; they print no warnings), `eclat info` lists the warning with its pointer and the file.
 for f in not-an-image.json not-an-image.gltf; do
   check "$work/$f"
-  if [[ $rc -eq 0 && "$err" == *"/images/0: unrecognised image format"* && "$err" == *"not-an-image.png"* ]]; then
-    ok "check $f: warned"
-  else
-    bad "check $f: exit $rc, want exit 0 and the warning: $err"
-  fi
+  if [[ $rc -eq 0 ]]; then ok "check $f: loads"; else bad "check $f: exit $rc, want 0: $err"; fi
 done
 render "$work/not-an-image.json"
-if [[ $rc -eq 0 && "$err" == *"/images/0: unrecognised image format"* ]]; then ok "render not-an-image.json: warned, drawn"; else bad "render not-an-image.json: exit $rc: $err"; fi
+if [[ $rc -eq 0 ]]; then ok "render not-an-image.json: drawn"; else bad "render not-an-image.json: exit $rc: $err"; fi
+err=$("$eclat" info "$work/not-an-image.gltf" 2>&1); rc=$?
+if [[ $rc -eq 0 && "$err" == *"/images/0: unrecognised image format"*"not-an-image.png"* ]]; then
+  ok "info not-an-image.gltf: warned at /images/0, naming the file"
+else
+  bad "info not-an-image.gltf: exit $rc, want the warning: $err"
+fi
 
 want_missing="missing.png: image file not found"
 want_wide="limit image_edge"
