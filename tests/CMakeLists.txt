@@ -259,3 +259,11 @@ if(XVFB_RUN)
                    "${CMAKE_CURRENT_SOURCE_DIR}/data/animation" "${CMAKE_BINARY_DIR}/view-reload-time-test")
   set_tests_properties(window.view_reload_keeps_time PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 180)
 endif()
+
+# Filmic's looks through the CLI (docs/gltf.md "Filmic's looks"): --look and the scene's "look"
+# agree, spellings agree, a look without filmic is exit 2 naming it. Skipped (77) without Blender's
+# OCIO config.
+add_test(NAME cli.filmic_look
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/filmic_look.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/filmic-look-out")
+set_tests_properties(cli.filmic_look PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -149,6 +149,12 @@ void add_display_options(CLI::App& cmd, DisplayOptions& o) {
     cmd.add_flag("--no-direct", o.no_direct,
                  "Draw the whole pass graph (scene pass into its HDR target, then the tone map) where the graph has a "
                  "direct path (`eclat graph` says), to compare");
+    cmd.add_option("--look", o.look,
+                   "Filmic's look, as in Blender 3.4 (needs --tonemap filmic, or a scene/graph's): " + filmic_look_choices())
+        ->check([](const std::string& text) {
+            return parse_filmic_look(text) ? std::string()
+                                           : "unknown Filmic look '" + text + "'; expected one of " + filmic_look_choices();
+        });
 }
 
 void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
@@ -159,6 +165,15 @@ void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
     if (!o.tonemap.empty()) settings.display.tonemap = parse_tone_mapper(o.tonemap);
     if (o.no_shadows) settings.shadows = false;
     if (o.no_direct) settings.direct_path = false;
+    if (!o.look.empty()) {
+        settings.display.look = parse_filmic_look(o.look);
+        settings.display.look_where = SourceLocation("--look");
+        // Beside a --tonemap of another curve it is wrong whatever the scene says.
+        if (settings.display.tonemap && *settings.display.tonemap != ToneMapper::filmic &&
+            *settings.display.look != FilmicLook::none)
+            throw Error(settings.display.look_where, "a look of the Filmic view needs --tonemap filmic, not --tonemap " +
+                                                         tone_mapper_name(*settings.display.tonemap));
+    }
 }
 
 }  // namespace eclat::cli

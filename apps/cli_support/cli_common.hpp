@@ -89,6 +89,7 @@ struct DisplayOptions {
     std::string tonemap;
     bool no_shadows = false;
     bool no_direct = false;
+    std::string look;  // --look NAME: a Filmic look (graph/tone_mapping.hpp), only with filmic in effect
 };
 void add_display_options(CLI::App& cmd, DisplayOptions& options);
 // Writes the options into the frame settings (they override the scene and the pass graph there).

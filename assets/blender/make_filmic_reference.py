@@ -6,9 +6,11 @@
 # Blender 3.4 (Debian 12). A 640×480 orthographic view of an 8×6 grid of emission planes
 # (80×80 pixels each) on a black world: what Cycles sees of a plane is its emission, colour ×
 # strength, so each patch's linear value is known exactly (no lights, nothing bounces). Film
-# exposure 0, gamma 1, view transform Filmic, look None, display sRGB, dither off, a near-box
-# pixel filter. Outputs, next to this script: filmic.patches.json (each patch's linear RGB and
-# pixel rectangle) and filmic.cycles.png (RGB, 8-bit, as Blender saves it).
+# exposure 0, gamma 1, view transform Filmic, display sRGB, dither off, a near-box pixel filter.
+# Outputs, next to this script: filmic.patches.json (each patch's linear RGB and pixel
+# rectangle, and which image holds which look) and, RGB 8-bit as Blender saves them,
+# filmic.cycles.png (look None) and filmic.<look>.cycles.png for each of LOOKS (the same render
+# through the look: Blender applies it in the display transform, after Cycles).
 import json
 import os
 
@@ -17,6 +19,12 @@ import bpy
 HERE = os.path.dirname(os.path.abspath(__file__))
 WIDTH, HEIGHT, COLUMNS, ROWS = 640, 480, 8, 6
 PATCH = WIDTH // COLUMNS  # 80 pixels; the planes fill their cells exactly
+# Two looks at either end of the contrast range (eclat --look checks them all against OCIO).
+LOOKS = ['High Contrast', 'Very Low Contrast']
+
+
+def look_file(look):
+    return 'filmic.cycles.png' if look == 'None' else 'filmic.' + look.lower().replace(' ', '-') + '.cycles.png'
 
 
 def radiances():
@@ -91,11 +99,13 @@ def main():
         scene.collection.objects.link(obj)
         patches.append({'linear': rgb, 'rect': [x0, y0, PATCH, PATCH]})
 
-    scene.render.filepath = os.path.join(HERE, 'filmic.cycles.png')
-    bpy.ops.render.render(write_still=True)
+    for look in ['None'] + LOOKS:
+        scene.view_settings.look = look
+        scene.render.filepath = os.path.join(HERE, look_file(look))
+        bpy.ops.render.render(write_still=True)
     doc = {'generator': 'assets/blender/make_filmic_reference.py', 'blender': bpy.app.version_string,
            'view_transform': 'Filmic', 'look': 'None', 'exposure': 0.0, 'display': 'sRGB',
-           'image': 'filmic.cycles.png', 'patches': patches}
+           'image': look_file('None'), 'looks': {look: look_file(look) for look in LOOKS}, 'patches': patches}
     with open(os.path.join(HERE, 'filmic.patches.json'), 'w') as f:
         f.write(json.dumps(doc, indent=1) + '\n')
 

@@ -1,6 +1,8 @@
 #include "assets/filmic_tables.hpp"
 
 #include <cstdlib>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <system_error>
 
@@ -12,9 +14,13 @@ namespace {
 const char* kNeededFor = "--tonemap filmic";
 
 struct Baked {
+    std::once_flag once;
     FilmicTables tables;
     std::string failure;
 };
+
+// Look None is no look at all: OCIO is given "".
+std::string ocio_look(const std::string& look) { return look == "None" ? std::string() : look; }
 }  // namespace
 
 std::vector<std::filesystem::path> filmic_config_candidates() {
@@ -39,14 +45,23 @@ std::filesystem::path find_filmic_config() {
                                   "); install Debian's blender-data or set OCIO to a Blender config.ocio");
 }
 
-const FilmicTables& filmic_tables() {
-    static std::once_flag once;
-    static Baked baked;
-    std::call_once(once, [] {
+const FilmicTables& filmic_tables(const std::string& look_name) {
+    static std::mutex mutex;
+    static std::map<std::string, std::unique_ptr<Baked>> baked_looks;  // entries never move or go
+    const std::string look = ocio_look(look_name);
+    Baked* entry = nullptr;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        std::unique_ptr<Baked>& slot = baked_looks[look];
+        if (!slot) slot = std::make_unique<Baked>();
+        entry = slot.get();
+    }
+    Baked& baked = *entry;
+    std::call_once(baked.once, [&] {
         try {
             const std::filesystem::path config = find_filmic_config();
             std::string error;
-            if (!load_oiio_module(kNeededFor).bake_filmic(config.c_str(), &baked.tables, &error))
+            if (!load_oiio_module(kNeededFor).bake_filmic(config.c_str(), look.c_str(), &baked.tables, &error))
                 baked.failure = config.string() + ": " + error;
         } catch (const Error& e) {
             baked.failure = e.what();
@@ -56,10 +71,10 @@ const FilmicTables& filmic_tables() {
     return baked.tables;
 }
 
-void apply_filmic_reference(std::vector<float>& rgb) {
+void apply_filmic_reference(std::vector<float>& rgb, const std::string& look) {
     const std::filesystem::path config = find_filmic_config();
     std::string error;
-    if (!load_oiio_module(kNeededFor).apply_filmic(config.c_str(), rgb.data(), rgb.size() / 3, &error))
+    if (!load_oiio_module(kNeededFor).apply_filmic(config.c_str(), ocio_look(look).c_str(), rgb.data(), rgb.size() / 3, &error))
         throw Error({config.string()}, error);
 }
 

@@ -19,12 +19,15 @@ std::vector<std::filesystem::path> filmic_config_candidates();
 // The config in use; throws Error naming every path tried when none exists.
 std::filesystem::path find_filmic_config();
 
-// Baked once (thread-safe) and kept; throws Error naming the config (or the paths tried) and
-// why when the config is missing, unreadable or has no Blender-3-style Filmic view.
-const FilmicTables& filmic_tables();
+// `look` is the config's look name ("High Contrast"; "" = None; graph/tone_mapping.hpp's
+// filmic_look_name gives it, "None" is taken as "").
+// Baked once per look (thread-safe) and kept; throws Error naming the config (or the paths
+// tried) and why when the config is missing, unreadable, has no Blender-3-style Filmic view or
+// not the look.
+const FilmicTables& filmic_tables(const std::string& look = {});
 
-// The whole view through OCIO's processor, in place (linear RGB → sRGB-encoded display RGB):
-// the reference tests compare the tables with.
-void apply_filmic_reference(std::vector<float>& rgb);
+// The whole view with `look` through OCIO's processor, built as Blender builds it, in place
+// (linear RGB → sRGB-encoded display RGB): the reference tests compare the tables with.
+void apply_filmic_reference(std::vector<float>& rgb, const std::string& look = {});
 
 }  // namespace eclat

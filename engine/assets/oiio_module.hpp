@@ -19,7 +19,7 @@
 namespace eclat::oiio_module {
 
 // Bumped whenever the table changes, so a stale module from another build is refused.
-inline constexpr int kApiVersion = 2;
+inline constexpr int kApiVersion = 3;
 
 // What a file's header says. `type`: 0 = 8-bit, 1 = 16-bit, 2 = float (half, float and double
 // are read as float), the order of PixelType in image.hpp.
@@ -58,12 +58,23 @@ struct CompareReport {
 // sampled through OCIO; OCIO interpolates it tetrahedrally), then a curve_size-entry 1D curve over
 // [0, 1] (the view's base-contrast file, linear interpolation) whose output is the display value
 // (sRGB-encoded). Cube index: (b × n + g) × n + r.
+//
+// With a look, Blender (intern/opencolorio) puts the config's LookTransform (Linear → the look's
+// process space "Filmic Log") before the view, whose colour space starts from Linear again: the
+// image goes through the cube, the look's two curves, Filmic Log's to_reference (an inverse lg2),
+// then the cube and the base curve once more. `look` holds the per-channel middle part, from the
+// first cube's output to the second cube's shaper coordinate in [0, 1] (curve_size entries over
+// [0, look_max], linear interpolation, clamped); empty for look None. look_max is 1 where the
+// look's first curve clamps there (every look but the empty "Medium Contrast"), else the cube's
+// largest output (1/0.66: nothing clamps it before the second cube).
 struct FilmicTables {
     float log2_min = 0.0f;
     float log2_max = 0.0f;
     int cube_size = 0;
     std::vector<float> cube;  // cube_size³ × 3
     std::vector<float> curve;
+    std::vector<float> look;
+    float look_max = 1.0f;
 };
 
 struct Api {
@@ -86,12 +97,14 @@ struct Api {
     // named `font` (a path or a name in OpenImageIO's font path) can be used.
     bool (*draw_text)(std::uint8_t* rgba8, int width, int height, int x, int y, const char* text, int font_px, const char* font,
                       const float* colour, int colour_channels, bool centre_y, std::string* error);
-    // Reads Blender's OCIO config at `config_path` and fills `tables` (see FilmicTables); false
-    // when the config has no sRGB/Filmic view of that two-stage shape.
-    bool (*bake_filmic)(const char* config_path, FilmicTables* tables, std::string* error);
-    // The whole view through OCIO's own processor, in place on `count` linear RGB triples (the
-    // reference the tables are tested against).
-    bool (*apply_filmic)(const char* config_path, float* rgb, std::size_t count, std::string* error);
+    // Reads Blender's OCIO config at `config_path` and fills `tables` (see FilmicTables) for the
+    // config's look named `look` ("" = None); false when the config has no sRGB/Filmic view of
+    // that two-stage shape or no such look.
+    bool (*bake_filmic)(const char* config_path, const char* look, FilmicTables* tables, std::string* error);
+    // The whole view with `look` ("" = None) through OCIO's own processor, built as Blender 3.4
+    // builds its display processor, in place on `count` linear RGB triples (the reference the
+    // tables are tested against).
+    bool (*apply_filmic)(const char* config_path, const char* look, float* rgb, std::size_t count, std::string* error);
 };
 
 }  // namespace eclat::oiio_module

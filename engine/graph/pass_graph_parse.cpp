@@ -44,7 +44,7 @@ private:
         JsonObject root(doc, doc.root(), "");
         // "$schema" lets editors find the JSON Schema; the engine ignores it.
         expect_keys(root, {"$schema", "include", "resources", "programs", "passes", "linearOutput", "views", "exposure",
-                           "tonemap", "exposure_camera"});
+                           "tonemap", "exposure_camera", "look"});
         if (root.has("include")) read_includes(doc, root);
         if (root.has("resources")) read_resources(doc, root);
         if (root.has("programs")) read_programs(doc, root);
@@ -62,7 +62,7 @@ private:
         if (root.has("exposure"))
             desc_.display.exposure = static_cast<float>(root.number("exposure", -kMaxExposureStops, kMaxExposureStops));
         if (root.has("exposure_camera")) desc_.display.exposure = read_exposure_camera(root);
-        if (root.has("tonemap")) desc_.display.tonemap = parse_tone_mapper(root.choice("tonemap", "none", tone_mapper_names()));
+        read_tonemap_and_look(root, desc_.display);
         chain_.pop_back();
     }
 

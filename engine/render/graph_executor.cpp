@@ -291,8 +291,11 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects_.frame_ubo.get());
     glBindBufferBase(GL_UNIFORM_BUFFER, kObjectBlockBinding, objects_.object_ubo.get());
     if (editor_) upload_selection(scene, settings);
-    if (!filmic_lut_ && static_cast<int>(frame.camera.display.y + 0.5f) == static_cast<int>(ToneMapper::filmic))
-        filmic_lut_ = make_filmic_texture(filmic_tables());
+    if (static_cast<int>(frame.camera.display.y + 0.5f) == static_cast<int>(ToneMapper::filmic) &&
+        (!filmic_lut_ || filmic_lut_look_ != frame.filmic_look)) {
+        filmic_lut_ = make_filmic_texture(filmic_tables(filmic_look_name(frame.filmic_look)));
+        filmic_lut_look_ = frame.filmic_look;
+    }
 
     timer_.collect();
     if (settings.gpu_timings) timer_.begin_frame();

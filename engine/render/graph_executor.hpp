@@ -68,6 +68,7 @@ private:
     GlBuffer selection_;        // the outline's selection bit set (editor_outline.frag)
     std::vector<std::uint32_t> selection_words_;
     GlTexture filmic_lut_;  // made the first time a frame asks for filmic (render/filmic_texture.hpp)
+    FilmicLook filmic_lut_look_ = FilmicLook::none;  // the look filmic_lut_ holds; another one remakes it
     struct DirectTarget {
         GlFramebuffer framebuffer;  // the output's colour buffer + the direct scene pass's depth
         GLuint output = 0;          // for this output framebuffer,

@@ -102,8 +102,8 @@ void SceneReader::read_settings() {
     state_.attempt([&] { root.string("description", ""); });
     if (root.has("materials")) state_.attempt([&] { collect_material_defs(root.object("materials")); });
     if (scope_.prefab) {
-        for (const char* key :
-             {"pipeline", "camera", "cameras", "ambient", "view", "maps", "displacement", "exposure", "tonemap", "shadows"})
+        for (const char* key : {"pipeline", "camera", "cameras", "ambient", "view", "maps", "displacement", "exposure", "tonemap",
+                                "shadows", "look"})
             root.allow(key);
         return;
     }
@@ -154,8 +154,7 @@ void SceneReader::read_settings() {
         });
     }
     if (root.has("exposure_camera")) state_.attempt([&] { scene_.display.exposure = read_exposure_camera(root); });
-    if (root.has("tonemap"))
-        state_.attempt([&] { scene_.display.tonemap = parse_tone_mapper(root.choice("tonemap", "none", tone_mapper_names())); });
+    if (root.has("tonemap") || root.has("look")) state_.attempt([&] { read_tonemap_and_look(root, scene_.display); });
     if (root.has("shadows")) state_.attempt([&] { scene_.shadows = root.boolean("shadows", true); });
 }
 

@@ -58,54 +58,64 @@ vec3 tonemap_agx(vec3 c) {
     return clamp(rec2020_to_srgb * v, 0.0, 1.0);
 }
 
-// Blender 3's Filmic view (look None), OpenColorIO's two stages from its tables
-// (assets/filmic_tables.hpp), repeated as OCIO runs them so the result is OCIO's, not a fit:
-// slices 0–64 of u_filmic_lut hold the 65³ cube (Linear → Filmic Log at the nodes of a log2
-// shaper over `log2_range` stops), slice 65 the 4096-entry base-contrast curve, entry i at texel
-// (i % 65, i / 65). Tetrahedral cube interpolation and a linear curve, OCIO's choices; texelFetch
-// throughout, so no texture filtering's reduced-precision weights enter.
+// Blender 3's Filmic view, OpenColorIO's stages from its tables (assets/filmic_tables.hpp),
+// repeated as OCIO runs them so the result is OCIO's, not a fit: slices 0–64 of u_filmic_lut
+// hold the 65³ cube (Linear → Filmic Log at the nodes of a log2 shaper over `log2_range` stops),
+// slice 65 the 4096-entry base-contrast curve, entry i at texel (i % 65, i / 65), slice 66 the
+// look's table alike (over [0, look_max], look_max at texel (63, 64)) and at (64, 64) 1 when a
+// look is baked in (render/filmic_texture.hpp).
+// Tetrahedral cube interpolation and linear curves, OCIO's choices; texelFetch throughout, so no
+// texture filtering's reduced-precision weights enter.
 layout(binding = UNIT_FILMIC_LUT) uniform sampler3D u_filmic_lut;
 
 vec3 filmic_cube_node(ivec3 i) { return texelFetch(u_filmic_lut, i, 0).rgb; }
 
-float filmic_curve_node(int i) { return texelFetch(u_filmic_lut, ivec3(i % 65, i / 65, 65), 0).r; }
-
-float filmic_curve(float x) {
+// Entry i of the 4096-entry table in `slice` (65: base curve, 66: look), linearly over [0, 1].
+float filmic_table(int slice, float x) {
     float p = clamp(x, 0.0, 1.0) * 4095.0;
     int i = min(int(p), 4094);
-    return mix(filmic_curve_node(i), filmic_curve_node(i + 1), p - float(i));
+    float a = texelFetch(u_filmic_lut, ivec3(i % 65, i / 65, slice), 0).r;
+    float b = texelFetch(u_filmic_lut, ivec3((i + 1) % 65, (i + 1) / 65, slice), 0).r;
+    return mix(a, b, p - float(i));
 }
 
-vec3 tonemap_filmic(vec3 c, vec2 log2_range) {
-    vec3 s = clamp((log2(max(c, vec3(1e-10))) - log2_range.x) / (log2_range.y - log2_range.x), 0.0, 1.0) * 64.0;
+// The cube at shaper coordinates `t` in [0, 1]³, tetrahedrally.
+vec3 filmic_cube(vec3 t) {
+    vec3 s = clamp(t, 0.0, 1.0) * 64.0;
     ivec3 i = min(ivec3(s), ivec3(63));
     vec3 f = s - vec3(i);
     vec3 c000 = filmic_cube_node(i), c111 = filmic_cube_node(i + ivec3(1));
-    vec3 v;
     if (f.r > f.g) {
         if (f.g > f.b)
-            v = (1.0 - f.r) * c000 + (f.r - f.g) * filmic_cube_node(i + ivec3(1, 0, 0)) +
-                (f.g - f.b) * filmic_cube_node(i + ivec3(1, 1, 0)) + f.b * c111;
-        else if (f.r > f.b)
-            v = (1.0 - f.r) * c000 + (f.r - f.b) * filmic_cube_node(i + ivec3(1, 0, 0)) +
-                (f.b - f.g) * filmic_cube_node(i + ivec3(1, 0, 1)) + f.g * c111;
-        else
-            v = (1.0 - f.b) * c000 + (f.b - f.r) * filmic_cube_node(i + ivec3(0, 0, 1)) +
-                (f.r - f.g) * filmic_cube_node(i + ivec3(1, 0, 1)) + f.g * c111;
-    } else {
-        if (f.b > f.g)
-            v = (1.0 - f.b) * c000 + (f.b - f.g) * filmic_cube_node(i + ivec3(0, 0, 1)) +
-                (f.g - f.r) * filmic_cube_node(i + ivec3(0, 1, 1)) + f.r * c111;
-        else if (f.b > f.r)
-            v = (1.0 - f.g) * c000 + (f.g - f.b) * filmic_cube_node(i + ivec3(0, 1, 0)) +
-                (f.b - f.r) * filmic_cube_node(i + ivec3(0, 1, 1)) + f.r * c111;
-        else
-            v = (1.0 - f.g) * c000 + (f.g - f.r) * filmic_cube_node(i + ivec3(0, 1, 0)) +
-                (f.r - f.b) * filmic_cube_node(i + ivec3(1, 1, 0)) + f.b * c111;
+            return (1.0 - f.r) * c000 + (f.r - f.g) * filmic_cube_node(i + ivec3(1, 0, 0)) +
+                   (f.g - f.b) * filmic_cube_node(i + ivec3(1, 1, 0)) + f.b * c111;
+        if (f.r > f.b)
+            return (1.0 - f.r) * c000 + (f.r - f.b) * filmic_cube_node(i + ivec3(1, 0, 0)) +
+                   (f.b - f.g) * filmic_cube_node(i + ivec3(1, 0, 1)) + f.g * c111;
+        return (1.0 - f.b) * c000 + (f.b - f.r) * filmic_cube_node(i + ivec3(0, 0, 1)) +
+               (f.r - f.g) * filmic_cube_node(i + ivec3(1, 0, 1)) + f.g * c111;
+    }
+    if (f.b > f.g)
+        return (1.0 - f.b) * c000 + (f.b - f.g) * filmic_cube_node(i + ivec3(0, 0, 1)) +
+               (f.g - f.r) * filmic_cube_node(i + ivec3(0, 1, 1)) + f.r * c111;
+    if (f.b > f.r)
+        return (1.0 - f.g) * c000 + (f.g - f.b) * filmic_cube_node(i + ivec3(0, 1, 0)) +
+               (f.b - f.r) * filmic_cube_node(i + ivec3(0, 1, 1)) + f.r * c111;
+    return (1.0 - f.g) * c000 + (f.g - f.r) * filmic_cube_node(i + ivec3(0, 1, 0)) +
+           (f.r - f.b) * filmic_cube_node(i + ivec3(1, 1, 0)) + f.b * c111;
+}
+
+vec3 tonemap_filmic(vec3 c, vec2 log2_range) {
+    vec3 v = filmic_cube((log2(max(c, vec3(1e-10))) - log2_range.x) / (log2_range.y - log2_range.x));
+    // A look (Blender puts its LookTransform before the view): its curves, back to Linear and
+    // through the view's shaper per channel (slice 66), then the cube once more.
+    if (texelFetch(u_filmic_lut, ivec3(64, 64, 66), 0).r > 0.5) {
+        vec3 t = v / texelFetch(u_filmic_lut, ivec3(63, 64, 66), 0).r;
+        v = filmic_cube(vec3(filmic_table(66, t.r), filmic_table(66, t.g), filmic_table(66, t.b)));
     }
     // The curve's output is the display value (sRGB-encoded); decoded here so the caller's
     // sRGB encoding gives it back, as for the other curves.
-    vec3 display = clamp(vec3(filmic_curve(v.r), filmic_curve(v.g), filmic_curve(v.b)), 0.0, 1.0);
+    vec3 display = clamp(vec3(filmic_table(65, v.r), filmic_table(65, v.g), filmic_table(65, v.b)), 0.0, 1.0);
     return mix(pow((display + 0.055) / 1.055, vec3(2.4)), display / 12.92, lessThanEqual(display, vec3(0.04045)));
 }
 

@@ -666,6 +666,21 @@ TEST_F(SceneLoaderDisplay, ExposureTonemapAndShadowsAreRead) {
     EXPECT_TRUE(plain.shadows);
 }
 
+// "look" (Filmic's, graph/tone_mapping.hpp) goes with "tonemap": read with filmic, refused at
+// /look beside another curve or when it is no look of Filmic's.
+TEST_F(SceneLoaderDisplay, LookIsReadWithFilmicAndRefusedWithoutIt) {
+    Scene scene = load(R"({"tonemap": "filmic", "look": "high-contrast"})");
+    EXPECT_EQ(scene.display.look, eclat::FilmicLook::high_contrast);
+    EXPECT_EQ(scene.display.look_where.pointer, "/look");
+    Scene alone = load(R"({"look": "Very Low Contrast"})");  // the pass graph's curve may be filmic
+    EXPECT_EQ(alone.display.look, eclat::FilmicLook::very_low_contrast);
+    EXPECT_FALSE(alone.display.tonemap.has_value());
+    const std::string other = R"({"tonemap": "aces", "look": "High Contrast"})";
+    EXPECT_EQ(error(other).rfind(at(other, "\"High Contrast\"") + ": /look: ", 0), 0u) << error(other);
+    const std::string unknown = R"({"tonemap": "filmic", "look": "Punchy"})";
+    EXPECT_EQ(error(unknown).rfind(at(unknown, "\"Punchy\"") + ": /look: unknown Filmic look", 0), 0u) << error(unknown);
+}
+
 TEST_F(SceneLoaderDisplay, BadValuesNameThePlace) {
     const std::string curve = R"({"tonemap": "filmick"})";
     EXPECT_EQ(error(curve).rfind(at(curve, "\"filmick\"") + ": /tonemap: ", 0), 0u) << error(curve);

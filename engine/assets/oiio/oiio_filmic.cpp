@@ -5,7 +5,9 @@
 // Log" (an lg2 allocation, a 65³ cube, a uniform allocation), then a 1D base-contrast curve file.
 // The tables sample those two stages separately at the nodes of OCIO's own LUTs, so trilinear
 // use of the 1D curve and a tetrahedral lookup of the cube (what OCIO does) reproduce the view
-// up to float rounding instead of approximating one combined LUT.
+// up to float rounding instead of approximating one combined LUT. A look adds one more
+// per-channel table between two passes through the cube (FilmicTables::look).
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -23,12 +25,50 @@ constexpr const char* kView = "Filmic";
 constexpr int kCubeSize = 65;     // filmic_desat65cube.spi3d's size: the nodes are OCIO's own
 constexpr int kCurveSize = 4096;  // the base-contrast .spi1d's length over [0, 1]
 
-OCIO::ConstProcessorRcPtr whole_view(const OCIO::ConstConfigRcPtr& config) {
+// The space a look ends in (its process space), or "" where Blender drops the look: what
+// Blender's display processor asks OCIO (LookTransform::GetLooksResultColorSpace).
+std::string look_result_space(const OCIO::ConstConfigRcPtr& config, const char* look) {
+    if (!look || !*look) return {};
+    if (!config->getLook(look)) throw OCIO::Exception((std::string("the config has no look '") + look + "'").c_str());
+    const char* space = OCIO::LookTransform::GetLooksResultColorSpace(config, config->getCurrentContext(), look);
+    return space ? space : "";
+}
+
+// Blender 3.4's display processor (intern/opencolorio/ocio_impl.cc, createDisplayProcessor) with
+// exposure 0 and gamma 1: a LookTransform into the look's result space, then the display/view
+// from there with the view's own looks bypassed.
+OCIO::ConstProcessorRcPtr whole_view(const OCIO::ConstConfigRcPtr& config, const char* look) {
+    auto group = OCIO::GroupTransform::Create();
+    std::string from = OCIO::ROLE_SCENE_LINEAR;
+    const std::string look_space = look_result_space(config, look);
+    if (!look_space.empty()) {
+        auto look_transform = OCIO::LookTransform::Create();
+        look_transform->setSrc(from.c_str());
+        look_transform->setDst(look_space.c_str());
+        look_transform->setLooks(look);
+        group->appendTransform(look_transform);
+        from = look_space;
+    }
     auto transform = OCIO::DisplayViewTransform::Create();
-    transform->setSrc(OCIO::ROLE_SCENE_LINEAR);
+    transform->setSrc(from.c_str());
+    transform->setLooksBypass(!look_space.empty());
     transform->setDisplay(kDisplay);
     transform->setView(kView);
-    return config->getProcessor(transform);
+    group->appendTransform(transform);
+    return config->getProcessor(group);
+}
+
+// A per-channel stage sampled at `size` grey nodes over [0, max] (OCIO's 1D LUTs there are per
+// channel and equal on each, so the red output serves all three).
+std::vector<float> sample_curve(const OCIO::ConstConfigRcPtr& config, const OCIO::ConstTransformRcPtr& stage, int size,
+                                float max = 1.0f) {
+    std::vector<float> grey(static_cast<std::size_t>(size) * 3);
+    for (int i = 0; i < size; ++i) grey[i * 3] = grey[i * 3 + 1] = grey[i * 3 + 2] = max * float(i) / float(size - 1);
+    OCIO::PackedImageDesc line(grey.data(), size, 1, 3);
+    config->getProcessor(stage)->getDefaultCPUProcessor()->apply(line);
+    std::vector<float> out(static_cast<std::size_t>(size));
+    for (int i = 0; i < size; ++i) out[i] = grey[i * 3];
+    return out;
 }
 
 // The allocation's range from the log space's first transform: lg2 over [vars[0], vars[1]].
@@ -52,7 +92,7 @@ bool log_range(const OCIO::ConstConfigRcPtr& config, const char* log_space, floa
 }
 }  // namespace
 
-bool bake_filmic(const char* config_path, FilmicTables* tables, std::string* error) {
+bool bake_filmic(const char* config_path, const char* look, FilmicTables* tables, std::string* error) {
     try {
         OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(config_path);
         const char* view_space = config->getDisplayViewColorSpaceName(kDisplay, kView);
@@ -91,13 +131,38 @@ bool bake_filmic(const char* config_path, FilmicTables* tables, std::string* err
         OCIO::PackedImageDesc cube(out.cube.data(), static_cast<long>(n) * n * n, 1, 3);
         config->getProcessor(log_stage)->getDefaultCPUProcessor()->apply(cube);
 
-        // The curve at its file's own nodes (grey triples; the curve is the same on each channel).
-        std::vector<float> grey(kCurveSize * 3);
-        for (int i = 0; i < kCurveSize; ++i) grey[i * 3] = grey[i * 3 + 1] = grey[i * 3 + 2] = float(i) / float(kCurveSize - 1);
-        OCIO::PackedImageDesc line(grey.data(), kCurveSize, 1, 3);
-        config->getProcessor(curve_file)->getDefaultCPUProcessor()->apply(line);
-        out.curve.resize(kCurveSize);
-        for (int i = 0; i < kCurveSize; ++i) out.curve[i] = grey[i * 3];
+        // The curve at its file's own nodes.
+        out.curve = sample_curve(config, curve_file, kCurveSize);
+
+        // A look: from the first cube's output (the look's process space must be that log
+        // space) through the look's transform and back to Linear, then the view's lg2 shaper,
+        // at the look files' nodes (they are 4096-entry curves over [0, 1] like the base one).
+        const std::string look_space = look_result_space(config, look);
+        if (!look_space.empty()) {
+            if (look_space != to_log->getDst()) {
+                *error = std::string("look '") + look + "' works in '" + look_space + "', not the view's '" + to_log->getDst() +
+                         "'";
+                return false;
+            }
+            auto shaper = OCIO::DynamicPtrCast<const OCIO::GroupTransform>(
+                config->getColorSpace(to_log->getDst())->getTransform(OCIO::COLORSPACE_DIR_FROM_REFERENCE));
+            auto middle = OCIO::GroupTransform::Create();
+            // "Medium Contrast" has no transform at all; Blender still sends it through.
+            if (OCIO::ConstTransformRcPtr look_transform = config->getLook(look)->getTransform())
+                middle->appendTransform(look_transform->createEditableCopy());
+            auto to_linear = OCIO::ColorSpaceTransform::Create();
+            to_linear->setSrc(to_log->getDst());
+            to_linear->setDst(OCIO::ROLE_SCENE_LINEAR);
+            middle->appendTransform(to_linear);
+            middle->appendTransform(shaper->getTransform(0)->createEditableCopy());  // checked lg2 by log_range
+            // The cube's outputs reach 1/0.66; a look's first curve clamps them to [0, 1], so its
+            // nodes are the table's. Where nothing clamps (an empty look) the table spans them all.
+            const float cube_max = *std::max_element(out.cube.begin(), out.cube.end());
+            const std::vector<float> ends = sample_curve(config, middle, 2, std::max(cube_max, 1.0f));
+            const std::vector<float> at_one = sample_curve(config, middle, 2, 1.0f);
+            out.look_max = std::abs(ends[1] - at_one[1]) <= 1e-6f ? 1.0f : std::max(cube_max, 1.0f);
+            out.look = sample_curve(config, middle, kCurveSize, out.look_max);
+        }
         *tables = std::move(out);
         return true;
     } catch (const std::exception& e) {
@@ -106,11 +171,11 @@ bool bake_filmic(const char* config_path, FilmicTables* tables, std::string* err
     }
 }
 
-bool apply_filmic(const char* config_path, float* rgb, std::size_t count, std::string* error) {
+bool apply_filmic(const char* config_path, const char* look, float* rgb, std::size_t count, std::string* error) {
     try {
         OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(config_path);
         OCIO::PackedImageDesc image(rgb, static_cast<long>(count), 1, 3);
-        whole_view(config)->getDefaultCPUProcessor()->apply(image);
+        whole_view(config, look)->getDefaultCPUProcessor()->apply(image);
         return true;
     } catch (const std::exception& e) {
         *error = std::string("OpenColorIO: ") + e.what();

@@ -13,7 +13,7 @@ bool compare_images(const char* actual_path, const std::uint8_t* actual_rgba8, i
                     const CompareRequest* request, CompareReport* report, std::string* error);
 bool draw_text(std::uint8_t* rgba8, int width, int height, int x, int y, const char* text, int font_px, const char* font,
                const float* colour, int colour_channels, bool centre_y, std::string* error);
-bool bake_filmic(const char* config_path, FilmicTables* tables, std::string* error);
-bool apply_filmic(const char* config_path, float* rgb, std::size_t count, std::string* error);
+bool bake_filmic(const char* config_path, const char* look, FilmicTables* tables, std::string* error);
+bool apply_filmic(const char* config_path, const char* look, float* rgb, std::size_t count, std::string* error);
 
 }  // namespace eclat::oiio_module

@@ -36,8 +36,9 @@ float camera_aspect(const CameraSettings& cam) { return cam.aspect_ratio > 0.0f 
 glm::vec4 display_block(const DisplaySettings& display) {
     const ToneMapper mapper = display.tonemap.value_or(ToneMapper::none);
     glm::vec4 block(std::exp2(display.exposure.value_or(0.0f)), static_cast<float>(mapper), 0.0f, 0.0f);
+    const FilmicLook look = effective_look(display);  // throws for a look without filmic
     if (mapper == ToneMapper::filmic) {  // bakes the tables the first time (throws without a config)
-        const FilmicTables& tables = filmic_tables();
+        const FilmicTables& tables = filmic_tables(filmic_look_name(look));
         block.z = tables.log2_min;
         block.w = tables.log2_max;
     }
@@ -132,7 +133,9 @@ Frame build_frame(const Scene& scene, const FrameSettings& settings, glm::ivec2 
 
     frame.params = glm::ivec4(static_cast<int>(settings.view), light_count, is_data_view(settings.view) ? 1 : 0, 0);
     frame.viewport = glm::vec4(output_size.x, output_size.y, settings.tessellation_edge_pixels, settings.tbn_line_length);
-    frame.display = display_block(layered(settings.display, layered(scene.display, graph_display)));
+    const DisplaySettings display = layered(settings.display, layered(scene.display, graph_display));
+    frame.display = display_block(display);
+    f.filmic_look = effective_look(display);
     for (ShadowRender& render : f.shadow_renders) {
         render.block.params = frame.params;
         render.block.viewport = frame.viewport;

@@ -53,6 +53,7 @@ struct Frame {
     int dropped_shadows = 0; // lights that ask for a shadow beyond kMaxShadowedLights (or the array's layers)
     MapSwitches maps{};
     std::optional<Displacement> displacement;  // the frame's override, else the scene's
+    FilmicLook filmic_look = FilmicLook::none;  // the look Filmic's tables are baked for (display.y filmic)
 };
 
 // `graph_display` is the pass graph's "exposure" / "tonemap"; the scene's override it and the
@@ -61,6 +62,7 @@ Frame build_frame(const Scene& scene, const FrameSettings& settings, glm::ivec2 
                   const std::optional<ShadowPassRequest>& shadow_pass, const DisplaySettings& graph_display = {});
 
 // The display block (FrameBlock::display) for the layered settings: 2^exposure and the mapper.
+// Throws Error (at the look's source) for a Filmic look with another tone mapper.
 glm::vec4 display_block(const DisplaySettings& display);
 
 }  // namespace eclat

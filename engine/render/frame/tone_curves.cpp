@@ -69,14 +69,16 @@ glm::vec3 tone_map_agx(glm::vec3 c) {
     return glm::clamp(rec2020_to_srgb * v, 0.0f, 1.0f);
 }
 
-glm::vec3 tone_map_filmic(const FilmicTables& t, glm::vec3 c) {
-    const int n = t.cube_size;
+namespace {
+
+// The cube at shaper coordinates `t` in [0, 1]³, tetrahedrally (tonemap.glsl's filmic_cube).
+glm::vec3 filmic_cube(const FilmicTables& tables, glm::vec3 t) {
+    const int n = tables.cube_size;
     auto node = [&](glm::ivec3 i) {
-        const float* p = &t.cube[((static_cast<std::size_t>(i.z) * n + i.y) * n + i.x) * 3];
+        const float* p = &tables.cube[((static_cast<std::size_t>(i.z) * n + i.y) * n + i.x) * 3];
         return glm::vec3(p[0], p[1], p[2]);
     };
-    glm::vec3 s = glm::clamp((glm::log2(glm::max(c, glm::vec3(1e-10f))) - t.log2_min) / (t.log2_max - t.log2_min), 0.0f, 1.0f) *
-                  float(n - 1);
+    glm::vec3 s = glm::clamp(t, 0.0f, 1.0f) * float(n - 1);
     glm::ivec3 i = glm::min(glm::ivec3(s), glm::ivec3(n - 2));
     glm::vec3 f = s - glm::vec3(i);
     glm::vec3 c000 = node(i), c111 = node(i + glm::ivec3(1));
@@ -93,26 +95,38 @@ glm::vec3 tone_map_filmic(const FilmicTables& t, glm::vec3 c) {
         else if (f.z > f.x) a = {0, 1, 0}, b = {0, 1, 1}, w = {1 - f.y, f.y - f.z, f.z - f.x}, w111 = f.x;
         else a = {0, 1, 0}, b = {1, 1, 0}, w = {1 - f.y, f.y - f.x, f.x - f.z}, w111 = f.z;
     }
-    glm::vec3 v = w.x * c000 + w.y * node(i + a) + w.z * node(i + b) + w111 * c111;
-    const int m = static_cast<int>(t.curve.size());
+    return w.x * c000 + w.y * node(i + a) + w.z * node(i + b) + w111 * c111;
+}
+
+// A table over [0, 1], linearly, input clamped.
+float filmic_table(const std::vector<float>& table, float x) {
+    const int m = static_cast<int>(table.size());
+    float p = std::clamp(x, 0.0f, 1.0f) * float(m - 1);
+    int j = std::min(static_cast<int>(p), m - 2);
+    return glm::mix(table[j], table[j + 1], p - float(j));
+}
+
+}  // namespace
+
+glm::vec3 tone_map_filmic(const FilmicTables& t, glm::vec3 c) {
+    glm::vec3 v = filmic_cube(t, (glm::log2(glm::max(c, glm::vec3(1e-10f))) - t.log2_min) / (t.log2_max - t.log2_min));
+    if (!t.look.empty())  // the look's curves, back to Linear, the shaper; then the cube again
+        v = filmic_cube(t, {filmic_table(t.look, v.x / t.look_max), filmic_table(t.look, v.y / t.look_max),
+                            filmic_table(t.look, v.z / t.look_max)});
     glm::vec3 display;
-    for (int k = 0; k < 3; ++k) {
-        float p = std::clamp(v[k], 0.0f, 1.0f) * float(m - 1);
-        int j = std::min(static_cast<int>(p), m - 2);
-        display[k] = std::clamp(glm::mix(t.curve[j], t.curve[j + 1], p - float(j)), 0.0f, 1.0f);
-    }
+    for (int k = 0; k < 3; ++k) display[k] = std::clamp(filmic_table(t.curve, v[k]), 0.0f, 1.0f);
     glm::vec3 linear;
     for (int k = 0; k < 3; ++k)
         linear[k] = display[k] <= 0.04045f ? display[k] / 12.92f : std::pow((display[k] + 0.055f) / 1.055f, 2.4f);
     return linear;
 }
 
-glm::vec3 tone_map(ToneMapper mapper, glm::vec3 c) {
+glm::vec3 tone_map(ToneMapper mapper, glm::vec3 c, FilmicLook look) {
     switch (mapper) {
         case ToneMapper::neutral: return glm::clamp(tone_map_neutral(c), 0.0f, 1.0f);
         case ToneMapper::aces: return tone_map_aces(c);
         case ToneMapper::agx: return tone_map_agx(c);
-        case ToneMapper::filmic: return tone_map_filmic(filmic_tables(), c);
+        case ToneMapper::filmic: return tone_map_filmic(filmic_tables(filmic_look_name(look)), c);
         case ToneMapper::none: break;
     }
     return glm::clamp(c, 0.0f, 1.0f);
@@ -127,8 +141,8 @@ glm::vec3 linear_to_srgb(glm::vec3 c) {
     return out;
 }
 
-glm::vec3 display_encode(glm::vec3 linear, float exposure_stops, ToneMapper mapper) {
-    return linear_to_srgb(tone_map(mapper, linear * std::exp2(exposure_stops)));
+glm::vec3 display_encode(glm::vec3 linear, float exposure_stops, ToneMapper mapper, FilmicLook look) {
+    return linear_to_srgb(tone_map(mapper, linear * std::exp2(exposure_stops), look));
 }
 
 }  // namespace eclat
