@@ -270,7 +270,10 @@ TEST(ImageCodec, EveryJpegSubsamplingMatchesOpenImageIO) {
 TEST(ImageCodec, RepositoryImagesMatchOpenImageIO) {
     const fs::path root = ECLAT_SOURCE_DIR;
     std::vector<fs::path> files = images_under(root / "assets");
-    for (const fs::path& f : images_under(root / "tests" / "data")) files.push_back(f);
+    // Not tests/data/gltf-corpus: its image files are validator cases, some deliberately no image
+    // (bytes of no format under a .png name, a PNG signature with garbage after it).
+    for (const fs::path& f : images_under(root / "tests" / "data"))
+        if (f.parent_path().filename() != "gltf-corpus") files.push_back(f);
     ASSERT_GE(files.size(), 5u);  // the rock textures and the test PNGs at least
     for (const fs::path& f : files) expect_same_as_oiio(f);
 }

@@ -551,9 +551,9 @@ TEST(SceneLoaderShipped, EveryShippedSceneLoads) {
 
 // The keys the loader accepts in each object, read off scene_loader.cpp. When a key is added to
 // the loader, add it here and to scenes/schema/scene.schema.json.
-const std::set<std::string> kTopLevelKeys = {"$schema",  "description", "include", "pipeline",       "camera",    "cameras",
-                                             "ambient",  "view",        "maps",    "displacement",   "materials", "entities",
-                                             "exposure", "tonemap",     "shadows", "exposure_camera"};
+const std::set<std::string> kTopLevelKeys = {"$schema",  "description", "include", "pipeline",        "camera",    "cameras",
+                                             "ambient",  "view",        "maps",    "displacement",    "materials", "entities",
+                                             "exposure", "tonemap",     "shadows", "exposure_camera", "look"};
 const std::set<std::string> kMaterialKeys = {
     "baseColor",   "baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture", "occlusionStrength", "normalScale",
     "heightScale", "heightOffset",     "displacement",     "phong",         "emissive",      "emissiveTexture"};
