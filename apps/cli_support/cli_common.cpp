@@ -152,6 +152,12 @@ void add_display_options(CLI::App& cmd, DisplayOptions& o) {
     cmd.add_flag("--no-shader-variants", o.no_shader_variants,
                  "Draw with each pass's all-features program (one program, runtime branches for every map, light and "
                  "view) instead of a shader variant per feature set and light set: the fallback, and to compare");
+    cmd.add_option("--look", o.look,
+                   "Filmic's look, as in Blender 3.4 (needs --tonemap filmic, or a scene/graph's): " + filmic_look_choices())
+        ->check([](const std::string& text) {
+            return parse_filmic_look(text) ? std::string()
+                                           : "unknown Filmic look '" + text + "'; expected one of " + filmic_look_choices();
+        });
 }
 
 void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
@@ -163,6 +169,15 @@ void apply_display_options(const DisplayOptions& o, FrameSettings& settings) {
     if (o.no_shadows) settings.shadows = false;
     if (o.no_direct) settings.direct_path = false;
     if (o.no_shader_variants) settings.shader_variants = false;
+    if (!o.look.empty()) {
+        settings.display.look = parse_filmic_look(o.look);
+        settings.display.look_where = SourceLocation("--look");
+        // Beside a --tonemap of another curve it is wrong whatever the scene says.
+        if (settings.display.tonemap && *settings.display.tonemap != ToneMapper::filmic &&
+            *settings.display.look != FilmicLook::none)
+            throw Error(settings.display.look_where, "a look of the Filmic view needs --tonemap filmic, not --tonemap " +
+                                                         tone_mapper_name(*settings.display.tonemap));
+    }
 }
 
 }  // namespace eclat::cli

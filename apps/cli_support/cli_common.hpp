@@ -90,6 +90,7 @@ struct DisplayOptions {
     bool no_shadows = false;
     bool no_direct = false;
     bool no_shader_variants = false;  // --no-shader-variants: each pass's all-features program
+    std::string look;  // --look NAME: a Filmic look (graph/tone_mapping.hpp), only with filmic in effect
 };
 void add_display_options(CLI::App& cmd, DisplayOptions& options);
 // Writes the options into the frame settings (they override the scene and the pass graph there).

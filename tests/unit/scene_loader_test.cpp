@@ -551,9 +551,9 @@ TEST(SceneLoaderShipped, EveryShippedSceneLoads) {
 
 // The keys the loader accepts in each object, read off scene_loader.cpp. When a key is added to
 // the loader, add it here and to scenes/schema/scene.schema.json.
-const std::set<std::string> kTopLevelKeys = {"$schema",  "description", "include", "pipeline",       "camera",    "cameras",
-                                             "ambient",  "view",        "maps",    "displacement",   "materials", "entities",
-                                             "exposure", "tonemap",     "shadows", "exposure_camera"};
+const std::set<std::string> kTopLevelKeys = {"$schema",  "description", "include", "pipeline",        "camera",    "cameras",
+                                             "ambient",  "view",        "maps",    "displacement",    "materials", "entities",
+                                             "exposure", "tonemap",     "shadows", "exposure_camera", "look"};
 const std::set<std::string> kMaterialKeys = {
     "baseColor",   "baseColorTexture", "occlusionTexture", "normalTexture", "heightTexture", "occlusionStrength", "normalScale",
     "heightScale", "heightOffset",     "displacement",     "phong",         "emissive",      "emissiveTexture"};
@@ -664,6 +664,21 @@ TEST_F(SceneLoaderDisplay, ExposureTonemapAndShadowsAreRead) {
     EXPECT_FALSE(plain.display.exposure.has_value());
     EXPECT_FALSE(plain.display.tonemap.has_value());
     EXPECT_TRUE(plain.shadows);
+}
+
+// "look" (Filmic's, graph/tone_mapping.hpp) goes with "tonemap": read with filmic, refused at
+// /look beside another curve or when it is no look of Filmic's.
+TEST_F(SceneLoaderDisplay, LookIsReadWithFilmicAndRefusedWithoutIt) {
+    Scene scene = load(R"({"tonemap": "filmic", "look": "high-contrast"})");
+    EXPECT_EQ(scene.display.look, eclat::FilmicLook::high_contrast);
+    EXPECT_EQ(scene.display.look_where.pointer, "/look");
+    Scene alone = load(R"({"look": "Very Low Contrast"})");  // the pass graph's curve may be filmic
+    EXPECT_EQ(alone.display.look, eclat::FilmicLook::very_low_contrast);
+    EXPECT_FALSE(alone.display.tonemap.has_value());
+    const std::string other = R"({"tonemap": "aces", "look": "High Contrast"})";
+    EXPECT_EQ(error(other).rfind(at(other, "\"High Contrast\"") + ": /look: ", 0), 0u) << error(other);
+    const std::string unknown = R"({"tonemap": "filmic", "look": "Punchy"})";
+    EXPECT_EQ(error(unknown).rfind(at(unknown, "\"Punchy\"") + ": /look: unknown Filmic look", 0), 0u) << error(unknown);
 }
 
 TEST_F(SceneLoaderDisplay, BadValuesNameThePlace) {
