@@ -218,6 +218,14 @@ target_link_libraries(eclat_editor_core_tests PRIVATE eclat_editor_core GTest::g
 target_compile_definitions(eclat_editor_core_tests PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_editor_core_tests)
 gtest_discover_tests(eclat_editor_core_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
+# The editor's world updated in place (issue 13 item 1, no GL): scene/scene_patch.hpp driven by
+# the editor's patches, undo and redo, compared with a full load (tests/editor/world/).
+file(GLOB editor_world_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/editor/world/*.cpp")
+add_executable(eclat_editor_world_tests ${editor_world_test_sources})
+target_link_libraries(eclat_editor_world_tests PRIVATE eclat_editor_core eclat_scene GTest::gtest_main)
+target_compile_definitions(eclat_editor_world_tests PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+eclat_warnings(eclat_editor_world_tests)
+gtest_discover_tests(eclat_editor_world_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60)
 
 # eclat graph --editor: the editor's picking and outline passes in the printed plan (issue 13).
 add_test(NAME cli.graph_editor

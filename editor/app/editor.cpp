@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/file_io.hpp"
 #include "core/suggest.hpp"
+#include "editor/core/patch_pointers.hpp"
 #include "panels.hpp"
 
 namespace eclat::editor {
@@ -86,6 +87,8 @@ void Editor::frames(int count) {
 
 void Editor::document_changed(const DocJson& applied_patch) {
     world_dirty_ = true;
+    // Undo and redo come here too, with the patch they applied: the same classification.
+    for (std::string& p : changed_pointers(applied_patch)) changed_pointers_.push_back(std::move(p));
     // A camera edit shows the edited camera, not the orbit the user had moved to.
     for (const auto& op : applied_patch)
         if (op.contains("path") && op["path"].is_string() && op["path"].get<std::string>().rfind("/camera", 0) == 0)
@@ -211,8 +214,11 @@ void Editor::write_report(const fs::path& file) {
     r["can_redo"] = history_.can_redo();
     r["disk_conflict"] = disk_conflict_;
     r["world_error"] = world_error_;
-    // World builds from the document's text (each patch, undo, redo or reload of the scene file).
+    // World builds from the document's text (a patch, undo or redo that is not all pieces, a
+    // reload of the scene file, the first patch after one that left the scene unloadable).
     r["rebuilds"] = {{"count", rebuilds_}, {"total_ms", rebuild_ms_total_}, {"last_ms", last_rebuild_ms_}};
+    // Updates in place (scene/scene_patch.hpp): each patch, undo or redo that touched only pieces.
+    r["incremental"] = {{"count", incremental_}, {"total_ms", incremental_ms_total_}, {"last_ms", last_incremental_ms_}};
     nlohmann::ordered_json errors = nlohmann::ordered_json::array();
     for (const ErrorLine& e : errors_) errors.push_back(e.text);
     r["errors"] = errors;
@@ -288,7 +294,7 @@ void Editor::resolve_disk_conflict(bool reload) {
     try {
         doc_.reload_from_disk();
         history_.clear();
-        world_dirty_ = true;
+        scene_file_changed_ = true;
     } catch (const Error& e) {
         report(e.what());
     }
@@ -298,16 +304,32 @@ void Editor::resolve_disk_conflict(bool reload) {
 
 void Editor::update_world() {
     if (!world_dirty_ && !scene_file_changed_) return;
+    // In place only from a world that is the document before these patches: not after a reload
+    // from disk, nor while an earlier patch left the document unloadable or its first frame
+    // failed (the world is older).
+    std::optional<std::vector<ScenePiece>> pieces;
+    if (!scene_file_changed_ && world_error_.empty() && !world_->stale()) pieces = scene_pieces(changed_pointers_);
     world_dirty_ = scene_file_changed_ = false;
-    ReloadResult r = world_->rebuild({doc_.path()});
-    last_rebuild_ms_ = r.ms;
-    ++rebuilds_;
-    rebuild_ms_total_ += r.ms;
+    changed_pointers_.clear();
+    std::optional<ReloadResult> patched;
+    if (pieces) patched = world_->patch(*pieces);
+    ReloadResult r;
+    if (patched) {
+        r = *patched;
+        last_incremental_ms_ = r.ms;
+        ++incremental_;
+        incremental_ms_total_ += r.ms;
+    } else {
+        r = world_->rebuild({doc_.path()});
+        last_rebuild_ms_ = r.ms;
+        ++rebuilds_;
+        rebuild_ms_total_ += r.ms;
+    }
     world_error_ = r.ok ? std::string{} : r.error;
     if (!r.ok) report(r.error);
     if (r.ok) file_camera_ = world_->scene().camera;
     if (r.ok && !user_camera) orbit_ = cli::OrbitCamera(world_->scene().camera);
-    if (watcher_) watch_dependencies();
+    if (watcher_ && !patched) watch_dependencies();  // a patch in place reads no other file
 }
 
 void Editor::watch_dependencies() {
@@ -338,7 +360,7 @@ void Editor::poll_files() {
             try {
                 doc_.reload_from_disk();
                 history_.clear();
-                world_dirty_ = true;
+                scene_file_changed_ = true;
             } catch (const Error& e) {
                 report(e.what());  // a file that no longer parses: the last good document stays
             }

@@ -125,13 +125,19 @@ private:
     std::deque<ErrorLine> errors_;
     std::string gesture_;          // the drag whose step is on top of the undo stack
     bool world_dirty_ = false;     // the document changed since the world was built
-    bool scene_file_changed_ = false;
+    bool scene_file_changed_ = false;  // the document was replaced (reloaded from disk): rebuild
+    // What the patches since the world was last updated changed (patch_pointers.hpp): the world
+    // is patched in place when these are all pieces (scene/scene_patch.hpp), else rebuilt.
+    std::vector<std::string> changed_pointers_;
     bool disk_conflict_ = false;
     bool in_frame_ = false;
     int frame_count_ = 0;
     double last_rebuild_ms_ = 0;
     int rebuilds_ = 0;             // world builds from the document's text after patches (for --report)
     double rebuild_ms_total_ = 0;
+    int incremental_ = 0;          // world updates in place after patches (for --report)
+    double incremental_ms_total_ = 0;
+    double last_incremental_ms_ = 0;
     std::string world_error_;      // why the current document does not load (empty when it does)
     std::unique_ptr<X11Input> x11_;
     CameraSettings file_camera_;   // the scene's camera as the world was last built (before the user's orbit)

@@ -5,6 +5,7 @@
 // entities. Built on LiveScene, so a failed rebuild (a patch that leaves the scene invalid, a bad
 // external edit, a shader that does not compile) keeps the last good world on screen.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "cli_common.hpp"
 #include "editor/core/scene_document.hpp"
 #include "live_scene.hpp"
+#include "scene/scene_patch.hpp"
 #include "viewport_target.hpp"
 
 namespace eclat::editor {
@@ -50,6 +52,12 @@ public:
     // Rebuilds the scene from the document's text (and the pipeline when `changed` names one of
     // its files). On failure the last good world stays; the result says why.
     ReloadResult rebuild(const std::vector<std::filesystem::path>& changed);
+    // Updates the world in place from the document's text: each piece (scene/scene_patch.hpp) is
+    // read again into the scene, then the scene options are applied again as after a rebuild.
+    // Nothing is uploaded (the renderer reads transforms, lights, materials and the camera every
+    // frame). nullopt when the pieces cannot be patched in this world (the caller rebuilds); a
+    // bad value comes back as a failed result, the world unchanged.
+    std::optional<ReloadResult> patch(const std::vector<ScenePiece>& pieces);
     std::vector<std::filesystem::path> dependencies() const { return live_->dependencies(); }
 
     // The document entity a world entity belongs to: itself or its nearest ancestor that came
@@ -61,12 +69,24 @@ public:
     std::vector<Entity> subtree(Entity root) const;
 
     // Renders one frame into the viewport texture (sized by target().resize() before the panels
-    // record it); an error of the first frame after a rebuild comes back (the previous world drew).
-    std::optional<ReloadResult> render() { return live_->render(); }
+    // record it); an error of the first frame after a rebuild or a patch comes back (the previous
+    // world drew: LiveScene's after a rebuild, the pieces read again from the last drawn text
+    // after a patch; the next update then rebuilds).
+    std::optional<ReloadResult> render();
+    // Whether the world is older than the document (a patch's first frame failed): the next
+    // update must rebuild it.
+    bool stale() const { return stale_; }
 
 private:
     const SceneDocument& doc_;
     ViewportTarget target_;
+    std::function<FrameSettings(Scene&)> prepare_;  // the command line's scene options, after each load or patch
+    // Since the last frame drew: the pieces patched, and the text that frame drew (to put those
+    // pieces back when the next frame fails).
+    std::vector<ScenePiece> patched_since_drawn_;
+    std::string drawn_text_;
+    bool changed_since_drawn_ = false;
+    bool stale_ = false;
     std::optional<LiveScene> live_;
 };
 

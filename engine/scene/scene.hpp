@@ -1,6 +1,8 @@
 #pragma once
 // A loaded scene: the ECS world plus the assets its components refer to by index.
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +75,12 @@ struct Scene {
     bool camera_automatic = false;
     DisplaySettings display;  // "exposure", "tonemap": over the pass graph's, under the command line's
     bool shadows = true;      // "shadows": false turns every shadow map off (glTF lights cast by default)
+    // What patch_scene() (scene/scene_patch.hpp) needs to update a loaded scene in place: the
+    // loaded file's own "materials" (not those of its includes, prefabs or glTF files) by name →
+    // index into `materials`, and whether named cameras were made from glTF camera nodes' world
+    // transforms at load (a transform edit then rebuilds, as those cameras would move).
+    std::map<std::string, std::uint32_t> file_materials;
+    bool gltf_camera_nodes = false;
 };
 
 }  // namespace eclat

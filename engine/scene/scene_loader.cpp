@@ -121,12 +121,7 @@ void SceneReader::read_settings() {
     }
     if (root.has("cameras")) state_.attempt([&] { read_cameras(root.object("cameras")); });
     if (root.has("ambient")) {
-        state_.attempt([&] {
-            JsonObject ambient = root.object("ambient");
-            scene_.ambient.color = ambient.vec3("color", scene_.ambient.color);
-            scene_.ambient.intensity = static_cast<float>(ambient.number("intensity", scene_.ambient.intensity, 0.0, 1e6));
-            ambient.finish();
-        });
+        state_.attempt([&] { read_ambient(root.object("ambient"), scene_.ambient); });
     }
     if (root.has("view")) {
         state_.attempt([&] { scene_.view = *parse_view_mode(root.choice("view", "lit", view_mode_names())); });
@@ -171,6 +166,12 @@ void SceneReader::read_camera(JsonObject camera, CameraSettings& c) const {
     camera.finish();
 }
 
+void SceneReader::read_ambient(JsonObject ambient, AmbientLight& a) const {
+    a.color = ambient.vec3("color", a.color);
+    a.intensity = static_cast<float>(ambient.number("intensity", a.intensity, 0.0, 1e6));
+    ambient.finish();
+}
+
 // "cameras": {"name": {camera}}: by name, a later file's camera replacing an earlier one's.
 void SceneReader::read_cameras(JsonObject cameras) {
     for (const auto& [name, value] : cameras.json().items()) {
@@ -205,6 +206,7 @@ void SceneReader::finish_scene() {
     read_images(state_);
     pose_scene(scene_);  // each placement's "animation" (or its rest pose), skins after
     add_gltf_cameras(scene_, state_.gltf_cameras);
+    scene_.gltf_camera_nodes = !state_.gltf_cameras.empty();
     if (state_.gltf_camera.found) follow_gltf_camera(scene_, state_.gltf_camera.node, state_.gltf_camera.camera);
 }
 

@@ -25,17 +25,21 @@ void SceneReader::read_material(const std::string& name, const Json& value, cons
     read_material_keys(m, mat, false);
     m.finish();
     scope_.materials[name] = static_cast<std::uint32_t>(scene_.materials.size());
+    if (chain_.size() == 1) scene_.file_materials[name] = scope_.materials[name];
     // Named by pointer alone in the file being loaded, with its file when an include or prefab.
     state_.material_pointer[scope_.materials[name]] = chain_.size() == 1 ? m.pointer() : doc_.file() + " " + m.pointer();
     scene_.materials.push_back(std::move(mat));
 }
 
-void SceneReader::read_material_keys(JsonObject& m, Material& mat, bool with_toggles) {
+void SceneReader::read_material_keys(JsonObject& m, Material& mat, bool with_toggles, bool keep_maps) {
     // A texture alone should glow as painted (glTF's factor defaults to 0 instead).
     if (m.has("emissiveTexture") && !m.has("emissive")) mat.emissive = glm::vec3(1.0f);
     read_params(m, mat, false);
-    for (int k = 0; k < kMapCount; ++k)
-        if (m.has(kMapKeys[k])) mat.maps[k] = read_texture(m, kMapKeys[k], static_cast<MapKind>(k));
+    for (int k = 0; k < kMapCount; ++k) {
+        if (!m.has(kMapKeys[k])) continue;
+        if (keep_maps) m.allow(kMapKeys[k]);
+        else mat.maps[k] = read_texture(m, kMapKeys[k], static_cast<MapKind>(k));
+    }
     read_params(m, mat, true);
     if (with_toggles && m.has("maps")) read_map_toggles(m.object("maps"), mat);
 }

@@ -102,6 +102,11 @@ public:
     // What the top-level file alone does at the end: images, world transforms, cameras.
     void finish_scene();
 
+    // scene_patch.cpp reads one piece of a file again (a transform, a light, a material's
+    // values, the camera, the ambient light) with these same readers, so an edited value gives
+    // the scene and the error a full load would.
+    friend struct ScenePatcher;
+
 private:
     std::filesystem::path resolve(const std::string& named, const std::string& pointer) const;
 
@@ -109,6 +114,7 @@ private:
     void gather(std::vector<SceneReader*>& files, std::vector<std::unique_ptr<SceneReader>>& owned);
     void read_settings();
     void read_camera(JsonObject camera, CameraSettings& c) const;
+    void read_ambient(JsonObject ambient, AmbientLight& a) const;
     void read_cameras(JsonObject cameras);
     void read_entities();
     void finish_root();
@@ -117,8 +123,9 @@ private:
     void collect_material_defs(JsonObject materials);
     void read_material(const std::string& name, const Json& value, const std::string& pointer);
     // Every key a scene material takes, onto `mat` (absent keys keep its values); an override
-    // (`with_toggles`) also takes "maps": {"occlusion": false, ...}.
-    void read_material_keys(JsonObject& m, Material& mat, bool with_toggles);
+    // (`with_toggles`) also takes "maps": {"occlusion": false, ...}. With `keep_maps` the texture
+    // keys are accepted but not read: `mat` keeps the slots it has (scene_patch.cpp).
+    void read_material_keys(JsonObject& m, Material& mat, bool with_toggles, bool keep_maps = false);
     static void read_params(JsonObject& m, Material& mat, bool overridable);
     static void read_param(JsonObject& o, const MaterialParam& row, Material& mat);
     static void read_map_toggles(JsonObject maps, Material& mat);
