@@ -8,6 +8,7 @@
 #include "render_fixture.hpp"
 
 #include <cstdio>
+#include <ostream>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -85,6 +86,8 @@ struct Sample {
     std::string file;
     float time = -1.0f;  // < 0: not posed
 };
+// gtest (and so ctest's test list) prints the parameter: its file and time, not its bytes.
+void PrintTo(const Sample& sample, std::ostream* out) { *out << sample.file << " t=" << sample.time; }
 
 class Samples : public ::testing::TestWithParam<Sample> {};
 
