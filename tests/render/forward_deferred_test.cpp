@@ -74,15 +74,7 @@ TEST_P(LabScenes, ForwardEqualsDeferred) {
     expect_pipelines_agree(scene, GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, LabScenes,
-                         ::testing::Values("showcase", "lab/phong", "lab/ao", "lab/height", "lab/normal-mapping", "lab/all-maps",
-                                           "lab/tessellated", "lab/mirror-uv", "lab/shadows", "lab/spot"),
-                         [](const auto& test_info) {
-                             std::string name = test_info.param;
-                             for (char& ch : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenes, LabScenes, ::testing::ValuesIn(shipped_scene_names()), scene_param_name);
 
 // Two real samples: a normal-mapped mirror test and blended materials (drawn forward on top of
 // the deferred lighting).

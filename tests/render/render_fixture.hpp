@@ -3,8 +3,11 @@
 // costs ~0.4 s on llvmpipe), scenes built in code, CPU Phong and sRGB references.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -15,6 +18,25 @@
 #include "scene/scene_loader.hpp"
 
 namespace eclat::test {
+
+// The shipped scenes the whole-frame equality tests draw (forward == deferred, variants ==
+// all-features): maps one by one and all together (lab/*), vertex and tessellated displacement,
+// mirrored UVs, sun, point and spot lights with shadows, blended and masked materials in the
+// showcase. One list, so a scene added here is checked by every such test.
+inline const std::vector<std::string>& shipped_scene_names() {
+    static const std::vector<std::string> names = {"showcase",           "lab/phong",    "lab/ao",          "lab/height",
+                                                   "lab/normal-mapping", "lab/all-maps", "lab/tessellated", "lab/mirror-uv",
+                                                   "lab/shadows",        "lab/spot"};
+    return names;
+}
+
+// gtest parameter names allow only [A-Za-z0-9_]: "lab/normal-mapping" -> "lab_normal_mapping".
+inline std::string scene_param_name(const ::testing::TestParamInfo<std::string>& info) {
+    std::string name = info.param;
+    for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return name;
+}
 
 inline OffscreenRenderer& shared_renderer() {
     static std::unique_ptr<OffscreenRenderer> renderer = std::make_unique<OffscreenRenderer>();

@@ -61,23 +61,13 @@ void expect_variants_match(const Scene& scene, const std::string& what) {
 
 class SceneFiles : public ::testing::TestWithParam<std::string> {};
 
-// The shipped scenes: maps one by one and all together (lab/*), vertex and tessellated
-// displacement, mirrored UVs, sun, point and spot lights with shadows, blended and masked
-// materials in the showcase.
+// Every shipped scene (shipped_scene_names() in render_fixture.hpp).
 TEST_P(SceneFiles, VariantsDrawLikeTheAllFeaturesProgram) {
     Scene scene = load_scene(source_path("scenes/" + GetParam() + ".json"));
     expect_variants_match(scene, GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, SceneFiles,
-                         ::testing::Values("showcase", "lab/phong", "lab/ao", "lab/height", "lab/normal-mapping", "lab/all-maps",
-                                           "lab/tessellated", "lab/mirror-uv", "lab/shadows", "lab/spot"),
-                         [](const auto& test_info) {
-                             std::string name = test_info.param;
-                             for (char& ch : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneFiles, ::testing::ValuesIn(shipped_scene_names()), scene_param_name);
 
 // Real samples: emissive and every map (DamagedHelmet), mask and blend (AlphaBlendModeTest),
 // EXT_mesh_gpu_instancing (SimpleInstancing), a skin (CesiumMan), morph targets
