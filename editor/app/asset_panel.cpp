@@ -65,7 +65,7 @@ void place(Editor& editor, const fs::path& file) {
                                           : DocJson{{"op", "add"}, {"path", "/entities"}, {"value", DocJson::array({entity})}};
     if (editor.edit(std::move(op))) {
         const std::size_t index = editor.doc().value()["entities"].size() - 1;
-        editor.select_ref(EntityRef{editor.doc().path().string(), "/entities/" + std::to_string(index)});
+        editor.select_ref(EntityRef{editor.doc().path().string(), "/entities/" + std::to_string(index), ""});
     }
 }
 

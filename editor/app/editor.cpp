@@ -11,8 +11,11 @@
 #include "core/error.hpp"
 #include "core/file_io.hpp"
 #include "core/suggest.hpp"
+#include "editor/core/override_patch.hpp"
 #include "editor/core/patch_pointers.hpp"
 #include "panels.hpp"
+#include "scene/node_paths.hpp"
+#include "scene/placement_nodes.hpp"
 
 namespace eclat::editor {
 
@@ -55,28 +58,58 @@ Editor::~Editor() {
 
 // ---- UiHandler ----
 
-void Editor::select(const std::string& entity) {
-    // Names are unique among siblings (the loader checks): the first match in document order,
-    // top level before children, is the one a person means by a bare name.
-    std::optional<EntityRef> found;
-    const std::string file = doc_.path().string();
+namespace {
+
+// The document entity named `name` (names are unique among siblings, the loader checks): the
+// first match in document order, top level before children, is the one a person means by a
+// bare name.
+Entity entity_named(const World& world, const std::string& file, const std::string& name) {
+    Entity found;
     std::size_t best_depth = SIZE_MAX;
-    world_->scene().world.view<SourceRef, Name>().each([&](Entity, const SourceRef& ref, const Name& name) {
-        if (name.value != entity || ref.file != file) return;
+    world.view<SourceRef, Name>().each([&](Entity e, const SourceRef& ref, const Name& n) {
+        if (n.value != name || ref.file != file || ref.pointer.empty()) return;
         const std::size_t depth = static_cast<std::size_t>(std::count(ref.pointer.begin(), ref.pointer.end(), '/'));
         if (depth < best_depth) {
             best_depth = depth;
-            found = EntityRef{ref.file, ref.pointer};
+            found = e;
         }
     });
-    if (!found) {
+    return found;
+}
+
+}  // namespace
+
+void Editor::select(const std::string& entity) {
+    const World& world = world_->scene().world;
+    const std::string file = doc_.path().string();
+    // A bare name first (an entity's name may hold a '/'), then "placement/node/path".
+    if (Entity e = entity_named(world, file, entity)) return select_ref(world_->ref_of(e));
+    const EntityAddress address = split_entity_address(entity);
+    const Entity placement = address.below.empty() ? Entity::null() : entity_named(world, file, address.entity);
+    if (!placement) {
         std::string names;
-        world_->scene().world.view<SourceRef, Name>().each([&](Entity, const SourceRef& ref, const Name& name) {
+        world.view<SourceRef, Name>().each([&](Entity, const SourceRef& ref, const Name& name) {
             if (ref.file == file) names += (names.empty() ? "" : ", ") + name.value;
         });
-        throw Error("select: no entity named '" + entity + "' in " + file + (names.empty() ? "" : " (entities: " + names + ")"));
+        throw Error("select: no entity named '" + entity + "' in " + file + (names.empty() ? "" : " (entities: " + names + ")") +
+                    "; a node of a glTF or prefab placement is PLACEMENT/NODE/PATH, a '/' inside a name written ~1");
     }
-    select_ref(found);
+    // Document children and prefab entities hang below the placement itself, glTF nodes below
+    // its instance root: the path is looked for in both, as "overrides" writes it.
+    const Entity root = override_root(world, placement);
+    bool ambiguous = false;
+    Entity node = find_by_path(world, placement, address.below, ambiguous);
+    if (!node && root != placement) node = find_by_path(world, root, address.below, ambiguous);
+    if (!node) {
+        std::vector<std::string> paths = paths_below(world, root);
+        if (root != placement)
+            for (const std::string& p : paths_below(world, placement))
+                if (p.rfind(entity_path(world, root, placement), 0) != 0) paths.push_back(p);
+        throw Error("select: no node at path '" + address.below + "' below '" + address.entity + "' in " + file +
+                    did_you_mean(address.below, paths) + " (node names joined by '/', a '/' inside a name written ~1)");
+    }
+    if (ambiguous) throw Error("select: more than one node has the path '" + address.below + "' below '" + address.entity + "'");
+    select_ref(world_->ref_of(node));
 }
 
 void Editor::view(const std::string& mode) { view_override = cli::parse_view(mode); }
@@ -197,6 +230,7 @@ void Editor::write_report(const fs::path& file) {
     r["scene"] = doc_.path().string();
     if (selection_) {
         nlohmann::ordered_json sel{{"file", selection_->file}, {"pointer", selection_->pointer}};
+        if (!selection_->node.empty()) sel["node"] = selection_->node;
         const Entity e = world_->find(*selection_);
         if (e)
             if (const Name* name = world_->scene().world.try_get<Name>(e)) sel["name"] = name->value;
@@ -271,6 +305,25 @@ bool Editor::edit(DocJson operation, const std::string& gesture) {
     return ok;
 }
 
+bool Editor::edit_built(const std::function<DocJson(const DocJson&)>& make_patch, const std::string& gesture) {
+    const bool continuing = !gesture.empty() && gesture == gesture_ && history_.can_undo();
+    if (continuing && !command(UndoCommand{})) return false;
+    // Built after the drag's earlier step came off: an override the drag added is absent again,
+    // so the patch adds it again rather than replacing what is no longer there.
+    DocJson patch;
+    try {
+        patch = make_patch(doc_.value());
+    } catch (const Error& e) {
+        report(e.what());
+        gesture_.clear();
+        return false;
+    }
+    if (patch.empty()) return true;
+    const bool ok = command(PatchCommand{std::move(patch)});
+    gesture_ = ok ? gesture : std::string{};
+    return ok;
+}
+
 void Editor::report(const std::string& error) {
     std::fprintf(stderr, "eclat-editor: %s\n", error.c_str());
     if (!errors_.empty() && errors_.back().text == error) return;
@@ -282,7 +335,7 @@ void Editor::select_ref(std::optional<EntityRef> ref) { selection_ = std::move(r
 
 void Editor::pick(glm::ivec2 pixel) {
     std::optional<Entity> hit = world_->renderer().pick(pixel);
-    select_ref(hit ? world_->owner(*hit) : std::nullopt);
+    select_ref(hit ? world_->ref_of(*hit) : std::nullopt);
 }
 
 void Editor::resolve_disk_conflict(bool reload) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -64,6 +65,9 @@ public:
     // One patch operation from the UI. `gesture` names a drag in progress: each new value of
     // the same gesture replaces the previous one's step, so a drag is one undo step.
     bool edit(DocJson operation, const std::string& gesture = {});
+    // The same with a patch of any length built from the document as it is once a continuing
+    // drag's earlier step came off (an override edit adds its parents only when they are absent).
+    bool edit_built(const std::function<DocJson(const DocJson&)>& make_patch, const std::string& gesture = {});
     void end_gesture() { gesture_.clear(); }
     void report(const std::string& error);
     const std::deque<ErrorLine>& errors() const { return errors_; }

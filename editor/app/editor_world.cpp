@@ -5,6 +5,8 @@
 #include "core/json.hpp"
 #include "core/transform.hpp"
 #include "graph/editor_passes.hpp"
+#include "scene/node_paths.hpp"
+#include "scene/placement_nodes.hpp"
 #include "scene/scene_dependencies.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -103,11 +105,19 @@ std::optional<EntityRef> EditorWorld::owner(Entity e) const {
     const std::string file = doc_.path().string();
     for (Entity at = e; at && world.valid(at);) {
         if (const SourceRef* ref = world.try_get<SourceRef>(at); ref && ref->file == file && !ref->pointer.empty())
-            return EntityRef{ref->file, ref->pointer};
+            return EntityRef{ref->file, ref->pointer, ""};
         const Hierarchy* h = world.try_get<Hierarchy>(at);
         at = h ? h->parent : Entity::null();
     }
     return std::nullopt;
+}
+
+std::optional<EntityRef> EditorWorld::ref_of(Entity e) const {
+    const World& world = scene().world;
+    const std::optional<PlacedNode> placed = placed_node(world, e, doc_.path().string());
+    if (!placed) return std::nullopt;
+    const SourceRef& ref = world.get<SourceRef>(placed->placement);
+    return EntityRef{ref.file, ref.pointer, placed->path};
 }
 
 Entity EditorWorld::find(const EntityRef& ref) const {
@@ -115,7 +125,9 @@ Entity EditorWorld::find(const EntityRef& ref) const {
     scene().world.view<SourceRef>().each([&](Entity e, const SourceRef& s) {
         if (!found && s.file == ref.file && s.pointer == ref.pointer) found = e;
     });
-    return found;
+    if (!found || ref.node.empty()) return found;
+    bool ambiguous = false;
+    return find_by_path(scene().world, override_root(scene().world, found), ref.node, ambiguous);
 }
 
 std::vector<Entity> EditorWorld::subtree(Entity root) const {

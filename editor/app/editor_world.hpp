@@ -21,11 +21,13 @@ namespace eclat::editor {
 using cli::LiveScene;
 using cli::ReloadResult;
 
-// An entity of the document: the placement the user selects (a glTF or prefab placement, a
-// mesh, a light), by the file and JSON pointer it came from.
+// What the user selects: an entity of the document (a glTF or prefab placement, a mesh, a
+// light), by the file and JSON pointer it came from, or one node that placement brought (a glTF
+// node, a prefab's entity), by its node path below the placement as "overrides" address it.
 struct EntityRef {
     std::string file;
     std::string pointer;  // "/entities/2" or "/entities/0/children/1"
+    std::string node;     // escaped node path ("Cube/Pebble", "a~1b"); "" = the document entity itself
     friend bool operator==(const EntityRef&, const EntityRef&) = default;
 };
 
@@ -63,7 +65,11 @@ public:
     // The document entity a world entity belongs to: itself or its nearest ancestor that came
     // from the document file (a glTF node's placement, a prefab's placement).
     std::optional<EntityRef> owner(Entity e) const;
-    // The world entity placed by `ref` (null when the current world has none).
+    // What a click on `e` selects: the node it is (a glTF node, a prefab entity; a glTF
+    // primitive's extra entity gives its node), or the document entity itself.
+    std::optional<EntityRef> ref_of(Entity e) const;
+    // The world entity `ref` names (null when the current world has none): the placement, or
+    // the node at `ref.node` below its override root (scene/placement_nodes.hpp).
     Entity find(const EntityRef& ref) const;
     // `root` and every entity below it: what the outline pass draws around.
     std::vector<Entity> subtree(Entity root) const;

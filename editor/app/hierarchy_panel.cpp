@@ -1,6 +1,7 @@
 // Hierarchy: the world's entities as the scene placed them (top-level entities, their children,
 // the nodes of each glTF placement and the entities of each prefab), the selection highlighted.
-// A click selects the document entity the row belongs to.
+// A click selects that row: a document entity, or a node a glTF or prefab placement brought
+// (whose inspector then edits the placement's overrides).
 #include <string>
 
 #include <imgui.h>
@@ -31,8 +32,8 @@ std::string row_label(const World& world, Entity e, const std::string& doc_file)
 void draw_row(Editor& editor, const World& world, Entity e, const std::string& doc_file, int depth) {
     const Hierarchy* h = world.try_get<Hierarchy>(e);
     const bool leaf = !h || !h->first_child;
-    std::optional<EntityRef> owner = editor.world().owner(e);
-    const bool selected = owner && editor.selection() && *owner == *editor.selection();
+    std::optional<EntityRef> ref = editor.world().ref_of(e);
+    const bool selected = ref && editor.selection() && *ref == *editor.selection();
     ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
     if (leaf) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
@@ -40,7 +41,7 @@ void draw_row(Editor& editor, const World& world, Entity e, const std::string& d
     if (depth < 2) flags |= ImGuiTreeNodeFlags_DefaultOpen;
     const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<std::uintptr_t>(e.bits())), flags, "%s",
                                         row_label(world, e, doc_file).c_str());
-    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) editor.select_ref(owner);
+    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) editor.select_ref(ref);
     if (const Name* name = world.try_get<Name>(e); name && !name->value.empty()) editor.note_widget("row:" + name->value);
     if (open && !leaf) {
         for (Entity c = h->first_child; c; c = world.get<Hierarchy>(c).next_sibling)

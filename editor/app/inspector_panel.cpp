@@ -1,5 +1,6 @@
 // Inspector: the selected entity's values (transform, light, mesh, overrides of a glTF or prefab
-// placement) as drag fields, its material's parameters from the engine's parameter table
+// placement) as drag fields — or, for a selected node of a placement, its effective values with
+// the overrides applied (node_inspector.cpp) — its material's parameters from the engine's parameter table
 // (Phong k_a/k_d/k_s/shininess, map strengths, colours, displacement: absent keys show their
 // defaults and are added on the first change), and the scene's camera and ambient light.
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "assets/material_params.hpp"
 #include "core/json.hpp"
+#include "inspector_fields.hpp"
 #include "json_fields.hpp"
 #include "panels.hpp"
 
@@ -56,6 +58,8 @@ DocJson colour_json(const float* c, int n) {
     for (int i = 0; i < n; ++i) a.push_back(tidy(c[i]));
     return a;
 }
+
+}  // namespace
 
 void material_fields(Editor& editor, const std::string& name) {
     const std::string base = "/materials/" + pointer_token(name);
@@ -124,6 +128,8 @@ void material_fields(Editor& editor, const std::string& name) {
     }
 }
 
+namespace {
+
 void entity_fields(Editor& editor, const EntityRef& ref) {
     const DocJson* found = at(editor.doc().value(), ref.pointer);
     if (!found || !found->is_object()) {
@@ -150,7 +156,12 @@ void entity_fields(Editor& editor, const EntityRef& ref) {
 void draw_inspector_panel(Editor& editor) {
     if (begin_panel("Inspector", editor.layout().inspector)) {
         if (editor.selection()) {
-            if (ImGui::CollapsingHeader("Entity", ImGuiTreeNodeFlags_DefaultOpen)) entity_fields(editor, *editor.selection());
+            const EntityRef& ref = *editor.selection();
+            if (!ref.node.empty()) {
+                if (ImGui::CollapsingHeader("Node", ImGuiTreeNodeFlags_DefaultOpen)) node_fields(editor, ref);
+            } else if (ImGui::CollapsingHeader("Entity", ImGuiTreeNodeFlags_DefaultOpen)) {
+                entity_fields(editor, ref);
+            }
         } else {
             ImGui::TextDisabled("Click an entity in the viewport or the hierarchy.");
         }

@@ -17,7 +17,8 @@ namespace {
     throw Error(where, message);
 }
 
-std::string label_of(const DocJson& op) {
+std::string label_of(const DocJson& patch) {
+    const DocJson& op = patch.is_array() && !patch.empty() ? patch.front() : patch;
     std::string label = op.value("op", std::string("edit"));
     if (op.contains("path") && op["path"].is_string()) label += " " + op["path"].get<std::string>();
     return label;
@@ -42,7 +43,8 @@ void CommandLayer::execute(const Command& command, const ScriptStep* step) {
     try {
         if (const auto* edit = std::get_if<PatchCommand>(&command)) {
             try {
-                const DocJson& applied = history_->apply(DocJson::array({edit->operation}), label_of(edit->operation));
+                const DocJson patch = edit->operation.is_array() ? edit->operation : DocJson::array({edit->operation});
+                const DocJson& applied = history_->apply(patch, label_of(edit->operation));
                 ui_->document_changed(applied);
             } catch (const PatchError& e) {
                 std::string message;
@@ -52,7 +54,12 @@ void CommandLayer::execute(const Command& command, const ScriptStep* step) {
                 fail_at(step, e.member(), message, file);
             }
         } else if (const auto* select = std::get_if<SelectCommand>(&command)) {
-            ui_->select(select->entity);
+            try {
+                ui_->select(select->entity);
+            } catch (const Error& e) {
+                if (!step) throw;
+                fail_at(step, "entity", e.what(), file);  // the address is at fault: its pointer
+            }
         } else if (std::holds_alternative<UndoCommand>(command)) {
             if (!history_->can_undo()) fail_at(step, "", "nothing to undo", file);
             ui_->document_changed(history_->undo());

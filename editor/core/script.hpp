@@ -14,7 +14,9 @@
 namespace eclat::editor {
 
 struct PatchCommand {
-    DocJson operation;  // one RFC 6902 op: add/remove/replace/move/copy/test
+    // One RFC 6902 op (add/remove/replace/move/copy/test); from the UI also an array of them,
+    // applied as one patch and one undo step (an override and the parents it creates).
+    DocJson operation;
 };
 struct SelectCommand {
     std::string entity;

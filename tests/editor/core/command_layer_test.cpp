@@ -132,7 +132,7 @@ TEST(EditorCommands, APathThatDoesNotExistNamesTheStepAndTheScene) {
 TEST(EditorCommands, UiErrorsGetTheStepsPlace) {
     Fixture f;
     EXPECT_EQ(f.run_error("[\n  {\"op\": \"select\", \"entity\": \"orb\"},\n  {\"op\": \"select\", \"entity\": \"nope\"}\n]"),
-              "actions.json:3:3: /1: no entity 'nope'");
+              "actions.json:3:3: /1/entity: no entity 'nope'");
     // From the UI (no script), the error is the handler's own.
     EXPECT_THROW(f.layer.run(SelectCommand{"nope"}), Error);
 }
