@@ -80,6 +80,7 @@ Entity entity_named(const World& world, const std::string& file, const std::stri
 }  // namespace
 
 void Editor::select(const std::string& entity) {
+    if (entity.empty()) return select_ref(std::nullopt);
     const World& world = world_->scene().world;
     const std::string file = doc_.path().string();
     // A bare name first (an entity's name may hold a '/'), then "placement/node/path".

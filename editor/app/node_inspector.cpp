@@ -23,7 +23,7 @@ namespace eclat::editor {
 
 namespace {
 
-const ImVec4 kOverridden{1.0f, 0.75f, 0.2f, 1.0f};
+const ImVec4 kOverriddenFrame{0.45f, 0.3f, 0.05f, 1.0f};  // amber: this field is an override
 
 std::vector<std::string> joined(std::vector<std::string> keys, const std::vector<std::string>& more) {
     keys.insert(keys.end(), more.begin(), more.end());
@@ -36,9 +36,9 @@ std::string pointer_of(const std::string& base, const std::vector<std::string>& 
     return p;
 }
 
-// One overridable value of the placement at `ref.pointer` + `keys`: `changed` writes `value`,
-// and an overridden one gets a marker and a "revert" button that removes it (with the objects
-// it leaves empty). Widgets: field:POINTER and revert:POINTER.
+// One overridable value of the placement at `ref.pointer` + `keys`. Its field is drawn between
+// begin() and end(): an overridden one gets an amber frame and a "revert" button in front that
+// removes the override (with the objects it leaves empty). Widgets: field:POINTER, revert:POINTER.
 struct OverrideSlot {
     Editor& editor;
     std::string base;
@@ -52,22 +52,28 @@ struct OverrideSlot {
         editor.edit_built([b, k, value](const DocJson& root) { return set_value_patch(root, b, k, value); },
                           drag ? pointer() : std::string{});
     }
-    // After the field's widget: its name for scripts, the end of a drag, the marker.
-    void after_field() const {
+    bool begin() const {
+        const bool over = overridden();
+        ImGui::PushID(pointer().c_str());
+        if (over) {
+            const float start = ImGui::GetCursorPosX();
+            if (ImGui::SmallButton("revert")) {
+                const std::string b = base;
+                const std::vector<std::string> k = keys;
+                editor.edit_built([b, k](const DocJson& root) { return remove_value_patch(root, b, k); });
+            }
+            editor.note_widget("revert:" + pointer());
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(std::max(40.0f, ImGui::CalcItemWidth() - (ImGui::GetCursorPosX() - start)));
+            ImGui::PushStyleColor(ImGuiCol_FrameBg, kOverriddenFrame);
+        }
+        return over;
+    }
+    // Right after the field's widget: its name for scripts, the end of a drag.
+    void end(bool over) const {
         editor.note_widget("field:" + pointer());
         if (ImGui::IsItemDeactivated()) editor.end_gesture();
-        if (!overridden()) return;
-        ImGui::SameLine();
-        ImGui::PushID(pointer().c_str());
-        ImGui::TextColored(kOverridden, "*");
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("overridden at %s", pointer().c_str());
-        ImGui::SameLine();
-        if (ImGui::SmallButton("revert")) {
-            const std::string b = base;
-            const std::vector<std::string> k = keys;
-            editor.edit_built([b, k](const DocJson& root) { return remove_value_patch(root, b, k); });
-        }
-        editor.note_widget("revert:" + pointer());
+        if (over) ImGui::PopStyleColor();
         ImGui::PopID();
     }
 };
@@ -81,9 +87,10 @@ DocJson numbers(const double* v, int n) {
 // A vector field showing `shown` (the effective value), writing the override when dragged.
 void vector_field(const OverrideSlot& slot, const char* label, std::vector<double> shown, float speed) {
     const int n = static_cast<int>(shown.size());
+    const bool over = slot.begin();
     if (ImGui::DragScalarN(label, ImGuiDataType_Double, shown.data(), n, speed, nullptr, nullptr, "%.3f"))
         slot.write(numbers(shown.data(), n), true);
-    slot.after_field();
+    slot.end(over);
 }
 
 // The values an override gives win over the world's while a drag's rebuild is a frame behind.
@@ -154,7 +161,7 @@ void placed_material_fields(Editor& editor, const EntityRef& ref, const std::str
         ParamValue value = row.get(shown);
         if (given) check_param(row, *given, value);  // a value the world has not caught up with yet
         const std::string label(row.name);
-        ImGui::PushID(slot.pointer().c_str());
+        const bool over = slot.begin();
         switch (row.type) {
             case ParamType::number: {
                 double d = std::get<float>(value);
@@ -189,8 +196,7 @@ void placed_material_fields(Editor& editor, const EntityRef& ref, const std::str
                 break;
             }
         }
-        slot.after_field();
-        ImGui::PopID();
+        slot.end(over);
     }
 }
 
@@ -216,12 +222,13 @@ void material_section(Editor& editor, const EntityRef& ref, const std::vector<st
     const OverrideSlot slot{editor, ref.pointer, joined(node_keys, {"material"})};
     const DocJson* given = value_at(root, ref.pointer, slot.keys);
     const std::string current = given && given->is_string() ? given->get<std::string>() : material.name;
+    const bool over = slot.begin();
     if (ImGui::BeginCombo("material", current.c_str())) {
         for (const std::string& n : names)
             if (ImGui::Selectable(n.c_str(), n == current) && n != current) slot.write(n, false);
         ImGui::EndCombo();
     }
-    slot.after_field();
+    slot.end(over);
     // A material of this file is edited where it is defined; the placement's own through its
     // overrides (the loader looks a node's material up in this file first, then the placement).
     const bool scene_material = given && root.contains("materials") && root["materials"].contains(current);
@@ -249,14 +256,15 @@ void node_fields(Editor& editor, const EntityRef& ref) {
     ImGui::TextDisabled("%s node '%s' of %s", placed.c_str(), ref.node.c_str(), placement->value("name", ref.pointer).c_str());
     const std::vector<std::string> node_keys = node_override_keys(ref.node);
     ImGui::TextDisabled("overrides: %s", pointer_of(ref.pointer, node_keys).c_str());
-    ImGui::TextDisabled("fields marked * are overridden");
+    ImGui::TextDisabled("amber fields are overrides (revert removes one)");
     if (ImGui::CollapsingHeader("Transform", ImGuiTreeNodeFlags_DefaultOpen))
         if (const Transform* t = world.try_get<Transform>(node)) transform_fields(editor, ref, node_keys, *t);
     const OverrideSlot visible{editor, ref.pointer, joined(node_keys, {"visible"})};
     const DocJson* given = value_at(root, ref.pointer, visible.keys);
     bool shown = !given || !given->is_boolean() || given->get<bool>();
+    const bool over = visible.begin();
     if (ImGui::Checkbox("visible", &shown)) visible.write(shown, false);
-    visible.after_field();
+    visible.end(over);
     material_section(editor, ref, node_keys, node);
 }
 

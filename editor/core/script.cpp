@@ -81,6 +81,13 @@ Command parse_command(JsonObject& command, const DocJson& ordered) {
     }
     Command out;
     if (op == "select") {
+        // null clears the selection (nothing outlined, the inspector empty).
+        if (command.has("entity") && command.at("entity").is_null()) {
+            command.allow("entity");
+            out = SelectCommand{""};
+            command.finish();
+            return out;
+        }
         std::string entity = command.string("entity");
         if (entity.empty()) command.fail("entity", "the entity name is empty");
         out = SelectCommand{entity};

@@ -19,7 +19,7 @@ struct PatchCommand {
     DocJson operation;
 };
 struct SelectCommand {
-    std::string entity;
+    std::string entity;  // a name, or PLACEMENT/NODE/PATH; "" (a script's null) clears the selection
 };
 struct UndoCommand {};
 struct RedoCommand {};

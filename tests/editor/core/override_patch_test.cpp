@@ -197,3 +197,19 @@ TEST(EditorOverrides, RandomOverrideEditsUndoToTheOriginalBytes) {
 
 }  // namespace
 }  // namespace eclat::editor
+
+namespace eclat::editor {
+namespace {
+
+// A script's select takes a node address as it is (resolved by the app) and null to clear.
+TEST(EditorOverrides, ScriptSelectTakesANodeAddressAndNullClears) {
+    const auto steps = parse_script(R"([{"op": "select", "entity": "rock/slab/a~1b"}, {"op": "select", "entity": null}])",
+                                    "a.json");
+    ASSERT_EQ(steps.size(), 2u);
+    EXPECT_EQ(std::get<SelectCommand>(steps[0].command).entity, "rock/slab/a~1b");
+    EXPECT_EQ(std::get<SelectCommand>(steps[1].command).entity, "");
+    EXPECT_THROW(parse_script(R"([{"op": "select", "entity": ""}])", "a.json"), Error);
+}
+
+}  // namespace
+}  // namespace eclat::editor
