@@ -200,6 +200,14 @@ void placed_material_fields(Editor& editor, const EntityRef& ref, const std::str
     }
 }
 
+// The loader's fallbacks (a prefab mesh without "material", a glTF primitive without one): no
+// override can name them (scene_materials.cpp, gltf_instance.cpp).
+bool is_default_material(const std::string& name) {
+    const std::string tail = " (default material)";
+    return name.empty() || name == "(default)" ||
+           (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0);
+}
+
 void material_section(Editor& editor, const EntityRef& ref, const std::vector<std::string>& node_keys, Entity node) {
     const Scene& scene = editor.world().scene();
     const World& world = scene.world;
@@ -235,6 +243,8 @@ void material_section(Editor& editor, const EntityRef& ref, const std::vector<st
     if (ImGui::CollapsingHeader(("Material " + current + (scene_material ? "" : " (placement override)")).c_str(),
                                 ImGuiTreeNodeFlags_DefaultOpen)) {
         if (scene_material) material_fields(editor, current);
+        else if (is_default_material(material.name))
+            ImGui::TextWrapped("The default material has no name to override: choose a material above.");
         else placed_material_fields(editor, ref, material.name, material);
     }
 }
