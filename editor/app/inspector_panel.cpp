@@ -40,17 +40,24 @@ std::string param_pointer(const std::string& base, const MaterialParam& row) {
     return (group.empty() ? base : base + "/" + pointer_token(group)) + "/" + pointer_token(key);
 }
 
-// Writes `value` for `row`: replace, add the key, or add its group object with the key in it.
-void write_param(Editor& editor, const DocJson& material, const std::string& base, const MaterialParam& row, DocJson value,
-                 bool drag) {
+// Writes `value` for `row`: replace, add the key, or add its group object with the key in it —
+// decided on the document as it is once a continuing drag's earlier step came off (the step that
+// added the key is undone first, so the next value adds it again instead of replacing a key that
+// is no longer there).
+void write_param(Editor& editor, const std::string& base, const MaterialParam& row, DocJson value, bool drag) {
     const std::string key(row.scene_key), group(row.scene_group);
     const std::string group_pointer = group.empty() ? base : base + "/" + pointer_token(group);
     const std::string pointer = group_pointer + "/" + pointer_token(key);
-    DocJson op;
-    if (param_value(material, row)) op = {{"op", "replace"}, {"path", pointer}, {"value", std::move(value)}};
-    else if (group.empty() || material.contains(group)) op = {{"op", "add"}, {"path", pointer}, {"value", std::move(value)}};
-    else op = {{"op", "add"}, {"path", group_pointer}, {"value", DocJson{{key, std::move(value)}}}};
-    editor.edit(std::move(op), drag ? pointer : std::string{});
+    auto make = [=](const DocJson& root) {
+        const DocJson* material = at(root, base);
+        if (!material || !material->is_object()) throw Error(base + " is not in the document any more");
+        DocJson op;
+        if (param_value(*material, row)) op = {{"op", "replace"}, {"path", pointer}, {"value", value}};
+        else if (group.empty() || material->contains(group)) op = {{"op", "add"}, {"path", pointer}, {"value", value}};
+        else op = {{"op", "add"}, {"path", group_pointer}, {"value", DocJson{{key, value}}}};
+        return DocJson::array({op});
+    };
+    editor.edit_built(make, drag ? pointer : std::string{});
 }
 
 DocJson colour_json(const float* c, int n) {
@@ -79,14 +86,14 @@ void material_fields(Editor& editor, const std::string& name) {
             case ParamType::number: {
                 double d = v && v->is_number() ? v->get<double>() : std::get<float>(row.fallback);
                 if (ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &d, 0.005f, &row.min, &row.max, "%.3f"))
-                    write_param(editor, material, base, row, d, true);
+                    write_param(editor, base, row, d, true);
                 editor.note_widget("field:" + param_pointer(base, row));
                 if (ImGui::IsItemDeactivated()) editor.end_gesture();
                 break;
             }
             case ParamType::boolean: {
                 bool b = v && v->is_boolean() ? v->get<bool>() : std::get<bool>(row.fallback);
-                if (ImGui::Checkbox(label.c_str(), &b)) write_param(editor, material, base, row, b, false);
+                if (ImGui::Checkbox(label.c_str(), &b)) write_param(editor, base, row, b, false);
                 editor.note_widget("field:" + param_pointer(base, row));
                 break;
             }
@@ -104,7 +111,7 @@ void material_fields(Editor& editor, const std::string& name) {
                 if (v && v->is_array() && static_cast<int>(v->size()) == n)
                     for (int i = 0; i < n; ++i) c[i] = (*v)[i].is_number() ? (*v)[i].get<float>() : c[i];
                 const bool changed = n == 3 ? ImGui::ColorEdit3(label.c_str(), c) : ImGui::ColorEdit4(label.c_str(), c);
-                if (changed) write_param(editor, material, base, row, colour_json(c, n), true);
+                if (changed) write_param(editor, base, row, colour_json(c, n), true);
                 if (ImGui::IsItemDeactivated()) editor.end_gesture();
                 break;
             }
@@ -113,7 +120,7 @@ void material_fields(Editor& editor, const std::string& name) {
                 std::string current = v && v->is_string() ? v->get<std::string>() : std::string("(default)");
                 if (ImGui::BeginCombo(label.c_str(), current.c_str())) {
                     for (const std::string& n : names)
-                        if (ImGui::Selectable(n.c_str(), n == current)) write_param(editor, material, base, row, n, false);
+                        if (ImGui::Selectable(n.c_str(), n == current)) write_param(editor, base, row, n, false);
                     ImGui::EndCombo();
                 }
                 break;

@@ -218,3 +218,28 @@ TEST(EditorOverride, ANodesGltfMaterialIsEditedAsAnOverrideFromItsEffectiveValue
     EXPECT_EQ(differing_pixels(r.viewport, rendered(dir, dir / "saved.json")), 0)
         << "the viewport is not eclat render of the saved file";
 }
+
+// A drag on a parameter the file does not give yet (normalScale of the ball's material) adds it
+// and stays one undo step: each new value of the drag is built after the previous step came off,
+// so it adds the key again (before, the second value was a replace of the key the undo had just
+// removed: an error, and the drag split into several steps).
+TEST(EditorOverride, ADragOnAnAbsentMaterialKeyAddsItInOneStep) {
+    const fs::path dir = work_dir("absent-key-drag");
+    fs::copy_file(kScene, dir / "scene.json");
+    const std::string original = read_text(dir / "scene.json");
+    EditorRun run = editor(dir, "scene.json " + script(dir, R"([{"op": "select", "entity": "left-ball"},
+        {"op": "drag", "widget": "field:/materials/left/normalScale", "dx": 40, "dy": 0},
+        {"op": "save", "file": "saved.json"}])") +
+                                    " --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight) +
+                                    " --report report.json --quit");
+    ASSERT_EQ(run.code, 0) << run.err;
+    const json report = json::parse(read_text(dir / "report.json"));
+    EXPECT_EQ(report["undo_steps"], 1) << report.dump(2);
+    EXPECT_TRUE(report["errors"].empty()) << report["errors"].dump();
+    json saved = json::parse(read_text(dir / "saved.json"));
+    const double scale = saved["materials"]["left"]["normalScale"].get<double>();
+    EXPECT_GT(scale, 1.0 + 0.1) << "40 px at 0.005 a pixel, less the drag threshold, from the default 1";
+    EXPECT_LT(scale, 1.0 + 0.21);
+    saved["materials"]["left"].erase("normalScale");
+    EXPECT_EQ(saved, json::parse(original)) << "only the key was added";
+}
