@@ -275,3 +275,10 @@ add_test(NAME cli.filmic_look
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/filmic_look.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/filmic-look-out")
 set_tests_properties(cli.filmic_look PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# eclat render on transparent huge pages (re-exec with glibc.malloc.hugetlb=1), off by
+# ECLAT_HUGE_PAGES=0 or the user's own GLIBC_TUNABLES; the same image either way.
+add_test(NAME cli.huge_pages
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/huge_pages.sh" $<TARGET_FILE:eclat>
+                 "${PROJECT_SOURCE_DIR}/scenes/lab/phong.json" "${CMAKE_BINARY_DIR}/huge-pages-out")
+set_tests_properties(cli.huge_pages PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)

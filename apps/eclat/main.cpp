@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "global_options.hpp"
+#include "huge_pages.hpp"
 
 int main(int argc, char** argv) {
     using namespace eclat::cli;
@@ -42,8 +43,12 @@ int main(int argc, char** argv) {
     }
     try {
         apply_global_options(global);
-        for (auto& [sub, action] : commands)
-            if (sub->parsed()) return action();
+        for (auto& [sub, action] : commands) {
+            if (!sub->parsed()) continue;
+            // A one-shot render touches ~250 MiB once; the other verbs are small or long-lived.
+            if (sub->get_name() == "render") reexec_with_huge_pages(argv);
+            return action();
+        }
     } catch (const eclat::Error& e) {
         std::fprintf(stderr, "eclat: error: %s\n", e.what());
         return kExitBadInput;

@@ -10,6 +10,7 @@
 #include "assets/image.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "huge_pages.hpp"
 #include "core/error.hpp"
 #include "core/file_io.hpp"
 #include "render/offscreen_renderer.hpp"
@@ -117,8 +118,11 @@ int run_render(const RenderOptions& o) {
                      ms(t_render, t_end), ms(t0, t_end));
         // VmHWM, not the parent's wait4() ru_maxrss: a child started by posix_spawn (vfork)
         // is charged its parent's peak as well.
-        std::fprintf(stderr, "eclat: memory (MiB): RSS at start %.1f | after scene load %.1f | peak %.1f | on the GPU %.1f\n",
-                     rss_start, rss_scene, status_mib("VmHWM"), static_cast<double>(image.gpu_bytes) / (1024.0 * 1024.0));
+        std::fprintf(stderr,
+                     "eclat: memory (MiB): RSS at start %.1f | after scene load %.1f | peak %.1f | on the GPU %.1f | on huge "
+                     "pages %.1f\n",
+                     rss_start, rss_scene, status_mib("VmHWM"), static_cast<double>(image.gpu_bytes) / (1024.0 * 1024.0),
+                     anon_huge_pages_mib());
         std::fprintf(stderr, "eclat: %s\n", renderer->description().c_str());
         print_frame_times(o.frames, image.frame_ms);
     }
