@@ -306,6 +306,8 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
         // A shadow pass with no light casting this frame draws nothing; its readers are told
         // (params.z = -1) not to look at the maps.
         if (runtime->light_view && frame.shadow_renders.empty()) continue;
+        // The first frame with a shadow allocates the map (render_targets.hpp, "placeholder").
+        if (runtime->light_view && targets_.make_real(runtime->desc->depth)) build_framebuffers(output.size);
         ran_[i] = 1;
         if (settings.gpu_timings) timer_.begin_pass(i);
         const GLuint framebuffer = runtime->desc->direct_output ? direct_framebuffer(*runtime, output)

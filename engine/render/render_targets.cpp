@@ -28,7 +28,32 @@ GLenum gl_internal_format(Format f) {
     return GL_RGBA8;
 }
 
+GlTexture make_texture(const ResourceDesc& r, glm::ivec2 size, bool layered) {
+    GLuint name = 0;
+    if (layered) {
+        glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &name);
+        glTextureStorage3D(name, std::max(1, r.mips), gl_internal_format(r.format), size.x, size.y, std::max(1, r.layers));
+    } else {
+        glCreateTextures(GL_TEXTURE_2D, 1, &name);
+        glTextureStorage2D(name, std::max(1, r.mips), gl_internal_format(r.format), size.x, size.y);
+    }
+    // Pass inputs are read texel for texel; filtering would blur the analytic results.
+    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(name, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(name, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return GlTexture(name);
+}
+
 }  // namespace
+
+bool RenderTargets::make_real(const std::string& name) {
+    RenderTarget& target = *targets_.at(name);
+    if (!target.placeholder) return false;
+    target.texture = make_texture(*target.desc, target.size, true);
+    target.placeholder = false;
+    return true;
+}
 
 bool RenderTargets::allocate(const PassGraph& graph, const CompiledPassGraph& compiled, glm::ivec2 output_size) {
     if (output_size == allocated_size_) return false;
@@ -60,21 +85,12 @@ bool RenderTargets::allocate(const PassGraph& graph, const CompiledPassGraph& co
         target->desc = &r;
         target->size = resolved_size(graph, static_cast<int>(i), output_size);
         check_output_size(target->size);
-        GLuint name = 0;
-        if (light_maps.contains(r.name)) {
-            glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &name);
-            glTextureStorage3D(name, std::max(1, r.mips), gl_internal_format(r.format), target->size.x, target->size.y,
-                               std::max(1, r.layers));
-        } else {
-            glCreateTextures(GL_TEXTURE_2D, 1, &name);
-            glTextureStorage2D(name, std::max(1, r.mips), gl_internal_format(r.format), target->size.x, target->size.y);
-        }
-        target->texture = GlTexture(name);
-        // Pass inputs are read texel for texel; filtering would blur the analytic results.
-        glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTextureParameteri(name, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTextureParameteri(name, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        const bool light_map = light_maps.contains(r.name);
+        // A light map shared with another resource is allocated whole: that one draws into it.
+        const bool shared = slot >= 0 &&
+                            std::count(alias_plan_.slot_of_resource.begin(), alias_plan_.slot_of_resource.end(), slot) > 1;
+        target->placeholder = light_map && !shared;
+        target->texture = make_texture(r, target->placeholder ? glm::ivec2(1) : target->size, light_map);
         if (slot >= 0) slots.emplace(slot, target);
         targets_.emplace(r.name, std::move(target));
     }

@@ -17,7 +17,12 @@ namespace eclat {
 struct RenderTarget {
     const ResourceDesc* desc = nullptr;  // the first resource allocated into it
     GlTexture texture;
-    glm::ivec2 size{0};
+    glm::ivec2 size{0};  // the resource's size, also while `texture` is a placeholder
+    // A light-view pass's depth array before any light cast a shadow: `texture` is a 1×1 array
+    // with the declared layers, so readers still bind a sampler2DArrayShadow (and read no texel
+    // of it: the frame tells them no map was drawn), and the declared array (64 MiB for the
+    // shipped 2048² × 4) is allocated and faulted in only by the first frame that draws into it.
+    bool placeholder = false;
 };
 
 class RenderTargets {
@@ -25,6 +30,9 @@ public:
     // Allocates every live resource for `output_size` (nothing when the size is unchanged).
     // Returns whether it allocated, so framebuffers attached to the old textures are rebuilt.
     bool allocate(const PassGraph& graph, const CompiledPassGraph& compiled, glm::ivec2 output_size);
+    // Replaces resource `name`'s placeholder texture by its declared storage; true when it did
+    // (framebuffers that attach the old texture must be rebuilt).
+    bool make_real(const std::string& name);
     // The texture resource `name` lives in; aliased resources return the same one.
     const RenderTarget& at(const std::string& name) const { return *targets_.at(name); }
     const AliasPlan& alias_plan() const { return alias_plan_; }
