@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
                     int w = 0, h = 0, sub = 0, cs = 0;
                     tjDecompressHeader3(tj, files[i].data(), files[i].size(), &w, &h, &sub, &cs);
                     std::vector<unsigned char> rgba(static_cast<std::size_t>(w) * h * 4);
-                    if (tjDecompress2(tj, files[i].data(), files[i].size(), rgba.data(), w, 0, h, TJPF_RGBA, 0) != 0) std::abort();
+                    if (tjDecompress2(tj, files[i].data(), files[i].size(), rgba.data(), w, 0, h, TJPF_RGBA, 0) != 0)
+                        std::abort();
                 }
                 tjDestroy(tj);
             });
