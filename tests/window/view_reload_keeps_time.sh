@@ -14,7 +14,7 @@ rm -rf "$out" && mkdir -p "$out"
 cp "$data/turn_scene.json" "$data/interpolation.gltf" "$out/"
 scene=$out/turn_scene.json
 size=160x90
-frames=600
+frames=1800
 start=0.25
 end=$(python3 -c "print(repr($start + ($frames - 1) / 60))")
 log=$out/view.log
