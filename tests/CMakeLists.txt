@@ -275,3 +275,9 @@ add_test(NAME cli.filmic_look
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/filmic_look.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/filmic-look-out")
 set_tests_properties(cli.filmic_look PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The snapshot worker's scene prefetch (issue 14 item 6): loading the next file ahead gives the
+# same renders, statuses, numbers and errors as loading it when its case comes (--no-prefetch).
+add_test(NAME cli.snapshot_prefetch
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_prefetch.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-prefetch-out")
+set_tests_properties(cli.snapshot_prefetch PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)

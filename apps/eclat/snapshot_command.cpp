@@ -39,6 +39,7 @@ struct SnapshotOptions {
     std::string shard;
     std::string filter;
     std::size_t cache_mib = 1024;
+    bool no_prefetch = false;
 };
 
 UpdateMode update_mode(const std::string& text) {
@@ -92,6 +93,7 @@ int run_snapshot(const SnapshotOptions& o) {
     settings.out = o.out;
     settings.update = update_mode(o.update);
     settings.cache_bytes = o.cache_mib << 20;
+    settings.prefetch = !o.no_prefetch;
     settings.tolerances = load_tolerances(o.tolerance.empty() ? settings.goldens / "tolerance.json"
                                                               : std::filesystem::path(o.tolerance));
 
@@ -166,6 +168,8 @@ Action add_snapshot_command(CLI::App& app) {
     cmd->add_option("--shard", o->shard, "Run the K-th of N parts (K from 1), split by a hash of the case name after --filter");
     cmd->add_option("--filter", o->filter, "Only cases whose name matches GLOB ('*' also matches '/')");
     cmd->add_option("--cache-mib", o->cache_mib, "Bound of each worker's scene cache, in MiB")->capture_default_str();
+    cmd->add_flag("--no-prefetch", o->no_prefetch,
+                  "Load each scene when its case comes, not ahead on a thread of the worker (to compare)");
     return [o] { return run_snapshot(*o); };
 }
 

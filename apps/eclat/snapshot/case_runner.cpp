@@ -4,7 +4,9 @@
 
 #include "assets/image.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "scene/gltf_scene.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace eclat::cli {
 
@@ -27,7 +29,7 @@ void save_png(const std::filesystem::path& path, const RenderedCase& r) {
 
 CaseRunner::CaseRunner(const RunSettings& settings) : settings_(settings), cache_(settings.cache_bytes) {}
 
-RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject) {
+RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject, const std::filesystem::path& next_subject) {
     auto start = Clock::now();
     RenderedCase out;
     out.result.name = c.name;
@@ -38,33 +40,62 @@ RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject) {
         OffscreenRequest request;
         request.size = parse_size(c.options.size);
         apply_pipeline_options(c.options.pipeline, request);
-        auto load_start = Clock::now();
         const std::string variant = scene_variant(c.options);
+        const bool hit = cache_.contains(c.subject, variant);
+        // A scene to load starts now, so the context and the programs below come up while its
+        // images decode (as `eclat render` does); a prefetch already under way is kept.
+        if (settings_.prefetch && !hit) prefetch_.start(c.subject);
+        const bool first = !renderer_;
+        try {
+            if (first) renderer_.emplace();
+            if (settings_.prefetch && !hit) {
+                // The programs too, where the pass graph is known before the scene is.
+                const std::string ext = lowercase_extension(c.subject);
+                if (request.pipeline) renderer_->prepare(*request.pipeline, request.pass_enabled);
+                else if (ext == ".gltf" || ext == ".glb") renderer_->prepare(default_pipeline_path(), request.pass_enabled);
+            }
+        } catch (...) {
+            // A scene error is the one to report (it names the user's file): take it first.
+            if (prefetch_.holds(c.subject)) (void)prefetch_.take(c.subject);
+            throw;
+        }
+        // The load, the wait for its prefetch, or the cache hit.
+        auto load_start = Clock::now();
         auto prepare = [&](Scene& scene) {
             apply_scene_options(c.options.frame, scene);
             apply_animation_options(c.options.animation, scene);
             apply_camera_options(c.options.camera, scene);
+        };
+        auto load = [&]() -> Scene {
+            if (settings_.prefetch)
+                if (std::optional<Scene> ahead = prefetch_.take(c.subject)) {
+                    out.result.prefetched = true;
+                    return std::move(*ahead);
+                }
+            return load_any_scene(c.subject);
         };
         // A scene no later case draws (its subject's last case, not cached) bypasses the cache
         // and frees its pixels and mesh arrays as they reach the GPU, as `eclat render` does:
         // the CPU and GPU copies of a scene are then never held at once (issue 15 item 5).
         std::shared_ptr<const Scene> cached;
         std::unique_ptr<Scene> once;
-        if (last_of_subject && !cache_.contains(c.subject, variant)) {
-            once = std::make_unique<Scene>(load_any_scene(c.subject));
+        if (last_of_subject && !hit) {
+            once = std::make_unique<Scene>(load());
             prepare(*once);
             request.release_cpu_copies = true;
         } else {
-            const SceneCache::Entry& entry = cache_.get(c.subject, variant, prepare);
+            const SceneCache::Entry& entry = cache_.get(c.subject, variant, prepare, load);
             cached = entry.scene;
             request.scene_id = entry.id;
         }
         const Scene& scene = once ? *once : *cached;
         out.result.phases.load_ms = ms_since(load_start);
+        // The next file decodes while this case uploads and draws (and the cases after it that
+        // draw this file from the cache).
+        if (settings_.prefetch && !next_subject.empty() && next_subject != c.subject && !cache_.contains_file(next_subject))
+            prefetch_.start(next_subject);
         request.frame = frame_settings(c.options.frame, scene);
         apply_display_options(c.options.display, request.frame);
-        const bool first = !renderer_;
-        if (first) renderer_.emplace();
         RenderedImage image = once ? renderer_->render(*once, request) : renderer_->render(scene, request);
         out.result.phases.upload_ms = image.times.upload_ms;
         out.result.phases.draw_ms = image.times.draw_ms;

@@ -11,6 +11,7 @@
 #include "snapshot/cases.hpp"
 #include "snapshot/result.hpp"
 #include "snapshot/scene_cache.hpp"
+#include "snapshot/scene_prefetch.hpp"
 #include "snapshot/tolerances.hpp"
 
 namespace eclat::cli {
@@ -25,6 +26,9 @@ struct RunSettings {
     UpdateMode update = UpdateMode::none;
     Tolerances tolerances;
     std::size_t cache_bytes = std::size_t{1} << 30;
+    // Load a scene not cached on a thread of its own ahead of its draw (ScenePrefetch):
+    // `--no-prefetch` turns it off, to compare.
+    bool prefetch = true;
 };
 
 // A case halfway: drawn (or failed, then `result` is final).
@@ -42,7 +46,9 @@ public:
     explicit CaseRunner(const RunSettings& settings);
     // `last_of_subject`: no case after this one draws c.subject (the runner knows; it says so
     // with each case), so a scene not already cached is drawn once and its CPU copies freed.
-    RenderedCase render(const SnapshotCase& c, bool last_of_subject = false);
+    // `next_subject`: the file the runner means to hand this worker after c.subject's cases
+    // (empty if none): it starts loading before this case draws.
+    RenderedCase render(const SnapshotCase& c, bool last_of_subject = false, const std::filesystem::path& next_subject = {});
     // Never throws: a failure to write or compare becomes ERROR.
     CaseResult finish(RenderedCase rendered) const;
     // No case left will draw `subject` in this run: its cached scenes go now, not at the bound.
@@ -53,6 +59,7 @@ private:
     const RunSettings& settings_;
     std::optional<OffscreenRenderer> renderer_;  // created on the first case, in the worker
     SceneCache cache_;
+    ScenePrefetch prefetch_;  // declared last: a load still running ends before the cache goes
 };
 
 }  // namespace eclat::cli

@@ -19,6 +19,7 @@ Json CaseResult::to_json() const {
               {"render", render},   {"diff", diff}};
     j["phases"] = {{"setupMs", phases.setup_ms}, {"loadMs", phases.load_ms},         {"uploadMs", phases.upload_ms},
                    {"drawMs", phases.draw_ms},   {"readbackMs", phases.readback_ms}, {"finishMs", phases.finish_ms}};
+    j["prefetched"] = prefetched;
     if (!metric.empty())
         j["comparison"] = {{"metric", metric},
                            {"failingPixels", failing_pixels},
@@ -47,6 +48,7 @@ CaseResult CaseResult::from_json(const Json& j) {
         r.phases = {p.at("setupMs").get<double>(), p.at("loadMs").get<double>(),     p.at("uploadMs").get<double>(),
                     p.at("drawMs").get<double>(),  p.at("readbackMs").get<double>(), p.at("finishMs").get<double>()};
     }
+    r.prefetched = j.value("prefetched", false);
     if (j.contains("comparison")) {
         const Json& c = j["comparison"];
         r.metric = c.at("metric").get<std::string>();

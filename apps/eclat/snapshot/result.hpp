@@ -26,7 +26,8 @@ struct CaseResult {
     struct Phases {
         double setup_ms = 0, load_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0, finish_ms = 0;
     } phases;
-    std::string subject;  // the file drawn ("" for MISSING)
+    bool prefetched = false;  // the scene was loaded ahead, while the worker drew (ScenePrefetch)
+    std::string subject;      // the file drawn ("" for MISSING)
     std::string golden;   // GOLDENS/<name>.png
     std::string render;   // the render when written (FAIL, NEW), else ""
     std::string diff;     // the diff heat map when written (FAIL), else ""

@@ -35,8 +35,13 @@ bool SceneCache::contains(const std::filesystem::path& file, const std::string& 
     return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.key == key; });
 }
 
+bool SceneCache::contains_file(const std::filesystem::path& file) const {
+    const std::filesystem::path absolute = normalised(file);
+    return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.file == absolute; });
+}
+
 const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, const std::string& variant,
-                                         const std::function<void(Scene&)>& prepare) {
+                                         const std::function<void(Scene&)>& prepare, const std::function<Scene()>& load) {
     const std::filesystem::path absolute = normalised(file);
     const std::string key = cache_key(absolute, variant);
     for (auto it = entries_.begin(); it != entries_.end(); ++it)
@@ -46,7 +51,7 @@ const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, cons
             return entries_.front();
         }
     ++misses_;
-    auto scene = std::make_shared<Scene>(load_any_scene(file));
+    auto scene = std::make_shared<Scene>(load ? load() : load_any_scene(file));
     prepare(*scene);
     Entry entry{key, absolute, next_id_++, scene_bytes(*scene), std::move(scene)};
     // Make room first; an entry larger than the whole bound is still returned (and evicted by

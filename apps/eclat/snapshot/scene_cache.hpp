@@ -31,11 +31,15 @@ public:
     };
     // The scene of `file` with `prepare` applied, loading it on a miss. `variant` names what
     // `prepare` does (two different preparations need two variants). A file that fails to load
-    // throws and leaves nothing cached.
-    const Entry& get(const std::filesystem::path& file, const std::string& variant, const std::function<void(Scene&)>& prepare);
+    // throws and leaves nothing cached. `load`, when given, makes the scene on a miss instead of
+    // load_any_scene(file) (the worker's prefetch hands over a scene it loaded ahead).
+    const Entry& get(const std::filesystem::path& file, const std::string& variant, const std::function<void(Scene&)>& prepare,
+                     const std::function<Scene()>& load = {});
 
     // Whether get() would hit (no load, no count).
     bool contains(const std::filesystem::path& file, const std::string& variant) const;
+    // Whether any variant of `file` is cached (the prefetch does not load those again).
+    bool contains_file(const std::filesystem::path& file) const;
 
     // Forgets every cached scene of `file` (all variants); a later get() loads it again.
     void release(const std::filesystem::path& file);

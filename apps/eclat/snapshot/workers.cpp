@@ -23,13 +23,17 @@ void on_interrupt(int) { g_snapshot_interrupted = 1; }
 // At most this many cases per worker at once: one drawing, one being encoded and compared.
 constexpr std::size_t kInFlight = 2;
 
-// Runner → worker, one per case (8 bytes: below PIPE_BUF, so each write and read is whole).
+// Runner → worker, one per case (12 bytes: below PIPE_BUF, so each write and read is whole).
 // `last_of_subject`: no case still pending draws this subject, so the worker's scene cache lets
 // it go once drawn; without that, a suite of distinct files kept every scene up to --cache-mib
 // (issue 16's long-run growth: +80 % peak RSS over 100 cases, bench/README.md).
+// `prefetch`: a case of the subject the runner means to hand this worker once its current
+// subject runs out (kNoPrefetch: none), so the worker loads that file while it draws this one.
+constexpr std::uint32_t kNoPrefetch = 0xffffffffu;
 struct CaseCommand {
     std::uint32_t index = 0;
     std::uint32_t last_of_subject = 0;
+    std::uint32_t prefetch = kNoPrefetch;
 };
 
 bool write_all(int fd, const void* data, std::size_t size) {
@@ -99,7 +103,9 @@ private:
             if (n < 0 && errno == EINTR) continue;
             if (n != static_cast<ssize_t>(sizeof command) || command.index >= cases.size()) break;
             const SnapshotCase& c = cases[command.index];
-            RenderedCase rendered = runner.render(c, command.last_of_subject != 0);
+            const bool ahead = command.prefetch < cases.size();
+            RenderedCase rendered = runner.render(c, command.last_of_subject != 0,
+                                                  ahead ? cases[command.prefetch].subject : std::filesystem::path());
             if (command.last_of_subject) runner.release_subject(c.subject);
             finisher.push(command.index, std::move(rendered));
         }
@@ -114,6 +120,7 @@ struct Worker {
     std::deque<std::size_t> in_flight;
     std::string buffer;
     std::string last_subject;
+    std::string prefetch_subject;  // the subject it was told to load ahead ("" for none)
 };
 
 void close_fd(int& fd) {
@@ -182,31 +189,47 @@ std::vector<CaseResult> run_in_workers(const std::vector<SnapshotCase>& cases, c
         ++received;
         on_result(results[index]);
     };
+    // A subject another worker draws or loads ahead: a worker that needs a new subject takes
+    // another one if it can, so two workers do not decode one file.
+    auto claimed_by_other = [&](const Worker& self, const std::string& subject) {
+        return std::any_of(workers.begin(), workers.end(), [&](const Worker& w) {
+            return &w != &self && w.cmd_fd >= 0 && (w.last_subject == subject || w.prefetch_subject == subject);
+        });
+    };
     // Hands out pending cases; a worker keeps to the subject it drew last when one is left, so
-    // its scene cache and the upload it holds are used.
+    // its scene cache and the upload it holds are used, then takes the one it loaded ahead.
     auto dispatch = [&] {
         for (Worker& w : workers) {
             while (w.cmd_fd >= 0 && !pending.empty() && w.in_flight.size() < kInFlight && !g_snapshot_interrupted) {
                 if (!w.in_flight.empty() && suspect[w.in_flight.front()]) break;  // a suspect runs alone
-                auto pick = pending.begin();
-                for (auto it = pending.begin(); it != pending.end(); ++it)
-                    if (cases[*it].subject.string() == w.last_subject) {
-                        pick = it;
-                        break;
-                    }
+                auto find = [&](auto&& want) { return std::find_if(pending.begin(), pending.end(), want); };
+                auto pick = find([&](std::size_t i) { return cases[i].subject.string() == w.last_subject; });
+                if (pick == pending.end() && !w.prefetch_subject.empty())
+                    pick = find([&](std::size_t i) { return cases[i].subject.string() == w.prefetch_subject; });
+                if (pick == pending.end())
+                    pick = find([&](std::size_t i) { return !claimed_by_other(w, cases[i].subject.string()); });
+                if (pick == pending.end()) pick = pending.begin();
                 if (suspect[*pick] && !w.in_flight.empty()) break;
                 std::size_t index = *pick;
-                const CaseCommand command{static_cast<std::uint32_t>(index),
-                                          std::none_of(pending.begin(), pending.end(), [&](std::size_t other) {
-                                              return other != index && cases[other].subject == cases[index].subject;
-                                          })};
+                CaseCommand command{static_cast<std::uint32_t>(index),
+                                    std::none_of(pending.begin(), pending.end(), [&](std::size_t other) {
+                                        return other != index && cases[other].subject == cases[index].subject;
+                                    })};
+                // The next subject this worker will draw: the first pending one nobody else holds.
+                const std::string subject = cases[index].subject.string();
+                auto next = find([&](std::size_t i) {
+                    const std::string s = cases[i].subject.string();
+                    return s != subject && !claimed_by_other(w, s);
+                });
+                if (next != pending.end() && !suspect[index]) command.prefetch = static_cast<std::uint32_t>(*next);
                 if (!write_all(w.cmd_fd, &command, sizeof command)) {
                     close_fd(w.cmd_fd);
                     break;
                 }
                 pending.erase(pick);
                 w.in_flight.push_back(index);
-                w.last_subject = cases[index].subject.string();
+                w.last_subject = subject;
+                w.prefetch_subject = command.prefetch == kNoPrefetch ? "" : cases[command.prefetch].subject.string();
             }
             // Nothing left to hand out: closing the pipe tells the worker to finish and exit.
             if ((pending.empty() || g_snapshot_interrupted) && w.cmd_fd >= 0) close_fd(w.cmd_fd);
