@@ -281,3 +281,9 @@ add_test(NAME cli.snapshot_prefetch
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_prefetch.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_BINARY_DIR}/snapshot-prefetch-out")
 set_tests_properties(cli.snapshot_prefetch PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# eclat snapshot re-executes itself with glibc.malloc.hugetlb=1 (huge-page heaps for its workers):
+# the tunable is there, the user's other tunables kept, a user's own hugetlb setting left alone.
+add_test(NAME cli.snapshot_huge_pages
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_huge_pages.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-huge-pages-out")
+set_tests_properties(cli.snapshot_huge_pages PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
