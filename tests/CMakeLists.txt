@@ -282,3 +282,15 @@ add_test(NAME cli.huge_pages
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/huge_pages.sh" $<TARGET_FILE:eclat>
                  "${PROJECT_SOURCE_DIR}/scenes/lab/phong.json" "${CMAKE_BINARY_DIR}/huge-pages-out")
 set_tests_properties(cli.huge_pages PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The snapshot worker's scene prefetch (issue 14 item 6): loading the next file ahead gives the
+# same renders, statuses, numbers and errors as loading it when its case comes (--no-prefetch).
+add_test(NAME cli.snapshot_prefetch
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_prefetch.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-prefetch-out")
+set_tests_properties(cli.snapshot_prefetch PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# eclat snapshot re-executes itself with glibc.malloc.hugetlb=1 (huge-page heaps for its workers):
+# the tunable is there, the user's other tunables kept, a user's own hugetlb setting left alone.
+add_test(NAME cli.snapshot_huge_pages
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/cli/snapshot_huge_pages.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_BINARY_DIR}/snapshot-huge-pages-out")
+set_tests_properties(cli.snapshot_huge_pages PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300 SKIP_RETURN_CODE 77)
