@@ -45,8 +45,10 @@ int main(int argc, char** argv) {
         apply_global_options(global);
         for (auto& [sub, action] : commands) {
             if (!sub->parsed()) continue;
-            // A one-shot render touches ~250 MiB once; the other verbs are small or long-lived.
-            if (sub->get_name() == "render") reexec_with_huge_pages(argv);
+            // A one-shot render touches ~250 MiB once, a snapshot worker that much per new file
+            // (its forked workers inherit the heap's advice); the other verbs are small or
+            // long-lived.
+            if (sub->get_name() == "render" || sub->get_name() == "snapshot") reexec_with_huge_pages(argv);
             return action();
         }
     } catch (const eclat::Error& e) {

@@ -13,7 +13,6 @@
 #include "core/error.hpp"
 #include "snapshot/case_options.hpp"
 #include "snapshot/cases.hpp"
-#include "snapshot/huge_pages.hpp"
 #include "snapshot/progress.hpp"
 #include "snapshot/reports.hpp"
 #include "snapshot/selection.hpp"
@@ -84,8 +83,6 @@ std::vector<CaseResult> missing_goldens(const std::filesystem::path& goldens, co
 
 int run_snapshot(const SnapshotOptions& o) {
     using Clock = std::chrono::steady_clock;
-    // Before anything runs: the workers forked later inherit the heap's huge-page advice.
-    reexec_with_huge_page_heap();
     const auto start = Clock::now();
     std::FILE* log = o.json ? stderr : stdout;
     const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # `eclat snapshot` re-executes itself once with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES
-# (apps/eclat/snapshot/huge_pages.cpp, docs/snapshots.md "Speed"): the running process's
+# (apps/eclat/huge_pages.cpp, docs/snapshots.md "Speed"): the running process's
 # environment shows the tunable, other tunables the user set are kept, a user's own
 # glibc.malloc.hugetlb setting is left alone, and results are the same either way.
-# Skipped where the kernel's transparent huge pages are off (the re-exec is skipped there too).
+# Skipped unless the kernel's transparent huge pages are in madvise mode (the re-exec is skipped otherwise).
 set -uo pipefail
 eclat=$(realpath "$1") root=$(realpath "$2") work=$3
 command -v jq >/dev/null || { echo "skipped: no jq (scripts/install-deps.sh installs it)"; exit 77; }
 thp=$(cat /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null)
-[[ -n "$thp" && "$thp" != *"[never]"* ]] || { echo "skipped: transparent huge pages are off here"; exit 77; }
+[[ "$thp" == *"[madvise]"* ]] || { echo "skipped: transparent huge pages are not in madvise mode here (the re-exec is skipped too)"; exit 77; }
 rm -rf "$work"; mkdir -p "$work"
 fail=0 pass=0
 check() {  # check NAME CONDITION-EXIT-STATUS [detail]
