@@ -4,9 +4,13 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
 #include "bench_common.hpp"
 #include "graph/pass_graph_parse.hpp"
-#include "scene/scene_loader.hpp"
+#include "scene/gltf_scene.hpp"
 
 namespace eclat::bench {
 
@@ -24,7 +28,7 @@ EngineScene& engine_scene(const std::string& relative_scene_path) {
     auto& slot = g_scenes[relative_scene_path];
     if (!slot) {
         HeadlessContext& ctx = context();
-        auto s = std::make_unique<EngineScene>(EngineScene{load_scene(source_path(relative_scene_path)), nullptr});
+        auto s = std::make_unique<EngineScene>(EngineScene{load_any_scene(source_path(relative_scene_path)), nullptr});
         s->renderer = std::make_unique<Renderer>(ctx, load_pass_graph(s->scene.pipeline));
         s->renderer->upload(s->scene);
         // The first frame allocates the pass graph's targets; keep that out of every timing.
@@ -67,6 +71,38 @@ void BM_SteadyFrameShowcase(benchmark::State& state) { run_frames(state, "scenes
 void BM_SteadyFramePhongFullGraph(benchmark::State& state) { run_frames(state, "scenes/lab/phong.json", false, false); }
 void BM_SteadyFrameShowcaseFullGraph(benchmark::State& state) { run_frames(state, "scenes/showcase.json", false, false); }
 
+// Where a steady frame's time goes, pass by pass: GL_TIME_ELAPSED per pass (FrameSettings::
+// gpu_timings, the editor's pass panel uses the same queries), the median over the iterations
+// as a counter per pass (`pass:NAME`, ms), beside the wall time of the whole frame. llvmpipe
+// times a query on its rasterizer threads, so a pass's figure is the time its binned commands
+// took to run, the shading included. DamagedHelmet comes from ../shared (skipped without it).
+void run_pass_times(benchmark::State& state, const std::string& scene_path) {
+    if (!std::filesystem::exists(source_path(scene_path))) {
+        state.SkipWithError(("no " + scene_path + " (the shared samples are absent)").c_str());
+        return;
+    }
+    EngineScene& s = engine_scene(scene_path);
+    FrameSettings settings = frame_settings(s.scene);
+    settings.gpu_timings = true;
+    std::map<std::string, std::vector<double>> per_pass;
+    for (auto _ : state) {
+        s.renderer->render(s.scene, settings);
+        glFinish();
+        // Frame N's queries are read at frame N + 1 (Renderer::pass_timings()).
+        for (const PassTiming& t : s.renderer->pass_timings())
+            if (t.enabled) per_pass[t.name].push_back(t.gpu_ms);
+    }
+    for (auto& [name, ms] : per_pass) {
+        std::nth_element(ms.begin(), ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2), ms.end());
+        state.counters["pass:" + name] = ms[ms.size() / 2];
+    }
+}
+
+void BM_PassTimesShowcase(benchmark::State& state) { run_pass_times(state, "scenes/showcase.json"); }
+void BM_PassTimesDamagedHelmet(benchmark::State& state) {
+    run_pass_times(state, "../shared/gltf-samples/DamagedHelmet/glTF-Binary/DamagedHelmet.glb");
+}
+
 // 5 repetitions of >= 0.5 s each: the median is what we report, the spread says how noisy.
 #define ECLAT_FRAME_BENCH(fn) \
     BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true)
@@ -75,6 +111,8 @@ ECLAT_FRAME_BENCH(BM_SteadyFramePhongReadback);
 ECLAT_FRAME_BENCH(BM_SteadyFrameShowcase);
 ECLAT_FRAME_BENCH(BM_SteadyFramePhongFullGraph);
 ECLAT_FRAME_BENCH(BM_SteadyFrameShowcaseFullGraph);
+BENCHMARK(BM_PassTimesShowcase)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_PassTimesDamagedHelmet)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 }  // namespace
 }  // namespace eclat::bench
