@@ -315,7 +315,9 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
         glViewport(0, 0, size.x, size.y);
         apply_raster_state(runtime->desc->state);
-        clear_pass_targets(*runtime->desc, graph_);
+        // A light-view pass clears the layers it draws, not the whole array (64 MiB for the default
+        // 4 × 2048² map, of which a scene with one sun uses a quarter).
+        clear_pass_targets(*runtime->desc, graph_, !runtime->light_view);
         if (!runtime->program.empty()) glUseProgram(programs_.get(runtime->program, false));
         bind_reads(*runtime);
 

@@ -25,7 +25,7 @@ void apply_raster_state(const RasterState& st) {
     }
 }
 
-void clear_pass_targets(const PassDesc& pass, const PassGraph& graph) {
+void clear_pass_targets(const PassDesc& pass, const PassGraph& graph, bool depth) {
     if (pass.clear_color) {
         glm::vec4 c = *pass.clear_color;
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -51,7 +51,7 @@ void clear_pass_targets(const PassDesc& pass, const PassGraph& graph) {
             }
         }
     }
-    if (pass.clear_depth) {
+    if (depth && pass.clear_depth) {
         glDepthMask(GL_TRUE);
         glClearDepth(*pass.clear_depth);
         glClear(GL_DEPTH_BUFFER_BIT);

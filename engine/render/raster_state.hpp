@@ -8,7 +8,8 @@ namespace eclat {
 void apply_raster_state(const RasterState& state);
 // The pass's "clearColor" and "clearDepth" on the bound framebuffer; the depth mask is restored
 // to what `pass.state` asks for. Integer attachments (`graph` gives the formats) are cleared as
-// integers, the colour's components converted.
-void clear_pass_targets(const PassDesc& pass, const PassGraph& graph);
+// integers, the colour's components converted. `depth` false leaves the depth to the pass's
+// executor (a light-view pass clears only the layers it renders: passes/light_view_pass.cpp).
+void clear_pass_targets(const PassDesc& pass, const PassGraph& graph, bool depth = true);
 
 }  // namespace eclat

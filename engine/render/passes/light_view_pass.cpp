@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "render/frame/shader_interface.hpp"
 #include "render/frame/shadow_fit.hpp"
@@ -41,6 +42,7 @@ void LightMaps::prepare(const RenderTarget& map, int cubes, int cube_size) {
         layer_framebuffers_.clear();
         for (int layer = 0; layer < std::max(1, map.desc->layers); ++layer)
             layer_framebuffers_.push_back(depth_layer_framebuffer(map_texture_, layer));
+        layer_dirty_.assign(layer_framebuffers_.size(), 1);
     }
     if (cubes > cube_count_ || (cubes > 0 && cube_size != cube_size_)) allocate_cubes(std::max(cubes, cube_count_), cube_size);
 }
@@ -54,12 +56,32 @@ void LightMaps::warn_dropped(int dropped) {
                  dropped, kMaxShadowedLights, kMaxShadowedLights);
 }
 
+void LightMaps::clear_layers(const std::vector<ShadowRender>& renders, float depth) {
+    layer_drawn_.assign(layer_framebuffers_.size(), 0);
+    for (const ShadowRender& render : renders)
+        if (!render.cube) layer_drawn_.at(static_cast<std::size_t>(render.layer)) = 1;
+    for (std::size_t layer = 0; layer < layer_framebuffers_.size(); ++layer) {
+        const bool draws = layer_drawn_[layer] != 0;
+        if (!draws && !layer_dirty_[layer]) continue;
+        glClearNamedFramebufferfv(layer_framebuffers_[layer].get(), GL_DEPTH, 0, &depth);
+        layer_dirty_[layer] = draws;
+    }
+}
+
 void render_light_views(PassContext& context) {
     LightMaps& maps = *context.light_maps;
     const Frame& frame = context.frame;
     const RenderTarget& map = context.targets.at(context.pass.desc->depth);
     maps.prepare(map, frame.shadow_cubes, std::max(1, map.size.x / 2));
     maps.warn_dropped(frame.dropped_shadows);
+
+    // The pass's clear, on the layers that need it (the executor left the depth to this pass).
+    const std::optional<float> clear_depth = context.pass.desc->clear_depth;
+    const GLboolean depth_write = context.pass.desc->state.depth_write ? GL_TRUE : GL_FALSE;
+    glDepthMask(GL_TRUE);  // clears write depth whatever the pass's depthWrite says, as glClear did
+    if (clear_depth) maps.clear_layers(frame.shadow_renders, *clear_depth);
+    const float face_clear = clear_depth.value_or(1.0f);
+    glDepthMask(depth_write);
 
     const FrameObjects& objects = context.objects;
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, objects.light_frame_ubo.get());
@@ -70,7 +92,9 @@ void render_light_views(PassContext& context) {
         if (render.cube) {
             glBindFramebuffer(GL_FRAMEBUFFER, maps.face_framebuffer(render.layer));
             glViewport(0, 0, maps.cube_size(), maps.cube_size());
-            glClear(GL_DEPTH_BUFFER_BIT);  // the pass's clear covered the 2D layers only
+            glDepthMask(GL_TRUE);
+            glClearNamedFramebufferfv(maps.face_framebuffer(render.layer), GL_DEPTH, 0, &face_clear);
+            glDepthMask(depth_write);
         } else {
             glBindFramebuffer(GL_FRAMEBUFFER, maps.layer_framebuffer(render.layer));
             glViewport(0, 0, map.size.x, map.size.y);

@@ -24,12 +24,18 @@ public:
     int cube_size() const { return cube_size_; }
     // Prints the warning for lights beyond kMaxShadowedLights once per renderer.
     void warn_dropped(int dropped);
+    // Clears the 2D layers `renders` draw and those a frame drew before but this one does not, to
+    // `depth`: every other layer already holds it, so the array reads as if all of it were
+    // cleared, at the cost of the layers in use only.
+    void clear_layers(const std::vector<ShadowRender>& renders, float depth);
 
 private:
     void allocate_cubes(int cubes, int cube_size);
 
     GLuint map_texture_ = 0;  // the array layer_framebuffers_ attach
     std::vector<GlFramebuffer> layer_framebuffers_;
+    std::vector<char> layer_dirty_;  // may hold something other than the clear value (all, for a new array)
+    std::vector<char> layer_drawn_;  // this frame's, reused
     GlTexture cubes_;
     int cube_count_ = 0, cube_size_ = 0;
     std::vector<GlFramebuffer> face_framebuffers_;
@@ -37,7 +43,8 @@ private:
 };
 
 // Renders frame.shadow_renders; the graph executor has bound the pass's layered framebuffer and
-// cleared every 2D layer.
+// left its depth clear to this function, which clears the layers it renders (LightMaps::
+// clear_layers) and each cube face before drawing it.
 void render_light_views(PassContext& context);
 
 // Draws the pass's draw list (its filter, seen through its view): the camera's, or for a
