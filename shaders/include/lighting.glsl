@@ -14,7 +14,8 @@ struct PhongTerms {
 // Against acne the lookup point moves along the geometric normal by about a texel and a light
 // map is rendered with slope-scaled polygon offset (passes/light_view_pass.cpp); the compare
 // takes a small constant bias on top. PCF: (2r+1)² taps one texel apart, each the hardware's
-// bilinear 2×2 compare, so r = 1 weighs a 4×4 texel footprint with a tent.
+// bilinear 2×2 compare, so r = 1 weighs a 4×4 texel footprint with a tent (for the 2D maps
+// drawn as (r+1)² bilinear taps of the same weights, layer_shadow_visibility()).
 
 // Sun and spot: layer `layer` of u_shadow_maps.
 float layer_shadow_visibility(int layer, vec3 P, vec3 geometric_n, vec3 light_position) {
@@ -31,12 +32,37 @@ float layer_shadow_visibility(int layer, vec3 P, vec3 geometric_n, vec3 light_po
     vec4 s = u_shadow_matrices[layer] * vec4(lookup, 1.0);
     s.xyz /= s.w;
     if (s.z >= 1.0 || any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0)))) return 1.0;
+#ifdef ECLAT_PCF_REFERENCE
+    // The taps one by one, as the weights below are derived from: only the test that checks the
+    // paired taps against it (render.Shadows.PairedPcfTapsEqualTheTapByTapSum) defines this.
     vec2 texel = 1.0 / vec2(textureSize(u_shadow_maps, 0).xy);
     int r = int(params.z);
     float sum = 0.0;
     for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x)
             sum += texture(u_shadow_maps, vec4(s.xy + vec2(x, y) * texel, float(layer), s.z - params.x));
+#else
+    // The (2r+1)² taps one texel apart weigh the 2r+2 texels per axis around the lookup by
+    // (1 − f, 1, …, 1, f), f the lookup's bilinear fraction. Pairs of neighbouring texels are
+    // one bilinear tap each, placed between the pair by the ratio of its weights: (r+1)² taps
+    // (4 instead of 9 for r = 1) give the same sum, up to float rounding.
+    vec2 size = vec2(textureSize(u_shadow_maps, 0).xy);
+    vec2 u = s.xy * size - 0.5;  // texel space: texel i's centre at i
+    vec2 base = floor(u);
+    vec2 f = u - base;
+    int r = int(params.z);
+    float sum = 0.0;
+    for (int y = 0; y <= r; ++y) {
+        float wy0 = y == 0 ? 1.0 - f.y : 1.0, wy1 = y == r ? f.y : 1.0;
+        float py = base.y - float(r) + float(2 * y) + wy1 / (wy0 + wy1);
+        for (int x = 0; x <= r; ++x) {
+            float wx0 = x == 0 ? 1.0 - f.x : 1.0, wx1 = x == r ? f.x : 1.0;
+            float px = base.x - float(r) + float(2 * x) + wx1 / (wx0 + wx1);
+            sum += (wx0 + wx1) * (wy0 + wy1) *
+                   texture(u_shadow_maps, vec4((vec2(px, py) + 0.5) / size, float(layer), s.z - params.x));
+        }
+    }
+#endif
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 

@@ -6,6 +6,7 @@
 // pixels within a margin of a footprint's edge (PCF's soft edge) are not judged.
 #include "render_fixture.hpp"
 
+#include <fstream>
 #include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -312,6 +313,71 @@ TEST(Shadows, ForwardEqualsDeferredWithFourShadowedLights) {
         }
     EXPECT_EQ(off, 0);
     EXPECT_GT(compared, kSize.x * kSize.y * 9 / 10);
+}
+
+// A forward pipeline whose maps are `map_size`² (coarse, so PCF's soft edge spans many pixels),
+// its phong program with `defines`; written where the test can read it.
+std::filesystem::path coarse_map_pipeline(const std::string& name, int map_size, const std::string& defines) {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / ("eclat-" + name + ".json");
+    std::ofstream(file) << R"({
+  "resources": {
+    "shadow": {"format": "depth32f", "size": [)"
+                        << map_size << ", " << map_size << R"(], "layers": 4},
+    "hdr": {"format": "rgba16f", "scale": 1.0}, "depth": {"format": "depth32f", "scale": 1.0}
+  },
+  "programs": {
+    "shadow": {"vertex": "phong.vert", "fragment": "shadow.frag"},
+    "phong": {"vertex": "phong.vert", "fragment": "phong.frag", "defines": {)"
+                        << defines << R"(}},
+    "tonemap": {"vertex": "fullscreen.vert", "fragment": "tonemap.frag"}
+  },
+  "passes": [
+    {"name": "shadow-map", "type": "scene", "program": "shadow", "view": "lights", "filter": "shadowCasters",
+     "depth": "shadow", "clear": {"depth": 1.0}, "state": {"depthTest": true, "depthWrite": true, "cull": "none"}},
+    {"name": "forward", "type": "scene", "program": "phong", "read": [{"resource": "shadow", "sampler": "u_shadow_maps"}],
+     "color": ["hdr"], "depth": "depth", "clear": {"color": [0, 0, 0, 1], "depth": 1.0},
+     "state": {"depthTest": true, "depthWrite": true, "cull": "back"}},
+    {"name": "tonemap", "type": "fullscreen", "program": "tonemap", "read": ["hdr"], "color": ["$output"]}
+  ],
+  "linearOutput": "hdr"
+})";
+    return file;
+}
+
+// The 2D maps' PCF takes its (2r+1)² bilinear taps in (r+1)² pairs (lighting.glsl): the image
+// equals the tap-by-tap sum (ECLAT_PCF_REFERENCE) within 1/255 in linear light, for a sun
+// (orthographic map) and a spot (perspective), on maps coarse enough that the soft edges cover
+// many pixels. Pixels between lit and the ambient floor are counted so the comparison is not only
+// of fully lit and fully dark ones; swapping the pair weights (f for 1 − f) fails it.
+TEST(Shadows, PairedPcfTapsEqualTheTapByTapSum) {
+    ShadowScene s = make_scene({sun_light({-1.0f, 0.3f, -1.2f}),
+                                spot_light({0.3f, 1.2f, 1.8f}, {0.0f, -0.4f, 0.0f}, 40.0f, 55.0f)},
+                               kFloatingBox, 0.5f);
+    update_world_transforms(s.scene.world);
+    auto render_pipeline = [&](const std::filesystem::path& pipeline) {
+        OffscreenRequest request;
+        request.size = kSize;
+        request.want_linear = true;
+        request.pipeline = pipeline;
+        return shared_renderer().render(s.scene, request);
+    };
+    RenderedImage paired = render_pipeline(coarse_map_pipeline("pcf-paired", 64, ""));
+    RenderedImage reference = render_pipeline(coarse_map_pipeline("pcf-reference", 64, R"("ECLAT_PCF_REFERENCE": "1")"));
+    RenderedImage unshadowed = render_with(s, "forward", false);
+    ASSERT_EQ(paired.linear_rgba.size(), reference.linear_rgba.size());
+    int off = 0, soft = 0;
+    for (int y = 0; y < kSize.y; ++y)
+        for (int x = 0; x < kSize.x; ++x) {
+            glm::vec3 a = linear_pixel(paired, x, y), b = linear_pixel(reference, x, y);
+            glm::vec3 lit = linear_pixel(unshadowed, x, y);
+            float d = std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
+            if (d > 1.0f / 255.0f && off++ < 10)
+                ADD_FAILURE() << "pixel (" << x << ", " << y << "): paired taps " << a.x << ", tap by tap " << b.x;
+            // Partly shadowed (a soft edge, or one light of the two shadowed): below lit, above ambient.
+            if (b.x < lit.x - 4.0f / 255.0f && b.x > kDiffuseOnly.ka * kMaterial.x * kAmbient.x + 4.0f / 255.0f) ++soft;
+        }
+    EXPECT_EQ(off, 0);
+    EXPECT_GT(soft, 200) << "the soft edges must cover many pixels for the comparison to mean something";
 }
 
 // --no-shadows (FrameSettings::shadows = false) renders what lights that cast none render; with
