@@ -47,3 +47,10 @@ target_link_libraries(eclat_bench_scale PRIVATE eclat_render benchmark::benchmar
 target_compile_definitions(eclat_bench_scale PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      ECLAT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 eclat_warnings(eclat_bench_scale)
+# Multi-draw indirect on llvmpipe (issue 15 item 4): N distinct meshes in one buffer drawn as N
+# glDrawElementsBaseVertex or one glMultiDrawElementsIndirect, at 1280×720 and 8×8 (plain GL);
+# and the draw calls per frame of real scenes, which says where that could matter.
+add_executable(eclat_bench_mdi mdi_bench.cpp)
+target_link_libraries(eclat_bench_mdi PRIVATE eclat_render benchmark::benchmark)
+target_compile_definitions(eclat_bench_mdi PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+eclat_warnings(eclat_bench_mdi)

@@ -159,6 +159,14 @@ if(XVFB_RUN)
                    "${CMAKE_BINARY_DIR}/live-reload-test")
   set_tests_properties(window.view_live_reload PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 300)
 endif()
+# A pass-graph edit in a running `eclat view` whose scene freed its CPU copies: the new renderer
+# takes the old one's upload, and the last frame equals `eclat render` of the edited files.
+if(XVFB_RUN)
+  add_test(NAME window.view_pass_graph_edit
+           COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/window/view_pass_graph_edit.sh" $<TARGET_FILE:eclat> "${PROJECT_SOURCE_DIR}"
+                   "${CMAKE_BINARY_DIR}/view-pass-graph-edit-test")
+  set_tests_properties(window.view_pass_graph_edit PROPERTIES ENVIRONMENT "${ECLAT_TEST_ENV}" TIMEOUT 180)
+endif()
 # eclat snapshot as a CI runner (issue 14): statuses, exit codes, suites, JUnit, shards, -j;
 # and its HTML report opened in headless Chromium (skipped without chromium).
 add_test(NAME cli.snapshot_runner

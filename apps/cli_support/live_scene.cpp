@@ -44,7 +44,13 @@ LiveScene::LiveScene(GraphicsContext& context, LiveSceneOptions options) : conte
     pipeline_path_ = pipeline_path_for(*scene_);
     renderer_ = build_renderer(pipeline_path_);
     pipeline_files_ = pipeline_dependencies(renderer_->graph());
-    renderer_->upload(*scene_);
+    upload();
+}
+
+void LiveScene::upload() {
+    UploadOptions upload;
+    upload.release_cpu_copies = options_.release_cpu_copies;
+    renderer_->upload(*scene_, upload);
 }
 
 LiveScene::~LiveScene() = default;
@@ -87,6 +93,7 @@ ReloadResult LiveScene::reload(const std::vector<fs::path>& changed) {
         }
         // The drawing state changes only past this point; what it replaces waits in previous_
         // until a frame has drawn with the new state.
+        const bool new_scene = scene != nullptr, new_renderer = renderer != nullptr;
         Previous before;
         before.settings = settings_;
         if (scene) {
@@ -103,9 +110,21 @@ ReloadResult LiveScene::reload(const std::vector<fs::path>& changed) {
             pipeline_files_ = pipeline_dependencies(renderer_->graph());
             pipeline_path_ = pipeline;
         }
+        if (new_scene && !new_renderer) {
+            // The renderer stays and draws the new scene; the old upload waits beside it.
+            before.upload = std::make_unique<GpuScene>();
+            renderer_->swap_upload(*before.upload);
+        } else if (!new_scene) {
+            // Only the pass graph changed: the scene on the GPU is the same, and its CPU copies
+            // may be gone (release_cpu_copies), so the new renderer takes the old one's upload.
+            GpuScene handed;
+            before.renderer->swap_upload(handed);
+            renderer_->swap_upload(handed);
+            before.upload_handed_over = true;
+        }
         previous_ = std::move(before);
         try {
-            renderer_->upload(*scene_);
+            if (new_scene) upload();
         } catch (const Error&) {
             restore_previous();
             throw;
@@ -138,13 +157,19 @@ void LiveScene::restore_previous() {
         ++scene_version_;
     }
     settings_ = p.settings;
+    // Each way back takes the upload of the scene before, never its CPU copies, which
+    // release_cpu_copies may have freed.
+    if (p.upload) renderer_->swap_upload(*p.upload);  // the kept renderer, its old upload again
     if (p.renderer) {
-        // The earlier renderer still holds the earlier scene's upload.
+        // The earlier renderer holds the earlier scene's upload, or gets it back.
+        if (p.upload_handed_over) {
+            GpuScene handed;
+            renderer_->swap_upload(handed);
+            p.renderer->swap_upload(handed);
+        }
         renderer_ = std::move(p.renderer);
         pipeline_files_ = std::move(p.pipeline_files);
         pipeline_path_ = std::move(p.pipeline_path);
-    } else {
-        renderer_->upload(*scene_);
     }
 }
 

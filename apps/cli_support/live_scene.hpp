@@ -28,6 +28,12 @@ struct LiveSceneOptions {
     std::function<Scene(const std::filesystem::path&)> load;
     // Applied to each pass graph after --pass and before it compiles (the editor adds its passes).
     std::function<PassGraph(PassGraph)> adapt_graph;
+    // Frees the scene's CPU copies (image pixels, mesh arrays) as they reach the GPU
+    // (UploadOptions::release_cpu_copies): `eclat view`. Nothing here needs them again: a scene
+    // edit loads the scene from disk, a pass-graph edit hands the upload to the new renderer, and
+    // going back to the state before a reload takes back its upload. The editor keeps them: it
+    // patches materials in place, and a map no upload saw is uploaded from its pixels.
+    bool release_cpu_copies = false;
 };
 
 struct ReloadResult {
@@ -83,9 +89,15 @@ private:
         std::unique_ptr<Renderer> renderer;  // null when the reload kept the renderer
         std::vector<std::filesystem::path> pipeline_files;
         std::filesystem::path pipeline_path;
+        // The kept renderer's upload of the scene before (a scene reload with the same renderer).
+        std::unique_ptr<GpuScene> upload;
+        // The new renderer drew the kept scene with the earlier renderer's upload (a pass-graph
+        // reload): going back hands it back.
+        bool upload_handed_over = false;
     };
     std::filesystem::path pipeline_path_for(const Scene& scene) const;
     std::unique_ptr<Renderer> build_renderer(const std::filesystem::path& pipeline) const;
+    void upload();
     void restore_previous();
 
     GraphicsContext& context_;

@@ -51,6 +51,8 @@ int run_view(const ViewOptions& o) {
     apply_pipeline_options(o.pipeline, choice);
     live_options.pipeline = choice.pipeline;
     live_options.pass_enabled = choice.pass_enabled;
+    // The window holds only what is on the GPU: reloads read the files again (LiveScene).
+    live_options.release_cpu_copies = true;
     live_options.prepare = [&o](Scene& scene) {
         apply_scene_options(o.frame, scene);
         apply_camera_options(o.camera, scene);

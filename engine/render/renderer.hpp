@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -44,6 +45,10 @@ public:
     // Bytes of what upload() and lazily uploaded textures put on the GPU: textures with their
     // mip chains, vertex, index and instance buffers (not the pass graph's render targets).
     std::size_t gpu_bytes() const { return gpu_.bytes(); }
+    // Exchanges this renderer's upload with `other`: `eclat view`, whose scene freed its CPU
+    // copies, hands the upload to the renderer of an edited pass graph, and keeps the upload of
+    // the scene before a reload, until the new state has drawn a frame (apps/cli_support/live_scene).
+    void swap_upload(GpuScene& other) { std::swap(gpu_, other); }
     // Draws one frame into the context's output.
     void render(const Scene& scene, const FrameSettings& settings);
 

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# A pass-graph edit in a running `eclat view`, whose scene freed its CPU copies after the upload
+# (LiveSceneOptions::release_cpu_copies): `view --frames N --watch --screenshot` on a copy of
+# scenes/lab/phong.json with its pipeline copied beside it; mid-run the pipeline gains
+# "exposure": -1.5 (saved by rename). The view reloads only the pass graph (the new renderer takes
+# the old one's upload: there are no copies to upload again), and its last frame equals a fresh
+# `eclat render` of the edited files, and differs from the render before the edit.
+set -euo pipefail
+eclat=$1 repo=$2 out=$3
+if [[ -z "${ECLAT_UNDER_XVFB:-}" ]]; then
+  ECLAT_UNDER_XVFB=1 exec xvfb-run -a -s "-screen 0 1024x768x24" "$0" "$@"
+fi
+rm -rf "$out" && mkdir -p "$out/pipelines"
+cp -r "$repo/scenes/pipelines/." "$out/pipelines/"
+scene=$out/scene.json pipeline=$out/pipelines/forward.json
+# Relative to the scene: confinement (docs/security.md) refuses absolute paths; the test folder
+# is under the build tree, so the repository is its project root.
+python3 - "$repo" "$out" <<'PY'
+import json, os, pathlib, sys
+repo, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+scene = json.loads((repo / "scenes/lab/phong.json").read_text())
+scene["pipeline"] = "pipelines/forward.json"
+scene["materials"]["rock"]["baseColorTexture"] = os.path.relpath(repo / "assets/textures/rock/basecolor.png", out)
+(out / "scene.json").write_text(json.dumps(scene, indent=1))
+PY
+size=160x90
+log=$out/view.log
+same() { idiff -fail 0 -failpercent 0 "$1" "$2" >/dev/null; }
+headless() { "$eclat" render "$scene" --no-direct --size "$size" -o "$out/$1.png" >/dev/null; }
+headless before-edit
+
+"$eclat" view "$scene" --size "$size" --frames 1800 --watch --screenshot "$out/edited.png" 2>"$log" &
+pid=$!
+trap 'kill $pid 2>/dev/null || true; wait $pid 2>/dev/null || true' EXIT
+for _ in $(seq 600); do
+  grep -q "eclat view: watching" "$log" && break
+  kill -0 $pid 2>/dev/null || { echo "FAIL: eclat view exited before watching:"; cat "$log"; exit 1; }
+  sleep 0.05
+done
+python3 - "$pipeline" <<'PY'
+import json, os, sys
+path = sys.argv[1]
+doc = json.load(open(path))
+doc["exposure"] = -1.5
+open(path + ".tmp", "w").write(json.dumps(doc, indent=1))
+os.replace(path + ".tmp", path)
+PY
+wait $pid || { echo "FAIL: eclat view failed:"; cat "$log"; exit 1; }
+trap - EXIT
+grep -q "eclat view: reloaded pipeline" "$log" || {
+  echo "FAIL: the pass-graph edit did not reload the pipeline alone (or the run ended first: raise frames):"; cat "$log"; exit 1
+}
+! grep -q "eclat: error:" "$log" || { echo "FAIL: the reload reported an error:"; cat "$log"; exit 1; }
+
+headless after-edit
+same "$out/edited.png" "$out/after-edit.png" || {
+  echo "FAIL: after the pass-graph edit the view differs from eclat render"; idiff "$out/edited.png" "$out/after-edit.png" || true; exit 1
+}
+! same "$out/after-edit.png" "$out/before-edit.png" || { echo "FAIL: the exposure edit did not change the image"; exit 1; }
+echo "pass-graph edit with the scene's copies freed: the view's last frame equals eclat render of the edited files"
