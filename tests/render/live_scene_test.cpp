@@ -43,7 +43,7 @@ void replace_in(const fs::path& file, const std::string& from, const std::string
 // copied beside it, and the forward pass's phong.frag taken from the copy ("../shaders/..."), so
 // the test can edit both.
 struct Project {
-    fs::path dir, scene, pipeline, phong_frag;
+    fs::path dir, scene, phong_frag;
 
     explicit Project(const std::string& name) {
         dir = fs::temp_directory_path() / ("eclat-live-scene-" + name + "-" + std::to_string(::getpid()));
@@ -52,7 +52,6 @@ struct Project {
         fs::copy(source_path("scenes/pipelines"), dir / "pipelines", fs::copy_options::recursive);
         fs::copy(source_path("shaders"), dir / "shaders", fs::copy_options::recursive);
         fs::copy_file(source_path("assets/textures/rock/basecolor.png"), dir / "basecolor.png");
-        pipeline = dir / "pipelines/forward.json";
         phong_frag = dir / "shaders/phong.frag";
         replace_in(dir / "pipelines/parts/forward-scene.json", "\"phong.frag\"", "\"../shaders/phong.frag\"");
         scene = dir / "scene.json";
@@ -119,15 +118,18 @@ TEST(LiveScene, ViewFreesTheCopiesAndTheEditorKeepsThem) {
     EXPECT_FALSE(kept.scene().images.front().pixels.empty());
 }
 
-// Only the pass graph changes (an exposure edit): the new renderer takes the old one's upload,
+// Only the pass graph changes (an exposure edit in an included part): the new renderer takes the old one's upload,
 // since the scene's copies are gone, and draws what a fresh renderer of the edited files draws.
 TEST(LiveScene, PassGraphEditDrawsAsAFreshRender) {
     Project p("pass-graph");
     cli::LiveScene live(context(), view_options(p.scene));
     const std::vector<std::uint8_t> before = drawn(live);
 
-    replace_in(p.pipeline, "\"linearOutput\"", "\"exposure\": -1.5, \"linearOutput\"");
-    const cli::ReloadResult r = live.reload({p.pipeline});
+    // An included part: the pipeline file itself is also one of the scene's files (it names it),
+    // and editing it reloads both.
+    const fs::path part = p.dir / "pipelines/parts/tonemap.json";
+    replace_in(part, "\"programs\"", "\"exposure\": -1.5, \"programs\"");
+    const cli::ReloadResult r = live.reload({part});
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_TRUE(r.pipeline);
     EXPECT_FALSE(r.scene) << "a pass-graph edit reloaded the scene";
@@ -137,8 +139,8 @@ TEST(LiveScene, PassGraphEditDrawsAsAFreshRender) {
     EXPECT_EQ(after, fresh_render(p.scene)) << "after the pass-graph edit the view differs from a fresh render";
 
     // And back: the upload went to the second renderer and goes on to a third.
-    replace_in(p.pipeline, "\"exposure\": -1.5, ", "");
-    ASSERT_TRUE(live.reload({p.pipeline}).ok);
+    replace_in(part, "\"exposure\": -1.5, ", "");
+    ASSERT_TRUE(live.reload({part}).ok);
     EXPECT_EQ(drawn(live), before);
 }
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A pass-graph edit in a running `eclat view`, whose scene freed its CPU copies after the upload
 # (LiveSceneOptions::release_cpu_copies): `view --frames N --watch --screenshot` on a copy of
-# scenes/lab/phong.json with its pipeline copied beside it; mid-run the pipeline gains
-# "exposure": -1.5 (saved by rename). The view reloads only the pass graph (the new renderer takes
+# scenes/lab/phong.json with its pipeline copied beside it; mid-run the pipeline's tone-map part
+# gains "exposure": -1.5 (saved by rename). The view reloads only the pass graph (the new renderer takes
 # the old one's upload: there are no copies to upload again), and its last frame equals a fresh
 # `eclat render` of the edited files, and differs from the render before the edit.
 set -euo pipefail
@@ -12,7 +12,9 @@ if [[ -z "${ECLAT_UNDER_XVFB:-}" ]]; then
 fi
 rm -rf "$out" && mkdir -p "$out/pipelines"
 cp -r "$repo/scenes/pipelines/." "$out/pipelines/"
-scene=$out/scene.json pipeline=$out/pipelines/forward.json
+# The edit goes into an included part: the pipeline file itself is one of the scene's files too
+# (the scene names it), and editing it reloads the scene as well.
+scene=$out/scene.json pipeline=$out/pipelines/parts/tonemap.json
 # Relative to the scene: confinement (docs/security.md) refuses absolute paths; the test folder
 # is under the build tree, so the repository is its project root.
 python3 - "$repo" "$out" <<'PY'
