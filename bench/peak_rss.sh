@@ -27,16 +27,18 @@ declare -A file=(
 models=(Box DamagedHelmet FlightHelmet WaterBottle)
 for m in "${models[@]}"; do [[ -f ${file[$m]} ]] || { echo "missing ${file[$m]}" >&2; exit 77; }; done
 
-timed() {  # OUT_FILE COMMAND...: runs it, prints its peak RSS in KiB
-  /usr/bin/time -f '%M' -o "$work/time.txt" "$@" >"$1.out" 2>"$1.err" || { cat "$1.err" >&2; exit 2; }
-  tail -n1 "$work/time.txt"
+timed() {  # OUT_PREFIX COMMAND...: runs it, prints its peak RSS in KiB
+  local out=$1
+  shift
+  /usr/bin/time -f '%M' -o "$out.time" "$@" >"$out.out" 2>"$out.err" || { cat "$out.err" >&2; exit 2; }
+  tail -n1 "$out.time"
 }
 run() {  # BUILD_INDEX VERB MODEL → "peak_kib gpu_mib" (gpu_mib only from render)
   local eclat=${builds[$1]}/apps/eclat/eclat f=${file[$3]} o=$work/b$1-$2-$3
   mkdir -p "$o"
   case $2 in
     render) local kb; kb=$(timed "$o/run" "$eclat" render "$f" -o "$o/out.png" --timings)
-      echo "$kb $(grep -o 'on the GPU [0-9.]*' "$o/run.err" | awk '{print $4}')" ;;
+      echo "$kb $(cat "$o/run.out" "$o/run.err" | grep -o "on the GPU [0-9.]*" | awk "{print \$4}")" ;;
     snapshot)
       [[ -d $o/goldens ]] || "$eclat" snapshot "$f" --goldens "$o/goldens" --update --out "$o/snap" >/dev/null 2>&1
       echo "$(timed "$o/run" "$eclat" snapshot "$f" --goldens "$o/goldens" --out "$o/snap") -" ;;
