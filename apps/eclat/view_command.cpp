@@ -51,7 +51,8 @@ int run_view(const ViewOptions& o) {
     apply_pipeline_options(o.pipeline, choice);
     live_options.pipeline = choice.pipeline;
     live_options.pass_enabled = choice.pass_enabled;
-    // The window holds only what is on the GPU: reloads read the files again (LiveScene).
+    // The scene lives on the GPU only: a scene reload reads the files again, a pass-graph reload
+    // hands the upload to the new renderer (LiveScene).
     live_options.release_cpu_copies = true;
     live_options.prepare = [&o](Scene& scene) {
         apply_scene_options(o.frame, scene);
