@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "core/path_policy.hpp"
+#include "graph/direct_path.hpp"
 #include "render/program.hpp"
 #include "render/shader_source.hpp"
 
@@ -56,12 +57,13 @@ GlProgram ProgramCache::build(const Entry& entry, const ProgramFiles& files) {
 }
 
 // What a program's shaders read of a variant key, from their assembled text (includes expanded):
-// the macros interface.glsl, lighting.glsl and the lit view test. Custom shaders that include
-// neither get the all-features program whatever the draw.
+// the macros interface.glsl, lighting.glsl, tonemap.glsl and the lit view test. Custom shaders
+// that include none get the all-features program whatever the draw.
 VariantParts ProgramCache::parts_of(Entry& entry) {
     if (entry.parts) return *entry.parts;
     const ProgramFiles files = files_for(entry, !entry.desc->tess_control.empty());
     VariantParts parts;
+    bool direct_only = false;  // the display formula sits behind #ifdef ECLAT_DIRECT_OUTPUT
     for (const std::string* f : {&files.vertex, &files.tess_control, &files.tess_eval, &files.geometry, &files.fragment}) {
         if (f->empty()) continue;
         std::string text;
@@ -73,11 +75,18 @@ VariantParts ProgramCache::parts_of(Entry& entry) {
         parts.object = parts.object || text.find("ECLAT_VARIANT_OBJECT") != std::string::npos;
         parts.lights = parts.lights || text.find("ECLAT_VARIANT_LIGHTS") != std::string::npos;
         parts.view = parts.view || text.find("ECLAT_VIEW_LIT") != std::string::npos;
+        parts.display = parts.display || text.find("ECLAT_VARIANT_DISPLAY") != std::string::npos;
+        direct_only = direct_only || text.find(kDirectOutputDefine) != std::string::npos;
     }
     // A G-buffer program lights nothing; a debug.json program shows the one view it is built for.
     const auto& d = entry.desc->defines;
     if (d.count("ECLAT_GBUFFER")) parts.lights = parts.view = false;
     if (d.count("ECLAT_FORCE_VIEW")) parts.view = false;
+    if (d.count("ECLAT_DATA_OUTPUT")) parts.display = false;  // debug.json's data-view tone map pass
+    // phong.frag shows the display formula only in the direct path's copy; the text above is
+    // assembled without evaluating #ifdef, so the other copies would otherwise be keyed on the
+    // display for nothing (one compile per tone mapper).
+    if (direct_only && !d.count(kDirectOutputDefine)) parts.display = false;
     entry.parts = parts;
     return parts;
 }

@@ -7,7 +7,7 @@
 #include "tonemap.glsl"
 
 vec3 direct_display_color(vec3 hdr) {
-    return u_frame_params.z != 0 ? clamp(hdr, 0.0, 1.0)
-                                 : linear_to_srgb(tone_map(int(u_display.y + 0.5), hdr * u_display.x));
+    return display_shows_data() ? clamp(hdr, 0.0, 1.0)
+                                 : linear_to_srgb(tone_map(display_tone_mapper(), hdr * u_display.x));
 }
 #endif

@@ -10,6 +10,18 @@
 #define TONEMAP_AGX 3
 #define TONEMAP_FILMIC 4
 
+// The frame's tone mapper and whether its view shows data. A variant that carries the display
+// (ECLAT_VARIANT_DISPLAY, engine/render/frame/shader_variant.hpp) has them as constants, so only
+// its own curve is compiled: llvmpipe would run every curve's code, Filmic's texel fetches
+// included, for every fragment. Without it (the all-features program) they read the block.
+#ifdef ECLAT_VARIANT_DISPLAY
+int display_tone_mapper() { return ECLAT_TONEMAP; }
+bool display_shows_data() { return ECLAT_DATA_VIEW != 0; }
+#else
+int display_tone_mapper() { return int(u_display.y + 0.5); }
+bool display_shows_data() { return u_frame_params.z != 0; }
+#endif
+
 // Khronos PBR Neutral.
 vec3 tonemap_neutral(vec3 c) {
     const float start_compression = 0.8 - 0.04;

@@ -12,6 +12,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "assets/filmic_tables.hpp"
 #include "graph/pass_graph_parse.hpp"
 #include "render/frame/object_block.hpp"
 #include "render/frame/shader_variant.hpp"
@@ -25,10 +26,12 @@ namespace {
 
 constexpr glm::ivec2 kSize{320, 180};
 
-RenderedImage render_with(const Scene& scene, const std::string& pipeline, bool variants, bool linear) {
+RenderedImage render_with(const Scene& scene, const std::string& pipeline, bool variants, bool linear,
+                          const FrameSettings& frame) {
     OffscreenRequest request;
     request.size = kSize;
-    request.frame.view = scene.view;
+    request.frame = frame;
+    request.frame.view = frame.view == ViewMode::lit ? scene.view : frame.view;
     request.frame.shader_variants = variants;
     request.want_linear = linear;  // the full graph; without, forward.json takes its direct path
     request.pipeline = source_path("scenes/pipelines/" + pipeline + ".json");
@@ -36,11 +39,11 @@ RenderedImage render_with(const Scene& scene, const std::string& pipeline, bool 
 }
 
 // Largest per-channel difference (RGBA8) between the variants' image and the all-features one.
-void expect_variants_match(const Scene& scene, const std::string& what) {
+void expect_variants_match(const Scene& scene, const std::string& what, const FrameSettings& frame = {}) {
     for (const auto& [pipeline, linear] :
          {std::pair{"forward", false}, std::pair{"forward", true}, std::pair{"deferred", true}}) {
-        RenderedImage reference = render_with(scene, pipeline, false, linear);
-        RenderedImage variant = render_with(scene, pipeline, true, linear);
+        RenderedImage reference = render_with(scene, pipeline, false, linear, frame);
+        RenderedImage variant = render_with(scene, pipeline, true, linear, frame);
         ASSERT_EQ(reference.rgba8.size(), variant.rgba8.size());
         int worst = 0;
         std::size_t off = 0, drawn = 0;
@@ -177,6 +180,32 @@ TEST(ShaderVariants, EachLightKindWithAndWithoutShadowDrawsLikeTheAllFeaturesPro
     expect_variants_match(scene, "six lights, three with shadows");
 }
 
+// The display part of the key: each tone mapper (Filmic where Blender's OCIO config is installed)
+// with an exposure that takes the highlights into its shoulder, and a data view (written
+// unencoded), on the direct path (the scene has no blended material) and the full graph.
+TEST(ShaderVariants, EachToneMapperAndADataViewDrawLikeTheAllFeaturesProgram) {
+    Light sun = make_light(LightType::directional, false);
+    sun.intensity = 2.0f;
+    Scene scene = light_scene({sun}, {glm::vec3(1.0f, 3.0f, 0.5f)});
+    for (Material& m : scene.materials)
+        if (m.alpha_mode == AlphaMode::blend) m.alpha_mode = AlphaMode::opaque;
+    bool filmic = true;
+    try {
+        find_filmic_config();
+    } catch (const Error&) {
+        filmic = false;
+    }
+    for (ToneMapper mapper : {ToneMapper::none, ToneMapper::neutral, ToneMapper::aces, ToneMapper::agx, ToneMapper::filmic}) {
+        if (mapper == ToneMapper::filmic && !filmic) continue;
+        FrameSettings frame;
+        frame.display = {1.0f, mapper};
+        expect_variants_match(scene, "tone mapper " + tone_mapper_name(mapper), frame);
+    }
+    FrameSettings normals;
+    normals.view = ViewMode::normal;
+    expect_variants_match(scene, "the normal view", normals);
+}
+
 // The variant of a material without maps has no map sampler (and no shadow sampler for a frame
 // without shadows); the all-features program has them all.
 TEST(ShaderVariants, AVariantLeavesOutWhatItsDrawDoesNotUse) {
@@ -205,6 +234,14 @@ TEST(ShaderVariants, AVariantLeavesOutWhatItsDrawDoesNotUse) {
     const GLuint shadowed = cache.get_variant("phong", object_variant(object.block) | frame_variant(frame));
     EXPECT_GE(glGetUniformLocation(shadowed, "u_shadow_maps"), 0);
     EXPECT_EQ(glGetUniformLocation(shadowed, "u_point_shadow_maps"), -1);
+    // The tone map pass's variant for "none" has none of Filmic's tables; a frame with another
+    // tone mapper gets another program.
+    const GLuint tone_map = cache.get_variant("tonemap", frame_variant(frame));
+    ASSERT_NE(tone_map, cache.get("tonemap", false));
+    EXPECT_EQ(glGetUniformLocation(tone_map, "u_filmic_lut"), -1);
+    EXPECT_GE(glGetUniformLocation(cache.get("tonemap", false), "u_filmic_lut"), 0);
+    frame.display.y = static_cast<float>(ToneMapper::aces);
+    EXPECT_NE(cache.get_variant("tonemap", frame_variant(frame)), tone_map);
     // The shadow pass's program reads no light set: any frame gives it the same variant.
     const GLuint depth = cache.get_variant("shadow", depth_variant(object_variant(object.block)));
     EXPECT_EQ(cache.get_variant("shadow", depth_variant(object_variant(object.block)) | frame_variant(frame)), depth);

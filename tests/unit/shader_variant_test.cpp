@@ -98,5 +98,34 @@ TEST(ShaderVariant, AProgramGetsOnlyThePartsItReads) {
     EXPECT_EQ(variant_defines(reduce_variant(key, {true, true, true})).size(), 8u + 3u + 1u);
 }
 
+TEST(ShaderVariant, TheDisplayPartIsTheToneMapperAndTheDataFlagAsTheShaderReadsThem) {
+    FrameBlock frame{};
+    frame.params = glm::ivec4(0, 1, 0, 0);
+    frame.display = glm::vec4(2.0f, 2.0f, 0.0f, 0.0f);  // exposure +1 stop, ACES
+    const VariantParts display_only{false, false, false, true};
+    auto d = variant_defines(reduce_variant(frame_variant(frame), display_only));
+    EXPECT_EQ(d.at("ECLAT_VARIANT_DISPLAY"), "1");
+    EXPECT_EQ(d.at("ECLAT_TONEMAP"), "2");
+    EXPECT_EQ(d.at("ECLAT_DATA_VIEW"), "0");
+    EXPECT_EQ(d.size(), 3u);
+    // The exposure is a uniform: it changes no program.
+    const VariantKey key = frame_variant(frame);
+    frame.display.x = 0.25f;
+    EXPECT_EQ(frame_variant(frame), key);
+    // tone_map() treats a value that names no curve as "none": so does the key.
+    for (float y : {0.0f, 0.4f, 7.0f, -1.0f, -0.6f}) {
+        frame.display.y = y;
+        EXPECT_EQ(variant_defines(frame_variant(frame)).at("ECLAT_TONEMAP"), "0") << y;
+    }
+    frame.display.y = 3.6f;  // int(3.6 + 0.5) = 4, as in the shader
+    EXPECT_EQ(variant_defines(frame_variant(frame)).at("ECLAT_TONEMAP"), "4");
+    frame.params.z = 1;  // a data view: written unencoded
+    EXPECT_EQ(variant_defines(frame_variant(frame)).at("ECLAT_DATA_VIEW"), "1");
+    // A program that does not read the display is not keyed on it.
+    EXPECT_EQ(variant_defines(reduce_variant(frame_variant(frame), {false, true, true, false})).count("ECLAT_VARIANT_DISPLAY"),
+              0u);
+    EXPECT_NE(describe_variant(frame_variant(frame)).find("tonemap=filmic data"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace eclat

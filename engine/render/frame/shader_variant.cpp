@@ -9,6 +9,8 @@ namespace {
 constexpr VariantKey bit(MapKind map) { return VariantKey{1} << static_cast<int>(map); }
 constexpr int kAlphaMask = 1;  // ALPHA_MASK, the only alpha mode that changes depth
 const char* const kMapNames[kMapCount] = {"base", "occlusion", "normal", "height", "emissive"};
+const char* const kToneMapperNames[8] = {"none", "neutral", "aces", "agx", "filmic", "?", "?", "?"};
+constexpr int kToneMapperCount = 5;  // TONEMAP_NONE … TONEMAP_FILMIC
 
 }  // namespace
 
@@ -49,6 +51,12 @@ VariantKey frame_variant(const FrameBlock& block) {
         key |= static_cast<VariantKey>(code) << (kLightSlotShift + 4 * i);
     }
     if (block.params.x == 0) key |= kLitView;  // VIEW_LIT
+    key |= kHasDisplay;
+    // As tonemap.glsl: int(u_display.y + 0.5), where any value but 1-4 clamps like "none".
+    const float mapper = block.display.y + 0.5f;
+    if (mapper >= 1.0f && mapper < static_cast<float>(kToneMapperCount))
+        key |= static_cast<VariantKey>(static_cast<int>(mapper)) << kToneMapperShift;
+    if (block.params.z != 0) key |= kDataView;
     return key;
 }
 
@@ -57,6 +65,7 @@ VariantKey reduce_variant(VariantKey key, VariantParts parts) {
     if (parts.object && (key & kHasObject)) out |= kHasObject | (key & kObjectBits);
     if (parts.lights && (key & kHasLights)) out |= kHasLights | (key & kLightBits);
     if (parts.view && (key & kHasView)) out |= kHasView | (key & kLitView);
+    if (parts.display && (key & kHasDisplay)) out |= kHasDisplay | (key & kDisplayBits);
     if (out != 0) out |= key & kTessellationStages;
     return out;
 }
@@ -81,6 +90,11 @@ std::map<std::string, std::string> variant_defines(VariantKey key) {
             d["ECLAT_LIGHT" + std::to_string(i)] = std::to_string((key >> (kLightSlotShift + 4 * i)) & 0xF);
     }
     if ((key & kHasView) && (key & kLitView)) d["ECLAT_VIEW_LIT"] = "1";
+    if (key & kHasDisplay) {
+        d["ECLAT_VARIANT_DISPLAY"] = "1";
+        d["ECLAT_TONEMAP"] = std::to_string((key >> kToneMapperShift) & 7);
+        d["ECLAT_DATA_VIEW"] = key & kDataView ? "1" : "0";
+    }
     return d;
 }
 
@@ -114,6 +128,8 @@ std::string describe_variant(VariantKey key) {
         add("lights=" + std::to_string(count) + "[" + slots + "]");
     }
     if (key & kHasView) add(key & kLitView ? "lit" : "any-view");
+    if (key & kHasDisplay)
+        add(std::string("tonemap=") + kToneMapperNames[(key >> kToneMapperShift) & 7] + (key & kDataView ? " data" : ""));
     if (key & kTessellationStages) add("tessellated-stages");
     return out;
 }

@@ -29,17 +29,22 @@ inline constexpr VariantKey kEightInfluences = 1u << 11;
 inline constexpr VariantKey kMorphed = 1u << 12;
 inline constexpr VariantKey kObjectBits = (1u << 13) - 1;
 // Frame part: bits 16-19 the light count, then 4 bits per light slot (LIGHT_* in lighting.glsl:
-// 1 positional, 2 spot, 4 layer shadow, 8 cube shadow), bit 52 the lit view.
+// 1 positional, 2 spot, 4 layer shadow, 8 cube shadow), bit 52 the lit view, bits 53-55 the
+// tone mapper (TONEMAP_* in tonemap.glsl), bit 56 a data view (FrameBlock params.z).
 inline constexpr int kLightCountShift = 16;
 inline constexpr int kLightSlotShift = 20;
 inline constexpr VariantKey kLitView = 1ull << 52;
 inline constexpr VariantKey kLightBits = ((1ull << 36) - 1) << kLightCountShift;
+inline constexpr int kToneMapperShift = 53;
+inline constexpr VariantKey kDataView = 1ull << 56;
+inline constexpr VariantKey kDisplayBits = (7ull << kToneMapperShift) | kDataView;
 // Which parts the key carries (a fullscreen pass has no object; a program may read only some),
 // and whether the program takes its tessellation stages.
 inline constexpr VariantKey kHasObject = 1ull << 62;
 inline constexpr VariantKey kHasLights = 1ull << 61;
 inline constexpr VariantKey kHasView = 1ull << 60;
 inline constexpr VariantKey kTessellationStages = 1ull << 59;
+inline constexpr VariantKey kHasDisplay = 1ull << 58;
 
 inline constexpr int kLightPositional = 1;
 inline constexpr int kLightSpot = 2;
@@ -56,7 +61,9 @@ VariantKey object_variant(const ObjectBlock& block);
 VariantKey depth_variant(VariantKey object);
 
 // The frame's light set (count, each slot's kind and shadow kind, as the shaders test them:
-// position.w, spot.w, params.z) and whether the view is the lit one.
+// position.w, spot.w, params.z), whether the view is the lit one, and the display: the tone
+// mapper (display.y, as tonemap.glsl rounds it; a value that names none is "none", which is
+// what tone_map() does with it) and whether the view shows data (params.z).
 VariantKey frame_variant(const FrameBlock& block);
 
 // Which parts of a key a program's shaders read (ProgramCache finds out from their source).
@@ -64,6 +71,7 @@ struct VariantParts {
     bool object = false;  // ECLAT_VARIANT_OBJECT: interface.glsl's feature accessors
     bool lights = false;  // ECLAT_VARIANT_LIGHTS: lighting.glsl's light slots
     bool view = false;    // ECLAT_VIEW_LIT: the lit view without the debug views' switch
+    bool display = false; // ECLAT_VARIANT_DISPLAY: tonemap.glsl's tone mapper and data-view flag
 };
 
 // `key` reduced to what a program with `parts` reads; 0 when it reads nothing the key carries,
