@@ -104,6 +104,7 @@ bool instanced() { return ECLAT_INSTANCED != 0; }
 bool skinned() { return ECLAT_SKINNED != 0; }
 bool eight_influences() { return ECLAT_EIGHT_INFLUENCES != 0; }
 bool morphed() { return ECLAT_MORPHED != 0; }
+bool uv0_identity() { return ECLAT_UV0_IDENTITY != 0; }
 #else
 bool map_on(int map) { return u_material_maps[map].state.x != 0; }
 int alpha_mode() { return u_mode.y; }
@@ -112,6 +113,7 @@ bool instanced() { return u_mode.z != 0; }
 bool skinned() { return u_deform.x > 0; }
 bool eight_influences() { return u_deform.y != 0; }
 bool morphed() { return true; }  // the loop runs u_deform.z times
+bool uv0_identity() { return false; }  // map_uv() reads each map's UV set and transform
 #endif
 
 // Fixed texture units: 0 base colour (sRGB), 1 occlusion, 2 normal, 3 height (linear),

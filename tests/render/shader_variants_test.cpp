@@ -74,7 +74,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SceneFiles, ::testing::ValuesIn(shipped_scene_n
 
 // Real samples: emissive and every map (DamagedHelmet), mask and blend (AlphaBlendModeTest),
 // EXT_mesh_gpu_instancing (SimpleInstancing), a skin (CesiumMan), morph targets
-// (AnimatedMorphCube), the last two posed so the deformation shows. Skipped without ../shared.
+// (AnimatedMorphCube), the last two posed so the deformation shows; maps on UV set 1
+// (MultiUVTest) and KHR_texture_transform (TextureTransformTest), which keep map_uv()'s runtime
+// form. Skipped without ../shared.
 struct Sample {
     std::string file;
     float time = -1.0f;  // < 0: not posed
@@ -101,7 +103,9 @@ INSTANTIATE_TEST_SUITE_P(Gltf, Samples,
                                            Sample{"AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb"},
                                            Sample{"SimpleInstancing/glTF-Binary/SimpleInstancing.glb"},
                                            Sample{"CesiumMan/glTF-Binary/CesiumMan.glb", 1.1f},
-                                           Sample{"AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb", 0.6f}),
+                                           Sample{"AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb", 0.6f},
+                                           Sample{"MultiUVTest/glTF-Binary/MultiUVTest.glb"},
+                                           Sample{"TextureTransformTest/glTF/TextureTransformTest.gltf"}),
                          [](const auto& test_info) { return test_info.param.file.substr(0, test_info.param.file.find('/')); });
 
 // JOINTS_1/WEIGHTS_1: the repository's own eight-influence skin (tests/data/animation).

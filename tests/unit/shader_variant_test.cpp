@@ -73,6 +73,33 @@ TEST(ShaderVariant, TheObjectPartIsWhatTheBlockSays) {
     EXPECT_EQ(d.at("ECLAT_MORPHED"), "0");
 }
 
+TEST(ShaderVariant, UvSetZeroUntransformedIsAConstantOnlyWhenEveryMapOnSaysSo) {
+    ObjectBlock block{};
+    for (auto& map : block.maps) {
+        map.uv_transform[0] = glm::vec4(1, 0, 0, 0);
+        map.uv_transform[1] = glm::vec4(0, 1, 0, 0);
+    }
+    block.maps[static_cast<int>(MapKind::base_color)].state = glm::ivec4(1, 0, 0, 0);
+    block.maps[static_cast<int>(MapKind::normal)].state = glm::ivec4(1, 0, 0, 0);
+    EXPECT_EQ(variant_defines(object_variant(block)).at("ECLAT_UV0_IDENTITY"), "1");
+    // A map that is off may say anything.
+    block.maps[static_cast<int>(MapKind::emissive)].state = glm::ivec4(0, 1, 0, 0);
+    block.maps[static_cast<int>(MapKind::emissive)].uv_transform[0].z = 0.5f;
+    EXPECT_EQ(variant_defines(object_variant(block)).at("ECLAT_UV0_IDENTITY"), "1");
+    // A map on that reads UV set 1, or through any other transform, keeps the runtime form.
+    ObjectBlock uv1 = block;
+    uv1.maps[static_cast<int>(MapKind::normal)].state.y = 1;
+    EXPECT_EQ(variant_defines(object_variant(uv1)).at("ECLAT_UV0_IDENTITY"), "0");
+    for (int component = 0; component < 6; ++component) {
+        ObjectBlock moved = block;
+        glm::vec4& row = moved.maps[static_cast<int>(MapKind::base_color)].uv_transform[component / 3];
+        row[component % 3] += 0.25f;
+        EXPECT_EQ(variant_defines(object_variant(moved)).at("ECLAT_UV0_IDENTITY"), "0") << component;
+    }
+    // A depth variant without maps does not split on it.
+    EXPECT_EQ(depth_variant(object_variant(block)), depth_variant(object_variant(uv1)));
+}
+
 TEST(ShaderVariant, DepthKeepsOnlyWhatChangesDepth) {
     ObjectBlock block{};
     for (auto& map : block.maps) map.state.x = 1;
@@ -95,7 +122,7 @@ TEST(ShaderVariant, AProgramGetsOnlyThePartsItReads) {
     EXPECT_EQ(lights_only.count("ECLAT_VARIANT_OBJECT"), 0u);
     EXPECT_EQ(lights_only.count("ECLAT_VIEW_LIT"), 0u);
     EXPECT_EQ(lights_only.at("ECLAT_LIGHT_COUNT"), "1");
-    EXPECT_EQ(variant_defines(reduce_variant(key, {true, true, true})).size(), 8u + 3u + 1u);
+    EXPECT_EQ(variant_defines(reduce_variant(key, {true, true, true})).size(), 9u + 3u + 1u);
 }
 
 TEST(ShaderVariant, TheDisplayPartIsTheToneMapperAndTheDataFlagAsTheShaderReadsThem) {

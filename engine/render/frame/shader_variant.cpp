@@ -24,6 +24,14 @@ VariantKey object_variant(const ObjectBlock& block) {
     if (block.deform.x > 0) key |= kSkinned;
     if (block.deform.y != 0) key |= kEightInfluences;
     if (block.deform.z > 0) key |= kMorphed;
+    bool uv0_identity = true;
+    for (const MapBlock& map : block.maps) {
+        const glm::vec4& r0 = map.uv_transform[0];
+        const glm::vec4& r1 = map.uv_transform[1];
+        const bool identity = r0.x == 1.0f && r0.y == 0.0f && r0.z == 0.0f && r1.x == 0.0f && r1.y == 1.0f && r1.z == 0.0f;
+        if (map.state.x != 0 && (map.state.y != 0 || !identity)) uv0_identity = false;
+    }
+    if (uv0_identity) key |= kUv0Identity;
     return key;
 }
 
@@ -33,6 +41,7 @@ VariantKey depth_variant(VariantKey object) {
     VariantKey key = object & ~(kMapsMask | (VariantKey{3} << kAlphaShift));
     if (alpha == kAlphaMask) key |= (object & bit(MapKind::base_color)) | (alpha << kAlphaShift);
     if (displacement != 0) key |= object & bit(MapKind::height);
+    if ((key & kMapsMask) == 0) key &= ~kUv0Identity;  // no map left to sample: one program either way
     return key;
 }
 
@@ -81,6 +90,7 @@ std::map<std::string, std::string> variant_defines(VariantKey key) {
         d["ECLAT_SKINNED"] = key & kSkinned ? "1" : "0";
         d["ECLAT_EIGHT_INFLUENCES"] = key & kEightInfluences ? "1" : "0";
         d["ECLAT_MORPHED"] = key & kMorphed ? "1" : "0";
+        d["ECLAT_UV0_IDENTITY"] = key & kUv0Identity ? "1" : "0";
     }
     if (key & kHasLights) {
         const int count = static_cast<int>((key >> kLightCountShift) & 0xF);
@@ -114,6 +124,7 @@ std::string describe_variant(VariantKey key) {
         if (key & kInstanced) add("instanced");
         if (key & kSkinned) add(key & kEightInfluences ? "skinned8" : "skinned");
         if (key & kMorphed) add("morphed");
+        if (key & kUv0Identity) add("uv0");
     }
     if (key & kHasLights) {
         const int count = static_cast<int>((key >> kLightCountShift) & 0xF);

@@ -19,7 +19,8 @@ using VariantKey = std::uint64_t;
 
 namespace variant {
 // Object part: bits 0-4 the maps on (MapKind order), 5-6 alpha mode, 7-8 displacement mode,
-// 9 instanced, 10 skinned, 11 eight influences (JOINTS_1), 12 morph targets.
+// 9 instanced, 10 skinned, 11 eight influences (JOINTS_1), 12 morph targets, 13 every map on
+// samples UV set 0 through the identity transform.
 inline constexpr VariantKey kMapsMask = 0x1Fu;
 inline constexpr int kAlphaShift = 5;
 inline constexpr int kDisplacementShift = 7;
@@ -27,7 +28,8 @@ inline constexpr VariantKey kInstanced = 1u << 9;
 inline constexpr VariantKey kSkinned = 1u << 10;
 inline constexpr VariantKey kEightInfluences = 1u << 11;
 inline constexpr VariantKey kMorphed = 1u << 12;
-inline constexpr VariantKey kObjectBits = (1u << 13) - 1;
+inline constexpr VariantKey kUv0Identity = 1u << 13;
+inline constexpr VariantKey kObjectBits = (1u << 14) - 1;
 // Frame part: bits 16-19 the light count, then 4 bits per light slot (LIGHT_* in lighting.glsl:
 // 1 positional, 2 spot, 4 layer shadow, 8 cube shadow), bit 52 the lit view, bits 53-55 the
 // tone mapper (TONEMAP_* in tonemap.glsl), bit 56 a data view (FrameBlock params.z).
@@ -53,7 +55,8 @@ inline constexpr int kLightCubeShadow = 8;
 }  // namespace variant
 
 // The features of one draw, read from the block it draws with (maps on, alpha and displacement
-// mode, instancing, skin, JOINTS_1, morph targets).
+// mode, instancing, skin, JOINTS_1, morph targets, and whether every map on reads UV set 0
+// untransformed: the transform's rows exactly (1, 0, 0) and (0, 1, 0)).
 VariantKey object_variant(const ObjectBlock& block);
 
 // What a depth-only (light-view) pass depends on of `object`: the base colour map only for a
