@@ -9,6 +9,8 @@ namespace {
 constexpr VariantKey bit(MapKind map) { return VariantKey{1} << static_cast<int>(map); }
 constexpr int kAlphaMask = 1;  // ALPHA_MASK, the only alpha mode that changes depth
 const char* const kMapNames[kMapCount] = {"base", "occlusion", "normal", "height", "emissive"};
+const char* const kToneMapperNames[8] = {"none", "neutral", "aces", "agx", "filmic", "?", "?", "?"};
+constexpr int kToneMapperCount = 5;  // TONEMAP_NONE … TONEMAP_FILMIC
 
 }  // namespace
 
@@ -22,6 +24,14 @@ VariantKey object_variant(const ObjectBlock& block) {
     if (block.deform.x > 0) key |= kSkinned;
     if (block.deform.y != 0) key |= kEightInfluences;
     if (block.deform.z > 0) key |= kMorphed;
+    bool uv0_identity = true;
+    for (const MapBlock& map : block.maps) {
+        const glm::vec4& r0 = map.uv_transform[0];
+        const glm::vec4& r1 = map.uv_transform[1];
+        const bool identity = r0.x == 1.0f && r0.y == 0.0f && r0.z == 0.0f && r1.x == 0.0f && r1.y == 1.0f && r1.z == 0.0f;
+        if (map.state.x != 0 && (map.state.y != 0 || !identity)) uv0_identity = false;
+    }
+    if (uv0_identity) key |= kUv0Identity;
     return key;
 }
 
@@ -31,6 +41,7 @@ VariantKey depth_variant(VariantKey object) {
     VariantKey key = object & ~(kMapsMask | (VariantKey{3} << kAlphaShift));
     if (alpha == kAlphaMask) key |= (object & bit(MapKind::base_color)) | (alpha << kAlphaShift);
     if (displacement != 0) key |= object & bit(MapKind::height);
+    if ((key & kMapsMask) == 0) key &= ~kUv0Identity;  // no map left to sample: one program either way
     return key;
 }
 
@@ -49,6 +60,12 @@ VariantKey frame_variant(const FrameBlock& block) {
         key |= static_cast<VariantKey>(code) << (kLightSlotShift + 4 * i);
     }
     if (block.params.x == 0) key |= kLitView;  // VIEW_LIT
+    key |= kHasDisplay;
+    // As tonemap.glsl: int(u_display.y + 0.5), where any value but 1-4 clamps like "none".
+    const float mapper = block.display.y + 0.5f;
+    if (mapper >= 1.0f && mapper < static_cast<float>(kToneMapperCount))
+        key |= static_cast<VariantKey>(static_cast<int>(mapper)) << kToneMapperShift;
+    if (block.params.z != 0) key |= kDataView;
     return key;
 }
 
@@ -57,6 +74,7 @@ VariantKey reduce_variant(VariantKey key, VariantParts parts) {
     if (parts.object && (key & kHasObject)) out |= kHasObject | (key & kObjectBits);
     if (parts.lights && (key & kHasLights)) out |= kHasLights | (key & kLightBits);
     if (parts.view && (key & kHasView)) out |= kHasView | (key & kLitView);
+    if (parts.display && (key & kHasDisplay)) out |= kHasDisplay | (key & kDisplayBits);
     if (out != 0) out |= key & kTessellationStages;
     return out;
 }
@@ -72,6 +90,7 @@ std::map<std::string, std::string> variant_defines(VariantKey key) {
         d["ECLAT_SKINNED"] = key & kSkinned ? "1" : "0";
         d["ECLAT_EIGHT_INFLUENCES"] = key & kEightInfluences ? "1" : "0";
         d["ECLAT_MORPHED"] = key & kMorphed ? "1" : "0";
+        d["ECLAT_UV0_IDENTITY"] = key & kUv0Identity ? "1" : "0";
     }
     if (key & kHasLights) {
         const int count = static_cast<int>((key >> kLightCountShift) & 0xF);
@@ -81,6 +100,11 @@ std::map<std::string, std::string> variant_defines(VariantKey key) {
             d["ECLAT_LIGHT" + std::to_string(i)] = std::to_string((key >> (kLightSlotShift + 4 * i)) & 0xF);
     }
     if ((key & kHasView) && (key & kLitView)) d["ECLAT_VIEW_LIT"] = "1";
+    if (key & kHasDisplay) {
+        d["ECLAT_VARIANT_DISPLAY"] = "1";
+        d["ECLAT_TONEMAP"] = std::to_string((key >> kToneMapperShift) & 7);
+        d["ECLAT_DATA_VIEW"] = key & kDataView ? "1" : "0";
+    }
     return d;
 }
 
@@ -100,6 +124,7 @@ std::string describe_variant(VariantKey key) {
         if (key & kInstanced) add("instanced");
         if (key & kSkinned) add(key & kEightInfluences ? "skinned8" : "skinned");
         if (key & kMorphed) add("morphed");
+        if (key & kUv0Identity) add("uv0");
     }
     if (key & kHasLights) {
         const int count = static_cast<int>((key >> kLightCountShift) & 0xF);
@@ -114,6 +139,8 @@ std::string describe_variant(VariantKey key) {
         add("lights=" + std::to_string(count) + "[" + slots + "]");
     }
     if (key & kHasView) add(key & kLitView ? "lit" : "any-view");
+    if (key & kHasDisplay)
+        add(std::string("tonemap=") + kToneMapperNames[(key >> kToneMapperShift) & 7] + (key & kDataView ? " data" : ""));
     if (key & kTessellationStages) add("tessellated-stages");
     return out;
 }
