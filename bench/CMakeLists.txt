@@ -47,3 +47,7 @@ target_link_libraries(eclat_bench_scale PRIVATE eclat_render benchmark::benchmar
 target_compile_definitions(eclat_bench_scale PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      ECLAT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 eclat_warnings(eclat_bench_scale)
+# Mip chains (issue 15 item 2): build_mip_chain of a 2048² RGBA8 image against its generic reference.
+add_executable(eclat_bench_mipmap mipmap_bench.cpp)
+target_link_libraries(eclat_bench_mipmap PRIVATE eclat_assets benchmark::benchmark)
+eclat_warnings(eclat_bench_mipmap)

@@ -4,6 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "assets/buffer_memory.hpp"
 
@@ -67,6 +72,15 @@ const std::array<float, 256>& srgb_decode_table() {
     return table;
 }
 
+const std::array<float, 256>& unit_decode_table() {
+    static const std::array<float, 256> table = [] {
+        std::array<float, 256> t{};
+        for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = static_cast<float>(i) / 255.0f;
+        return t;
+    }();
+    return table;
+}
+
 // Reads component `k` of texel (x, y) as a float in the space it is averaged in.
 struct Reader {
     const ImageData& img;
@@ -113,12 +127,8 @@ void write(ImageData& img, int x, int y, int k, float v, bool srgb) {
 // float values summed in the same order, the same rounding), so the bytes are identical; it
 // reads rows through pointers and converts through tables instead of a switch, a division
 // and a binary search per component.
-void half_u8(const ImageData& src, ImageData& dst, bool srgb) {
-    static const std::array<float, 256> unit = [] {
-        std::array<float, 256> t{};
-        for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = static_cast<float>(i) / 255.0f;
-        return t;
-    }();
+void half_u8_tables(const ImageData& src, ImageData& dst, bool srgb) {
+    const std::array<float, 256>& unit = unit_decode_table();
     const std::array<float, 256>& color = srgb ? srgb_decode_table() : unit;
     const std::size_t src_row = static_cast<std::size_t>(src.width) * 4;
     for (int y = 0; y < dst.height; ++y) {
@@ -138,15 +148,124 @@ void half_u8(const ImageData& src, ImageData& dst, bool srgb) {
     }
 }
 
-ImageData half(const ImageData& src, bool srgb) {
+#if defined(__SSE2__)
+// Linear → sRGB byte for v in [0, 1] with one comparison: bucket b = ⌊v · 4096⌋ (exact, as
+// v · 4096 only shifts the exponent) holds every v in [b / 4096, (b + 1) / 4096), and no two
+// thresholds are that close (the smallest gap, 1 / (255 · 12.92) ≈ 1 / 3295, is wider), so
+// the answer is the count of thresholds below the bucket's lower edge, plus one when v has
+// reached the next threshold. The threshold list gets a 256th entry, +∞, for that look.
+struct SrgbEncodeTables {
+    std::array<float, 256> thresholds{};
+    std::array<std::uint8_t, kBuckets + 1> below{};  // thresholds < b / kBuckets
+};
+const SrgbEncodeTables& srgb_encode_tables() {
+    static const SrgbEncodeTables tables = [] {
+        SrgbEncodeTables out;
+        const auto& t = srgb_byte_thresholds();
+        std::copy(t.begin(), t.end(), out.thresholds.begin());
+        out.thresholds[255] = std::numeric_limits<float>::infinity();
+        for (int b = 0; b <= kBuckets; ++b) {
+            const float edge = static_cast<float>(b) / kBuckets;
+            out.below[static_cast<std::size_t>(b)] = static_cast<std::uint8_t>(std::lower_bound(t.begin(), t.end(), edge) -
+                                                                               t.begin());
+        }
+        return out;
+    }();
+    return tables;
+}
+
+// Output texels per chunk: the two source rows' share of a chunk, decoded to floats, stays in
+// L1 (2 rows × 2 × 128 texels × 16 bytes = 8 KiB).
+constexpr int kChunk = 128;
+
+// `count` bytes (a multiple of 8) as floats i / 255.0f.
+void decode_unit(const std::uint8_t* bytes, float* out, int count) {
+    const __m128i zero = _mm_setzero_si128();
+    const __m128 divisor = _mm_set1_ps(255.0f);
+    for (int i = 0; i < count; i += 8) {
+        const __m128i words = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes + i)), zero);
+        _mm_store_ps(out + i, _mm_div_ps(_mm_cvtepi32_ps(_mm_unpacklo_epi16(words, zero)), divisor));
+        _mm_store_ps(out + i + 4, _mm_div_ps(_mm_cvtepi32_ps(_mm_unpackhi_epi16(words, zero)), divisor));
+    }
+}
+
+// half_u8_tables with SSE2: the same float values (the same tables), summed in the same order
+// and scaled by the same 0.25, four components at a time, so the bytes are identical; unit
+// bytes round as ⌊x + ½⌋ = trunc(x) + (frac(x) ≥ ½), exact in float for 0 ≤ x ≤ 255, instead
+// of going through double. Needs src at least 2×2 (no edge clamping: for odd sizes the last
+// row or column is simply not read); half() sends 1-wide and 1-high levels to the tables.
+void half_u8_sse2(const ImageData& src, ImageData& dst, bool srgb) {
+    const std::array<float, 256>& unit = unit_decode_table();
+    const std::array<float, 256>& color = srgb ? srgb_decode_table() : unit;
+    const SrgbEncodeTables& enc = srgb_encode_tables();
+    const std::size_t src_row = static_cast<std::size_t>(src.width) * 4;
+    alignas(16) float f0[kChunk * 8], f1[kChunk * 8];
+    alignas(16) float v[4];
+    alignas(16) std::int32_t bucket[4];
+    const __m128 quarter = _mm_set1_ps(0.25f), zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    const __m128 scale = _mm_set1_ps(255.0f), half_ = _mm_set1_ps(0.5f), buckets = _mm_set1_ps(static_cast<float>(kBuckets));
+    const __m128i ones = _mm_set1_epi32(1);
+    for (int y = 0; y < dst.height; ++y) {
+        const std::uint8_t* r0 = src.pixels.data() + static_cast<std::size_t>(2 * y) * src_row;
+        const std::uint8_t* r1 = r0 + src_row;
+        std::uint8_t* out = dst.pixels.data() + static_cast<std::size_t>(y) * dst.width * 4;
+        for (int x0 = 0; x0 < dst.width; x0 += kChunk) {
+            const int n = std::min(kChunk, dst.width - x0);
+            const std::uint8_t* a = r0 + static_cast<std::size_t>(x0) * 8;
+            const std::uint8_t* b = r1 + static_cast<std::size_t>(x0) * 8;
+            if (srgb) {
+                for (int i = 0; i < n * 8; i += 4) {
+                    f0[i] = color[a[i]], f0[i + 1] = color[a[i + 1]], f0[i + 2] = color[a[i + 2]], f0[i + 3] = unit[a[i + 3]];
+                    f1[i] = color[b[i]], f1[i + 1] = color[b[i + 1]], f1[i + 2] = color[b[i + 2]], f1[i + 3] = unit[b[i + 3]];
+                }
+            } else {
+                // i / 255.0f, as the unit table holds it: divps rounds as the scalar division.
+                decode_unit(a, f0, n * 8);
+                decode_unit(b, f1, n * 8);
+            }
+            for (int i = 0; i < n; ++i, out += 4) {
+                const __m128 sum = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_load_ps(f0 + 8 * i), _mm_load_ps(f0 + 8 * i + 4)),
+                                                         _mm_load_ps(f1 + 8 * i)),
+                                              _mm_load_ps(f1 + 8 * i + 4));
+                const __m128 mean = _mm_mul_ps(quarter, sum);
+                const __m128 x = _mm_mul_ps(_mm_min_ps(_mm_max_ps(mean, zero), one), scale);
+                const __m128i whole = _mm_cvttps_epi32(x);
+                const __m128 frac = _mm_sub_ps(x, _mm_cvtepi32_ps(whole));
+                __m128i bytes = _mm_add_epi32(whole, _mm_and_si128(_mm_castps_si128(_mm_cmpge_ps(frac, half_)), ones));
+                bytes = _mm_packs_epi32(bytes, bytes);
+                bytes = _mm_packus_epi16(bytes, bytes);
+                std::uint32_t packed = static_cast<std::uint32_t>(_mm_cvtsi128_si32(bytes));
+                std::memcpy(out, &packed, 4);
+                if (srgb) {
+                    _mm_store_ps(v, mean);
+                    _mm_store_si128(reinterpret_cast<__m128i*>(bucket), _mm_cvttps_epi32(_mm_mul_ps(mean, buckets)));
+                    for (int k = 0; k < 3; ++k) {
+                        const unsigned s = enc.below[static_cast<std::size_t>(bucket[k])];
+                        out[k] = static_cast<std::uint8_t>(s + (enc.thresholds[s] <= v[k] ? 1u : 0u));
+                    }
+                }
+            }
+        }
+    }
+}
+#endif
+
+// `generic` takes the per-component loop for every type: the reference the 8-bit paths match.
+ImageData half(const ImageData& src, bool srgb, bool generic) {
     ImageData dst;
     dst.width = std::max(1, src.width / 2);
     dst.height = std::max(1, src.height / 2);
     dst.source_channels = src.source_channels;
     dst.type = src.type;
     allocate_bytes(dst.pixels, static_cast<std::size_t>(dst.width) * dst.height * 4 * src.component_bytes());
-    if (src.type == PixelType::u8) {
-        half_u8(src, dst, srgb);
+    if (src.type == PixelType::u8 && !generic) {
+#if defined(__SSE2__)
+        if (src.width >= 2 && src.height >= 2) {
+            half_u8_sse2(src, dst, srgb);
+            return dst;
+        }
+#endif
+        half_u8_tables(src, dst, srgb);
         return dst;
     }
     Reader read{src, srgb};
@@ -169,14 +288,21 @@ int mip_level_count(int width, int height) {
     return 1 + static_cast<int>(std::floor(std::log2(std::max(1, std::max(width, height)))));
 }
 
-std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb) {
+namespace {
+std::vector<ImageData> chain(const ImageData& base, bool srgb, bool generic) {
     std::vector<ImageData> levels;
+    levels.reserve(static_cast<std::size_t>(mip_level_count(base.width, base.height) - 1));
     const ImageData* previous = &base;
     for (int level = 1; level < mip_level_count(base.width, base.height); ++level) {
-        levels.push_back(half(*previous, srgb));
+        levels.push_back(half(*previous, srgb, generic));
         previous = &levels.back();
     }
     return levels;
 }
+}  // namespace
+
+std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb) { return chain(base, srgb, false); }
+
+std::vector<ImageData> build_mip_chain_generic(const ImageData& base, bool srgb) { return chain(base, srgb, true); }
 
 }  // namespace eclat

@@ -11,7 +11,12 @@ namespace eclat {
 // Levels 1..n (level 0 is `base` itself), each half the size of the one before (rounded down,
 // at least 1), down to 1×1. Each texel is the mean of the 2×2 (or 2×1, 1×2) block below it;
 // odd sizes clamp at the edge.
+// 8-bit images take a vectorised path (SSE2) that gives the same bytes as the generic one.
 std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb);
+// The same chain through the per-component loop for every pixel type (a switch, a division
+// and a binary search per component): the reference build_mip_chain's 8-bit paths must equal
+// byte for byte (tests, benchmarks).
+std::vector<ImageData> build_mip_chain_generic(const ImageData& base, bool srgb);
 
 int mip_level_count(int width, int height);
 

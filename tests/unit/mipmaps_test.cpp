@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
+#include <string>
 
 #include "assets/mipmaps.hpp"
 
@@ -67,6 +69,68 @@ TEST(Mipmaps, SixteenBitStaysSixteenBit) {
     std::memcpy(out, chain[0].pixels.data(), sizeof out);
     EXPECT_EQ(chain[0].type, PixelType::u16);
     EXPECT_EQ(out[0], 32768);
+}
+
+ImageData random_u8(int w, int h, std::mt19937& rng) {
+    ImageData img;
+    img.width = w;
+    img.height = h;
+    img.source_channels = 4;
+    img.pixels.resize(static_cast<std::size_t>(w) * h * 4);
+    std::uniform_int_distribution<int> byte(0, 255);
+    for (std::uint8_t& b : img.pixels) b = static_cast<std::uint8_t>(byte(rng));
+    return img;
+}
+
+void expect_same_chain(const ImageData& base, bool srgb, const std::string& what) {
+    const std::vector<ImageData> fast = build_mip_chain(base, srgb);
+    const std::vector<ImageData> reference = build_mip_chain_generic(base, srgb);
+    ASSERT_EQ(fast.size(), reference.size()) << what;
+    for (std::size_t level = 0; level < fast.size(); ++level) {
+        ASSERT_EQ(fast[level].width, reference[level].width) << what << " level " << level + 1;
+        ASSERT_EQ(fast[level].height, reference[level].height) << what << " level " << level + 1;
+        ASSERT_EQ(fast[level].pixels.size(), reference[level].pixels.size()) << what << " level " << level + 1;
+        for (std::size_t i = 0; i < fast[level].pixels.size(); ++i)
+            ASSERT_EQ(fast[level].pixels[i], reference[level].pixels[i])
+                << what << " level " << level + 1 << " texel " << i / 4 << " component " << i % 4;
+    }
+}
+
+// The 8-bit path (vectorised where SSE2 is there) against the per-component reference: random
+// bytes at odd, even, thin and chunk-straddling sizes (the SSE2 loop works in chunks of 128
+// output texels, and sends 1-wide or 1-high levels to the table loop), sRGB and linear.
+TEST(Mipmaps, EightBitPathMatchesTheGenericReferenceByteForByte) {
+    std::mt19937 rng(20261224);
+    const int sizes[][2] = {{1, 1},   {2, 2},   {3, 3},   {1, 9},   {9, 1},     {2, 7},     {7, 2},    {5, 4},
+                            {64, 64}, {65, 63}, {257, 3}, {3, 257}, {300, 301}, {512, 128}, {1023, 17}};
+    for (const auto& size : sizes) {
+        const ImageData img = random_u8(size[0], size[1], rng);
+        for (bool srgb : {false, true})
+            expect_same_chain(img, srgb, std::to_string(size[0]) + "x" + std::to_string(size[1]) + (srgb ? " sRGB" : " linear"));
+    }
+}
+
+// Random bytes rarely land a mean next to an sRGB threshold or a rounding tie; every pair
+// (a, b) in 2×2 blocks of a a / b b does, for each byte the means of two values can reach,
+// and blocks of a b / a b with a single differing texel give the quarter steps between.
+TEST(Mipmaps, EightBitPathMatchesTheReferenceOnEveryPairOfBytes) {
+    ImageData img;
+    img.width = 512;
+    img.height = 512;
+    img.source_channels = 4;
+    img.pixels.resize(512u * 512u * 4u);
+    for (int a = 0; a < 256; ++a)
+        for (int b = 0; b < 256; ++b) {
+            const int bx = b * 2, by = a * 2;
+            const std::uint8_t block[4] = {static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(a),
+                                           static_cast<std::uint8_t>(b), static_cast<std::uint8_t>((a + b) % 256)};
+            for (int t = 0; t < 4; ++t) {
+                const std::size_t texel = static_cast<std::size_t>(by + t / 2) * 512 + static_cast<std::size_t>(bx + t % 2);
+                for (int k = 0; k < 4; ++k) img.pixels[texel * 4 + static_cast<std::size_t>(k)] = block[(t + k) % 4];
+            }
+        }
+    expect_same_chain(img, true, "pairs sRGB");
+    expect_same_chain(img, false, "pairs linear");
 }
 
 }  // namespace
