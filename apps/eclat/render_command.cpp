@@ -75,7 +75,8 @@ int run_render(const RenderOptions& o) {
     double load_ms = 0;
     std::future<Scene> loading = std::async(std::launch::async, [&o, &load_ms, ms] {
         const auto start = Clock::now();
-        Scene loaded = load_any_scene(o.scene);
+        // Each image's mip chain is built on its decode thread: the upload below only sends it.
+        Scene loaded = load_any_scene(o.scene, load_options_for_upload());
         load_ms = ms(start, Clock::now());
         return loaded;
     });

@@ -105,6 +105,10 @@ struct GltfLoadOptions {
     // (format, size, channels, bit depth, the image limits); GltfAsset::images then hold no
     // pixels, and a metallic-roughness texture's mean is taken as 1 (the factors alone).
     bool decode_images = true;
+    // Each image a material samples in one colour space only (base colour and emissive sRGB,
+    // normal and occlusion linear) gets its mip chain (ImageData::mips) on its decode thread,
+    // for a consumer that uploads it (SceneLoadOptions::build_mip_chains).
+    bool build_mip_chains = false;
 };
 
 // Loads .gltf (external files and data: URIs) or .glb. Throws Error naming the file and the

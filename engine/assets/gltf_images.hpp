@@ -42,8 +42,14 @@ private:
         ImageData image;
         std::optional<glm::vec4> mean;
     };
+    // How a material samples an image, for its mip chain: not as a map, in one colour space, or
+    // in both (no chain: the uploads build one per space, as without build_mip_chains).
+    enum class ChainSpace : char { none, linear, srgb, both };
     template <typename Decode>
-    std::future<DecodedImage> decode_async(bool mean, Decode decode);
+    std::future<DecodedImage> decode_async(bool mean, ChainSpace chain, Decode decode);
+    ChainSpace chain_space(std::size_t image) const {
+        return options_.build_mip_chains && image < chain_space_.size() ? chain_space_[image] : ChainSpace::none;
+    }
     ImageData read_file(const std::filesystem::path& path) const;
     ImageData read_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) const;
     // read_file for a file the glTF names: bytes that are neither PNG nor JPEG (glTF's two image
@@ -63,6 +69,7 @@ private:
         static_cast<std::ptrdiff_t>(std::clamp(2 * std::thread::hardware_concurrency(), 4u, 64u))};
     std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
     std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
+    std::vector<ChainSpace> chain_space_;                // by image, from the JSON's materials
     std::map<int, glm::vec4> image_means_;               // by image, computed while decoding
 };
 

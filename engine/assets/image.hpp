@@ -17,6 +17,11 @@ struct ImageData {
     int source_channels = 0;  // channels in the file (RGBA expansion below is ours)
     PixelType type = PixelType::u8;
     std::vector<std::uint8_t> pixels;  // width*height*4 components of `type`, RGBA
+    // Levels 1..n of its mip chain (build_mip_chain) when the load built them next to the
+    // decode (SceneLoadOptions::build_mip_chains), averaged as sRGB when `mips_srgb`; empty
+    // otherwise. An upload in the same colour space sends them instead of building its own.
+    std::vector<ImageData> mips;
+    bool mips_srgb = false;
 
     std::size_t component_bytes() const { return type == PixelType::u8 ? 1 : type == PixelType::u16 ? 2 : 4; }
 };

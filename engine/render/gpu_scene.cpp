@@ -105,6 +105,11 @@ GLuint GpuScene::stream_instances(const glm::mat4* matrices, std::size_t count) 
 
 void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& options) {
     auto drop = [](auto& vector) { release_buffer(vector); };  // its pages too, so RSS falls now
+    auto drop_image = [&](ImageData& image) {  // its pixels and the chain the load built with them
+        drop(image.pixels);
+        for (ImageData& level : image.mips) drop(level.pixels);
+        std::vector<ImageData>().swap(image.mips);
+    };
     auto freed_before = [&](const std::string& what) {
         return Error({scene.file.string()}, what +
                                                 " was freed by an earlier upload (UploadOptions::release_cpu_copies); "
@@ -166,12 +171,12 @@ void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& o
     upload_textures(uploads, options.mip_chains_ahead, [&](std::size_t i, GlTexture texture) {
         bytes_ += texture_bytes(*uploads[i].image, uploads[i].sampler.mipmaps);
         textures_.emplace(keys[i], std::move(texture));
-        if (release && last_use.at(keys[i].first) == i) drop(release->images[static_cast<std::size_t>(keys[i].first)].pixels);
+        if (release && last_use.at(keys[i].first) == i) drop_image(release->images[static_cast<std::size_t>(keys[i].first)]);
     });
     // Images no map samples (a metallic-roughness texture stands in through its mean) are never
     // uploaded and nothing reads them after loading.
     if (release)
-        for (auto& image : release->images) drop(image.pixels);
+        for (auto& image : release->images) drop_image(image);
 }
 
 GLuint GpuScene::texture(const Scene& scene, const TextureSlot& slot, bool srgb) {

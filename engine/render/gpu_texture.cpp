@@ -11,7 +11,14 @@
 
 namespace eclat {
 
+const std::vector<ImageData>* prebuilt_mips(const ImageData& image, ColorSpace space) {
+    const bool srgb = space == ColorSpace::srgb && image.type == PixelType::u8;
+    return !image.mips.empty() && image.mips_srgb == srgb ? &image.mips : nullptr;
+}
+
 GlTexture upload_texture(const ImageData& image, ColorSpace space, const SamplerSettings& sampler) {
+    if (!sampler.mipmaps) return upload_texture(image, std::vector<ImageData>{}, space, sampler);
+    if (const std::vector<ImageData>* mips = prebuilt_mips(image, space)) return upload_texture(image, *mips, space, sampler);
     bool srgb = space == ColorSpace::srgb && image.type == PixelType::u8;
     return upload_texture(image, sampler.mipmaps ? build_mip_chain(image, srgb) : std::vector<ImageData>{}, space, sampler);
 }
@@ -68,25 +75,43 @@ std::size_t texture_bytes(const ImageData& image, bool mipmaps) {
 void upload_textures(const std::vector<TextureUpload>& textures, unsigned ahead,
                      const std::function<void(std::size_t, GlTexture)>& uploaded) {
     if (ahead == 0) ahead = std::max(1u, std::thread::hardware_concurrency());
-    std::deque<std::future<std::vector<ImageData>>> chains;  // textures [done, started)
+    // Textures [done, started) in order: an invalid future for one that builds no chain here.
+    std::deque<std::future<std::vector<ImageData>>> chains;
     std::size_t started = 0;
+    auto builds_here = [&](const TextureUpload& t) { return t.sampler.mipmaps && !prebuilt_mips(*t.image, t.space); };
     auto start_next = [&] {
         const TextureUpload& t = textures[started++];
         const bool srgb = t.space == ColorSpace::srgb && t.image->type == PixelType::u8;
-        const bool mipmaps = t.sampler.mipmaps;
-        chains.push_back(std::async(std::launch::async, [image = t.image, srgb, mipmaps] {
-            return mipmaps ? build_mip_chain(*image, srgb) : std::vector<ImageData>{};
-        }));
+        if (!builds_here(t)) {
+            chains.emplace_back();
+            return;
+        }
+        chains.push_back(std::async(std::launch::async, [image = t.image, srgb] { return build_mip_chain(*image, srgb); }));
     };
-    while (started < textures.size() && chains.size() < ahead) start_next();
+    // `ahead` counts chains being built here; a prebuilt or chainless texture takes no place.
+    std::size_t building = 0;
+    auto fill = [&] {
+        while (started < textures.size() && building < ahead) {
+            if (builds_here(textures[started])) ++building;
+            start_next();
+        }
+    };
+    fill();
     for (std::size_t i = 0; i < textures.size(); ++i) {
-        std::vector<ImageData> mips = chains.front().get();
+        const TextureUpload& t = textures[i];
+        std::future<std::vector<ImageData>> chain = std::move(chains.front());
         chains.pop_front();
-        GlTexture texture = upload_texture(*textures[i].image, mips, textures[i].space, textures[i].sampler);
+        std::vector<ImageData> mips;
+        if (chain.valid()) {
+            mips = chain.get();
+            --building;
+        }
+        const std::vector<ImageData>* prebuilt = t.sampler.mipmaps ? prebuilt_mips(*t.image, t.space) : nullptr;
+        GlTexture texture = upload_texture(*t.image, prebuilt ? *prebuilt : mips, t.space, t.sampler);
         for (ImageData& level : mips) release_buffer(level.pixels);  // GL has its copy
         mips.clear();
         uploaded(i, std::move(texture));
-        if (started < textures.size()) start_next();
+        fill();
     }
 }
 

@@ -36,8 +36,12 @@ struct TextureUpload {
     SamplerSettings sampler;
 };
 
+// The chain the load built with `image` (ImageData::mips) when it is the one upload_texture
+// would build for `space`, else null.
+const std::vector<ImageData>* prebuilt_mips(const ImageData& image, ColorSpace space);
+
 // Uploads `textures` in order on the calling thread (the one whose GL context is current).
-// Mip chains are built on worker threads at most `ahead` textures before their upload (0 = one
+// A texture whose image carries its chain (prebuilt_mips) sends it; other mip chains are built on worker threads at most `ahead` textures before their upload (0 = one
 // per hardware thread), so no more than `ahead` chains exist at once, and each chain is freed
 // as soon as its texture is complete. `uploaded(i, texture)` then runs on the calling thread,
 // before any further chain is started: the place to free texture i's image once no later

@@ -15,8 +15,11 @@
 
 namespace eclat {
 
-Scene scene_from_gltf(const std::filesystem::path& file) {
-    GltfAsset asset = load_gltf(file);
+Scene scene_from_gltf(const std::filesystem::path& file, const SceneLoadOptions& options) {
+    GltfLoadOptions gltf_options;
+    gltf_options.decode_images = options.decode_images;
+    gltf_options.build_mip_chains = options.build_mip_chains;
+    GltfAsset asset = load_gltf(file, gltf_options);
     Scene scene;
     scene.file = file;
     scene.pipeline = default_pipeline_path();
@@ -50,9 +53,9 @@ Scene scene_from_gltf(const std::filesystem::path& file) {
     return scene;
 }
 
-Scene load_any_scene(const std::filesystem::path& file) {
+Scene load_any_scene(const std::filesystem::path& file, const SceneLoadOptions& options) {
     std::string ext = lowercase_extension(file);
-    Scene scene = ext == ".gltf" || ext == ".glb" ? scene_from_gltf(file) : load_scene(file);
+    Scene scene = ext == ".gltf" || ext == ".glb" ? scene_from_gltf(file, options) : load_scene(file, options);
     add_scene_dependencies(scene);
     return scene;
 }

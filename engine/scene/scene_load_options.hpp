@@ -16,6 +16,17 @@ struct SceneLoadOptions {
     // Entities whose "mesh" names the same shape with the same parameters share one mesh (one
     // upload, and automatic instancing can merge their draws); false gives each its own copy.
     bool share_shapes = true;
+    // Mip chains of glTF images built on their decode threads, right after each decode
+    // (ImageData::mips), so an upload only sends them: for consumers that upload (render,
+    // snapshot, contact sheet). Costs +33 % of those images' bytes until they are uploaded.
+    bool build_mip_chains = false;
 };
+
+// A load whose images go to the GPU next (eclat render, snapshot, contact-sheet).
+inline SceneLoadOptions load_options_for_upload() {
+    SceneLoadOptions options;
+    options.build_mip_chains = true;
+    return options;
+}
 
 }  // namespace eclat

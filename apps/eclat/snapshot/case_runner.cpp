@@ -72,7 +72,7 @@ RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject, con
                     out.result.prefetched = true;
                     return std::move(*ahead);
                 }
-            return load_any_scene(c.subject);
+            return load_any_scene(c.subject, load_options_for_upload());
         };
         // A scene no later case draws (its subject's last case, not cached) bypasses the cache
         // and frees its pixels and mesh arrays as they reach the GPU, as `eclat render` does:

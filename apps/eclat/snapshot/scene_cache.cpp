@@ -8,7 +8,10 @@ namespace eclat::cli {
 
 std::size_t scene_bytes(const Scene& scene) {
     std::size_t bytes = 0;
-    for (const auto& image : scene.images) bytes += image.pixels.size();
+    for (const auto& image : scene.images) {
+        bytes += image.pixels.size();
+        for (const auto& level : image.mips) bytes += level.pixels.size();  // chains built with the load
+    }
     for (const auto& m : scene.meshes)
         bytes += m.positions.size() * sizeof(m.positions[0]) + m.normals.size() * sizeof(m.normals[0]) +
                  m.tangents.size() * sizeof(m.tangents[0]) + m.uv0.size() * sizeof(m.uv0[0]) + m.uv1.size() * sizeof(m.uv1[0]) +
@@ -51,7 +54,7 @@ const SceneCache::Entry& SceneCache::get(const std::filesystem::path& file, cons
             return entries_.front();
         }
     ++misses_;
-    auto scene = std::make_shared<Scene>(load ? load() : load_any_scene(file));
+    auto scene = std::make_shared<Scene>(load ? load() : load_any_scene(file, load_options_for_upload()));
     prepare(*scene);
     Entry entry{key, absolute, next_id_++, scene_bytes(*scene), std::move(scene)};
     // Make room first; an entry larger than the whole bound is still returned (and evicted by

@@ -40,7 +40,7 @@ void ScenePrefetch::start(const std::filesystem::path& file) {
     stamp_ = s;
     ++started_;
     // The path as the case names it: load errors then read as they do without the prefetch.
-    loading_ = std::async(std::launch::async, [file] { return load_any_scene(file); });
+    loading_ = std::async(std::launch::async, [file] { return load_any_scene(file, load_options_for_upload()); });
 }
 
 std::optional<Scene> ScenePrefetch::take(const std::filesystem::path& file) {
