@@ -54,3 +54,7 @@ add_executable(eclat_bench_mdi mdi_bench.cpp)
 target_link_libraries(eclat_bench_mdi PRIVATE eclat_render benchmark::benchmark)
 target_compile_definitions(eclat_bench_mdi PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_bench_mdi)
+# Mip chains (issue 15 item 2): build_mip_chain of a 2048² RGBA8 image against its generic reference.
+add_executable(eclat_bench_mipmap mipmap_bench.cpp)
+target_link_libraries(eclat_bench_mipmap PRIVATE eclat_assets benchmark::benchmark)
+eclat_warnings(eclat_bench_mipmap)
