@@ -26,6 +26,7 @@
 #include "render/gl_object.hpp"
 #include "render/program.hpp"
 #include "render/frame/shader_interface.hpp"
+#include "render/frame/shader_variant.hpp"
 
 namespace eclat::bench {
 namespace {
@@ -36,6 +37,36 @@ struct Vertex {
     glm::vec4 tangent;
     glm::vec2 uv0, uv1;
 };
+
+// phong.json's blocks: camera, ambient, material and light copied from the scene file.
+struct PhongBlocks {
+    FrameBlock frame{};
+    ObjectBlock object{};
+};
+
+PhongBlocks phong_blocks() {
+    PhongBlocks b;
+    FrameBlock& frame = b.frame;
+    ObjectBlock& object = b.object;
+    frame.view = glm::lookAt(glm::vec3(0, 0, 3.2f), glm::vec3(0), glm::vec3(0, 1, 0));
+    frame.projection = glm::perspective(glm::radians(45.0f), 1280.0f / 720.0f, 0.05f, 100.0f);
+    frame.ambient = glm::vec4(1.0f);
+    frame.params = glm::ivec4(0, 1, 0, 0);  // lit, one light, colour (not data) view
+    frame.viewport = glm::vec4(kFrameSize, 8.0f, 0.06f);
+    // White, w = 0: scene-file point lights do not fall off.
+    frame.lights[0] = {glm::vec4(glm::vec3(frame.view * glm::vec4(2.5f, 2.0f, 3.0f, 1.0f)), 1.0f),
+                       glm::vec4(1.0f, 1.0f, 1.0f, 0.0f)};
+    object.model_view = frame.view;
+    object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
+    object.base_color_factor = glm::vec4(1.0f);
+    object.phong = {0.08f, 0.9f, 0.4f, 32.0f};
+    for (int k = 0; k < kMapCount; ++k) {  // identity UV transforms (no KHR_texture_transform)
+        object.maps[k].uv_transform[0] = glm::vec4(1, 0, 0, 0);
+        object.maps[k].uv_transform[1] = glm::vec4(0, 1, 0, 0);
+    }
+    object.maps[0].state = glm::ivec4(1, 0, 0, 0);  // base colour only, UV set 0; displacement off
+    return b;
+}
 
 struct MinimalGl {
     GlTexture color, depth, base_color;
@@ -105,31 +136,22 @@ struct MinimalGl {
         frame_ubo = buffer(sizeof(FrameBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
         object_ubo = buffer(sizeof(ObjectBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
         // phong.frag writes linear colour; the sRGB target clamps it to [0, 1] and encodes it,
-        // which is the engine's default display transform (0 stops, tone mapper "none").
-        phong = build_program({"phong", "phong.vert", "", "", "", "phong.frag", {}});
+        // which is the engine's default display transform (0 stops, tone mapper "none"). The
+        // program is the shader variant the engine draws phong.json with (its maps, light and the
+        // lit view as constants): the all-features program runs every branch on llvmpipe and
+        // would be no floor.
+        const PhongBlocks blocks = phong_blocks();
+        const VariantParts parts{.object = true, .lights = true, .view = true, .display = false};
+        phong = build_program(
+            {"phong", "phong.vert", "", "", "", "phong.frag",
+             variant_defines(reduce_variant(object_variant(blocks.object) | frame_variant(blocks.frame), parts))});
     }
 
-    // One frame of phong.json: camera, ambient, material and light copied from the scene file.
+    // One frame of phong.json, its blocks refilled as the engine refills them each frame.
     void draw() {
-        FrameBlock frame{};
-        frame.view = glm::lookAt(glm::vec3(0, 0, 3.2f), glm::vec3(0), glm::vec3(0, 1, 0));
-        frame.projection = glm::perspective(glm::radians(45.0f), 1280.0f / 720.0f, 0.05f, 100.0f);
-        frame.ambient = glm::vec4(1.0f);
-        frame.params = glm::ivec4(0, 1, 0, 0);  // lit, one light, colour (not data) view
-        frame.viewport = glm::vec4(kFrameSize, 8.0f, 0.06f);
-        // White, w = 0: scene-file point lights do not fall off.
-        frame.lights[0] = {glm::vec4(glm::vec3(frame.view * glm::vec4(2.5f, 2.0f, 3.0f, 1.0f)), 1.0f),
-                           glm::vec4(1.0f, 1.0f, 1.0f, 0.0f)};
-        ObjectBlock object{};
-        object.model_view = frame.view;
-        object.normal_matrix = glm::mat4(glm::inverseTranspose(glm::mat3(object.model_view)));
-        object.base_color_factor = glm::vec4(1.0f);
-        object.phong = {0.08f, 0.9f, 0.4f, 32.0f};
-        for (int k = 0; k < kMapCount; ++k) {  // identity UV transforms (no KHR_texture_transform)
-            object.maps[k].uv_transform[0] = glm::vec4(1, 0, 0, 0);
-            object.maps[k].uv_transform[1] = glm::vec4(0, 1, 0, 0);
-        }
-        object.maps[0].state = glm::ivec4(1, 0, 0, 0);  // base colour only, UV set 0; displacement off
+        const PhongBlocks blocks = phong_blocks();
+        const FrameBlock& frame = blocks.frame;
+        const ObjectBlock& object = blocks.object;
         glNamedBufferSubData(frame_ubo.get(), 0, sizeof frame, &frame);
         glNamedBufferSubData(object_ubo.get(), 0, sizeof object, &object);
         glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frame_ubo.get());
