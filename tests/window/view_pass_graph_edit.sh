@@ -10,6 +10,7 @@ eclat=$1 repo=$2 out=$3
 if [[ -z "${ECLAT_UNDER_XVFB:-}" ]]; then
   ECLAT_UNDER_XVFB=1 exec xvfb-run -a -s "-screen 0 1024x768x24" "$0" "$@"
 fi
+source "$(dirname "$0")/view_watch.sh"
 rm -rf "$out" && mkdir -p "$out/pipelines"
 cp -r "$repo/scenes/pipelines/." "$out/pipelines/"
 # The edit goes into an included part: the pipeline file itself is one of the scene's files too
@@ -31,24 +32,9 @@ same() { idiff -fail 0 -failpercent 0 "$1" "$2" >/dev/null; }
 headless() { "$eclat" render "$scene" --no-direct --size "$size" -o "$out/$1.png" >/dev/null; }
 headless before-edit
 
-"$eclat" view "$scene" --size "$size" --frames 1800 --watch --screenshot "$out/edited.png" 2>"$log" &
-pid=$!
-trap 'kill $pid 2>/dev/null || true; wait $pid 2>/dev/null || true' EXIT
-for _ in $(seq 600); do
-  grep -q "eclat view: watching" "$log" && break
-  kill -0 $pid 2>/dev/null || { echo "FAIL: eclat view exited before watching:"; cat "$log"; exit 1; }
-  sleep 0.05
-done
-python3 - "$pipeline" <<'PY'
-import json, os, sys
-path = sys.argv[1]
-doc = json.load(open(path))
-doc["exposure"] = -1.5
-open(path + ".tmp", "w").write(json.dumps(doc, indent=1))
-os.replace(path + ".tmp", path)
-PY
-wait $pid || { echo "FAIL: eclat view failed:"; cat "$log"; exit 1; }
-trap - EXIT
+start_watching_view "$log" "$scene" --size "$size" --frames 1800 --watch --screenshot "$out/edited.png"
+edit_json_by_rename "$pipeline" 'doc["exposure"] = -1.5'
+finish_view "$log"
 grep -q "eclat view: reloaded pipeline" "$log" || {
   echo "FAIL: the pass-graph edit did not reload the pipeline alone (or the run ended first: raise frames):"; cat "$log"; exit 1
 }

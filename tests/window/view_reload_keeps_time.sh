@@ -10,6 +10,7 @@ eclat=$1 data=$2 out=$3
 if [[ -z "${ECLAT_UNDER_XVFB:-}" ]]; then
   ECLAT_UNDER_XVFB=1 exec xvfb-run -a -s "-screen 0 1024x768x24" "$0" "$@"
 fi
+source "$(dirname "$0")/view_watch.sh"
 rm -rf "$out" && mkdir -p "$out"
 cp "$data/turn_scene.json" "$data/interpolation.gltf" "$out/"
 scene=$out/turn_scene.json
@@ -19,25 +20,10 @@ start=0.25
 end=$(python3 -c "print(repr($start + ($frames - 1) / 60))")
 log=$out/view.log
 
-"$eclat" view "$scene" --size "$size" --frames "$frames" --time "$start" --watch --screenshot "$out/edited.png" 2>"$log" &
-pid=$!
-trap 'kill $pid 2>/dev/null || true; wait $pid 2>/dev/null || true' EXIT
-for _ in $(seq 600); do
-  grep -q "eclat view: watching" "$log" && break
-  kill -0 $pid 2>/dev/null || { echo "FAIL: eclat view exited before watching:"; cat "$log"; exit 1; }
-  sleep 0.05
-done
+start_watching_view "$log" "$scene" --size "$size" --frames "$frames" --time "$start" --watch --screenshot "$out/edited.png"
 # Saved by rename, as editors do: the light's intensity 1.0 → 1.6.
-python3 - "$scene" <<'PY'
-import json, os, sys
-path = sys.argv[1]
-doc = json.load(open(path))
-doc["entities"][0]["light"]["intensity"] = 1.6
-open(path + ".tmp", "w").write(json.dumps(doc, indent=1))
-os.replace(path + ".tmp", path)
-PY
-wait $pid || { echo "FAIL: eclat view failed:"; cat "$log"; exit 1; }
-trap - EXIT
+edit_json_by_rename "$scene" 'doc["entities"][0]["light"]["intensity"] = 1.6'
+finish_view "$log"
 grep -q "eclat view: reloaded scene" "$log" || {
   echo "FAIL: the run ended before the edit reloaded (raise frames):"; cat "$log"; exit 1
 }
