@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,34 @@ bool has_png_signature(const std::uint8_t* data, std::size_t size);
 bool has_jpeg_signature(const std::uint8_t* data, std::size_t size);
 
 ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::string& name);
+// A PNG decoded one row at a time into the caller's row (a golden compared as it decodes, with
+// no buffer of the whole image): the rows decode_png gives, for 8-bit files that are not
+// interlaced. The constructor reads the header with read_png_header's checks; errors throw
+// Error naming `name`, as decode_png's do. `data` must outlive it.
+class PngRows {
+public:
+    PngRows(const std::uint8_t* data, std::size_t size, const std::string& name);
+    ~PngRows();
+    PngRows(const PngRows&) = delete;
+    PngRows& operator=(const PngRows&) = delete;
+    // Size, source channels and pixel type, as read_png_header gives them.
+    const ImageData& header() const { return *header_; }
+    // Whether next_rgba8() may be called: 8 bits per channel and no interlacing (Adam7 passes
+    // hand out partial rows out of order).
+    bool rows_in_order() const { return rows_in_order_; }
+    // Decodes the next row, top first, into `row` (width × 4 bytes: RGBA8, tRNS applied).
+    void next_rgba8(std::uint8_t* row);
+
+private:
+    struct Free {
+        void operator()(struct spng_ctx* ctx) const;
+    };
+    std::unique_ptr<struct spng_ctx, Free> ctx_;
+    std::string name_;
+    std::unique_ptr<ImageData> header_;  // a pointer: ImageData is incomplete here
+    bool rows_in_order_ = false;
+    bool started_ = false;
+};
 // Empty when TurboJPEG does not take the file (CMYK/YCCK, or a header it cannot parse, such as
 // 12-bit or lossless JPEG): the caller hands it to OpenImageIO, which reads more kinds.
 std::optional<ImageData> decode_jpeg(const std::uint8_t* data, std::size_t size, const std::string& name);

@@ -9,6 +9,7 @@
 #include "assets/oiio_module.hpp"
 #include "assets/pixel_compare.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 
 namespace eclat {
 
@@ -68,6 +69,27 @@ std::optional<ImageData> opaque_rgba8_png(const std::filesystem::path& file) {
     return image;
 }
 
+// `file`'s bytes in `bytes`, whose capacity is kept between calls: a golden read into memory
+// already resident costs no fresh pages. False when it cannot be read (the whole-image path
+// then says why).
+bool read_into(const std::filesystem::path& file, std::vector<std::uint8_t>& bytes) {
+    try {
+        check_file_size(file);
+    } catch (const Error&) {
+        return false;
+    }
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
+    if (!in) return false;
+    const auto size = static_cast<std::size_t>(in.tellg());
+    if (size > bytes.capacity()) {
+        std::vector<std::uint8_t>().swap(bytes);  // no copy of the old contents
+        bytes.reserve(size + size / 4);          // room for the next, slightly larger golden
+    }
+    bytes.resize(size);
+    in.seekg(0);
+    return static_cast<bool>(in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)));
+}
+
 CompareResult finished(const CompareTolerance& tolerance, CompareBackend backend, int width, int height, double max_error,
                        double mean_error, long long failing) {
     CompareResult result;
@@ -79,6 +101,38 @@ CompareResult finished(const CompareTolerance& tolerance, CompareBackend backend
     result.total_pixels = static_cast<long long>(width) * height;
     result.passed = static_cast<double>(result.failing_pixels) <= tolerance.max_failing_fraction * result.total_pixels;
     return result;
+}
+
+// The threshold comparison of a render with a golden decoded row by row into one row buffer,
+// each row compared as it comes (PixelCompareAccumulator: the numbers of a whole comparison):
+// a 1280x720 golden then needs no 3.7 MB of fresh pages and no second pass over its alpha.
+// Empty where the whole-image path must decide: the golden is not an opaque 8-bit RGBA PNG in
+// rows (opaque_rgba8_png's test, applied as rows come; interlaced files are decoded whole), its
+// size differs, or libspng refuses it. The render must be `width` x `height` RGBA8.
+std::optional<CompareResult> compare_golden_rows(const std::uint8_t* actual, int width, int height,
+                                                 const std::filesystem::path& expected, const CompareTolerance& tolerance) {
+    // One per thread (the snapshot finisher's), kept: the golden's bytes and one decoded row.
+    thread_local std::vector<std::uint8_t> bytes, row;
+    if (!read_into(expected, bytes) || !has_png_signature(bytes.data(), bytes.size())) return std::nullopt;
+    try {
+        PngRows rows(bytes.data(), bytes.size(), expected.string());
+        const ImageData& header = rows.header();
+        if (!rows.rows_in_order() || header.source_channels != 4 || header.width != width || header.height != height)
+            return std::nullopt;
+        const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
+        row.resize(row_bytes);
+        PixelCompareAccumulator accumulator(tolerance.threshold);
+        for (int y = 0; y < height; ++y) {
+            rows.next_rgba8(row.data());
+            for (std::size_t i = 3; i < row_bytes; i += 4)
+                if (row[i] != 255) return std::nullopt;
+            accumulator.add(actual + static_cast<std::size_t>(y) * row_bytes, row.data(), static_cast<std::size_t>(width));
+        }
+        const PixelCompareStats stats = accumulator.stats();
+        return finished(tolerance, CompareBackend::in_process, width, height, stats.max_error, stats.mean_error, stats.failing);
+    } catch (const Error&) {
+        return std::nullopt;
+    }
 }
 
 // The threshold metric without OpenImageIO, when both images qualify (opaque_rgba8_png).
@@ -93,6 +147,10 @@ std::optional<CompareResult> compare_in_process(const std::filesystem::path& act
         width = actual_file->width;
         height = actual_file->height;
     }
+    // A failing comparison that wants its heat map needs the whole golden: it is decoded again
+    // below (the same numbers), which only failures pay.
+    if (std::optional<CompareResult> result = compare_golden_rows(actual_rgba8, width, height, expected, tolerance))
+        if (result->passed || diff_path.empty()) return result;
     std::optional<ImageData> golden = opaque_rgba8_png(expected);
     if (!golden) return std::nullopt;
     if (golden->width != width || golden->height != height) {

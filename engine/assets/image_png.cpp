@@ -84,6 +84,32 @@ ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::stri
     return image;
 }
 
+PngRows::PngRows(const std::uint8_t* data, std::size_t size, const std::string& name) : name_(name) {
+    Context ctx = open_png(data, size, name);
+    header_ = std::make_unique<ImageData>(checked_header(ctx.get(), name));
+    spng_ihdr ihdr{};
+    spng_get_ihdr(ctx.get(), &ihdr);  // read (and checked) by checked_header
+    rows_in_order_ = header_->type == PixelType::u8 && ihdr.interlace_method == SPNG_INTERLACE_NONE;
+    ctx_.reset(ctx.release());
+}
+
+PngRows::~PngRows() = default;
+
+void PngRows::Free::operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+
+void PngRows::next_rgba8(std::uint8_t* row) {
+    const std::size_t bytes = static_cast<std::size_t>(header_->width) * 4;
+    if (!started_) {
+        // The options decode_png uses, so each row is the one it gives.
+        if (int rc = spng_decode_image(ctx_.get(), nullptr, 0, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS | SPNG_DECODE_PROGRESSIVE))
+            throw Error({name_}, "cannot decode image: " + spng_message(rc));
+        started_ = true;
+    }
+    const int rc = spng_decode_row(ctx_.get(), row, bytes);
+    // SPNG_EOI comes with the last row: it is decoded.
+    if (rc != 0 && rc != SPNG_EOI) throw Error({name_}, "cannot decode image: " + spng_message(rc));
+}
+
 std::string encode_png_rgba8(const std::string& name, int width, int height, const std::uint8_t* rgba) {
     Context ctx(spng_ctx_new(SPNG_CTX_ENCODER));
     if (!ctx) throw Error({name}, "cannot write image: out of memory");

@@ -17,6 +17,25 @@ struct PixelCompareStats {
     long long failing = 0;    // pixels with a channel difference above the threshold
 };
 
+// The comparison fed in pieces, in pixel order (a golden compared row by row as it decodes):
+// the batches and the order of the sums are those of one whole comparison, so the numbers are
+// the same to the last bit however the pixels are split.
+class PixelCompareAccumulator {
+public:
+    explicit PixelCompareAccumulator(double threshold);
+    // The next `pixels` RGBA8 pixels of each image.
+    void add(const std::uint8_t* a, const std::uint8_t* b, std::size_t pixels);
+    // The statistics of every pixel added so far.
+    PixelCompareStats stats() const;
+
+private:
+    double fail_above_;
+    std::size_t pixels_ = 0;  // added so far
+    double total_ = 0;        // of the finished batches
+    double batch_ = 0;        // of the batch under way
+    PixelCompareStats stats_;
+};
+
 // `a`, `b`: `pixels` RGBA8 pixels each.
 PixelCompareStats compare_rgba8_pixels(const std::uint8_t* a, const std::uint8_t* b, std::size_t pixels, double threshold);
 

@@ -8,6 +8,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@
 
 #include "assets/image.hpp"
 #include "assets/image_compare.hpp"
+#include "assets/pixel_compare.hpp"
 
 namespace fs = std::filesystem;
 namespace OIIO = OIIO_NAMESPACE;
@@ -85,6 +88,16 @@ void expect_same(const std::vector<std::uint8_t>& actual, int width, int height,
     fs::remove(oiio_diff);
     const CompareResult ours = eclat::compare_rgba8(actual, width, height, golden, tolerance, ours_diff);
     const CompareResult oiio = eclat::compare_rgba8(actual, width, height, golden, tolerance, oiio_diff, CompareBackend::oiio);
+    // Without a diff to write, a failing comparison keeps the golden decoded row by row (with
+    // one, it decodes the golden whole for the heat map): both must give OpenImageIO's numbers.
+    const CompareResult rows = eclat::compare_rgba8(actual, width, height, golden, tolerance);
+    EXPECT_EQ(rows.backend, CompareBackend::in_process);
+    EXPECT_EQ(rows.size_mismatch, oiio.size_mismatch);
+    EXPECT_EQ(rows.passed, oiio.passed);
+    EXPECT_EQ(rows.failing_pixels, oiio.failing_pixels);
+    EXPECT_EQ(rows.max_error, oiio.max_error);
+    EXPECT_EQ(rows.mean_error, oiio.mean_error);
+    EXPECT_EQ(rows.summary(), oiio.summary());
     EXPECT_EQ(ours.backend, CompareBackend::in_process);
     EXPECT_EQ(oiio.backend, CompareBackend::oiio);
     EXPECT_EQ(ours.size_mismatch, oiio.size_mismatch);
@@ -140,6 +153,65 @@ TEST(PixelCompare, SameVerdictsNumbersAndDiffsAsOpenImageIO) {
     // The render another size: a size mismatch either way.
     expect_same(std::vector<std::uint8_t>(static_cast<std::size_t>(kWidth) * (kHeight - 1) * 4, 255), kWidth, kHeight - 1, file,
                 standard, "size mismatch");
+}
+
+// OpenImageIO 2.4's loop as it is written: a double sum per 4096-pixel batch, added to the total
+// when the batch ends. The reference the accumulator is held to, however its input is split.
+eclat::PixelCompareStats reference_stats(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+                                         double threshold) {
+    const std::size_t pixels = a.size() / 4;
+    const float fail_above = static_cast<float>(threshold);
+    eclat::PixelCompareStats stats;
+    double total = 0;
+    for (std::size_t begin = 0; begin < pixels; begin += 4096) {
+        double batch = 0;
+        for (std::size_t p = begin; p < std::min(pixels, begin + 4096); ++p) {
+            bool failed = false;
+            for (std::size_t c = p * 4; c < p * 4 + 4; ++c) {
+                const double f = std::fabs(static_cast<float>(a[c]) * (1.0f / 255.0f) -
+                                           static_cast<float>(b[c]) * (1.0f / 255.0f));
+                batch += f;
+                stats.max_error = std::max(stats.max_error, f);
+                if (!failed && f > fail_above) {
+                    ++stats.failing;
+                    failed = true;
+                }
+            }
+        }
+        total += batch;
+    }
+    stats.mean_error = total / static_cast<double>(pixels * 4);
+    return stats;
+}
+
+// A golden compared row by row feeds the accumulator one row at a time, and rows (1280 pixels
+// at 720p) end anywhere inside a 4096-pixel batch: every split must give the sums of the whole
+// loop to the last bit, or a mean error would change with the image's width. The sums only
+// round (so that batching shows) once the total passes 2^22 while errors of 1/255 (float bits
+// down to 2^-31) join it: 4 million pixels, most channels off by 254-255, some by 1-3.
+TEST(PixelCompare, AccumulatorGivesTheWholeLoopsNumbersHoweverSplit) {
+    constexpr std::size_t kPixels = 4096 * 1000 + 1000;  // 1000 batches and a part
+    std::vector<std::uint8_t> a(kPixels * 4), b(kPixels * 4, 0);
+    Lcg lcg{5};
+    static constexpr std::uint8_t kValues[] = {255, 254, 255, 1, 2, 255, 3, 0};
+    for (std::uint8_t& v : a) v = kValues[lcg.next() >> 29];
+    for (std::size_t p = 8192; p < 12288; ++p) std::copy_n(&b[p * 4], 4, &a[p * 4]);  // one batch equal
+    for (double threshold : {0.0, 2.0 / 255.0, 254.5 / 255.0}) {
+        const eclat::PixelCompareStats expected = reference_stats(a, b, threshold);
+        double one_sum = 0;  // the data must tell batches from one running sum, or this test proves nothing
+        for (std::uint8_t v : a) one_sum += static_cast<float>(v) * (1.0f / 255.0f);
+        ASSERT_NE(one_sum / static_cast<double>(a.size()), expected.mean_error);
+        for (std::size_t split :
+             {std::size_t{1}, std::size_t{1280}, std::size_t{4095}, std::size_t{4096}, std::size_t{4097}, kPixels}) {
+            SCOPED_TRACE("threshold " + std::to_string(threshold * 255) + "/255, pieces of " + std::to_string(split));
+            eclat::PixelCompareAccumulator accumulator(threshold);
+            for (std::size_t p = 0; p < kPixels; p += split) accumulator.add(&a[p * 4], &b[p * 4], std::min(split, kPixels - p));
+            const eclat::PixelCompareStats got = accumulator.stats();
+            EXPECT_EQ(got.max_error, expected.max_error);
+            EXPECT_EQ(got.mean_error, expected.mean_error);  // exact
+            EXPECT_EQ(got.failing, expected.failing);
+        }
+    }
 }
 
 TEST(PixelCompare, FilesComparedInProcessAsOpenImageIODoes) {
