@@ -17,6 +17,9 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 # libraries with no dependency tree, where OpenImageIO loads ~260 shared libraries.
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+# Optional: libdeflate (libdeflate-dev) inflates goldens and plain PNG textures ~2-3x faster
+# than zlib; the pixels are the same without it (bench/README.md, "Session 10, golden").
+pkg_check_modules(LIBDEFLATE IMPORTED_TARGET libdeflate)
 
 # tiny_gltf.h is header-only in use: we compile it ourselves (with Draco, without stb).
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)

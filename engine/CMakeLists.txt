@@ -21,6 +21,12 @@ endfunction()
 
 eclat_layer(core DEPS glm::glm nlohmann_json::nlohmann_json Threads::Threads)
 eclat_layer(assets DEPS eclat_core PkgConfig::SPNG PkgConfig::TURBOJPEG draco::draco ${CMAKE_DL_LIBS})
+# libdeflate, when present, inflates the plainest PNGs (assets/png_inflate.hpp); without it
+# libspng decodes them, to the same bytes.
+if(LIBDEFLATE_FOUND)
+  target_link_libraries(eclat_assets PUBLIC PkgConfig::LIBDEFLATE)
+  target_compile_definitions(eclat_assets PRIVATE ECLAT_HAVE_LIBDEFLATE=1)
+endif()
 # OpenImageIO (~260 shared libraries, ~150 ms to load) is not linked into anything of ours: it
 # is the module libeclat_oiio.so, dlopen()ed on first need (assets/oiio_module.hpp). The module
 # links OpenImageIO and nothing of ours; the build's own copy is the last place looked for it,

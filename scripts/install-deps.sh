@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libtinygltf-dev libglm-dev libglfw3-dev libopenimageio-dev openimageio-tools
   libspng-dev libturbojpeg0-dev
+  libdeflate-dev  # optional: inflates plain PNGs (goldens, most textures) ~3x faster than zlib, same pixels
   libdraco-dev nlohmann-json3-dev libimgui-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev libepoxy-dev libgl1-mesa-dri libegl-mesa0

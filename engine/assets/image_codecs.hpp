@@ -41,6 +41,10 @@ public:
     bool rows_in_order() const { return rows_in_order_; }
     // Decodes the next row, top first, into `row` (width × 4 bytes: RGBA8, tRNS applied).
     void next_rgba8(std::uint8_t* row);
+    // Instead of the rows, the whole image through assets/png_inflate.hpp when it takes the
+    // file: `work` (plain_png_work_bytes() bytes) then starts with the RGBA8 image. False
+    // otherwise, and next_rgba8() decodes the rows as ever.
+    bool decode_plain(std::uint8_t* work);
 
 private:
     struct Free {
@@ -49,7 +53,10 @@ private:
     std::unique_ptr<struct spng_ctx, Free> ctx_;
     std::string name_;
     std::unique_ptr<ImageData> header_;  // a pointer: ImageData is incomplete here
+    const std::uint8_t* data_;
+    std::size_t size_;
     bool rows_in_order_ = false;
+    bool plain_ = false;  // libspng read every chunk before the image and found no tRNS
     bool started_ = false;
 };
 // Empty when TurboJPEG does not take the file (CMYK/YCCK, or a header it cannot parse, such as

@@ -8,6 +8,7 @@
 #include "assets/image_codecs.hpp"
 #include "assets/oiio_module.hpp"
 #include "assets/pixel_compare.hpp"
+#include "assets/png_inflate.hpp"
 #include "core/error.hpp"
 #include "core/file_io.hpp"
 
@@ -120,8 +121,23 @@ std::optional<CompareResult> compare_golden_rows(const std::uint8_t* actual, int
         if (!rows.rows_in_order() || header.source_channels != 4 || header.width != width || header.height != height)
             return std::nullopt;
         const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
-        row.resize(row_bytes);
         PixelCompareAccumulator accumulator(tolerance.threshold);
+        // The plainest files (every golden eclat writes) decode whole through libdeflate into
+        // a buffer kept for the next golden; the others row by row.
+        thread_local std::vector<std::uint8_t> whole;
+        if (whole.size() < plain_png_work_bytes(width, height)) {
+            std::vector<std::uint8_t>().swap(whole);
+            whole.resize(plain_png_work_bytes(width, height));
+        }
+        if (rows.decode_plain(whole.data())) {
+            for (std::size_t i = 3; i < row_bytes * static_cast<std::size_t>(height); i += 4)
+                if (whole[i] != 255) return std::nullopt;
+            accumulator.add(actual, whole.data(), static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+            const PixelCompareStats stats = accumulator.stats();
+            return finished(tolerance, CompareBackend::in_process, width, height, stats.max_error, stats.mean_error,
+                            stats.failing);
+        }
+        row.resize(row_bytes);
         for (int y = 0; y < height; ++y) {
             rows.next_rgba8(row.data());
             for (std::size_t i = 3; i < row_bytes; i += 4)

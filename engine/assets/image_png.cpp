@@ -2,12 +2,14 @@
 #include <spng.h>
 #include <zlib.h>  // Z_RLE only (libspng-dev depends on zlib1g-dev)
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
 #include "assets/buffer_memory.hpp"
 #include "assets/image.hpp"
 #include "assets/image_codecs.hpp"
+#include "assets/png_inflate.hpp"
 #include "core/error.hpp"
 
 namespace eclat {
@@ -63,6 +65,14 @@ ImageData checked_header(spng_ctx* ctx, const std::string& name) {
     image.type = sixteen ? PixelType::u16 : PixelType::u8;
     return image;
 }
+
+// Whether png_inflate may decode it: 8 bits, and libspng has read every chunk before the image
+// data without an error (the header's tRNS query reads them) and found no tRNS. The rest
+// png_inflate checks itself.
+bool plain_candidate(spng_ctx* ctx, const ImageData& header) {
+    spng_trns trns{};
+    return header.type == PixelType::u8 && spng_get_trns(ctx, &trns) == SPNG_ECHUNKAVAIL;
+}
 }  // namespace
 
 ImageData read_png_header(const std::uint8_t* data, std::size_t size, const std::string& name) {
@@ -78,24 +88,37 @@ ImageData decode_png(const std::uint8_t* data, std::size_t size, const std::stri
     std::size_t decoded = 0;
     if (int rc = spng_decoded_image_size(ctx.get(), format, &decoded))
         throw Error({name}, "cannot read image: " + spng_message(rc));
-    allocate_bytes(image.pixels, decoded);
+    if (plain_candidate(ctx.get(), image)) {
+        // Its work space is the pixels' own buffer and one byte per row more (the filter bytes).
+        allocate_bytes(image.pixels, std::max(decoded, plain_png_work_bytes(image.width, image.height)));
+        const bool done = inflate_plain_png(data, size, image.width, image.height, image.pixels.data());
+        image.pixels.resize(decoded);  // smaller: nothing moves
+        if (done) return image;
+    } else {
+        allocate_bytes(image.pixels, decoded);
+    }
     if (int rc = spng_decode_image(ctx.get(), image.pixels.data(), decoded, format, SPNG_DECODE_TRNS))
         throw Error({name}, "cannot decode image: " + spng_message(rc));
     return image;
 }
 
-PngRows::PngRows(const std::uint8_t* data, std::size_t size, const std::string& name) : name_(name) {
+PngRows::PngRows(const std::uint8_t* data, std::size_t size, const std::string& name) : name_(name), data_(data), size_(size) {
     Context ctx = open_png(data, size, name);
     header_ = std::make_unique<ImageData>(checked_header(ctx.get(), name));
     spng_ihdr ihdr{};
     spng_get_ihdr(ctx.get(), &ihdr);  // read (and checked) by checked_header
     rows_in_order_ = header_->type == PixelType::u8 && ihdr.interlace_method == SPNG_INTERLACE_NONE;
+    plain_ = plain_candidate(ctx.get(), *header_);
     ctx_.reset(ctx.release());
 }
 
 PngRows::~PngRows() = default;
 
 void PngRows::Free::operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+
+bool PngRows::decode_plain(std::uint8_t* work) {
+    return plain_ && !started_ && inflate_plain_png(data_, size_, header_->width, header_->height, work);
+}
 
 void PngRows::next_rgba8(std::uint8_t* row) {
     const std::size_t bytes = static_cast<std::size_t>(header_->width) * 4;

@@ -1,0 +1,159 @@
+// assets/png_inflate.hpp, the libdeflate decode of plain PNGs, against libspng's rows (PngRows,
+// the decoder it stands in for): the same bytes for every file it takes, RGB and RGBA, from our
+// encoder (SUB filter, one IDAT) and from OpenImageIO's libpng (all five filters, many IDATs),
+// odd sizes included; and files it must leave to libspng (tRNS, grey, 16-bit, a bad CRC, a
+// truncated stream, bytes after IEND) declined, with decode_png still giving libspng's answer.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "assets/image.hpp"
+#include "assets/image_codecs.hpp"
+#include "assets/png_inflate.hpp"
+
+namespace fs = std::filesystem;
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace {
+fs::path fresh_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    fs::path dir = fs::path(::testing::TempDir()) / (std::string("eclat_") + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<std::uint8_t> read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Smooth gradients with noise and flat patches, so libpng picks every filter somewhere.
+std::vector<std::uint8_t> pixels(int width, int height, int channels, std::uint32_t seed) {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(width) * height * channels);
+    std::uint32_t state = seed;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int c = 0; c < channels; ++c) {
+                state = state * 1664525u + 1013904223u;
+                const int noise = (x / 8 + y / 8) % 3 == 0 ? 0 : static_cast<int>(state >> 28) - 8;
+                const int base = c == 3 ? 255 : (x * (c + 1) + y * (3 - c)) % 256;
+                out[(static_cast<std::size_t>(y) * width + x) * channels + c] = static_cast<std::uint8_t>(
+                    std::clamp(base + (c == 3 ? 0 : noise), 0, 255));
+            }
+    return out;
+}
+
+void write_oiio(const fs::path& path, int width, int height, int channels, OIIO::TypeDesc type, const void* data) {
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out) << OIIO::geterror();
+    OIIO::ImageSpec spec(width, height, channels, type);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    ASSERT_TRUE(out->open(path.string(), spec)) << out->geterror();
+    ASSERT_TRUE(out->write_image(type, data)) << out->geterror();
+    ASSERT_TRUE(out->close()) << out->geterror();
+}
+
+// PNG's CRC-32 (bit by bit), for chunks made here.
+std::uint32_t crc32_of(const std::uint8_t* data, std::size_t size) {
+    std::uint32_t crc = 0xffffffffu;
+    for (std::size_t i = 0; i < size; ++i) {
+        crc ^= data[i];
+        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+// libspng's RGBA8 rows, the reference.
+std::vector<std::uint8_t> libspng_rgba8(const std::vector<std::uint8_t>& png) {
+    eclat::PngRows rows(png.data(), png.size(), "reference");
+    const int w = rows.header().width, h = rows.header().height;
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * h * 4);
+    for (int y = 0; y < h; ++y) rows.next_rgba8(out.data() + static_cast<std::size_t>(y) * w * 4);
+    return out;
+}
+
+// Whether inflate_plain_png takes `png`; when it does, its bytes must be libspng's.
+bool takes_and_matches(const std::vector<std::uint8_t>& png, const std::string& what) {
+    SCOPED_TRACE(what);
+    const eclat::ImageData header = eclat::read_png_header(png.data(), png.size(), what);
+    std::vector<std::uint8_t> work(eclat::plain_png_work_bytes(header.width, header.height), 0xcd);
+    if (!eclat::inflate_plain_png(png.data(), png.size(), header.width, header.height, work.data())) return false;
+    work.resize(static_cast<std::size_t>(header.width) * header.height * 4);
+    EXPECT_EQ(work, libspng_rgba8(png));
+    // decode_png goes through it too: the same bytes.
+    EXPECT_EQ(eclat::decode_png(png.data(), png.size(), what).pixels, work);
+    return true;
+}
+}  // namespace
+
+TEST(PngInflate, PlainFilesDecodeToLibspngsBytes) {
+    if (!eclat::plain_png_inflate_available()) GTEST_SKIP() << "built without libdeflate: libspng decodes every PNG";
+    const fs::path dir = fresh_dir();
+    for (auto [w, h] : {std::pair{1, 1}, std::pair{3, 7}, std::pair{97, 61}, std::pair{1280, 72}}) {
+        const std::string size = std::to_string(w) + "x" + std::to_string(h);
+        // Ours: RGBA, SUB filter, one IDAT.
+        const fs::path ours = dir / ("ours-" + size + ".png");
+        eclat::save_image_rgba8(ours, w, h, pixels(w, h, 4, 1));
+        EXPECT_TRUE(takes_and_matches(read_file(ours), "ours " + size));
+        // libpng through OpenImageIO: adaptive filters and 8 KiB IDATs, RGB and RGBA.
+        for (int channels : {3, 4}) {
+            const fs::path theirs = dir / ("libpng-" + std::to_string(channels) + "-" + size + ".png");
+            const std::vector<std::uint8_t> p = pixels(w, h, channels, 2);
+            write_oiio(theirs, w, h, channels, OIIO::TypeDesc::UINT8, p.data());
+            EXPECT_TRUE(takes_and_matches(read_file(theirs), "libpng " + std::to_string(channels) + " channels " + size));
+        }
+    }
+}
+
+TEST(PngInflate, LeavesOtherFilesToLibspng) {
+    const fs::path dir = fresh_dir();
+    constexpr int w = 64, h = 48;
+    auto declined = [&](const std::vector<std::uint8_t>& png, const std::string& what) {
+        SCOPED_TRACE(what);
+        std::vector<std::uint8_t> work(eclat::plain_png_work_bytes(w, h));
+        EXPECT_FALSE(eclat::inflate_plain_png(png.data(), png.size(), w, h, work.data()));
+    };
+    const std::vector<std::uint8_t> grey = pixels(w, h, 1, 3);
+    write_oiio(dir / "grey.png", w, h, 1, OIIO::TypeDesc::UINT8, grey.data());
+    declined(read_file(dir / "grey.png"), "grey");
+    std::vector<std::uint16_t> wide(static_cast<std::size_t>(w) * h * 4, 40000);
+    write_oiio(dir / "sixteen.png", w, h, 4, OIIO::TypeDesc::UINT16, wide.data());
+    declined(read_file(dir / "sixteen.png"), "16-bit");
+
+    eclat::save_image_rgba8(dir / "plain.png", w, h, pixels(w, h, 4, 4));
+    const std::vector<std::uint8_t> plain = read_file(dir / "plain.png");
+    // A tRNS chunk (colour key) after IHDR: 33 bytes of IHDR chunk after the 8-byte signature.
+    std::vector<std::uint8_t> trns = plain;
+    std::uint8_t chunk[] = {0, 0, 0, 6, 't', 'R', 'N', 'S', 0, 1, 0, 2, 0, 3, 0, 0, 0, 0};
+    const std::uint32_t crc = crc32_of(chunk + 4, 10);
+    for (int i = 0; i < 4; ++i) chunk[14 + i] = static_cast<std::uint8_t>(crc >> (24 - 8 * i));
+    trns.insert(trns.begin() + 33, std::begin(chunk), std::end(chunk));
+    declined(trns, "tRNS");
+    EXPECT_EQ(eclat::decode_png(trns.data(), trns.size(), "trns.png").source_channels, 4);  // libspng read it
+    // The image data's CRC broken: declined, and decode_png gives what libspng makes of it (it
+    // does not check the CRC of the IDAT whose stream ends the image).
+    std::vector<std::uint8_t> bad_crc = plain;
+    bad_crc[bad_crc.size() - 12 - 1] ^= 0x55;  // the last byte of IDAT's CRC (IEND is the last 12 bytes)
+    declined(bad_crc, "bad CRC");
+    EXPECT_EQ(eclat::decode_png(bad_crc.data(), bad_crc.size(), "bad.png").pixels, libspng_rgba8(bad_crc));
+    // Bytes after IEND.
+    std::vector<std::uint8_t> trailing = plain;
+    trailing.push_back(0);
+    declined(trailing, "trailing byte");
+    // Cut inside IDAT.
+    declined(std::vector<std::uint8_t>(plain.begin(), plain.begin() + static_cast<std::ptrdiff_t>(plain.size() / 2)),
+             "truncated");
+    // The same file whole is taken (or this test would prove nothing about the cases above).
+    if (eclat::plain_png_inflate_available()) {
+        std::vector<std::uint8_t> work(eclat::plain_png_work_bytes(w, h));
+        EXPECT_TRUE(eclat::inflate_plain_png(plain.data(), plain.size(), w, h, work.data()));
+    }
+}
