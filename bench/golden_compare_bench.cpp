@@ -1,15 +1,20 @@
 // A snapshot's golden comparison (the finishing half of a passing case): a 1280×720 render
-// against its golden PNG, as compare_rgba8 does it now (the golden decoded row by row into one
-// reused row, each row compared as it comes) and as it did before (the golden read and decoded
-// whole into fresh buffers, its alpha checked in a second pass, then compared). The golden is
+// against its golden PNG, as compare_rgba8 does it (a plain PNG inflated by libdeflate into a
+// buffer kept between goldens, assets/png_inflate.hpp, where the build has it) and through
+// libspng row by row into one reused row (the path without libdeflate; before session 10 the
+// golden was decoded whole into fresh memory, 2 % slower than that on this machine). The golden is
 // tests/snapshots/showcase.png (a 480×270 render) tiled to 1280×720 and written by our encoder,
 // as every golden is; ECLAT_BENCH_GOLDEN=FILE.png (an opaque RGBA8 PNG) times that file instead.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
 
 #include "assets/image.hpp"
+#include "assets/image_codecs.hpp"
 #include "assets/image_compare.hpp"
 #include "assets/pixel_compare.hpp"
 
@@ -57,22 +62,35 @@ void BM_GoldenCompareRows(benchmark::State& state) {
     }
 }
 
-// The comparison before rows: load_image (a fresh buffer of the whole golden), the opacity
-// pass, then the pixels.
-void BM_GoldenCompareWhole(benchmark::State& state) {
+// libspng's rows, each compared as it comes, the alpha checked on the way.
+void BM_GoldenCompareLibspngRows(benchmark::State& state) {
     const Golden& g = golden();
+    const std::vector<std::uint8_t> bytes = [&] {
+        std::ifstream in(g.file, std::ios::binary);
+        return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }();
+    const std::size_t row_bytes = static_cast<std::size_t>(g.image.width) * 4;
+    std::vector<std::uint8_t> row(row_bytes);
     for (auto _ : state) {
-        const ImageData decoded = load_image(g.file);
+        // As compare_rgba8 reads it: the file's bytes each time.
+        std::ifstream in(g.file, std::ios::binary);
+        std::vector<std::uint8_t> file(bytes.size());
+        in.read(reinterpret_cast<char*>(file.data()), static_cast<std::streamsize>(file.size()));
+        PngRows rows(file.data(), file.size(), g.file.string());
+        PixelCompareAccumulator accumulator(2.0 / 255.0);
         bool opaque = true;
-        for (std::size_t i = 3; i < decoded.pixels.size(); i += 4) opaque = opaque && decoded.pixels[i] == 255;
-        const PixelCompareStats s = compare_rgba8_pixels(g.image.pixels.data(), decoded.pixels.data(), decoded.pixels.size() / 4,
-                                                         2.0 / 255.0);
-        if (!opaque || s.failing != 0) state.SkipWithError("the golden did not pass");
+        for (int y = 0; y < g.image.height; ++y) {
+            rows.next_rgba8(row.data());
+            for (std::size_t i = 3; i < row_bytes; i += 4) opaque = opaque && row[i] == 255;
+            accumulator.add(g.image.pixels.data() + static_cast<std::size_t>(y) * row_bytes, row.data(),
+                            static_cast<std::size_t>(g.image.width));
+        }
+        if (!opaque || accumulator.stats().failing != 0) state.SkipWithError("the golden did not pass");
     }
 }
 
 BENCHMARK(BM_GoldenCompareRows)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-BENCHMARK(BM_GoldenCompareWhole)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_GoldenCompareLibspngRows)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace eclat
