@@ -18,7 +18,7 @@ std::uint32_t be32(const std::uint8_t* p) {
 
 bool is_type(const std::uint8_t* type, const char (&name)[5]) { return std::memcmp(type, name, 4) == 0; }
 
-// One per thread (decode threads, the snapshot finisher), kept: allocating it is ~1 µs of its ~5 ms.
+// One per call (~10 KiB, next to ~3 ms of inflating).
 struct Decompressor {
     libdeflate_decompressor* d = libdeflate_alloc_decompressor();
     ~Decompressor() { libdeflate_free_decompressor(d); }
@@ -89,11 +89,13 @@ bool inflate_plain_png(const std::uint8_t* data, std::size_t size, int width, in
     int channels = 0;
     const std::uint8_t* idat = nullptr;
     std::size_t idat_size = 0;
-    thread_local std::vector<std::uint8_t> joined;
+    // The IDATs joined, where there are several: freed on return, as a decode thread's memory
+    // kept until it exits grew a long snapshot run's peak (bench/snapshot_rss.sh).
+    std::vector<std::uint8_t> joined;
     if (!plain_chunks(data, size, width, height, channels, idat, idat_size, joined)) return false;
     const std::size_t w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
     const std::size_t bpp = static_cast<std::size_t>(channels), stride = w * bpp;
-    thread_local Decompressor decompressor;
+    const Decompressor decompressor;
     if (!decompressor.d) return false;
     // No actual-size pointer: the stream must give exactly the filtered rows (more or fewer:
     // libspng's to judge).
