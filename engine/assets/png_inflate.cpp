@@ -4,6 +4,8 @@
 #include <cstring>
 #include <vector>
 
+#include "assets/buffer_memory.hpp"
+
 #if defined(ECLAT_HAVE_LIBDEFLATE)
 #include <libdeflate.h>
 #endif
@@ -33,8 +35,7 @@ bool plain_chunks(const std::uint8_t* data, std::size_t size, int width, int hei
     std::size_t at = 8;
     bool header = false, in_idat = false, idat_done = false;
     const std::uint8_t* first = nullptr;
-    std::size_t count = 0;
-    joined.clear();
+    std::size_t count = 0, total = 0, run_start = 0;
     while (at + 12 <= size) {
         const std::uint32_t length = be32(data + at);
         const std::uint8_t* type = data + at + 4;
@@ -53,13 +54,11 @@ bool plain_chunks(const std::uint8_t* data, std::size_t size, int width, int hei
         }
         if (is_type(type, "IDAT")) {
             if (idat_done) return false;  // IDATs must be one run
-            if (count == 1) joined.assign(first, first + idat_size);
             if (count == 0) {
                 first = body;
-                idat_size = length;
-            } else {
-                joined.insert(joined.end(), body, body + length);
+                run_start = at - 12 - std::size_t{length};
             }
+            total += length;
             ++count;
             in_idat = true;
             continue;
@@ -67,8 +66,22 @@ bool plain_chunks(const std::uint8_t* data, std::size_t size, int width, int hei
         if (in_idat) idat_done = true;
         if (is_type(type, "IEND")) {
             if (count == 0 || length != 0 || at != size) return false;
-            idat = count == 1 ? first : joined.data();
-            idat_size = count == 1 ? idat_size : joined.size();
+            idat_size = total;
+            if (count == 1) {
+                idat = first;
+                return true;
+            }
+            // Several: joined once, into memory made resident in one call (allocate_bytes), not
+            // grown chunk by chunk (WaterBottle's textures have 264-487 IDATs).
+            allocate_bytes(joined, total);
+            std::size_t chunk = run_start, filled = 0;
+            for (std::size_t i = 0; i < count; ++i) {
+                const std::uint32_t n = be32(data + chunk);
+                std::memcpy(joined.data() + filled, data + chunk + 8, n);
+                filled += n;
+                chunk += 12 + std::size_t{n};
+            }
+            idat = joined.data();
             return true;
         }
         if (is_type(type, "tRNS")) return false;                    // alpha from a colour key: libspng's
