@@ -208,7 +208,7 @@ Agreement compare_with_engine(MinimalGl& gl, const OutputTarget& output) {
 }
 
 void BM_SteadyFrameMinimalGL(benchmark::State& state) {
-    const OutputTarget output = context().output();
+    const OutputTarget output = engine_output().output();
     MinimalGl gl;
     static const Agreement agreement = compare_with_engine(gl, output);
     // llvmpipe JIT-compiles shader variants at the first draw of a state; keep that untimed.

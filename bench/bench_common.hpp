@@ -9,6 +9,7 @@
 #include <string>
 
 #include "platform/graphics_context.hpp"
+#include "render/output_texture.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -28,6 +29,9 @@ inline std::filesystem::path source_path(const std::string& relative) {
 
 // The process's one context, current on the main thread (benchmarks run single-threaded).
 HeadlessContext& context();
+// What engine_scene()'s renderers draw into: an output texture of kFrameSize, as OffscreenRenderer
+// draws `eclat render`'s frames (the direct path views it as sRGB, render/direct_target.hpp).
+OutputTexture& engine_output();
 
 // A loaded scene with its Renderer: pipeline built, assets uploaded, targets allocated.
 struct EngineScene {

@@ -16,6 +16,7 @@ namespace eclat::bench {
 
 namespace {
 std::unique_ptr<HeadlessContext> g_context;
+std::unique_ptr<OutputTexture> g_output;
 std::map<std::string, std::unique_ptr<EngineScene>> g_scenes;
 }  // namespace
 
@@ -24,12 +25,17 @@ HeadlessContext& context() {
     return *g_context;
 }
 
+OutputTexture& engine_output() {
+    if (!g_output) g_output = std::make_unique<OutputTexture>(context(), kFrameSize);
+    return *g_output;
+}
+
 EngineScene& engine_scene(const std::string& relative_scene_path) {
     auto& slot = g_scenes[relative_scene_path];
     if (!slot) {
-        HeadlessContext& ctx = context();
+        OutputTexture& output = engine_output();
         auto s = std::make_unique<EngineScene>(EngineScene{load_any_scene(source_path(relative_scene_path)), nullptr});
-        s->renderer = std::make_unique<Renderer>(ctx, load_pass_graph(s->scene.pipeline));
+        s->renderer = std::make_unique<Renderer>(output, load_pass_graph(s->scene.pipeline));
         s->renderer->upload(s->scene);
         // The first frame allocates the pass graph's targets; keep that out of every timing.
         s->renderer->render(s->scene, frame_settings(s->scene));
@@ -42,6 +48,7 @@ EngineScene& engine_scene(const std::string& relative_scene_path) {
 void release_gl() {
     release_pipeline_scenes();
     g_scenes.clear();
+    g_output.reset();
     g_context.reset();
 }
 

@@ -112,12 +112,19 @@ DirectPathPlan plan_direct_path(const PassGraph& graph) {
     while (out.find_program(name)) name += "+";
     program.name = name;
     program.defines[kDirectOutputDefine] = "1";
+    ProgramDesc srgb_program = program;
+    srgb_program.name = name + "+srgb";
+    while (out.find_program(srgb_program.name)) srgb_program.name += "+";
+    srgb_program.defines[kSrgbTargetDefine] = "1";
+    const std::string srgb_name = srgb_program.name;
     out.programs.push_back(std::move(program));
+    out.programs.push_back(std::move(srgb_program));
 
     for (PassDesc& pass : out.passes) {
         if (pass.name != direct.scene_pass) continue;
         pass.color = {std::string(kOutputResource)};
         pass.program = name;
+        pass.srgb_target_program = srgb_name;
         pass.clear_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // the tone map writes alpha 1
         pass.direct_output = true;
     }

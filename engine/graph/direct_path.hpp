@@ -15,7 +15,8 @@
 // - the graph has no editor passes.
 // The rewritten scene pass writes $output with depth (PassDesc::direct_output) through a copy
 // of its program with ECLAT_DIRECT_OUTPUT defined, which applies tonemap.frag's display formula
-// at the end of phong.frag. linearOutput is dropped with the HDR target: a frame that needs the
+// at the end of phong.frag; a second copy (ECLAT_SRGB_TARGET too) stops before the sRGB encode,
+// for outputs the executor can draw through an sRGB view, where the target encodes. linearOutput is dropped with the HDR target: a frame that needs the
 // linear image, a non-analytic tone mapper, a blended material (blending would happen after the
 // tone curve instead of before) or a window's back buffer (no depth texture can join it) uses the
 // full graph; Renderer chooses per frame.
@@ -29,19 +30,23 @@ namespace eclat {
 
 // The define the direct program adds (shaders/include/direct_output.glsl).
 inline constexpr const char* kDirectOutputDefine = "ECLAT_DIRECT_OUTPUT";
+// The second direct program's define: it leaves the sRGB encode to the target
+// (PassDesc::srgb_target_program), which the executor uses where the output's colour buffer has
+// an sRGB view (render/direct_target.hpp).
+inline constexpr const char* kSrgbTargetDefine = "ECLAT_SRGB_TARGET";
 
 struct DirectPath {
-    PassGraph graph;                       // the rewritten graph (compile() it like any other)
-    std::string scene_pass;                // the pass that now writes $output
-    std::string merged_pass;               // the tone-map pass merged into it
-    std::string hdr;                       // the HDR target no longer drawn
-    std::vector<std::string> dropped;      // view-only passes left out
-    std::vector<std::string> full_views;   // views that need the full graph (the dropped passes')
+    PassGraph graph;  // the rewritten graph (compile() it like any other)
+    std::string scene_pass;  // the pass that now writes $output
+    std::string merged_pass;  // the tone-map pass merged into it
+    std::string hdr;  // the HDR target no longer drawn
+    std::vector<std::string> dropped;  // view-only passes left out
+    std::vector<std::string> full_views;  // views that need the full graph (the dropped passes')
 };
 
 struct DirectPathPlan {
     std::optional<DirectPath> direct;  // empty when the graph does not qualify
-    std::string reason;                // why not, for `eclat graph`; empty when it does
+    std::string reason;  // why not, for `eclat graph`; empty when it does
 };
 
 // `graph` after apply_pass_throughs() and --pass switches.

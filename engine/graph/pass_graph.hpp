@@ -112,6 +112,9 @@ struct PassDesc {
     // Set by plan_direct_path() (direct_path.hpp): this scene pass writes $output with a depth
     // attachment, the tone map merged into its program. Never set from JSON.
     bool direct_output = false;
+    // With direct_output: the copy of `program` that writes linear display colour for an sRGB
+    // view of the output, which encodes it (GL_FRAMEBUFFER_SRGB). Never set from JSON.
+    std::string srgb_target_program;
     DrawMode draw = DrawMode::triangles;  // the pass type's default unless "draw" is given
     DrawFilter filter = DrawFilter::all;  // scene and debug passes only
     // Run only when the frame shows one of these view modes (empty = always). A skipped pass

@@ -67,7 +67,7 @@ bool shown_in(const PassRuntime& runtime, ViewMode view) {
 
 }  // namespace
 
-GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& compiled)
+GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& compiled, bool srgb_output)
     : graph_(graph), compiled_(compiled), programs_(graph) {
     assert(graph_rules_hold(graph_, compiled_) && "compile() checks these rules");
     for (int index : compiled_.order) {
@@ -78,6 +78,7 @@ GraphExecutor::GraphExecutor(const PassGraph& graph, const CompiledPassGraph& co
         runtime->kind = compiled_.kinds[static_cast<std::size_t>(index)];
         runtime->execute = pass_executor(runtime->kind);
         runtime->program = pass.program;
+        if (pass.direct_output && srgb_output && !pass.srgb_target_program.empty()) runtime->program = pass.srgb_target_program;
         if (pass.view.kind == ViewRef::Kind::light) {
             runtime->light_view = true;
             runtime->light = pass.view.light;
@@ -159,32 +160,23 @@ void GraphExecutor::prepare(glm::ivec2 output_size) {
 // The direct path's scene pass draws into the output's own colour buffer with the graph's depth
 // texture (graph/direct_path.hpp): a framebuffer of its own holding both, rebuilt when the
 // output's colour buffer changes (a headless resize makes a new one).
-GLuint GraphExecutor::direct_framebuffer(const PassRuntime& runtime, const OutputTarget& output) {
+GLuint GraphExecutor::direct_framebuffer(PassRuntime& runtime, const OutputTarget& output) {
     if (output.framebuffer == 0)
         throw Error(runtime.desc->where.pass, "pass '" + runtime.desc->name +
                                                   "' (direct path) cannot draw into a window's back buffer with a depth "
                                                   "texture; Renderer uses the full graph there");
-    GLint type = GL_NONE, name = 0;
-    glGetNamedFramebufferAttachmentParameteriv(output.framebuffer, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
-                                               &type);
-    glGetNamedFramebufferAttachmentParameteriv(output.framebuffer, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
-                                               &name);
-    const GLuint color = static_cast<GLuint>(name);
+    const GLuint color = output_color(output.framebuffer).name;
     if (direct_.framebuffer && direct_.output == output.framebuffer && direct_.color == color && direct_.size == output.size)
         return direct_.framebuffer.get();
-    GLuint fbo = 0;
-    glCreateFramebuffers(1, &fbo);
-    direct_.framebuffer = GlFramebuffer(fbo);
-    if (type == GL_RENDERBUFFER) glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    else glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, color, 0);
     const RenderTarget& depth = targets_.at(runtime.desc->depth);
     GLenum attachment = depth.desc->format == Format::depth24_stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
-    glNamedFramebufferTexture(fbo, attachment, depth.texture.get(), 0);
-    glNamedFramebufferDrawBuffer(fbo, GL_COLOR_ATTACHMENT0);
-    if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE || depth.size != output.size)
+    direct_ = make_direct_target(output, depth.texture.get(), attachment, !runtime.desc->srgb_target_program.empty());
+    if (glCheckNamedFramebufferStatus(direct_.framebuffer.get(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE ||
+        depth.size != output.size)
         throw Error(runtime.desc->where.pass, "pass '" + runtime.desc->name + "' (direct path): the output and depth '" +
                                                   runtime.desc->depth + "' do not form a complete framebuffer");
-    direct_ = DirectTarget{std::move(direct_.framebuffer), output.framebuffer, color, output.size};
+    // The program that matches the target: an sRGB view encodes, a plain colour buffer does not.
+    runtime.program = direct_.srgb ? runtime.desc->srgb_target_program : runtime.desc->program;
     return direct_.framebuffer.get();
 }
 
@@ -317,6 +309,10 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
         glViewport(0, 0, size.x, size.y);
         apply_raster_state(runtime->desc->state);
+        // Through the sRGB view the target encodes the display colour; a data view's values go
+        // out as they are (shaders/include/direct_output.glsl), so the encode stays off there.
+        const bool srgb_encode = runtime->desc->direct_output && direct_.srgb && frame.camera.params.z == 0;
+        if (srgb_encode) glEnable(GL_FRAMEBUFFER_SRGB);
         // A light-view pass clears the layers it draws, not the whole array (64 MiB for the default
         // 4 × 2048² map, of which a scene with one sun uses a quarter).
         clear_pass_targets(*runtime->desc, graph_, !runtime->light_view);
@@ -326,6 +322,7 @@ void GraphExecutor::execute(const Scene& scene, const FrameSettings& settings, c
         PassContext context{*runtime, framebuffer, size,     scene,    settings,         frame,
                             gpu,      programs_,   targets_, objects_, light_maps_.get()};
         runtime->execute(context);
+        if (srgb_encode) glDisable(GL_FRAMEBUFFER_SRGB);
         if (settings.gpu_timings) timer_.end_pass(i);
     }
     if (settings.gpu_timings) {

@@ -17,6 +17,7 @@
 #include "render/gpu_scene.hpp"
 #include "render/pass_timer.hpp"
 #include "render/passes/pass_context.hpp"
+#include "render/direct_target.hpp"
 #include "render/program_cache.hpp"
 #include "render/render_targets.hpp"
 
@@ -25,8 +26,10 @@ namespace eclat {
 class GraphExecutor {
 public:
     // `graph` must outlive the executor, `compiled` is compile(graph). Builds the programs of
-    // the passes that always run; a shader error throws with file:line.
-    GraphExecutor(const PassGraph& graph, const CompiledPassGraph& compiled);
+    // the passes that always run; a shader error throws with file:line. `srgb_output`: the
+    // output takes an sRGB view (render/direct_target.hpp), so a direct pass is built with the
+    // program that leaves the encode to the target (it switches if the output changes kind).
+    GraphExecutor(const PassGraph& graph, const CompiledPassGraph& compiled, bool srgb_output = false);
     ~GraphExecutor();
     GraphExecutor(const GraphExecutor&) = delete;
     GraphExecutor& operator=(const GraphExecutor&) = delete;
@@ -47,11 +50,13 @@ public:
     const std::vector<PassTiming>& pass_timings() const { return timer_.timings(); }
     // Whether the pass named `name` ran in the last execute().
     bool ran_last_frame(std::string_view name) const;
+    // Whether the last direct frame was drawn through an sRGB view of the output.
+    bool direct_srgb() const { return direct_.srgb; }
 
 private:
     void build_framebuffers(glm::ivec2 output_size);
     void bind_reads(PassRuntime& runtime);
-    GLuint direct_framebuffer(const PassRuntime& runtime, const OutputTarget& output);
+    GLuint direct_framebuffer(PassRuntime& runtime, const OutputTarget& output);
     void upload_selection(const Scene& scene, const FrameSettings& settings);
 
     const PassGraph& graph_;
@@ -69,12 +74,6 @@ private:
     std::vector<std::uint32_t> selection_words_;
     GlTexture filmic_lut_;  // made the first time a frame asks for filmic (render/filmic_texture.hpp)
     FilmicLook filmic_lut_look_ = FilmicLook::none;  // the look filmic_lut_ holds; another one remakes it
-    struct DirectTarget {
-        GlFramebuffer framebuffer;  // the output's colour buffer + the direct scene pass's depth
-        GLuint output = 0;          // for this output framebuffer,
-        GLuint color = 0;           // its colour attachment
-        glm::ivec2 size{0};
-    };
     DirectTarget direct_;
 };
 

@@ -20,6 +20,7 @@ double ms_since(Clock::time_point start) { return std::chrono::duration<double, 
 OffscreenRenderer::OffscreenRenderer(const HeadlessOptions& options) {
     auto start = Clock::now();
     context_ = create_headless_context(options);
+    output_ = std::make_unique<OutputTexture>(*context_, options.size);
     context_ms_ = ms_since(start);
 }
 
@@ -52,7 +53,7 @@ Renderer& OffscreenRenderer::renderer_for(const std::filesystem::path& pipeline,
         set_passes_enabled(graph, pass_enabled);
         times.pipeline_ms = ms_since(start);
         start = Clock::now();
-        cached = renderers_.emplace(key, std::make_unique<Renderer>(*context_, std::move(graph))).first;
+        cached = renderers_.emplace(key, std::make_unique<Renderer>(*output_, std::move(graph))).first;
         times.shaders_ms = ms_since(start);
     }
     return *cached->second;
@@ -76,7 +77,7 @@ bool OffscreenRenderer::prepare(const std::filesystem::path& pipeline, const std
 RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release, const OffscreenRequest& request) {
     RenderedImage image;
     image.times.context_ms = context_ms_;
-    context_->resize(request.size);
+    output_->resize(request.size);
 
     // A batch (eclat snapshot, contact-sheet) renders many scenes with one pipeline: parse it
     // and build its programs once, then only the scene's assets change. What prepare() built

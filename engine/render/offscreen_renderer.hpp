@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "platform/graphics_context.hpp"
+#include "render/output_texture.hpp"
 #include "render/renderer.hpp"
 
 namespace eclat {
@@ -62,7 +63,8 @@ public:
     std::string description() const { return context_->description(); }
     double context_ms() const { return context_ms_; }
     // The headless context, for callers that drive a Renderer of their own on it (the editor
-    // passes' tests build graphs in code).
+    // passes' tests build graphs in code). Its own output (a renderbuffer) is theirs: render()
+    // draws into an output texture of its own (output_), which the direct path views as sRGB.
     HeadlessContext& context() { return *context_; }
 
 private:
@@ -75,6 +77,7 @@ private:
     Renderer& renderer_for(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled,
                            PhaseTimes& times);
     std::unique_ptr<HeadlessContext> context_;
+    std::unique_ptr<OutputTexture> output_;  // what the renderers draw into, at the request's size
     std::map<std::string, std::unique_ptr<Renderer>> renderers_;  // by pipeline file
     std::map<std::string, std::uint64_t> uploaded_ids_;            // by pipeline file: scene_id of its last upload
     double context_ms_ = 0;

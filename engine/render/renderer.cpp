@@ -6,6 +6,7 @@
 #include "graph/editor_passes.hpp"
 #include "graph/pass_through.hpp"
 #include "render/frame/frame_builder.hpp"
+#include "render/direct_target.hpp"
 #include "render/graph_executor.hpp"
 #include "render/readback.hpp"
 
@@ -38,11 +39,15 @@ GraphExecutor& Renderer::full_executor() {
 }
 
 GraphExecutor& Renderer::direct_executor() {
-    if (!direct_executor_) direct_executor_ = std::make_unique<GraphExecutor>(direct_plan_.direct->graph, *direct_compiled_);
+    if (!direct_executor_)
+        direct_executor_ = std::make_unique<GraphExecutor>(direct_plan_.direct->graph, *direct_compiled_,
+                                                           output_takes_srgb_view(context_.output()));
     return *direct_executor_;
 }
 
 GraphExecutor& Renderer::last_executor() const { return last_direct_ ? *direct_executor_ : *executor_; }
+
+bool Renderer::last_frame_srgb_target() const { return last_direct_ && direct_executor_->direct_srgb(); }
 
 bool Renderer::wants_direct(const Scene& scene, const FrameSettings& settings) const {
     if (!direct_plan_.direct || !settings.direct_path) return false;

@@ -66,6 +66,9 @@ public:
     const DirectPathPlan& direct_path() const { return direct_plan_; }
     // Whether the last render() drew through the direct path.
     bool last_frame_direct() const { return last_direct_; }
+    // Whether the last render() drew the direct path through an sRGB view of the output, the
+    // target encoding (render/direct_target.hpp); false for the full graph.
+    bool last_frame_srgb_target() const;
     // Which transients share a texture at the current output size, and the bytes saved.
     const AliasPlan& alias_plan() const;
 

@@ -7,6 +7,8 @@
 
 #include <cstdlib>
 
+#include "graph/pass_graph_parse.hpp"
+#include "render/output_texture.hpp"
 #include "scene/gltf_scene.hpp"
 
 namespace eclat::test {
@@ -74,6 +76,56 @@ TEST(DirectPath, RealSampleAgrees) {
     Scene scene = scene_from_gltf(file);
     expect_paths_agree(scene, FrameSettings{}, "DamagedHelmet");
 }
+
+// The direct path on an output texture (OffscreenRenderer's, render/output_texture.hpp) draws
+// through an sRGB view and leaves the encode to the target; on the context's own renderbuffer,
+// which takes no view, its shader encodes exactly. The two, and the full graph, agree within
+// 1/255 (llvmpipe's encode rounds some values one step away from pow()); a data view goes out
+// unencoded on both, byte for byte.
+class SrgbTarget : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SrgbTarget, TargetEncodeAgreesWithShaderEncodeAndFullGraph) {
+    constexpr glm::ivec2 size{320, 180};
+    Scene scene = load_scene(source_path("scenes/" + GetParam() + ".json"));
+    HeadlessContext& context = shared_renderer().context();
+    context.resize(size);
+    OutputTexture texture(context, size);
+    Renderer on_texture(texture, load_pass_graph(scene.pipeline));
+    Renderer on_renderbuffer(context, load_pass_graph(scene.pipeline));
+    on_texture.upload(scene);
+    on_renderbuffer.upload(scene);
+    auto draw = [&](Renderer& renderer, FrameSettings settings, bool direct) {
+        settings.direct_path = direct;
+        renderer.render(scene, settings);
+        return renderer.read_output();
+    };
+    auto worst = [](const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+        int w = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) w = std::max(w, std::abs(int(a[i]) - int(b[i])));
+        return w;
+    };
+    for (ViewMode view : {ViewMode::lit, ViewMode::diffuse, ViewMode::normal, ViewMode::uv}) {
+        FrameSettings settings;
+        settings.view = view;
+        const std::string what = GetParam() + " --view " + view_mode_name(view);
+        const std::vector<std::uint8_t> target_encoded = draw(on_texture, settings, true);
+        ASSERT_TRUE(on_texture.last_frame_srgb_target()) << what;
+        const std::vector<std::uint8_t> shader_encoded = draw(on_renderbuffer, settings, true);
+        ASSERT_TRUE(on_renderbuffer.last_frame_direct()) << what;
+        ASSERT_FALSE(on_renderbuffer.last_frame_srgb_target()) << what;
+        const std::vector<std::uint8_t> full = draw(on_texture, settings, false);
+        ASSERT_FALSE(on_texture.last_frame_srgb_target()) << what;
+        ASSERT_EQ(target_encoded.size(), full.size());
+        ASSERT_EQ(shader_encoded.size(), full.size());
+        EXPECT_LE(worst(target_encoded, shader_encoded), 1) << what;
+        EXPECT_LE(worst(target_encoded, full), 1) << what;
+        const bool data = is_data_view(view);
+        if (data) EXPECT_EQ(target_encoded, shader_encoded) << what << ": a data view must go out unencoded";
+        else EXPECT_NE(target_encoded, std::vector<std::uint8_t>(target_encoded.size(), 0)) << what << ": nothing drawn";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SrgbTarget, ::testing::Values("lab/phong", "showcase", "lab/all-maps"), scene_param_name);
 
 // What the direct path cannot draw goes through the full graph, and looks as before.
 TEST(DirectPath, FallsBackWhereItMust) {

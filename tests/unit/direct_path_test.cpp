@@ -65,6 +65,14 @@ TEST(DirectPathPlan, ForwardMergesTheToneMapIntoTheScenePass) {
     ASSERT_NE(program, nullptr);
     EXPECT_EQ(program->fragment, "phong.frag");
     EXPECT_EQ(program->defines.at(kDirectOutputDefine), "1");
+    EXPECT_EQ(program->defines.count(kSrgbTargetDefine), 0u);
+    // Its twin for an sRGB view of the output leaves the encode to the target.
+    const ProgramDesc* srgb = g.find_program(scene->srgb_target_program);
+    ASSERT_NE(srgb, nullptr);
+    EXPECT_NE(srgb->name, program->name);
+    EXPECT_EQ(srgb->fragment, "phong.frag");
+    EXPECT_EQ(srgb->defines.at(kDirectOutputDefine), "1");
+    EXPECT_EQ(srgb->defines.at(kSrgbTargetDefine), "1");
     // The full graph's own program is untouched (the two-pass frames still use it).
     EXPECT_EQ(g.find_program("phong")->defines.count(kDirectOutputDefine), 0u);
 
