@@ -5,6 +5,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <vector>
 
@@ -17,6 +18,8 @@ namespace eclat::bench {
 namespace {
 std::unique_ptr<HeadlessContext> g_context;
 std::unique_ptr<OutputTexture> g_output;
+// run_encode_pair()'s second renderers, on the context's renderbuffer (by scene path).
+std::map<std::string, std::unique_ptr<Renderer>> g_shader_encoders;
 std::map<std::string, std::unique_ptr<EngineScene>> g_scenes;
 }  // namespace
 
@@ -47,6 +50,7 @@ EngineScene& engine_scene(const std::string& relative_scene_path) {
 
 void release_gl() {
     release_pipeline_scenes();
+    g_shader_encoders.clear();
     g_scenes.clear();
     g_output.reset();
     g_context.reset();
@@ -110,6 +114,53 @@ void BM_PassTimesDamagedHelmet(benchmark::State& state) {
     run_pass_times(state, "../shared/gltf-samples/DamagedHelmet/glTF-Binary/DamagedHelmet.glb");
 }
 
+// What the direct path's sRGB view saves (render/direct_target.hpp), paired: the same scene drawn
+// by the engine's renderer on its output texture (the target encodes) and by a second renderer
+// on the context's renderbuffer, which takes no view (the shader encodes with pow()), frames
+// alternating so a neighbour's load slows both alike. ratio < 1: the target's encode is cheaper.
+void run_encode_pair(benchmark::State& state, const std::string& scene_path) {
+    using Clock = std::chrono::steady_clock;
+    if (!std::filesystem::exists(source_path(scene_path))) {
+        state.SkipWithError(("no " + scene_path + " (the shared samples are absent)").c_str());
+        return;
+    }
+    EngineScene& s = engine_scene(scene_path);
+    const FrameSettings settings = frame_settings(s.scene);
+    auto& shader = g_shader_encoders[scene_path];
+    if (!shader) {
+        shader = std::make_unique<Renderer>(context(), load_pass_graph(s.scene.pipeline));
+        shader->upload(s.scene);
+    }
+    shader->render(s.scene, settings);
+    s.renderer->render(s.scene, settings);
+    glFinish();
+    if (!s.renderer->last_frame_srgb_target() || !shader->last_frame_direct() || shader->last_frame_srgb_target()) {
+        state.SkipWithError("the two renderers did not take the direct path's two encodes");
+        return;
+    }
+    double target_s = 0, shader_s = 0;
+    for (auto _ : state) {
+        auto t0 = Clock::now();
+        s.renderer->render(s.scene, settings);
+        glFinish();
+        auto t1 = Clock::now();
+        shader->render(s.scene, settings);
+        glFinish();
+        auto t2 = Clock::now();
+        target_s += std::chrono::duration<double>(t1 - t0).count();
+        shader_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["target_encode_ms"] = target_s * 1e3 / n;
+    state.counters["shader_encode_ms"] = shader_s * 1e3 / n;
+    state.counters["ratio"] = target_s / shader_s;
+}
+
+void BM_EncodeInTargetOverShaderPhong(benchmark::State& state) { run_encode_pair(state, "scenes/lab/phong.json"); }
+void BM_EncodeInTargetOverShaderDamagedHelmet(benchmark::State& state) {
+    run_encode_pair(state, "../shared/gltf-samples/DamagedHelmet/glTF-Binary/DamagedHelmet.glb");
+}
+
 // 5 repetitions of >= 0.5 s each: the median is what we report, the spread says how noisy.
 #define ECLAT_FRAME_BENCH(fn) \
     BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5)->Repetitions(5)->ReportAggregatesOnly(true)
@@ -118,6 +169,18 @@ ECLAT_FRAME_BENCH(BM_SteadyFramePhongReadback);
 ECLAT_FRAME_BENCH(BM_SteadyFrameShowcase);
 ECLAT_FRAME_BENCH(BM_SteadyFramePhongFullGraph);
 ECLAT_FRAME_BENCH(BM_SteadyFrameShowcaseFullGraph);
+BENCHMARK(BM_EncodeInTargetOverShaderPhong)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_EncodeInTargetOverShaderDamagedHelmet)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_PassTimesShowcase)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_PassTimesDamagedHelmet)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
