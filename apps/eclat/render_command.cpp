@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "assets/image.hpp"
+#include "assets/image_handoff.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "huge_pages.hpp"
@@ -73,10 +74,19 @@ int run_render(const RenderOptions& o) {
     // The scene loads (and its images decode, on worker threads) while this thread brings up the
     // EGL context: the two share nothing, and a cold render would otherwise wait for them in turn.
     double load_ms = 0;
-    std::future<Scene> loading = std::async(std::launch::async, [&o, &load_ms, ms] {
+    // Each image's mip chain is built on its decode thread, and the image is handed to this
+    // thread as soon as both are done, to be uploaded while the other images still decode.
+    // Declared before `loading`, whose destructor waits for the load, so it outlives it.
+    ImageHandoff handoff;
+    std::future<Scene> loading = std::async(std::launch::async, [&o, &load_ms, &handoff, ms] {
+        struct Finish {
+            ImageHandoff& handoff;
+            ~Finish() { handoff.finish(); }  // loaded or failed: no more images come
+        } finish{handoff};
         const auto start = Clock::now();
-        // Each image's mip chain is built on its decode thread: the upload below only sends it.
-        Scene loaded = load_any_scene(o.scene, load_options_for_upload());
+        SceneLoadOptions options = load_options_for_upload();
+        options.handoff = &handoff;
+        Scene loaded = load_any_scene(o.scene, options);
         load_ms = ms(start, Clock::now());
         return loaded;
     });
@@ -88,8 +98,10 @@ int run_render(const RenderOptions& o) {
         const std::string scene_ext = lowercase_extension(o.scene);
         if (request.pipeline) renderer->prepare(*request.pipeline, request.pass_enabled);
         else if (scene_ext == ".gltf" || scene_ext == ".glb") renderer->prepare(default_pipeline_path(), request.pass_enabled);
+        renderer->upload_while_loading(handoff);
     } catch (...) {
         // A scene error is the one to report (it names the user's file); wait for it first.
+        handoff.close();  // images still on offer go back to their decode threads untaken
         (void)loading.get();
         throw;
     }
@@ -114,9 +126,10 @@ int run_render(const RenderOptions& o) {
         const PhaseTimes& t = image.times;
         std::fprintf(stderr,
                      "eclat: timings (ms): scene load + image decode %.1f | context %.1f | pipeline %.1f | shaders %.1f | "
-                     "upload %.1f | draw %.1f | readback %.1f | encode %.1f | total %.1f\n",
+                     "upload %.1f | draw %.1f | readback %.1f | encode %.1f | total %.1f | uploaded while loading: %d "
+                     "textures (%d adopted), %.1f\n",
                      load_ms, t.context_ms, t.pipeline_ms, t.shaders_ms, t.upload_ms, t.draw_ms, t.readback_ms,
-                     ms(t_render, t_end), ms(t0, t_end));
+                     ms(t_render, t_end), ms(t0, t_end), t.early_textures, t.early_adopted, t.early_upload_ms);
         // VmHWM, not the parent's wait4() ru_maxrss: a child started by posix_spawn (vfork)
         // is charged its parent's peak as well.
         std::fprintf(stderr,

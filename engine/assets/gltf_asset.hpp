@@ -20,6 +20,8 @@
 
 namespace eclat {
 
+class ImageHandoff;  // assets/image_handoff.hpp
+
 struct GltfPrimitive {
     std::uint32_t mesh_data = 0;  // index into GltfAsset::mesh_data
     int material = -1;            // index into GltfAsset::materials; -1 = the default material
@@ -109,6 +111,10 @@ struct GltfLoadOptions {
     // normal and occlusion linear) gets its mip chain (ImageData::mips) on its decode thread,
     // for a consumer that uploads it (SceneLoadOptions::build_mip_chains).
     bool build_mip_chains = false;
+    // Where each image with its chain (build_mip_chains) is offered as soon as it is decoded,
+    // on its decode thread, which waits until the consumer took it (assets/image_handoff.hpp);
+    // null offers nothing. The handoff must outlive the load.
+    ImageHandoff* handoff = nullptr;
 };
 
 // Loads .gltf (external files and data: URIs) or .glb. Throws Error naming the file and the

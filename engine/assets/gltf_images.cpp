@@ -6,6 +6,7 @@
 
 #include "assets/gltf_materials.hpp"
 #include "assets/gltf_paths.hpp"
+#include "assets/image_handoff.hpp"
 #include "assets/mipmaps.hpp"
 #include "core/error.hpp"
 
@@ -47,20 +48,31 @@ void drop_image(GltfAsset& asset, int image) {
 // Decoded on worker threads, one task per image; a metallic-roughness texture's mean (all its
 // material needs of it) is taken there too, while the pixels are still in cache.
 template <typename Decode>
-std::future<ImageDecoder::DecodedImage> ImageDecoder::decode_async(bool mean, ChainSpace chain, Decode decode) {
+std::future<ImageDecoder::DecodedImage> ImageDecoder::decode_async(bool mean, ImageUse use, Decode decode) {
     try {
-        return std::async(std::launch::async, [this, mean, chain, decode] {
+        return std::async(std::launch::async, [this, mean, use, decode] {
             decode_slots_.acquire();
             struct Release {
                 std::counting_semaphore<64>& s;
-                ~Release() { s.release(); }
+                bool held = true;
+                ~Release() {
+                    if (held) s.release();
+                }
             } release{decode_slots_};
             DecodedImage d{decode(), std::nullopt};
             if (mean) d.mean = mean_texel(d.image);
             // The chain while the decoded pixels are still in cache, off the thread that uploads.
-            if ((chain == ChainSpace::linear || chain == ChainSpace::srgb) && !d.image.pixels.empty()) {
-                d.image.mips_srgb = chain == ChainSpace::srgb && d.image.type == PixelType::u8;
+            if (use.chain() && !d.image.pixels.empty()) {
+                d.image.mips_srgb = use.srgb_mips && d.image.type == PixelType::u8;
                 d.image.mips = build_mip_chain(d.image, d.image.mips_srgb);
+            }
+            // An image sampled in one colour space is all its texture needs: the consumer may
+            // upload it now. The slot goes first: while this thread waits, another decodes.
+            if (options_.handoff && use.one_space() && !d.image.pixels.empty()) {
+                release.s.release();
+                release.held = false;
+                const bool srgb = use.srgb;
+                (void)options_.handoff->offer(d.image, srgb, srgb ? use.srgb_mips : use.linear_mips);
             }
             return d;
         });
@@ -106,31 +118,34 @@ void ImageDecoder::start_external() {
     // Sources of metallicRoughnessTexture, found as far as the JSON is well formed; what this
     // misses is averaged later, on the loader's thread (apply_texture_means()).
     wants_mean_.assign(images->size(), 0);
-    chain_space_.assign(images->size(), ChainSpace::none);
+    image_uses_.assign(images->size(), ImageUse{});
     const Json* textures = member_array(root, "textures");
-    // The source image of a textureInfo member of `owner`, if the JSON is well formed so far.
-    auto source_of = [&](const Json& owner, const char* member) -> std::optional<std::size_t> {
-        if (!owner.is_object() || !owner.contains(member) || !textures) return std::nullopt;
+    const Json* samplers = member_array(root, "samplers");
+    // A textureInfo member of `owner` sampled in that colour space, if the JSON is well formed
+    // so far. The maps gltf_materials.cpp reads; one this misses is only a chain built at upload.
+    auto sampled_as = [&](const Json& owner, const char* member, bool srgb) {
+        if (!owner.is_object() || !owner.contains(member) || !textures) return;
         auto texture = member_unsigned(owner.at(member), "index");
-        if (!texture || *texture >= textures->size()) return std::nullopt;
-        auto source = member_unsigned((*textures)[*texture], "source");
-        if (!source || *source >= images->size()) return std::nullopt;
-        return static_cast<std::size_t>(*source);
-    };
-    // The maps gltf_materials.cpp reads (base colour and emissive sRGB, as is_color_map says;
-    // normal and occlusion linear). One this misses is only a chain built at upload.
-    auto sampled_as = [&](std::optional<std::size_t> image, ChainSpace space) {
-        if (!image) return;
-        ChainSpace& s = chain_space_[*image];
-        s = s == ChainSpace::none || s == space ? space : ChainSpace::both;
+        if (!texture || *texture >= textures->size()) return;
+        const Json& t = (*textures)[*texture];
+        auto source = member_unsigned(t, "source");
+        if (!source || *source >= images->size()) return;
+        // NEAREST (9728) and LINEAR (9729) read level 0 alone: that use needs no chain.
+        bool mipmaps = true;
+        if (auto sampler = member_unsigned(t, "sampler"); sampler && samplers && *sampler < samplers->size())
+            if (auto min_filter = member_unsigned((*samplers)[*sampler], "minFilter"))
+                mipmaps = *min_filter != 9728 && *min_filter != 9729;
+        ImageUse& use = image_uses_[*source];
+        (srgb ? use.srgb : use.linear) = true;
+        if (mipmaps) (srgb ? use.srgb_mips : use.linear_mips) = true;
     };
     if (const Json* materials = member_array(root, "materials"))
         for (const Json& m : *materials) {
             if (m.is_object() && m.contains("pbrMetallicRoughness"))
-                sampled_as(source_of(m.at("pbrMetallicRoughness"), "baseColorTexture"), ChainSpace::srgb);
-            sampled_as(source_of(m, "emissiveTexture"), ChainSpace::srgb);
-            sampled_as(source_of(m, "normalTexture"), ChainSpace::linear);
-            sampled_as(source_of(m, "occlusionTexture"), ChainSpace::linear);
+                sampled_as(m.at("pbrMetallicRoughness"), "baseColorTexture", true);
+            sampled_as(m, "emissiveTexture", true);
+            sampled_as(m, "normalTexture", false);
+            sampled_as(m, "occlusionTexture", false);
             if (!m.is_object() || !m.contains("pbrMetallicRoughness")) continue;
             const Json& pbr = m.at("pbrMetallicRoughness");
             if (!pbr.is_object() || !pbr.contains("metallicRoughnessTexture")) continue;
@@ -148,7 +163,7 @@ void ImageDecoder::start_external() {
         const std::string text = uri->get<std::string>();
         if (text.empty() || text.rfind("data:", 0) == 0) continue;
         std::filesystem::path path = uri_path(source_, text, "/images/" + std::to_string(i) + "/uri");
-        image_jobs_[i] = decode_async(wants_mean_[i] != 0, chain_space(i), [path, this] { return read_external(path); });
+        image_jobs_[i] = decode_async(wants_mean_[i] != 0, use_of(i), [path, this] { return read_external(path); });
     }
 }
 
@@ -174,12 +189,12 @@ void ImageDecoder::start(const GltfContext& ctx) {
             // The encoded bytes stay in the model, which outlives the task: no copy.
             const std::vector<std::uint8_t>* bytes = &img.image;
             if (!image_jobs_[i].valid())
-                image_jobs_[i] = decode_async(mean, chain_space(i), [bytes, name, this] { return read_memory(*bytes, name); });
+                image_jobs_[i] = decode_async(mean, use_of(i), [bytes, name, this] { return read_memory(*bytes, name); });
         } else if (!img.uri.empty()) {
             asset.image_names[i] = img.uri;
             std::filesystem::path path = uri_path(source_, img.uri, pointer + "/uri");
             if (!image_jobs_[i].valid())
-                image_jobs_[i] = decode_async(mean, chain_space(i), [path, this] { return read_external(path); });
+                image_jobs_[i] = decode_async(mean, use_of(i), [path, this] { return read_external(path); });
         } else {
             ctx.fail(pointer, "image has neither a uri nor a bufferView");
         }

@@ -42,13 +42,21 @@ private:
         ImageData image;
         std::optional<glm::vec4> mean;
     };
-    // How a material samples an image, for its mip chain: not as a map, in one colour space, or
-    // in both (no chain: the uploads build one per space, as without build_mip_chains).
-    enum class ChainSpace : char { none, linear, srgb, both };
+    // How the materials sample an image, from the JSON: as a map in which colour spaces (base
+    // colour and emissive sRGB, normal and occlusion linear), and in which through a sampler
+    // whose minFilter reads mipmaps (absent = yes, as gltf_materials.cpp reads it). A chain is
+    // built here for the one space that reads mipmaps, none when both do (the uploads build one
+    // per space, as without build_mip_chains) or neither does (it would never be sampled).
+    struct ImageUse {
+        bool srgb = false, linear = false;
+        bool srgb_mips = false, linear_mips = false;
+        bool one_space() const { return srgb != linear; }
+        bool chain() const { return srgb_mips != linear_mips; }
+    };
     template <typename Decode>
-    std::future<DecodedImage> decode_async(bool mean, ChainSpace chain, Decode decode);
-    ChainSpace chain_space(std::size_t image) const {
-        return options_.build_mip_chains && image < chain_space_.size() ? chain_space_[image] : ChainSpace::none;
+    std::future<DecodedImage> decode_async(bool mean, ImageUse use, Decode decode);
+    ImageUse use_of(std::size_t image) const {
+        return options_.build_mip_chains && image < image_uses_.size() ? image_uses_[image] : ImageUse{};
     }
     ImageData read_file(const std::filesystem::path& path) const;
     ImageData read_memory(const std::vector<std::uint8_t>& bytes, const std::string& name) const;
@@ -69,7 +77,7 @@ private:
         static_cast<std::ptrdiff_t>(std::clamp(2 * std::thread::hardware_concurrency(), 4u, 64u))};
     std::vector<std::future<DecodedImage>> image_jobs_;  // by image; invalid = not started
     std::vector<char> wants_mean_;                       // by image: a metallicRoughnessTexture source
-    std::vector<ChainSpace> chain_space_;                // by image, from the JSON's materials
+    std::vector<ImageUse> image_uses_;                   // by image, from the JSON's materials
     std::map<int, glm::vec4> image_means_;               // by image, computed while decoding
 };
 

@@ -22,6 +22,10 @@ struct ImageData {
     // otherwise. An upload in the same colour space sends them instead of building its own.
     std::vector<ImageData> mips;
     bool mips_srgb = false;
+    // Nonzero once a consumer took these pixels (and chain) through an ImageHandoff while the
+    // load was still running, e.g. uploaded them as a texture in the chain's colour space; the
+    // scene's upload then finds that texture by this id. Whoever changes the pixels resets it.
+    std::uint64_t upload_id = 0;
 
     std::size_t component_bytes() const { return type == PixelType::u8 ? 1 : type == PixelType::u16 ? 2 : 4; }
 };

@@ -1,6 +1,7 @@
 #include "render/gpu_scene.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -140,37 +141,60 @@ void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& o
         bytes_ += buffer_bytes(buffer.get());
     });
 
-    // Every map of every material, once per (image, colour space); every texture gets its full
-    // mip chain and the sampler object decides whether to use it.
+    // Every map of every material, once per (image, colour space); a texture gets its full mip
+    // chain when a map sampling it reads mipmaps (a sampler whose minFilter is NEAREST or LINEAR
+    // reads level 0 alone, and the same filter on a full chain draws the same pixels), and the
+    // sampler object decides how it is sampled.
     std::vector<std::pair<int, bool>> keys;
-    std::set<std::pair<int, bool>> queued;
+    std::map<std::pair<int, bool>, bool> mipmapped;  // key → a map sampling it reads mipmaps
     for (const auto& material : scene.materials)
         for (int k = 0; k < kMapCount; ++k) {
             const TextureSlot& slot = material.maps[k];
             auto key = std::make_pair(slot.image, is_color_map(static_cast<MapKind>(k)));
-            if (slot.image < 0 || !queued.insert(key).second) continue;
+            if (slot.image < 0) continue;
+            auto [found, added] = mipmapped.emplace(key, slot.mipmaps);
+            found->second = found->second || slot.mipmaps;
+            if (!added) continue;
             const ImageData& image = scene.images.at(static_cast<std::size_t>(slot.image));
             if (image.pixels.empty() && image.width > 0)
                 throw freed_before("image " + image_name(scene, static_cast<std::size_t>(slot.image)));
             keys.push_back(key);
         }
+    auto image_of = [&](const std::pair<int, bool>& key) -> const ImageData& {
+        return scene.images[static_cast<std::size_t>(key.first)];
+    };
+    // Maps whose texture was uploaded while the scene loaded take it; the rest upload below.
+    if (options.early) {
+        std::set<int> adopted;
+        std::erase_if(keys, [&](const std::pair<int, bool>& key) {
+            const bool mips = mipmapped.at(key);
+            std::optional<GlTexture> texture = options.early->take(image_of(key), key.second, mips);
+            if (!texture) return false;
+            bytes_ += texture_bytes(image_of(key), mips);
+            textures_.emplace(key, GpuTexture{std::move(*texture), mips});
+            adopted.insert(key.first);
+            return true;
+        });
+        options.early->clear();
+        if (release)
+            for (int image : adopted)
+                if (std::none_of(keys.begin(), keys.end(), [&](const auto& key) { return key.first == image; }))
+                    drop_image(release->images[static_cast<std::size_t>(image)]);
+    }
     // Largest first: the peak of CPU + GPU bytes comes with the last upload, when every other
     // texture is already on the GPU and only the last image is still in memory as well.
-    const SamplerSettings sampler;
-    auto bytes_of = [&](const std::pair<int, bool>& key) {
-        return texture_bytes(scene.images[static_cast<std::size_t>(key.first)], sampler.mipmaps);
-    };
+    auto bytes_of = [&](const std::pair<int, bool>& key) { return texture_bytes(image_of(key), mipmapped.at(key)); };
     std::stable_sort(keys.begin(), keys.end(), [&](const auto& a, const auto& b) { return bytes_of(a) > bytes_of(b); });
     std::map<int, std::size_t> last_use;  // image → its last texture in `keys`
     std::vector<TextureUpload> uploads;
     for (std::size_t i = 0; i < keys.size(); ++i) {
         last_use[keys[i].first] = i;
-        uploads.push_back({&scene.images[static_cast<std::size_t>(keys[i].first)],
-                           keys[i].second ? ColorSpace::srgb : ColorSpace::linear, sampler});
+        uploads.push_back({&image_of(keys[i]), keys[i].second ? ColorSpace::srgb : ColorSpace::linear,
+                           map_sampler_settings(mipmapped.at(keys[i]))});
     }
     upload_textures(uploads, options.mip_chains_ahead, [&](std::size_t i, GlTexture texture) {
         bytes_ += texture_bytes(*uploads[i].image, uploads[i].sampler.mipmaps);
-        textures_.emplace(keys[i], std::move(texture));
+        textures_.emplace(keys[i], GpuTexture{std::move(texture), uploads[i].sampler.mipmaps});
         if (release && last_use.at(keys[i].first) == i) drop_image(release->images[static_cast<std::size_t>(keys[i].first)]);
     });
     // Images no map samples (a metallic-roughness texture stands in through its mean) are never
@@ -182,18 +206,26 @@ void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& o
 GLuint GpuScene::texture(const Scene& scene, const TextureSlot& slot, bool srgb) {
     auto key = std::make_pair(slot.image, srgb);
     auto it = textures_.find(key);
-    if (it == textures_.end()) {
+    // A texture uploaded without a chain serves maps that read none; one that does gets the
+    // full chain now, replacing it (the materials changed since the upload).
+    if (it == textures_.end() || (slot.mipmaps && !it->second.mipmaps)) {
         const auto index = static_cast<std::size_t>(slot.image);
         const ImageData& image = scene.images.at(index);
         if (image.pixels.empty() && image.width > 0)
             throw Error({scene.file.string()}, "image " + image_name(scene, index) +
                                                    " was freed after upload (UploadOptions::release_cpu_copies) and is "
                                                    "not on the GPU; upload the scene again after changing its materials");
-        const SamplerSettings sampler;
-        it = textures_.emplace(key, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, sampler)).first;
+        const SamplerSettings sampler = map_sampler_settings(slot.mipmaps);
+        GpuTexture texture{upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear, sampler), slot.mipmaps};
+        if (it != textures_.end()) {
+            bytes_ -= texture_bytes(image, false);
+            it->second = std::move(texture);
+        } else {
+            it = textures_.emplace(key, std::move(texture)).first;
+        }
         bytes_ += texture_bytes(image, sampler.mipmaps);
     }
-    return it->second.get();
+    return it->second.texture.get();
 }
 
 GLuint GpuScene::sampler(const TextureSlot& slot) {

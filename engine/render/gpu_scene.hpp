@@ -1,6 +1,6 @@
 #pragma once
 // A scene's assets on the GPU: meshes, material textures (one per image and colour space, full
-// mip chain), sampler objects and instance buffers. Uploaded once, drawn every frame.
+// mip chain unless no map sampling it reads mipmaps), sampler objects and instance buffers. Uploaded once, drawn every frame.
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -12,6 +12,7 @@
 
 #include "render/gl_object.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/gpu_texture.hpp"
 #include "scene/scene.hpp"
 
 namespace eclat {
@@ -24,6 +25,10 @@ struct UploadOptions {
     // Mip chains built ahead of the texture being uploaded, on worker threads; more keeps the
     // cores busy, fewer keeps fewer CPU bytes alive. 0 = one per hardware thread.
     unsigned mip_chains_ahead = 0;
+    // Textures uploaded while the scene loaded (OffscreenRenderer::upload_while_loading): each
+    // map whose image has one in its colour space adopts it instead of uploading; upload()
+    // clears the pool, freeing what no map adopted.
+    EarlyTextures* early = nullptr;
 };
 
 class GpuScene {
@@ -52,7 +57,7 @@ public:
     GLuint stream_instances(const glm::mat4* matrices, std::size_t count);
 
     // `slot`'s image as an sRGB or linear texture; a map upload() did not see (the materials
-    // changed since) is uploaded now.
+    // changed since), or one that reads mipmaps from a texture uploaded without, is uploaded now.
     GLuint texture(const Scene& scene, const TextureSlot& slot, bool srgb);
     // Sampling state lives in sampler objects, not in textures: one image may be sampled
     // several ways (glTF samplers are per texture, images are shared).
@@ -65,7 +70,11 @@ public:
 
 private:
     std::vector<GpuMesh> meshes_;
-    std::map<std::pair<int, bool>, GlTexture> textures_;  // (Scene::images index, sRGB) → texture, full mip chain
+    struct GpuTexture {
+        GlTexture texture;
+        bool mipmaps = true;  // has its full mip chain (else level 0 alone)
+    };
+    std::map<std::pair<int, bool>, GpuTexture> textures_;  // (Scene::images index, sRGB) → texture
     std::map<std::tuple<GLenum, GLenum, GLenum, GLenum>, GlSampler> samplers_;  // wrap s, wrap t, min, mag
     std::map<std::uint32_t, GlBuffer> instance_buffers_;  // by entity bits
     GlBuffer identity_instance_;

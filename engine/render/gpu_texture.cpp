@@ -115,4 +115,19 @@ void upload_textures(const std::vector<TextureUpload>& textures, unsigned ahead,
     }
 }
 
+void EarlyTextures::add(const ImageData& image, bool srgb, bool mipmaps, std::uint64_t id) {
+    textures_.insert_or_assign({id, srgb, mipmaps}, upload_texture(image, srgb ? ColorSpace::srgb : ColorSpace::linear,
+                                                                   map_sampler_settings(mipmaps)));
+}
+
+std::optional<GlTexture> EarlyTextures::take(const ImageData& image, bool srgb, bool mipmaps) {
+    if (image.upload_id == 0) return std::nullopt;
+    auto found = textures_.find({image.upload_id, srgb, mipmaps});
+    if (found == textures_.end()) return std::nullopt;
+    GlTexture texture = std::move(found->second);
+    textures_.erase(found);
+    ++taken_;
+    return texture;
+}
+
 }  // namespace eclat

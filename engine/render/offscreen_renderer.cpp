@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <future>
 #include <stdexcept>
+#include <utility>
 
 #include <epoxy/gl.h>
 
@@ -73,6 +76,43 @@ bool OffscreenRenderer::prepare(const std::filesystem::path& pipeline, const std
     }
 }
 
+void OffscreenRenderer::upload_while_loading(ImageHandoff& handoff) {
+    try {
+        handoff.serve([&](const ImageHandoff::Offer& offer) {
+            const auto start = Clock::now();
+            // GL has its copy of the pixels when this returns (glTextureSubImage2D's contract), so
+            // the decode thread waiting on the offer may go on and, later, free them.
+            early_.add(*offer.image, offer.srgb, offer.mipmaps, offer.id);
+            early_upload_ms_ += ms_since(start);
+            ++early_textures_;
+            return true;
+        });
+    } catch (...) {
+        handoff.close();
+        throw;
+    }
+}
+
+Scene OffscreenRenderer::load_uploading(const std::function<Scene(const SceneLoadOptions&)>& load, SceneLoadOptions options) {
+    ImageHandoff handoff;
+    options.handoff = &handoff;
+    std::future<Scene> loading = std::async(std::launch::async, [&] {
+        struct Finish {
+            ImageHandoff& handoff;
+            ~Finish() { handoff.finish(); }  // loaded or failed: no more images come
+        } finish{handoff};
+        return load(options);
+    });
+    try {
+        upload_while_loading(handoff);  // closes the handoff if it throws, so the load goes on
+    } catch (...) {
+        const std::exception_ptr upload_error = std::current_exception();
+        (void)loading.get();
+        std::rethrow_exception(upload_error);
+    }
+    return loading.get();
+}
+
 RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release, const OffscreenRequest& request) {
     RenderedImage image;
     image.times.context_ms = context_ms_;
@@ -93,12 +133,17 @@ RenderedImage OffscreenRenderer::render_scene(const Scene& scene, Scene* release
     std::uint64_t& uploaded = uploaded_ids_[key];
     if (request.scene_id == 0 || request.scene_id != uploaded || release) {
         uploaded = 0;  // a failed upload leaves no scene this id could promise
-        if (release) renderer.upload(*release, UploadOptions{.release_cpu_copies = true});
-        else renderer.upload(scene);
+        const std::size_t adopted_before = early_.taken();
+        if (release) renderer.upload(*release, UploadOptions{.release_cpu_copies = true, .early = &early_});
+        else renderer.upload(scene, early_);
         glFinish();
         uploaded = release ? 0 : request.scene_id;
+        image.times.early_adopted = static_cast<int>(early_.taken() - adopted_before);
     }
     image.times.upload_ms = ms_since(start);
+    image.times.early_upload_ms = std::exchange(early_upload_ms_, 0.0);
+    image.times.early_textures = std::exchange(early_textures_, 0);
+    early_.clear();  // a scene drawn again from its cache (scene_id) adopted none
     image.gpu_bytes = renderer.gpu_bytes();
 
     // The linear image lives in the full graph's HDR target, which the direct path never draws.

@@ -3,18 +3,26 @@
 // snapshots pays for context creation once.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "assets/image_handoff.hpp"
 #include "platform/graphics_context.hpp"
 #include "render/renderer.hpp"
+#include "scene/scene_load_options.hpp"
 
 namespace eclat {
 
 struct PhaseTimes {
     double context_ms = 0, pipeline_ms = 0, shaders_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0;
+    // Of upload_while_loading(), before this render: textures uploaded while the scene loaded,
+    // and how many of them this render's upload adopted (the others were freed unused).
+    double early_upload_ms = 0;
+    int early_textures = 0;
+    int early_adopted = 0;
 };
 
 struct RenderedImage {
@@ -59,6 +67,15 @@ public:
     // loads on another thread). False, and nothing cached, when the pipeline fails: render()
     // then reports that error itself.
     bool prepare(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled = {});
+    // Serves `handoff` (assets/image_handoff.hpp) until its load finishes: each image offered
+    // is uploaded as a texture now, while the others still decode, and the next render() of
+    // that scene adopts it (UploadOptions::early) instead of uploading it then. A texture no
+    // map of that scene samples is freed by that render. On error, closes the handoff.
+    void upload_while_loading(ImageHandoff& handoff);
+    // `load(options)` on a worker thread, with a handoff in `options` that this thread serves
+    // meanwhile (upload_while_loading); the scene's next render() adopts what was uploaded. A
+    // load error is thrown before an upload error (it names the user's file).
+    Scene load_uploading(const std::function<Scene(const SceneLoadOptions&)>& load, SceneLoadOptions options);
     std::string description() const { return context_->description(); }
     double context_ms() const { return context_ms_; }
     // The headless context, for callers that drive a Renderer of their own on it (the editor
@@ -78,6 +95,9 @@ private:
     std::map<std::string, std::unique_ptr<Renderer>> renderers_;  // by pipeline file
     std::map<std::string, std::uint64_t> uploaded_ids_;            // by pipeline file: scene_id of its last upload
     double context_ms_ = 0;
+    EarlyTextures early_;  // from upload_while_loading(), for the next render
+    double early_upload_ms_ = 0;
+    int early_textures_ = 0;
     std::map<std::string, PhaseTimes> prepared_times_;  // by key: what prepare() took, until a render reports it
 };
 

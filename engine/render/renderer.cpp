@@ -60,6 +60,8 @@ Renderer::~Renderer() = default;
 
 void Renderer::upload(const Scene& scene) { gpu_.upload(scene, nullptr, UploadOptions{}); }
 
+void Renderer::upload(const Scene& scene, EarlyTextures& early) { gpu_.upload(scene, nullptr, UploadOptions{.early = &early}); }
+
 void Renderer::upload(Scene& scene, const UploadOptions& options) {
     gpu_.upload(scene, options.release_cpu_copies ? &scene : nullptr, options);
 }

@@ -38,6 +38,8 @@ public:
     // Uploads meshes and textures (call again after the scene's assets change). The scene keeps
     // its CPU copies, so it can be uploaded again (tests, snapshot batches, the viewer).
     void upload(const Scene& scene);
+    // The same, adopting the textures uploaded while it loaded (UploadOptions::early).
+    void upload(const Scene& scene, EarlyTextures& early);
     // The same, and with options.release_cpu_copies it frees the scene's CPU copies as they
     // reach the GPU (see UploadOptions). A separate overload because only it may change the
     // scene: a const Scene can never lose its pixels by accident.

@@ -19,6 +19,7 @@ Scene scene_from_gltf(const std::filesystem::path& file, const SceneLoadOptions&
     GltfLoadOptions gltf_options;
     gltf_options.decode_images = options.decode_images;
     gltf_options.build_mip_chains = options.build_mip_chains;
+    gltf_options.handoff = options.handoff;
     GltfAsset asset = load_gltf(file, gltf_options);
     Scene scene;
     scene.file = file;

@@ -80,6 +80,7 @@ void SceneReader::place_gltf(JsonObject& o, Entity e) {
             gltf_options.paths = &state_.paths;  // the scene's roots, not the glTF's own project
             gltf_options.decode_images = state_.options.decode_images;  // eclat check reads headers only
             gltf_options.build_mip_chains = state_.options.build_mip_chains;
+            gltf_options.handoff = state_.options.handoff;
             loaded.asset = std::make_unique<GltfAsset>(load_gltf(path, gltf_options));
         } catch (const Error& err) {
             o.fail("gltf", err.what());

@@ -6,6 +6,8 @@
 
 namespace eclat {
 
+class ImageHandoff;  // assets/image_handoff.hpp
+
 struct SceneLoadOptions {
     // Where to collect errors (eclat check): the load then goes on past a failing include,
     // material, entity, glTF file or image and records each error; null throws the first.
@@ -20,6 +22,9 @@ struct SceneLoadOptions {
     // (ImageData::mips), so an upload only sends them: for consumers that upload (render,
     // snapshot, contact sheet). Costs +33 % of those images' bytes until they are uploaded.
     bool build_mip_chains = false;
+    // With build_mip_chains: each glTF image with its chain is offered here as soon as it is
+    // decoded (GltfLoadOptions::handoff), so the consumer can upload it while the rest decode.
+    ImageHandoff* handoff = nullptr;
 };
 
 // A load whose images go to the GPU next (eclat render, snapshot, contact-sheet).

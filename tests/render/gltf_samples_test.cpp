@@ -226,31 +226,35 @@ TEST(GltfSamples, NormalTangentMirrorCheckFailsWhenHandednessIsIgnored) {
     EXPECT_GT(bad.worst_difference, 0.5);
 }
 
-// SceneLoadOptions::build_mip_chains: each image a material samples in one colour space carries
-// the chain build_mip_chain gives for that space (built on its decode thread, from the JSON's
-// materials: external files and embedded images both), no other image does, and a render
-// drawn from those chains is byte-identical to one that builds them at upload. At 64×64 the
-// helmets are drawn from their deep levels, so a chain in the wrong space would show.
+// SceneLoadOptions::build_mip_chains: each image a material samples with mipmaps in one colour
+// space carries the chain build_mip_chain gives for that space (built on its decode thread, from
+// the JSON's materials and samplers: external files and embedded images both), no other image
+// does (TextureTransformTest's minFilter LINEAR reads level 0 alone), and a render drawn from
+// those chains is byte-identical to one that builds them at upload. At 64×64 the helmets are
+// drawn from their deep levels, so a chain in the wrong space would show.
 TEST(GltfSamples, MipChainsBuiltWithTheLoadMatchThoseBuiltAtUpload) {
     REQUIRE_SAMPLES();
-    const char* files[] = {"DamagedHelmet/glTF-Binary/DamagedHelmet.glb", "FlightHelmet/glTF/FlightHelmet.gltf"};
+    const char* files[] = {"DamagedHelmet/glTF-Binary/DamagedHelmet.glb", "FlightHelmet/glTF/FlightHelmet.gltf",
+                           "TextureTransformTest/glTF/TextureTransformTest.gltf"};
+    std::size_t chained_files = 0;
     for (const char* name : files) {
         const auto file = samples_root() / name;
         if (!std::filesystem::exists(file)) continue;
         Scene plain = scene_from_gltf(file);
         Scene chained = scene_from_gltf(file, load_options_for_upload());
         ASSERT_EQ(plain.images.size(), chained.images.size()) << name;
-        std::vector<int> spaces(chained.images.size(), 0);  // bit 0: sampled linear, bit 1: as sRGB
+        // Bit 0: sampled linear with mipmaps, bit 1: as sRGB with mipmaps.
+        std::vector<int> spaces(chained.images.size(), 0);
         for (const Material& m : chained.materials)
             for (int k = 0; k < kMapCount; ++k)
-                if (m.maps[k].image >= 0)
+                if (m.maps[k].image >= 0 && m.maps[k].mipmaps)
                     spaces[static_cast<std::size_t>(m.maps[k].image)] |= is_color_map(static_cast<MapKind>(k)) ? 2 : 1;
         std::size_t with_chain = 0;
         for (std::size_t i = 0; i < chained.images.size(); ++i) {
             const ImageData& image = chained.images[i];
             EXPECT_TRUE(plain.images[i].mips.empty()) << name << " image " << i;
             if (spaces[i] != 1 && spaces[i] != 2) {
-                EXPECT_TRUE(image.mips.empty()) << name << " image " << i << " is not sampled in one colour space";
+                EXPECT_TRUE(image.mips.empty()) << name << " image " << i << " is not sampled with mipmaps in one colour space";
                 continue;
             }
             ++with_chain;
@@ -262,11 +266,12 @@ TEST(GltfSamples, MipChainsBuiltWithTheLoadMatchThoseBuiltAtUpload) {
                 EXPECT_TRUE(image.mips[level].pixels == expected[level].pixels)
                     << name << " image " << i << " level " << level + 1;
         }
-        EXPECT_GT(with_chain, 0u) << name;
+        chained_files += with_chain > 0;
         const RenderedImage a = render(plain, {64, 64});
         const RenderedImage b = render(chained, {64, 64});
         EXPECT_TRUE(a.rgba8 == b.rgba8) << name << ": drawn from the load's chains, the render changed";
     }
+    EXPECT_GE(chained_files, 2u) << "the helmets' maps read mipmaps: they must carry chains";
 }
 
 }  // namespace

@@ -1,0 +1,60 @@
+#pragma once
+// Decoded images handed from a load's decode threads to the thread that uploads them, each as
+// soon as it (and its mip chain) is decoded, while the other images still decode: the GL
+// thread of `eclat render` uploads them instead of waiting for the whole scene (render verb,
+// docs/architecture.md "Upload"). No GL here; the consumer decides what taking an image means.
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+
+#include "assets/image.hpp"
+
+namespace eclat {
+
+class ImageHandoff {
+public:
+    // One decoded image on offer. `image` (pixels and chain) belongs to the decode thread, which
+    // waits until the consumer's `take` has returned: the consumer reads it there and keeps no
+    // pointer. `srgb` is the colour space its materials sample it in; `mipmaps`, whether any of
+    // them reads mipmaps (then `image->mips` is the chain for that space).
+    struct Offer {
+        const ImageData* image = nullptr;
+        bool srgb = false;
+        bool mipmaps = false;
+        std::uint64_t id = 0;  // nonzero, unique in this process: what ImageData::upload_id becomes
+    };
+
+    ImageHandoff() = default;
+    ImageHandoff(const ImageHandoff&) = delete;  // decode threads hold a pointer to it
+    ImageHandoff& operator=(const ImageHandoff&) = delete;
+
+    // Decode thread: offers `image` and waits until the consumer took it (its id, also written
+    // to image.upload_id) or will not (0: closed, or `take` threw). Returns at once when closed.
+    std::uint64_t offer(ImageData& image, bool srgb, bool mipmaps);
+    // Producer: no more offers come (the load finished, or failed). serve() then returns once
+    // the offers already made are taken.
+    void finish();
+    // Consumer: runs `take` on this thread for each offer, in the order they came, until
+    // finish(). `take` returning false or throwing declines the offer (offer() returns 0; the
+    // exception is rethrown after close()).
+    void serve(const std::function<bool(const Offer&)>& take);
+    // Consumer: takes nothing more; waiting and later offers return 0. Idempotent; a consumer
+    // that stops before finish() (an error on its side) must call it, or offers wait forever.
+    void close();
+
+private:
+    struct Pending {
+        Offer offer;
+        bool answered = false;
+        bool taken = false;
+    };
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<Pending*> queue_;  // offers not yet served; each lives on its decode thread's stack
+    bool finished_ = false;
+    bool closed_ = false;
+};
+
+}  // namespace eclat
