@@ -10,7 +10,7 @@
 namespace eclat::test {
 namespace {
 
-// A fine checker, minified about 4× at 64×64: a sampler that reads mipmaps draws it grey, one
+// A one-texel checker, minified 4× at 64×64: a sampler that reads mipmaps draws it grey, one
 // that reads level 0 alone aliases, so the two differ wherever the plane is.
 ImageData checker(int size) {
     ImageData image;
@@ -31,7 +31,7 @@ ImageData checker(int size) {
 // same image with mipmaps: the texture must then carry the chain.
 Scene checker_plane(bool mipmaps, bool shadow_user) {
     Scene scene = empty_scene();
-    scene.camera.position = {0, 0, 1.2f};
+    scene.camera.position = {0, 0, 4.8f};  // the 4-unit plane just fills the 45° view
     scene.ambient = {glm::vec3(1), 1.0f};
     scene.images.push_back(checker(256));
     scene.image_files.push_back("(checker)");
