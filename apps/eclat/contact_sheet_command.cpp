@@ -84,9 +84,11 @@ int run_contact_sheet(const SheetOptions& o) {
         std::size_t fits = static_cast<std::size_t>(std::max(4, cell.x / 7));
         if (label_text.size() > fits) label_text = label_text.substr(0, fits - 1) + "…";
         try {
-            // Each image is uploaded on this thread as it decodes, while the others still decode.
+            // Each image is uploaded on this thread as it decodes, while the others still decode,
+            // and its pixels go then (a bare glTF file, drawn once).
             Scene scene = renderer.load_uploading(
-                [&](const SceneLoadOptions& options) { return scene_from_gltf(files[i], options); }, load_options_for_upload());
+                [&](const SceneLoadOptions& options) { return scene_from_gltf(files[i], options); }, load_options_for_upload(),
+                /*free_taken=*/true);
             apply_animation_options(o.animation, scene, /*lenient=*/true);
             apply_camera_options(o.camera, scene);  // a file without that camera fails its cell
             OffscreenRequest request;

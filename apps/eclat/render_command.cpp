@@ -76,8 +76,12 @@ int run_render(const RenderOptions& o) {
     double load_ms = 0;
     // Each image's mip chain is built on its decode thread, and the image is handed to this
     // thread as soon as both are done, to be uploaded while the other images still decode.
-    // Declared before `loading`, whose destructor waits for the load, so it outlives it.
-    ImageHandoff handoff;
+    // Declared before `loading`, whose destructor waits for the load, so it outlives it. A bare
+    // glTF file's materials are the ones its JSON names, so each image taken is all its texture
+    // needs and its pixels can go at once; a scene file's overrides may sample it otherwise.
+    const std::string scene_ext = lowercase_extension(o.scene);
+    const bool bare_gltf = scene_ext == ".gltf" || scene_ext == ".glb";
+    ImageHandoff handoff(/*free_taken=*/bare_gltf);
     std::future<Scene> loading = std::async(std::launch::async, [&o, &load_ms, &handoff, ms] {
         struct Finish {
             ImageHandoff& handoff;
@@ -95,9 +99,8 @@ int run_render(const RenderOptions& o) {
         renderer.emplace();
         // The programs too, where the pass graph is known before the scene is: --pipeline, or a
         // glTF file (always the default graph). A scene file names its own, read with the scene.
-        const std::string scene_ext = lowercase_extension(o.scene);
         if (request.pipeline) renderer->prepare(*request.pipeline, request.pass_enabled);
-        else if (scene_ext == ".gltf" || scene_ext == ".glb") renderer->prepare(default_pipeline_path(), request.pass_enabled);
+        else if (bare_gltf) renderer->prepare(default_pipeline_path(), request.pass_enabled);
         renderer->upload_while_loading(handoff);
     } catch (...) {
         // A scene error is the one to report (it names the user's file); wait for it first.

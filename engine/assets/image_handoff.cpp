@@ -1,7 +1,10 @@
 #include "assets/image_handoff.hpp"
 
+#include "assets/buffer_memory.hpp"
+
 #include <atomic>
 #include <exception>
+#include <vector>
 
 namespace eclat {
 
@@ -17,7 +20,13 @@ std::uint64_t ImageHandoff::offer(ImageData& image, bool srgb, bool mipmaps) {
     changed_.notify_all();
     changed_.wait(lock, [&] { return pending.answered; });
     if (!pending.taken) return 0;
+    lock.unlock();
     image.upload_id = pending.offer.id;
+    if (free_taken_) {
+        release_buffer(image.pixels);
+        for (ImageData& level : image.mips) release_buffer(level.pixels);
+        std::vector<ImageData>().swap(image.mips);
+    }
     return pending.offer.id;
 }
 

@@ -26,12 +26,18 @@ public:
         std::uint64_t id = 0;  // nonzero, unique in this process: what ImageData::upload_id becomes
     };
 
-    ImageHandoff() = default;
+    // `free_taken`: an image the consumer took leaves its pixels and chain there: its decode
+    // thread frees them (the ImageData keeps its size and type, as a released upload leaves it),
+    // so the load's buffers go as their textures come instead of all at once after the load,
+    // and the textures' storage can reuse their pages. For a consumer that uploads a bare glTF
+    // file once and frees its CPU copies anyway (eclat render, contact-sheet).
+    explicit ImageHandoff(bool free_taken = false) : free_taken_(free_taken) {}
     ImageHandoff(const ImageHandoff&) = delete;  // decode threads hold a pointer to it
     ImageHandoff& operator=(const ImageHandoff&) = delete;
 
     // Decode thread: offers `image` and waits until the consumer took it (its id, also written
-    // to image.upload_id) or will not (0: closed, or `take` threw). Returns at once when closed.
+    // to image.upload_id; with free_taken its pixels are freed) or will not (0: closed, or
+    // `take` threw). Returns at once when closed.
     std::uint64_t offer(ImageData& image, bool srgb, bool mipmaps);
     // Producer: no more offers come (the load finished, or failed). serve() then returns once
     // the offers already made are taken.
@@ -53,6 +59,7 @@ private:
     std::mutex mutex_;
     std::condition_variable changed_;
     std::deque<Pending*> queue_;  // offers not yet served; each lives on its decode thread's stack
+    const bool free_taken_;
     bool finished_ = false;
     bool closed_ = false;
 };

@@ -155,9 +155,7 @@ void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& o
             auto [found, added] = mipmapped.emplace(key, slot.mipmaps);
             found->second = found->second || slot.mipmaps;
             if (!added) continue;
-            const ImageData& image = scene.images.at(static_cast<std::size_t>(slot.image));
-            if (image.pixels.empty() && image.width > 0)
-                throw freed_before("image " + image_name(scene, static_cast<std::size_t>(slot.image)));
+            (void)scene.images.at(static_cast<std::size_t>(slot.image));
             keys.push_back(key);
         }
     auto image_of = [&](const std::pair<int, bool>& key) -> const ImageData& {
@@ -181,6 +179,10 @@ void GpuScene::upload(const Scene& scene, Scene* release, const UploadOptions& o
                 if (std::none_of(keys.begin(), keys.end(), [&](const auto& key) { return key.first == image; }))
                     drop_image(release->images[static_cast<std::size_t>(image)]);
     }
+    // The rest need their pixels (an image the handoff freed has none: ImageHandoff(free_taken)).
+    for (const auto& key : keys)
+        if (image_of(key).pixels.empty() && image_of(key).width > 0)
+            throw freed_before("image " + image_name(scene, static_cast<std::size_t>(key.first)));
     // Largest first: the peak of CPU + GPU bytes comes with the last upload, when every other
     // texture is already on the GPU and only the last image is still in memory as well.
     auto bytes_of = [&](const std::pair<int, bool>& key) { return texture_bytes(image_of(key), mipmapped.at(key)); };

@@ -93,8 +93,9 @@ void OffscreenRenderer::upload_while_loading(ImageHandoff& handoff) {
     }
 }
 
-Scene OffscreenRenderer::load_uploading(const std::function<Scene(const SceneLoadOptions&)>& load, SceneLoadOptions options) {
-    ImageHandoff handoff;
+Scene OffscreenRenderer::load_uploading(const std::function<Scene(const SceneLoadOptions&)>& load, SceneLoadOptions options,
+                                        bool free_taken) {
+    ImageHandoff handoff(free_taken);
     options.handoff = &handoff;
     std::future<Scene> loading = std::async(std::launch::async, [&] {
         struct Finish {

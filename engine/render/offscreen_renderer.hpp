@@ -74,8 +74,10 @@ public:
     void upload_while_loading(ImageHandoff& handoff);
     // `load(options)` on a worker thread, with a handoff in `options` that this thread serves
     // meanwhile (upload_while_loading); the scene's next render() adopts what was uploaded. A
-    // load error is thrown before an upload error (it names the user's file).
-    Scene load_uploading(const std::function<Scene(const SceneLoadOptions&)>& load, SceneLoadOptions options);
+    // load error is thrown before an upload error (it names the user's file). `free_taken`:
+    // ImageHandoff's, for a bare glTF file whose CPU copies the render releases anyway.
+    Scene load_uploading(const std::function<Scene(const SceneLoadOptions&)>& load, SceneLoadOptions options,
+                         bool free_taken = false);
     std::string description() const { return context_->description(); }
     double context_ms() const { return context_ms_; }
     // The headless context, for callers that drive a Renderer of their own on it (the editor

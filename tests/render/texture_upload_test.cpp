@@ -85,10 +85,12 @@ TEST(TextureUpload, AMapThatReadsMipmapsLaterGetsTheChainThen) {
 
 std::filesystem::path samples_root() { return std::filesystem::path(ECLAT_SOURCE_DIR) / ".." / "shared" / "gltf-samples"; }
 
-// Loaded on a worker with a handoff, served here, then rendered (what contact-sheet does).
+// Loaded on a worker with a handoff, served here, then rendered (what contact-sheet does): the
+// images taken are freed on their decode threads, so only the early textures can draw them.
 RenderedImage render_streamed(const std::filesystem::path& file, glm::ivec2 size) {
-    Scene scene = shared_renderer().load_uploading(
-        [&](const SceneLoadOptions& options) { return scene_from_gltf(file, options); }, load_options_for_upload());
+    Scene scene =
+        shared_renderer().load_uploading([&](const SceneLoadOptions& options) { return scene_from_gltf(file, options); },
+                                         load_options_for_upload(), /*free_taken=*/true);
     OffscreenRequest request;
     request.size = size;
     request.release_cpu_copies = true;

@@ -127,6 +127,18 @@ TEST_F(GltfImageUse, EachImageSampledInOneColourSpaceIsOfferedOnceDecoded) {
     EXPECT_EQ(asset.images[3].upload_id, 0u);
 }
 
+TEST_F(GltfImageUse, AHandoffThatFreesWhatItTookLeavesSizesWithoutPixels) {
+    ImageHandoff handoff(/*free_taken=*/true);
+    Served served = serve_load(write_gltf({"image0.png", "image1.png", "image2.png", "image3.png"}), upload_options(), handoff);
+    const GltfAsset asset = served.load.get();
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(asset.images[static_cast<std::size_t>(i)].pixels.empty()) << "image " << i << " was taken";
+        EXPECT_TRUE(asset.images[static_cast<std::size_t>(i)].mips.empty()) << "image " << i << " was taken";
+        EXPECT_EQ(asset.images[static_cast<std::size_t>(i)].width, 8 << i);
+    }
+    EXPECT_FALSE(asset.images[3].pixels.empty()) << "image 3 was not offered: it keeps its pixels";
+}
+
 TEST_F(GltfImageUse, AFailedImageStillEndsTheServingAndNamesItsPointer) {
     ImageHandoff handoff;
     Served served = serve_load(write_gltf({"image0.png", "image1.png", "no-such-image.png", "image3.png"}), upload_options(),
