@@ -15,7 +15,7 @@ std::atomic<std::uint64_t> next_id{1};
 std::uint64_t ImageHandoff::offer(ImageData& image, bool srgb, bool mipmaps) {
     Pending pending{Offer{&image, srgb, mipmaps, next_id.fetch_add(1)}};
     std::unique_lock lock(mutex_);
-    if (closed_) return 0;
+    if (closed_ || !accepting_) return 0;
     queue_.push_back(&pending);
     changed_.notify_all();
     changed_.wait(lock, [&] { return pending.answered; });
@@ -28,6 +28,11 @@ std::uint64_t ImageHandoff::offer(ImageData& image, bool srgb, bool mipmaps) {
         std::vector<ImageData>().swap(image.mips);
     }
     return pending.offer.id;
+}
+
+void ImageHandoff::accept() {
+    std::lock_guard lock(mutex_);
+    accepting_ = true;
 }
 
 void ImageHandoff::finish() {

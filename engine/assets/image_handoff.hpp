@@ -35,9 +35,14 @@ public:
     ImageHandoff(const ImageHandoff&) = delete;  // decode threads hold a pointer to it
     ImageHandoff& operator=(const ImageHandoff&) = delete;
 
+    // Consumer: from now on offers wait for serve(). Before, an offer returns 0 at once: an
+    // image decoded while the consumer cannot take it yet (eclat render: its context is still
+    // coming up) goes the ordinary way, uploaded after the load, instead of holding its decode
+    // thread and, through it, the load until the consumer is ready.
+    void accept();
     // Decode thread: offers `image` and waits until the consumer took it (its id, also written
     // to image.upload_id; with free_taken its pixels are freed) or will not (0: closed, or
-    // `take` threw). Returns at once when closed.
+    // `take` threw). Returns 0 at once when closed or not accepting yet.
     std::uint64_t offer(ImageData& image, bool srgb, bool mipmaps);
     // Producer: no more offers come (the load finished, or failed). serve() then returns once
     // the offers already made are taken.
@@ -60,6 +65,7 @@ private:
     std::condition_variable changed_;
     std::deque<Pending*> queue_;  // offers not yet served; each lives on its decode thread's stack
     const bool free_taken_;
+    bool accepting_ = false;
     bool finished_ = false;
     bool closed_ = false;
 };

@@ -77,6 +77,7 @@ bool OffscreenRenderer::prepare(const std::filesystem::path& pipeline, const std
 }
 
 void OffscreenRenderer::upload_while_loading(ImageHandoff& handoff) {
+    handoff.accept();
     try {
         handoff.serve([&](const ImageHandoff::Offer& offer) {
             const auto start = Clock::now();
@@ -96,6 +97,7 @@ void OffscreenRenderer::upload_while_loading(ImageHandoff& handoff) {
 Scene OffscreenRenderer::load_uploading(const std::function<Scene(const SceneLoadOptions&)>& load, SceneLoadOptions options,
                                         bool free_taken) {
     ImageHandoff handoff(free_taken);
+    handoff.accept();  // this thread serves from the start
     options.handoff = &handoff;
     std::future<Scene> loading = std::async(std::launch::async, [&] {
         struct Finish {

@@ -67,7 +67,8 @@ public:
     // loads on another thread). False, and nothing cached, when the pipeline fails: render()
     // then reports that error itself.
     bool prepare(const std::filesystem::path& pipeline, const std::map<std::string, bool>& pass_enabled = {});
-    // Serves `handoff` (assets/image_handoff.hpp) until its load finishes: each image offered
+    // Accepts and serves `handoff` (assets/image_handoff.hpp) until its load finishes (images
+    // decoded before this call were declined and upload with the scene): each image offered
     // is uploaded as a texture now, while the others still decode, and the next render() of
     // that scene adopts it (UploadOptions::early) instead of uploading it then. A texture no
     // map of that scene samples is freed by that render. On error, closes the handoff.

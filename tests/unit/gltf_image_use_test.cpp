@@ -92,6 +92,7 @@ struct Served {
 
 Served serve_load(const fs::path& file, GltfLoadOptions options, ImageHandoff& handoff) {
     options.handoff = &handoff;
+    handoff.accept();  // before the load starts, so no offer comes too early
     Served served;
     served.load = std::async(std::launch::async, [file, options, &handoff] {
         struct Finish {

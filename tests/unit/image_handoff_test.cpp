@@ -20,6 +20,7 @@ ImageData image_of_width(int width) {
 
 TEST(ImageHandoff, EachOfferIsTakenOnTheServingThreadAndGetsItsId) {
     ImageHandoff handoff;
+    handoff.accept();
     ImageData a = image_of_width(3), b = image_of_width(5);
     auto offer_a = std::async(std::launch::async, [&] { return handoff.offer(a, true, true); });
     auto offer_b = std::async(std::launch::async, [&] { return handoff.offer(b, false, false); });
@@ -55,6 +56,7 @@ TEST(ImageHandoff, EachOfferIsTakenOnTheServingThreadAndGetsItsId) {
 
 TEST(ImageHandoff, ADeclinedOfferLeavesTheImageWithoutAnId) {
     ImageHandoff handoff;
+    handoff.accept();
     ImageData a = image_of_width(2);
     auto offer = std::async(std::launch::async, [&] {
         const std::uint64_t id = handoff.offer(a, true, true);
@@ -68,6 +70,7 @@ TEST(ImageHandoff, ADeclinedOfferLeavesTheImageWithoutAnId) {
 
 TEST(ImageHandoff, CloseReleasesWaitingOffersAndRefusesLaterOnes) {
     ImageHandoff handoff;
+    handoff.accept();
     ImageData a = image_of_width(2), b = image_of_width(2);
     // Nobody serves: without close() this offer would wait forever.
     auto waiting = std::async(std::launch::async, [&] { return handoff.offer(a, true, true); });
@@ -81,12 +84,31 @@ TEST(ImageHandoff, CloseReleasesWaitingOffersAndRefusesLaterOnes) {
 
 TEST(ImageHandoff, AThrowingConsumerDeclinesClosesAndRethrows) {
     ImageHandoff handoff;
+    handoff.accept();
     ImageData a = image_of_width(2), b = image_of_width(2);
     auto first = std::async(std::launch::async, [&] { return handoff.offer(a, true, true); });
     EXPECT_THROW(handoff.serve([](const ImageHandoff::Offer&) -> bool { throw std::runtime_error("no GL"); }),
                  std::runtime_error);
     EXPECT_EQ(first.get(), 0u);
     EXPECT_EQ(handoff.offer(b, true, true), 0u);  // closed: a load after the failure is not held up
+}
+
+TEST(ImageHandoff, BeforeAcceptAnOfferIsDeclinedAtOnce) {
+    ImageHandoff handoff;
+    ImageData a = image_of_width(2), b = image_of_width(2);
+    EXPECT_EQ(handoff.offer(a, true, true), 0u);  // nobody serves yet: it would wait forever
+    EXPECT_EQ(a.upload_id, 0u);
+    EXPECT_FALSE(a.pixels.empty());
+    handoff.accept();
+    auto later = std::async(std::launch::async, [&] {
+        const std::uint64_t id = handoff.offer(b, true, true);
+        handoff.finish();
+        return id;
+    });
+    int served = 0;
+    handoff.serve([&](const ImageHandoff::Offer& offer) { return ++served > 0 && offer.image == &b; });
+    EXPECT_NE(later.get(), 0u);
+    EXPECT_EQ(served, 1);
 }
 
 TEST(ImageHandoff, ServeReturnsAtFinishWhenNothingWasOffered) {
