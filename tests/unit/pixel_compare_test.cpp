@@ -20,6 +20,8 @@
 #include "assets/image_compare.hpp"
 #include "assets/pixel_compare.hpp"
 
+#include "test_files.hpp"
+
 namespace fs = std::filesystem;
 namespace OIIO = OIIO_NAMESPACE;
 using eclat::CompareBackend;
@@ -27,15 +29,10 @@ using eclat::CompareMetric;
 using eclat::CompareResult;
 using eclat::CompareTolerance;
 
-namespace {
-fs::path fresh_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    fs::path dir = fs::path(::testing::TempDir()) / (std::string("eclat_") + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using eclat_test::fresh_dir;
+using eclat_test::write_oiio_image;
 
+namespace {
 bool oiio_module_mapped() {
     std::ifstream maps("/proc/self/maps");
     std::string line;
@@ -66,16 +63,6 @@ std::vector<std::uint8_t> changed(std::vector<std::uint8_t> rgba, int delta, std
         rgba[p * 4 + static_cast<std::size_t>(channel)] = static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v);
     }
     return rgba;
-}
-
-void write_raw(const fs::path& path, int width, int height, int channels, OIIO::TypeDesc type, const void* data) {
-    auto out = OIIO::ImageOutput::create(path.string());
-    ASSERT_TRUE(out) << OIIO::geterror();
-    OIIO::ImageSpec spec(width, height, channels, type);
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    ASSERT_TRUE(out->open(path.string(), spec)) << out->geterror();
-    ASSERT_TRUE(out->write_image(type, data)) << out->geterror();
-    ASSERT_TRUE(out->close()) << out->geterror();
 }
 
 // Both comparisons of one render with one golden, diff images included.
@@ -255,14 +242,14 @@ TEST(PixelCompare, GoldensOnlyOpenImageIOReadsAlikeGoToIt) {
     std::vector<std::uint8_t> rgb;
     for (std::size_t i = 0; i < golden.size(); ++i)
         if (i % 4 != 3) rgb.push_back(golden[i]);
-    write_raw(dir / "rgb.png", kWidth, kHeight, 3, OIIO::TypeDesc::UINT8, rgb.data());
+    write_oiio_image(dir / "rgb.png", kWidth, kHeight, 3, OIIO::TypeDesc::UINT8, rgb.data());
     const CompareResult three = eclat::compare_rgba8(golden, kWidth, kHeight, dir / "rgb.png", standard);
     EXPECT_EQ(three.backend, CompareBackend::oiio);
     EXPECT_TRUE(three.size_mismatch);  // 3 channels against 4, as before
 
     std::vector<std::uint16_t> wide(golden.begin(), golden.end());
     for (auto& v : wide) v = static_cast<std::uint16_t>(v * 257);
-    write_raw(dir / "sixteen.png", kWidth, kHeight, 4, OIIO::TypeDesc::UINT16, wide.data());
+    write_oiio_image(dir / "sixteen.png", kWidth, kHeight, 4, OIIO::TypeDesc::UINT16, wide.data());
     const CompareResult sixteen = eclat::compare_rgba8(golden, kWidth, kHeight, dir / "sixteen.png", standard);
     EXPECT_EQ(sixteen.backend, CompareBackend::oiio);
     EXPECT_TRUE(sixteen.passed) << sixteen.summary();

@@ -18,18 +18,15 @@
 #include "assets/image_codecs.hpp"
 #include "assets/png_inflate.hpp"
 
+#include "test_files.hpp"
+
 namespace fs = std::filesystem;
 namespace OIIO = OIIO_NAMESPACE;
 
-namespace {
-fs::path fresh_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    fs::path dir = fs::path(::testing::TempDir()) / (std::string("eclat_") + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
+using eclat_test::fresh_dir;
+using eclat_test::write_oiio_image;
 
+namespace {
 std::vector<std::uint8_t> read_file(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -49,16 +46,6 @@ std::vector<std::uint8_t> pixels(int width, int height, int channels, std::uint3
                     std::clamp(base + (c == 3 ? 0 : noise), 0, 255));
             }
     return out;
-}
-
-void write_oiio(const fs::path& path, int width, int height, int channels, OIIO::TypeDesc type, const void* data) {
-    auto out = OIIO::ImageOutput::create(path.string());
-    ASSERT_TRUE(out) << OIIO::geterror();
-    OIIO::ImageSpec spec(width, height, channels, type);
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    ASSERT_TRUE(out->open(path.string(), spec)) << out->geterror();
-    ASSERT_TRUE(out->write_image(type, data)) << out->geterror();
-    ASSERT_TRUE(out->close()) << out->geterror();
 }
 
 // PNG's CRC-32 (bit by bit), for chunks made here.
@@ -107,7 +94,7 @@ TEST(PngInflate, PlainFilesDecodeToLibspngsBytes) {
         for (int channels : {3, 4}) {
             const fs::path theirs = dir / ("libpng-" + std::to_string(channels) + "-" + size + ".png");
             const std::vector<std::uint8_t> p = pixels(w, h, channels, 2);
-            write_oiio(theirs, w, h, channels, OIIO::TypeDesc::UINT8, p.data());
+            write_oiio_image(theirs, w, h, channels, OIIO::TypeDesc::UINT8, p.data());
             EXPECT_TRUE(takes_and_matches(read_file(theirs), "libpng " + std::to_string(channels) + " channels " + size));
         }
     }
@@ -122,10 +109,10 @@ TEST(PngInflate, LeavesOtherFilesToLibspng) {
         EXPECT_FALSE(eclat::inflate_plain_png(png.data(), png.size(), w, h, work.data()));
     };
     const std::vector<std::uint8_t> grey = pixels(w, h, 1, 3);
-    write_oiio(dir / "grey.png", w, h, 1, OIIO::TypeDesc::UINT8, grey.data());
+    write_oiio_image(dir / "grey.png", w, h, 1, OIIO::TypeDesc::UINT8, grey.data());
     declined(read_file(dir / "grey.png"), "grey");
     std::vector<std::uint16_t> wide(static_cast<std::size_t>(w) * h * 4, 40000);
-    write_oiio(dir / "sixteen.png", w, h, 4, OIIO::TypeDesc::UINT16, wide.data());
+    write_oiio_image(dir / "sixteen.png", w, h, 4, OIIO::TypeDesc::UINT16, wide.data());
     declined(read_file(dir / "sixteen.png"), "16-bit");
 
     eclat::save_image_rgba8(dir / "plain.png", w, h, pixels(w, h, 4, 4));
