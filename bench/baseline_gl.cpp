@@ -233,28 +233,13 @@ BENCHMARK(BM_SteadyFrameMinimalGL)
 // whichever benchmark happened to run at the time. Target: ratio <= 1.05 (the engine's frame
 // takes its direct path, graph/direct_path.hpp; the baseline is one pass into sRGB8).
 void BM_EngineOverMinimalGL(benchmark::State& state) {
-    using Clock = std::chrono::steady_clock;
     EngineScene& s = engine_scene("scenes/lab/phong.json");
     const FrameSettings settings = frame_settings(s.scene);
     MinimalGl gl;
     gl.draw();
     glFinish();
-    double engine_s = 0, baseline_s = 0;
-    for (auto _ : state) {
-        auto t0 = Clock::now();
-        s.renderer->render(s.scene, settings);
-        glFinish();
-        auto t1 = Clock::now();
-        gl.draw();
-        glFinish();
-        auto t2 = Clock::now();
-        engine_s += std::chrono::duration<double>(t1 - t0).count();
-        baseline_s += std::chrono::duration<double>(t2 - t1).count();
-    }
-    const double n = static_cast<double>(state.iterations());
-    state.counters["engine_ms"] = engine_s * 1e3 / n;
-    state.counters["baseline_ms"] = baseline_s * 1e3 / n;
-    state.counters["ratio"] = engine_s / baseline_s;
+    time_paired(
+        state, "engine", [&] { s.renderer->render(s.scene, settings); }, "baseline", [&] { gl.draw(); });
 }
 BENCHMARK(BM_EngineOverMinimalGL)
     ->Unit(benchmark::kMillisecond)

@@ -2,6 +2,10 @@
 // Shared by the frame benchmarks: the environment every run needs, one headless context per
 // process (creating a context per benchmark would only add untimed noise), and the engine's
 // cached setup per scene so repetitions reuse uploaded meshes and built programs.
+#include <benchmark/benchmark.h>
+#include <epoxy/gl.h>
+
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -45,6 +49,30 @@ inline FrameSettings frame_settings(const Scene& scene) {
     FrameSettings settings;
     settings.view = scene.view;
     return settings;
+}
+
+// Two frames timed in turn every iteration, each to glFinish, so a neighbour stealing CPU (2
+// cores, shared with llvmpipe's threads) slows both alike: counters `<a>_ms`, `<b>_ms` (means)
+// and `ratio` = a / b.
+template <typename A, typename B>
+void time_paired(benchmark::State& state, const char* a_name, A&& a, const char* b_name, B&& b) {
+    using Clock = std::chrono::steady_clock;
+    double a_s = 0, b_s = 0;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        a();
+        glFinish();
+        const auto t1 = Clock::now();
+        b();
+        glFinish();
+        const auto t2 = Clock::now();
+        a_s += std::chrono::duration<double>(t1 - t0).count();
+        b_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters[std::string(a_name) + "_ms"] = a_s * 1e3 / n;
+    state.counters[std::string(b_name) + "_ms"] = b_s * 1e3 / n;
+    state.counters["ratio"] = a_s / b_s;
 }
 
 // Frees the cached scenes, then the context, while GL is still usable (called from main, so

@@ -119,7 +119,6 @@ void BM_PassTimesDamagedHelmet(benchmark::State& state) {
 // on the context's renderbuffer, which takes no view (the shader encodes with pow()), frames
 // alternating so a neighbour's load slows both alike. ratio < 1: the target's encode is cheaper.
 void run_encode_pair(benchmark::State& state, const std::string& scene_path) {
-    using Clock = std::chrono::steady_clock;
     if (!std::filesystem::exists(source_path(scene_path))) {
         state.SkipWithError(("no " + scene_path + " (the shared samples are absent)").c_str());
         return;
@@ -138,22 +137,9 @@ void run_encode_pair(benchmark::State& state, const std::string& scene_path) {
         state.SkipWithError("the two renderers did not take the direct path's two encodes");
         return;
     }
-    double target_s = 0, shader_s = 0;
-    for (auto _ : state) {
-        auto t0 = Clock::now();
-        s.renderer->render(s.scene, settings);
-        glFinish();
-        auto t1 = Clock::now();
-        shader->render(s.scene, settings);
-        glFinish();
-        auto t2 = Clock::now();
-        target_s += std::chrono::duration<double>(t1 - t0).count();
-        shader_s += std::chrono::duration<double>(t2 - t1).count();
-    }
-    const double n = static_cast<double>(state.iterations());
-    state.counters["target_encode_ms"] = target_s * 1e3 / n;
-    state.counters["shader_encode_ms"] = shader_s * 1e3 / n;
-    state.counters["ratio"] = target_s / shader_s;
+    time_paired(
+        state, "target_encode", [&] { s.renderer->render(s.scene, settings); }, "shader_encode",
+        [&] { shader->render(s.scene, settings); });
 }
 
 void BM_EncodeInTargetOverShaderPhong(benchmark::State& state) { run_encode_pair(state, "scenes/lab/phong.json"); }
