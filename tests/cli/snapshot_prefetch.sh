@@ -57,5 +57,36 @@ for jobs in 1 2; do
   want=$([[ $jobs -eq 1 ]] && echo 4 || echo 2)
   check "-j $jobs: subjects loaded ahead ($prefetched of 5, at least $want; the broken one is a failed load)" $([[ $prefetched -ge $want ]]; echo $?)
 done
+# Textures uploaded while a prefetched load still decodes (its image handoff, served by the
+# case that waits for it): byte-identical to uploading them with the scene. Big images make the
+# first case's load outlast the context and programs, so some usually arrive that way; how many
+# is reported, not asserted (it depends on the machine's load).
+samples="$root/../shared/gltf-samples"
+if [[ -d "$samples" ]]; then
+  cat > "$work/big.snapshots.json" <<JSON
+{
+  "options": {"size": "160x90"},
+  "cases": [
+    {"name": "helmet", "subject": "$samples/DamagedHelmet/glTF-Binary/DamagedHelmet.glb"},
+    {"name": "bottle", "subject": "$samples/WaterBottle/glTF/WaterBottle.gltf"},
+    {"name": "helmet-normal", "subject": "$samples/DamagedHelmet/glTF-Binary/DamagedHelmet.glb", "view": "normal"},
+    {"name": "bottle-diffuse", "subject": "$samples/WaterBottle/glTF/WaterBottle.gltf", "view": "diffuse"}
+  ]
+}
+JSON
+  big() { "$eclat" snapshot "$work/big.snapshots.json" --out "$work/out" --json "$@" 2>/dev/null; }
+  big --goldens "$work/g-big-ahead" --update > "$work/big-ahead.json"
+  big --goldens "$work/g-big-plain" --update --no-prefetch > "$work/big-plain.json"
+  same=0
+  for f in "$work/g-big-plain"/big/*.png; do cmp -s "$f" "$work/g-big-ahead/big/$(basename "$f")" || same=1; done
+  n=$(ls "$work/g-big-ahead"/big/*.png 2>/dev/null | wc -l)
+  early=$(jq '[.cases[].phases.earlyTextures] | add' "$work/big-ahead.json")
+  check "glTF samples: 4 renders byte-identical with textures uploaded while loading ($early) and without" \
+    $([[ $same -eq 0 && $n -eq 4 ]]; echo $?) "n=$n"
+  check "glTF samples: --no-prefetch uploads nothing while loading" \
+    $([[ $(jq '[.cases[].phases.earlyTextures] | add' "$work/big-plain.json") -eq 0 ]]; echo $?)
+else
+  echo "(no glTF samples at $samples: the handoff checks are left out)"
+fi
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

@@ -67,8 +67,11 @@ RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject, con
             apply_camera_options(c.options.camera, scene);
         };
         auto load = [&]() -> Scene {
+            // A load still running: this thread uploads its images as they decode meanwhile
+            // (the first case's context and programs are up by now), and the render adopts them.
+            auto serve = [&](ImageHandoff& handoff) { renderer_->upload_while_loading(handoff); };
             if (settings_.prefetch)
-                if (std::optional<Scene> ahead = prefetch_.take(c.subject)) {
+                if (std::optional<Scene> ahead = prefetch_.take(c.subject, serve)) {
                     out.result.prefetched = true;
                     return std::move(*ahead);
                 }
@@ -100,6 +103,7 @@ RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject, con
         out.result.phases.upload_ms = image.times.upload_ms;
         out.result.phases.draw_ms = image.times.draw_ms;
         out.result.phases.readback_ms = image.times.readback_ms;
+        out.result.phases.early_textures = image.times.early_adopted;
         // The context (first case of a worker) and the pass graph's programs (first case of a graph).
         out.result.phases.setup_ms = (first ? image.times.context_ms : 0.0) + image.times.pipeline_ms + image.times.shaders_ms;
         out.size = image.size;

@@ -17,8 +17,13 @@ Json CaseResult::to_json() const {
               {"message", message}, {"ms", ms},
               {"subject", subject}, {"golden", golden},
               {"render", render},   {"diff", diff}};
-    j["phases"] = {{"setupMs", phases.setup_ms}, {"loadMs", phases.load_ms},         {"uploadMs", phases.upload_ms},
-                   {"drawMs", phases.draw_ms},   {"readbackMs", phases.readback_ms}, {"finishMs", phases.finish_ms}};
+    j["phases"] = {{"setupMs", phases.setup_ms},
+                   {"loadMs", phases.load_ms},
+                   {"uploadMs", phases.upload_ms},
+                   {"drawMs", phases.draw_ms},
+                   {"readbackMs", phases.readback_ms},
+                   {"finishMs", phases.finish_ms},
+                   {"earlyTextures", phases.early_textures}};
     j["prefetched"] = prefetched;
     if (!metric.empty())
         j["comparison"] = {{"metric", metric},
@@ -46,7 +51,8 @@ CaseResult CaseResult::from_json(const Json& j) {
     if (j.contains("phases")) {
         const Json& p = j["phases"];
         r.phases = {p.at("setupMs").get<double>(), p.at("loadMs").get<double>(),     p.at("uploadMs").get<double>(),
-                    p.at("drawMs").get<double>(),  p.at("readbackMs").get<double>(), p.at("finishMs").get<double>()};
+                    p.at("drawMs").get<double>(),  p.at("readbackMs").get<double>(), p.at("finishMs").get<double>(),
+                    p.value("earlyTextures", 0)};
     }
     r.prefetched = j.value("prefetched", false);
     if (j.contains("comparison")) {

@@ -25,6 +25,9 @@ struct CaseResult {
     // case's render on the worker's second thread.
     struct Phases {
         double setup_ms = 0, load_ms = 0, upload_ms = 0, draw_ms = 0, readback_ms = 0, finish_ms = 0;
+        // Textures uploaded while a prefetched load was still decoding (inside load_ms) and
+        // adopted by this case's upload (ScenePrefetch::take serving its image handoff).
+        int early_textures = 0;
     } phases;
     bool prefetched = false;  // the scene was loaded ahead, while the worker drew (ScenePrefetch)
     std::string subject;      // the file drawn ("" for MISSING)

@@ -1,6 +1,7 @@
 #include "snapshot/scene_prefetch.hpp"
 
 #include <chrono>
+#include <exception>
 
 #include "scene/gltf_scene.hpp"
 
@@ -27,6 +28,7 @@ void ScenePrefetch::drop() {
             // A hint's failed load: the case that draws the file loads it again and reports it.
         }
     }
+    handoff_.reset();
     stamp_.reset();
 }
 
@@ -39,11 +41,23 @@ void ScenePrefetch::start(const std::filesystem::path& file) {
     drop();
     stamp_ = s;
     ++started_;
+    // Offers wait only once a case serves it (ImageHandoff::accept); until then every image goes
+    // into the scene as without it. The cache may draw the scene again: its copies stay.
+    handoff_ = std::make_unique<ImageHandoff>(/*free_taken=*/false);
+    ImageHandoff* handoff = handoff_.get();
     // The path as the case names it: load errors then read as they do without the prefetch.
-    loading_ = std::async(std::launch::async, [file] { return load_any_scene(file, load_options_for_upload()); });
+    loading_ = std::async(std::launch::async, [file, handoff] {
+        struct Finish {
+            ImageHandoff& handoff;
+            ~Finish() { handoff.finish(); }  // loaded or failed: no more images come
+        } finish{*handoff};
+        SceneLoadOptions options = load_options_for_upload();
+        options.handoff = handoff;
+        return load_any_scene(file, options);
+    });
 }
 
-std::optional<Scene> ScenePrefetch::take(const std::filesystem::path& file) {
+std::optional<Scene> ScenePrefetch::take(const std::filesystem::path& file, const std::function<void(ImageHandoff&)>& serve) {
     if (!stamp_) return std::nullopt;
     const Stamp s = stamp(file);
     if (stamp_->file != s.file) return std::nullopt;
@@ -53,7 +67,19 @@ std::optional<Scene> ScenePrefetch::take(const std::filesystem::path& file) {
     }
     stamp_.reset();
     ++taken_;
-    return loading_.get();  // rethrows the load's error for this case
+    const std::unique_ptr<ImageHandoff> handoff = std::move(handoff_);  // freed once the load ended
+    std::exception_ptr serve_error;
+    if (serve && loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        try {
+            serve(*handoff);  // returns when the load finished (or it closed the handoff, throwing)
+        } catch (...) {
+            handoff->close();  // images still on offer go back to their decode threads untaken
+            serve_error = std::current_exception();
+        }
+    }
+    Scene scene = loading_.get();  // rethrows the load's error for this case
+    if (serve_error) std::rethrow_exception(serve_error);
+    return scene;
 }
 
 }  // namespace eclat::cli

@@ -4,11 +4,16 @@
 // comes up). One slot: a worker holds at most one scene beyond its cache, so memory stays
 // bounded by one scene per worker whatever the suite. A load that fails keeps its exception
 // for the case that takes it, which reports it as ERROR like a load of its own would.
+// A case that takes a load still running serves its image handoff meanwhile: the worker
+// uploads each image as it decodes instead of waiting for the whole scene (as `eclat render`).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <future>
+#include <memory>
 #include <optional>
 
+#include "assets/image_handoff.hpp"
 #include "scene/scene.hpp"
 
 namespace eclat::cli {
@@ -26,8 +31,12 @@ public:
     void start(const std::filesystem::path& file);
     // The scene of `file` when the slot holds it (waiting for the load to end; rethrowing its
     // error), emptying the slot; nothing when it holds another file or that file changed on
-    // disk since the load started.
-    std::optional<Scene> take(const std::filesystem::path& file);
+    // disk since the load started. While the load still runs, `serve` (if given) is called
+    // with its image handoff, to take images as they decode until the load ends
+    // (OffscreenRenderer::upload_while_loading); images decoded before then were declined and
+    // stay in the scene. An error of `serve` is thrown after the load ended, unless the load
+    // failed too: its error names the user's file and goes first.
+    std::optional<Scene> take(const std::filesystem::path& file, const std::function<void(ImageHandoff&)>& serve = {});
     // Whether the slot holds `file` (loading or loaded).
     bool holds(const std::filesystem::path& file) const;
 
@@ -45,6 +54,8 @@ private:
     void drop();  // waits for the load in the slot (if any) and forgets it
 
     std::optional<Stamp> stamp_;
+    // Lives until its load ended: the load's decode threads offer to it.
+    std::unique_ptr<ImageHandoff> handoff_;
     std::future<Scene> loading_;
     std::size_t started_ = 0, taken_ = 0;
 };
