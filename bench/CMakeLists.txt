@@ -59,8 +59,9 @@ add_executable(eclat_bench_mipmap mipmap_bench.cpp)
 target_link_libraries(eclat_bench_mipmap PRIVATE eclat_assets benchmark::benchmark)
 eclat_warnings(eclat_bench_mipmap)
 # A snapshot's golden comparison (issue 14): a 1280×720 render against its PNG golden, decoded
-# row by row as compare_rgba8 does it, and decoded whole as it did before.
-add_executable(eclat_bench_golden golden_compare_bench.cpp)
+# row by row as compare_rgba8 does it, and decoded whole as it did before; and a 2048² PNG
+# texture's decode and unfilter (png_decode_bench.cpp).
+add_executable(eclat_bench_golden golden_compare_bench.cpp png_decode_bench.cpp)
 target_link_libraries(eclat_bench_golden PRIVATE eclat_assets benchmark::benchmark)
 target_compile_definitions(eclat_bench_golden PRIVATE ECLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 eclat_warnings(eclat_bench_golden)

@@ -1,10 +1,11 @@
 #include "assets/png_inflate.hpp"
 
-#include <cstdlib>
+#include <bit>
 #include <cstring>
 #include <vector>
 
 #include "assets/buffer_memory.hpp"
+#include "assets/png_unfilter.hpp"
 
 #if defined(ECLAT_HAVE_LIBDEFLATE)
 #include <libdeflate.h>
@@ -91,10 +92,6 @@ bool plain_chunks(const std::uint8_t* data, std::size_t size, int width, int hei
     return false;  // no IEND
 }
 
-int paeth(int a, int b, int c) {
-    const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-    return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
-}
 }  // namespace
 
 bool inflate_plain_png(const std::uint8_t* data, std::size_t size, int width, int height, std::uint8_t* work) {
@@ -114,53 +111,34 @@ bool inflate_plain_png(const std::uint8_t* data, std::size_t size, int width, in
     // libspng's to judge).
     if (libdeflate_zlib_decompress(decompressor.d, idat, idat_size, work, (stride + 1) * h, nullptr) != LIBDEFLATE_SUCCESS)
         return false;
-    // Unfilter in place, row by row (PNG filters work on bytes, `bpp` apart, and on the row above
-    // once unfiltered; the first row's "above" is zeros).
+    // Unfilter row by row (PNG filters work on bytes, `bpp` apart, and on the row above once
+    // unfiltered; the first row's "above" is zeros). RGBA rows move down as they are undone,
+    // closing up the filter bytes in the same pass: row y to y · stride, y + 1 bytes before its
+    // source, past every byte of row y − 1 (its "above", already in place) and short of row y + 1.
+    // RGB rows stay where they are, for the expansion below.
     const std::uint8_t* prior = nullptr;
     for (std::size_t y = 0; y < h; ++y) {
-        std::uint8_t* row = work + y * (stride + 1) + 1;
-        switch (row[-1]) {
-            case 0: break;
-            case 1:
-                for (std::size_t i = bpp; i < stride; ++i) row[i] = static_cast<std::uint8_t>(row[i] + row[i - bpp]);
-                break;
-            case 2:
-                if (prior)
-                    for (std::size_t i = 0; i < stride; ++i) row[i] = static_cast<std::uint8_t>(row[i] + prior[i]);
-                break;
-            case 3:
-                for (std::size_t i = 0; i < stride; ++i) {
-                    const int left = i >= bpp ? row[i - bpp] : 0, up = prior ? prior[i] : 0;
-                    row[i] = static_cast<std::uint8_t>(row[i] + ((left + up) >> 1));
-                }
-                break;
-            case 4:
-                for (std::size_t i = 0; i < stride; ++i) {
-                    const int left = i >= bpp ? row[i - bpp] : 0, up = prior ? prior[i] : 0;
-                    const int up_left = prior && i >= bpp ? prior[i - bpp] : 0;
-                    row[i] = static_cast<std::uint8_t>(row[i] + paeth(left, up, up_left));
-                }
-                break;
-            default: return false;  // not a PNG filter: libspng reports it
-        }
-        prior = row;
+        const std::uint8_t* src = work + y * (stride + 1) + 1;
+        std::uint8_t* dst = channels == 4 ? work + y * stride : work + y * (stride + 1) + 1;
+        if (!unfilter_png_row(src[-1], src, dst, prior, stride, bpp)) return false;  // not a PNG filter: libspng reports it
+        prior = dst;
     }
-    if (channels == 4) {
-        // Close up the filter bytes: each row moves down by y + 1 bytes, first row first.
-        for (std::size_t y = 0; y < h; ++y) std::memmove(work + y * stride, work + y * (stride + 1) + 1, stride);
-        return true;
-    }
+    if (channels == 4) return true;
     // RGB to RGBA, last pixel first: pixel (x, y) goes from y(3w + 1) + 1 + 3x to 4(wy + x),
-    // never below where an earlier pixel is still to be read (the very first reads before it writes).
+    // never below where an earlier pixel is still to be read (the very first reads before it
+    // writes). Four bytes read, the fourth (the next pixel's, or the next row's filter byte, or
+    // for the very last pixel the first byte past the RGB rows, still inside `work`) replaced
+    // by alpha: one load and one store a pixel.
+    constexpr bool kLittle = std::endian::native == std::endian::little;
+    constexpr std::uint32_t kRgb = kLittle ? 0x00ffffffu : 0xffffff00u, kOpaque = ~kRgb;
     for (std::size_t y = h; y-- > 0;) {
         const std::uint8_t* src = work + y * (stride + 1) + 1;
         std::uint8_t* dst = work + y * w * 4;
         for (std::size_t x = w; x-- > 0;) {
-            const std::uint8_t r = src[x * 3], g = src[x * 3 + 1], b = src[x * 3 + 2];
-            dst[x * 4] = r;
-            dst[x * 4 + 1] = g;
-            dst[x * 4 + 2] = b;
-            dst[x * 4 + 3] = 255;
+            std::uint32_t pixel;
+            std::memcpy(&pixel, src + x * 3, 4);
+            pixel = (pixel & kRgb) | kOpaque;
+            std::memcpy(dst + x * 4, &pixel, 4);
         }
     }
     return true;

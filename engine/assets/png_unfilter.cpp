@@ -1,0 +1,182 @@
+#include "assets/png_unfilter.hpp"
+
+#include <cstdlib>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace eclat {
+
+namespace {
+int paeth(int a, int b, int c) {
+    const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+    return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+#if defined(__SSE2__)
+// One pixel in the low lanes, the rest zero. memcpy of Bpp bytes: a 3-byte pixel's neighbour
+// is neither read (it may lie past the row) nor written (it may be a source byte not yet read).
+template <std::size_t Bpp>
+__m128i load_pixel(const std::uint8_t* p) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, p, Bpp);
+    return _mm_cvtsi32_si128(static_cast<int>(v));
+}
+
+template <std::size_t Bpp>
+void store_pixel(std::uint8_t* p, __m128i v) {
+    const auto x = static_cast<std::uint32_t>(_mm_cvtsi128_si32(v));
+    std::memcpy(p, &x, Bpp);
+}
+
+// Every store below goes to bytes whose source (at or after them) has been loaded already, as
+// `dst` is at or before `src`.
+void up_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
+    std::size_t i = 0;
+    for (; i + 16 <= stride; i += 16) {
+        const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + i));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(prior + i));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i), _mm_add_epi8(x, b));
+    }
+    for (; i < stride; ++i) dst[i] = static_cast<std::uint8_t>(src[i] + prior[i]);
+}
+
+// Four RGBA pixels at a time: the running sum over pixels in two shifted adds (log2 4), plus
+// the block before's last pixel in every lane.
+void sub4_sse2(const std::uint8_t* src, std::uint8_t* dst, std::size_t stride) {
+    __m128i carry = _mm_setzero_si128();
+    std::size_t i = 0;
+    for (; i + 16 <= stride; i += 16) {
+        __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + i));
+        x = _mm_add_epi8(x, _mm_slli_si128(x, 4));
+        x = _mm_add_epi8(x, _mm_slli_si128(x, 8));
+        x = _mm_add_epi8(x, carry);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i), x);
+        carry = _mm_shuffle_epi32(x, 0xff);
+    }
+    for (; i < stride; i += 4) {
+        carry = _mm_add_epi8(load_pixel<4>(src + i), carry);
+        store_pixel<4>(dst + i, carry);
+    }
+}
+
+void sub3_sse2(const std::uint8_t* src, std::uint8_t* dst, std::size_t stride) {
+    __m128i a = _mm_setzero_si128();
+    for (std::size_t i = 0; i < stride; i += 3) {
+        a = _mm_add_epi8(load_pixel<3>(src + i), a);
+        store_pixel<3>(dst + i, a);
+    }
+}
+
+// ⌊(a + b) / 2⌋ per byte: pavgb rounds up, so less the carried-out low bit where a + b is odd.
+// The first row's "above" is zero (kPrior false).
+template <std::size_t Bpp, bool kPrior>
+void avg_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
+    const __m128i one = _mm_set1_epi8(1);
+    __m128i a = _mm_setzero_si128();
+    for (std::size_t i = 0; i < stride; i += Bpp) {
+        const __m128i b = kPrior ? load_pixel<Bpp>(prior + i) : _mm_setzero_si128();
+        const __m128i mean = _mm_sub_epi8(_mm_avg_epu8(a, b), _mm_and_si128(_mm_xor_si128(a, b), one));
+        a = _mm_add_epi8(load_pixel<Bpp>(src + i), mean);
+        store_pixel<Bpp>(dst + i, a);
+    }
+}
+
+__m128i abs_epi16(__m128i v) { return _mm_max_epi16(v, _mm_sub_epi16(_mm_setzero_si128(), v)); }
+__m128i select(__m128i mask, __m128i if_set, __m128i if_clear) {
+    return _mm_or_si128(_mm_and_si128(mask, if_set), _mm_andnot_si128(mask, if_clear));
+}
+
+// Paeth in 16-bit lanes: with p = a + b − c, |p − a| = |b − c|, |p − b| = |a − c| and
+// |p − c| = |(b − c) + (a − c)|; the predictor is a where its distance is the smallest, else b
+// where b's is, else c: the specification's order of ties.
+template <std::size_t Bpp>
+void paeth_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
+    const __m128i zero = _mm_setzero_si128();
+    __m128i a = zero, c = zero;
+    for (std::size_t i = 0; i < stride; i += Bpp) {
+        const __m128i b = _mm_unpacklo_epi8(load_pixel<Bpp>(prior + i), zero);
+        const __m128i to_a = _mm_sub_epi16(b, c), to_b = _mm_sub_epi16(a, c);
+        const __m128i pa = abs_epi16(to_a), pb = abs_epi16(to_b), pc = abs_epi16(_mm_add_epi16(to_a, to_b));
+        const __m128i smallest = _mm_min_epi16(pc, _mm_min_epi16(pa, pb));
+        const __m128i nearest = select(_mm_cmpeq_epi16(smallest, pa), a, select(_mm_cmpeq_epi16(smallest, pb), b, c));
+        const __m128i x = _mm_add_epi8(load_pixel<Bpp>(src + i), _mm_packus_epi16(nearest, nearest));
+        store_pixel<Bpp>(dst + i, x);
+        a = _mm_unpacklo_epi8(x, zero);
+        c = b;
+    }
+}
+
+template <std::size_t Bpp>
+void unfilter_sse2(int filter, const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
+    switch (filter) {
+        case 0:
+            if (dst != src) std::memmove(dst, src, stride);
+            break;
+        case 1:
+            if constexpr (Bpp == 4) sub4_sse2(src, dst, stride);
+            else sub3_sse2(src, dst, stride);
+            break;
+        case 2:
+            if (prior) up_sse2(src, dst, prior, stride);
+            else if (dst != src) std::memmove(dst, src, stride);
+            break;
+        case 3:
+            if (prior) avg_sse2<Bpp, true>(src, dst, prior, stride);
+            else avg_sse2<Bpp, false>(src, dst, prior, stride);
+            break;
+        default:  // 4: on the first row Paeth predicts from the left alone (b = c = 0), as Sub
+            if (!prior) unfilter_sse2<Bpp>(1, src, dst, prior, stride);
+            else paeth_sse2<Bpp>(src, dst, prior, stride);
+            break;
+    }
+}
+#endif
+}  // namespace
+
+bool unfilter_png_row_generic(int filter, const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior,
+                              std::size_t stride, std::size_t bpp) {
+    // Each source byte is read before the byte it moves to is written, and a pixel's left
+    // neighbour is read back from `dst`, where it is already unfiltered.
+    switch (filter) {
+        case 0:
+            if (dst != src) std::memmove(dst, src, stride);
+            return true;
+        case 1:
+            for (std::size_t i = 0; i < stride; ++i) dst[i] = static_cast<std::uint8_t>(src[i] + (i >= bpp ? dst[i - bpp] : 0));
+            return true;
+        case 2:
+            for (std::size_t i = 0; i < stride; ++i) dst[i] = static_cast<std::uint8_t>(src[i] + (prior ? prior[i] : 0));
+            return true;
+        case 3:
+            for (std::size_t i = 0; i < stride; ++i) {
+                const int left = i >= bpp ? dst[i - bpp] : 0, up = prior ? prior[i] : 0;
+                dst[i] = static_cast<std::uint8_t>(src[i] + ((left + up) >> 1));
+            }
+            return true;
+        case 4:
+            for (std::size_t i = 0; i < stride; ++i) {
+                const int left = i >= bpp ? dst[i - bpp] : 0, up = prior ? prior[i] : 0;
+                const int up_left = prior && i >= bpp ? prior[i - bpp] : 0;
+                dst[i] = static_cast<std::uint8_t>(src[i] + paeth(left, up, up_left));
+            }
+            return true;
+        default: return false;
+    }
+}
+
+bool unfilter_png_row(int filter, const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride,
+                      std::size_t bpp) {
+#if defined(__SSE2__)
+    if (filter >= 0 && filter <= 4 && (bpp == 3 || bpp == 4)) {
+        if (bpp == 4) unfilter_sse2<4>(filter, src, dst, prior, stride);
+        else unfilter_sse2<3>(filter, src, dst, prior, stride);
+        return true;
+    }
+#endif
+    return unfilter_png_row_generic(filter, src, dst, prior, stride, bpp);
+}
+
+}  // namespace eclat
