@@ -16,19 +16,28 @@ int paeth(int a, int b, int c) {
 }
 
 #if defined(__SSE2__)
-// One pixel in the low lanes, the rest zero. memcpy of Bpp bytes: a 3-byte pixel's neighbour
-// is neither read (it may lie past the row) nor written (it may be a source byte not yet read).
+// One pixel in the low lanes, the rest zero. A 3-byte pixel's neighbour is neither read (it may
+// lie past the row) nor written (it may be a source byte not yet read); its bytes are put
+// together in a register, as a memcpy of 3 bytes into a 4-byte integer goes through the stack,
+// and its 4-byte reload waits on the 3 bytes' stores (measured: 3-5 times slower a pixel).
 template <std::size_t Bpp>
 __m128i load_pixel(const std::uint8_t* p) {
-    std::uint32_t v = 0;
-    std::memcpy(&v, p, Bpp);
+    std::uint32_t v;
+    if constexpr (Bpp == 4) std::memcpy(&v, p, 4);
+    else v = std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16);
     return _mm_cvtsi32_si128(static_cast<int>(v));
 }
 
 template <std::size_t Bpp>
 void store_pixel(std::uint8_t* p, __m128i v) {
     const auto x = static_cast<std::uint32_t>(_mm_cvtsi128_si32(v));
-    std::memcpy(p, &x, Bpp);
+    if constexpr (Bpp == 4) {
+        std::memcpy(p, &x, 4);
+    } else {
+        p[0] = static_cast<std::uint8_t>(x);
+        p[1] = static_cast<std::uint8_t>(x >> 8);
+        p[2] = static_cast<std::uint8_t>(x >> 16);
+    }
 }
 
 // Every store below goes to bytes whose source (at or after them) has been loaded already, as
@@ -70,17 +79,19 @@ void sub3_sse2(const std::uint8_t* src, std::uint8_t* dst, std::size_t stride) {
     }
 }
 
-// ⌊(a + b) / 2⌋ per byte: pavgb rounds up, so less the carried-out low bit where a + b is odd.
-// The first row's "above" is zero (kPrior false).
+// Avg: x + ⌊(a + b) / 2⌋. pavgb rounds up, but on complements it rounds down:
+// ~pavgb(~a, ~b) = ⌊(a + b) / 2⌋. Keeping the left pixel complemented, na = ~a, the next one is
+// ~(x + ⌊(a + b) / 2⌋) = pavgb(na, ~b) − x (as ~v = −v − 1 modulo 256): two operations a pixel
+// on the chain from one pixel to the next, where the plain form has four. The first row's
+// "above" is zero (kPrior false), ~0 = all ones.
 template <std::size_t Bpp, bool kPrior>
 void avg_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
-    const __m128i one = _mm_set1_epi8(1);
-    __m128i a = _mm_setzero_si128();
+    const __m128i ones = _mm_set1_epi8(-1);
+    __m128i na = ones;
     for (std::size_t i = 0; i < stride; i += Bpp) {
-        const __m128i b = kPrior ? load_pixel<Bpp>(prior + i) : _mm_setzero_si128();
-        const __m128i mean = _mm_sub_epi8(_mm_avg_epu8(a, b), _mm_and_si128(_mm_xor_si128(a, b), one));
-        a = _mm_add_epi8(load_pixel<Bpp>(src + i), mean);
-        store_pixel<Bpp>(dst + i, a);
+        const __m128i nb = kPrior ? _mm_xor_si128(load_pixel<Bpp>(prior + i), ones) : ones;
+        na = _mm_sub_epi8(_mm_avg_epu8(na, nb), load_pixel<Bpp>(src + i));
+        store_pixel<Bpp>(dst + i, _mm_xor_si128(na, ones));
     }
 }
 
@@ -91,20 +102,21 @@ __m128i select(__m128i mask, __m128i if_set, __m128i if_clear) {
 
 // Paeth in 16-bit lanes: with p = a + b − c, |p − a| = |b − c|, |p − b| = |a − c| and
 // |p − c| = |(b − c) + (a − c)|; the predictor is a where its distance is the smallest, else b
-// where b's is, else c: the specification's order of ties.
+// where b's is, else c: the specification's order of ties. The sum stays in 16-bit lanes,
+// masked to a byte, for the next pixel's a.
 template <std::size_t Bpp>
 void paeth_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
-    const __m128i zero = _mm_setzero_si128();
+    const __m128i zero = _mm_setzero_si128(), low_byte = _mm_set1_epi16(0xff);
     __m128i a = zero, c = zero;
     for (std::size_t i = 0; i < stride; i += Bpp) {
         const __m128i b = _mm_unpacklo_epi8(load_pixel<Bpp>(prior + i), zero);
+        const __m128i x = _mm_unpacklo_epi8(load_pixel<Bpp>(src + i), zero);
         const __m128i to_a = _mm_sub_epi16(b, c), to_b = _mm_sub_epi16(a, c);
         const __m128i pa = abs_epi16(to_a), pb = abs_epi16(to_b), pc = abs_epi16(_mm_add_epi16(to_a, to_b));
         const __m128i smallest = _mm_min_epi16(pc, _mm_min_epi16(pa, pb));
         const __m128i nearest = select(_mm_cmpeq_epi16(smallest, pa), a, select(_mm_cmpeq_epi16(smallest, pb), b, c));
-        const __m128i x = _mm_add_epi8(load_pixel<Bpp>(src + i), _mm_packus_epi16(nearest, nearest));
-        store_pixel<Bpp>(dst + i, x);
-        a = _mm_unpacklo_epi8(x, zero);
+        a = _mm_and_si128(_mm_add_epi16(x, nearest), low_byte);
+        store_pixel<Bpp>(dst + i, _mm_packus_epi16(a, a));
         c = b;
     }
 }
