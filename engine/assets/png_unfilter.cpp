@@ -16,32 +16,58 @@ int paeth(int a, int b, int c) {
 }
 
 #if defined(__SSE2__)
-// One pixel in the low lanes, the rest zero. A 3-byte pixel's neighbour is neither read (it may
-// lie past the row) nor written (it may be a source byte not yet read); its bytes are put
-// together in a register, as a memcpy of 3 bytes into a 4-byte integer goes through the stack,
-// and its 4-byte reload waits on the 3 bytes' stores (measured: 3-5 times slower a pixel).
-template <std::size_t Bpp>
-__m128i load_pixel(const std::uint8_t* p) {
-    std::uint32_t v;
-    if constexpr (Bpp == 4) std::memcpy(&v, p, 4);
-    else v = std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16);
-    return _mm_cvtsi32_si128(static_cast<int>(v));
+__m128i load4(const std::uint8_t* p) {
+    std::int32_t v;
+    std::memcpy(&v, p, 4);
+    return _mm_cvtsi32_si128(v);
 }
 
-template <std::size_t Bpp>
-void store_pixel(std::uint8_t* p, __m128i v) {
+void store4(std::uint8_t* p, __m128i v) {
+    const std::int32_t x = _mm_cvtsi128_si32(v);
+    std::memcpy(p, &x, 4);
+}
+
+// A row's last 3-byte pixel: the byte after it may lie past the row. Its bytes are put together
+// in a register, as a memcpy of 3 bytes into an integer goes through the stack and the
+// integer's reload waits on those stores (measured: 3-5 times slower a pixel).
+__m128i load3(const std::uint8_t* p) {
+    return _mm_cvtsi32_si128(
+        static_cast<std::int32_t>(std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16)));
+}
+
+void store3(std::uint8_t* p, __m128i v) {
     const auto x = static_cast<std::uint32_t>(_mm_cvtsi128_si32(v));
-    if constexpr (Bpp == 4) {
-        std::memcpy(p, &x, 4);
+    p[0] = static_cast<std::uint8_t>(x);
+    p[1] = static_cast<std::uint8_t>(x >> 8);
+    p[2] = static_cast<std::uint8_t>(x >> 16);
+}
+
+// The filters that need the pixel to the left unfiltered go a pixel at a time: `step(x, b)`
+// gets the filtered pixel and the one above (zero without `kPrior`) in the low lanes and gives
+// the unfiltered pixel, keeping what it needs of the pixel before. A 3-byte pixel but the last
+// is loaded, and stored, as 4 bytes (one load, one store, where byte by byte they were eight
+// instructions): the 4th byte, the next pixel's first, goes through `step` in a lane of its
+// own, whose result is dropped, and is stored back as it was read, as in place it is a source
+// byte not yet read (moving down, or apart, the next pixel's store overwrites it). Every store
+// goes to bytes whose source (at or after them) has been loaded already, as `dst` is at or
+// before `src`.
+template <std::size_t Bpp, bool kPrior, class Step>
+void each_pixel(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride, Step step) {
+    const __m128i zero = _mm_setzero_si128();
+    std::size_t i = 0;
+    if constexpr (Bpp == 3) {
+        const __m128i fourth = _mm_cvtsi32_si128(static_cast<std::int32_t>(0xff000000u));
+        for (; i + 3 < stride; i += 3) {
+            const __m128i x = load4(src + i);
+            const __m128i out = step(x, kPrior ? load4(prior + i) : zero);
+            store4(dst + i, _mm_or_si128(_mm_andnot_si128(fourth, out), _mm_and_si128(fourth, x)));
+        }
+        if (i < stride) store3(dst + i, step(load3(src + i), kPrior ? load3(prior + i) : zero));
     } else {
-        p[0] = static_cast<std::uint8_t>(x);
-        p[1] = static_cast<std::uint8_t>(x >> 8);
-        p[2] = static_cast<std::uint8_t>(x >> 16);
+        for (; i < stride; i += 4) store4(dst + i, step(load4(src + i), kPrior ? load4(prior + i) : zero));
     }
 }
 
-// Every store below goes to bytes whose source (at or after them) has been loaded already, as
-// `dst` is at or before `src`.
 void up_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
     std::size_t i = 0;
     for (; i + 16 <= stride; i += 16) {
@@ -66,33 +92,29 @@ void sub4_sse2(const std::uint8_t* src, std::uint8_t* dst, std::size_t stride) {
         carry = _mm_shuffle_epi32(x, 0xff);
     }
     for (; i < stride; i += 4) {
-        carry = _mm_add_epi8(load_pixel<4>(src + i), carry);
-        store_pixel<4>(dst + i, carry);
+        carry = _mm_add_epi8(load4(src + i), carry);
+        store4(dst + i, carry);
     }
 }
 
 void sub3_sse2(const std::uint8_t* src, std::uint8_t* dst, std::size_t stride) {
     __m128i a = _mm_setzero_si128();
-    for (std::size_t i = 0; i < stride; i += 3) {
-        a = _mm_add_epi8(load_pixel<3>(src + i), a);
-        store_pixel<3>(dst + i, a);
-    }
+    each_pixel<3, false>(src, dst, nullptr, stride, [&](__m128i x, __m128i) { return a = _mm_add_epi8(x, a); });
 }
 
 // Avg: x + ⌊(a + b) / 2⌋. pavgb rounds up, but on complements it rounds down:
 // ~pavgb(~a, ~b) = ⌊(a + b) / 2⌋. Keeping the left pixel complemented, na = ~a, the next one is
 // ~(x + ⌊(a + b) / 2⌋) = pavgb(na, ~b) − x (as ~v = −v − 1 modulo 256): two operations a pixel
 // on the chain from one pixel to the next, where the plain form has four. The first row's
-// "above" is zero (kPrior false), ~0 = all ones.
+// "above" is zero (kPrior false).
 template <std::size_t Bpp, bool kPrior>
 void avg_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
     const __m128i ones = _mm_set1_epi8(-1);
     __m128i na = ones;
-    for (std::size_t i = 0; i < stride; i += Bpp) {
-        const __m128i nb = kPrior ? _mm_xor_si128(load_pixel<Bpp>(prior + i), ones) : ones;
-        na = _mm_sub_epi8(_mm_avg_epu8(na, nb), load_pixel<Bpp>(src + i));
-        store_pixel<Bpp>(dst + i, _mm_xor_si128(na, ones));
-    }
+    each_pixel<Bpp, kPrior>(src, dst, prior, stride, [&](__m128i x, __m128i b) {
+        na = _mm_sub_epi8(_mm_avg_epu8(na, _mm_xor_si128(b, ones)), x);
+        return _mm_xor_si128(na, ones);
+    });
 }
 
 __m128i abs_epi16(__m128i v) { return _mm_max_epi16(v, _mm_sub_epi16(_mm_setzero_si128(), v)); }
@@ -108,17 +130,16 @@ template <std::size_t Bpp>
 void paeth_sse2(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride) {
     const __m128i zero = _mm_setzero_si128(), low_byte = _mm_set1_epi16(0xff);
     __m128i a = zero, c = zero;
-    for (std::size_t i = 0; i < stride; i += Bpp) {
-        const __m128i b = _mm_unpacklo_epi8(load_pixel<Bpp>(prior + i), zero);
-        const __m128i x = _mm_unpacklo_epi8(load_pixel<Bpp>(src + i), zero);
+    each_pixel<Bpp, true>(src, dst, prior, stride, [&](__m128i x8, __m128i b8) {
+        const __m128i b = _mm_unpacklo_epi8(b8, zero);
         const __m128i to_a = _mm_sub_epi16(b, c), to_b = _mm_sub_epi16(a, c);
         const __m128i pa = abs_epi16(to_a), pb = abs_epi16(to_b), pc = abs_epi16(_mm_add_epi16(to_a, to_b));
         const __m128i smallest = _mm_min_epi16(pc, _mm_min_epi16(pa, pb));
         const __m128i nearest = select(_mm_cmpeq_epi16(smallest, pa), a, select(_mm_cmpeq_epi16(smallest, pb), b, c));
-        a = _mm_and_si128(_mm_add_epi16(x, nearest), low_byte);
-        store_pixel<Bpp>(dst + i, _mm_packus_epi16(a, a));
+        a = _mm_and_si128(_mm_add_epi16(_mm_unpacklo_epi8(x8, zero), nearest), low_byte);
         c = b;
-    }
+        return _mm_packus_epi16(a, a);
+    });
 }
 
 template <std::size_t Bpp>
