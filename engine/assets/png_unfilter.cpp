@@ -48,21 +48,25 @@ void store3(std::uint8_t* p, __m128i v) {
 // is loaded, and stored, as 4 bytes (one load, one store, where byte by byte they were eight
 // instructions): the 4th byte, the next pixel's first, goes through `step` in a lane of its
 // own, whose result is dropped, and is stored back as it was read, as in place it is a source
-// byte not yet read (moving down, or apart, the next pixel's store overwrites it). Every store
-// goes to bytes whose source (at or after them) has been loaded already, as `dst` is at or
-// before `src`.
+// byte not yet read (moving down, or apart, the next pixel's store overwrites it). In place,
+// each store so covers the next pixel's first byte, so the next pixel is loaded before it: a
+// load after it would wait for the store to reach the cache (a failed store-to-load forward,
+// measured: 2048² RGB decoded in place 50 % slower than the scalar loop). Every store goes to
+// bytes whose source (at or after them) has been loaded already, as `dst` is at or before `src`.
 template <std::size_t Bpp, bool kPrior, class Step>
 void each_pixel(const std::uint8_t* src, std::uint8_t* dst, const std::uint8_t* prior, std::size_t stride, Step step) {
     const __m128i zero = _mm_setzero_si128();
     std::size_t i = 0;
     if constexpr (Bpp == 3) {
         const __m128i fourth = _mm_cvtsi32_si128(static_cast<std::int32_t>(0xff000000u));
+        __m128i x = stride > 3 ? load4(src) : load3(src);
         for (; i + 3 < stride; i += 3) {
-            const __m128i x = load4(src + i);
+            const __m128i next = i + 6 < stride ? load4(src + i + 3) : load3(src + i + 3);
             const __m128i out = step(x, kPrior ? load4(prior + i) : zero);
             store4(dst + i, _mm_or_si128(_mm_andnot_si128(fourth, out), _mm_and_si128(fourth, x)));
+            x = next;
         }
-        if (i < stride) store3(dst + i, step(load3(src + i), kPrior ? load3(prior + i) : zero));
+        store3(dst + i, step(x, kPrior ? load3(prior + i) : zero));
     } else {
         for (; i < stride; i += 4) store4(dst + i, step(load4(src + i), kPrior ? load4(prior + i) : zero));
     }
