@@ -4,7 +4,8 @@
 // a separate image, so each iteration starts from the same bytes) through unfilter_png_row and
 // through its generic reference (assets/png_unfilter.hpp). ECLAT_BENCH_PNG=FILE.png (8-bit RGB
 // or RGBA) times that file instead. Skipped when the sample (../shared/gltf-samples) is absent;
-// the unfilter cases also without libdeflate (they inflate the rows with it).
+// the unfilter cases are built only where libdeflate's header is found (they inflate the rows
+// with it).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
