@@ -1,6 +1,6 @@
 // A PNG texture's decode (issue 14: the snapshot batch decodes WaterBottle's four 2048² RGB
-// textures and FlightHelmet's fifteen 512² ones): WaterBottle's base colour (rows mostly Avg and
-// Paeth) decoded whole by decode_png, and its rows' unfilter alone (from the inflated rows into
+// textures and FlightHelmet's fifteen 512² ones): WaterBottle's base colour (1433 of its 2048 rows
+// Avg, 409 Up, 169 Paeth) decoded whole by decode_png, and its rows' unfilter alone (from the inflated rows into
 // a separate image, so each iteration starts from the same bytes) through unfilter_png_row and
 // through its generic reference (assets/png_unfilter.hpp). ECLAT_BENCH_PNG=FILE.png (8-bit RGB
 // or RGBA) times that file instead. Skipped when the sample (../shared/gltf-samples) is absent;
