@@ -12,6 +12,8 @@
 #include <memory>
 #include <string>
 
+#include <time.h>
+
 #include "platform/graphics_context.hpp"
 #include "render/output_texture.hpp"
 #include "render/renderer.hpp"
@@ -51,28 +53,45 @@ inline FrameSettings frame_settings(const Scene& scene) {
     return settings;
 }
 
+// CPU seconds (user + system) of the whole process so far, llvmpipe's rasterizer threads included:
+// steadier than wall time when neighbours share the cores.
+inline double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 // Two frames timed in turn every iteration, each to glFinish, so a neighbour stealing CPU (2
 // cores, shared with llvmpipe's threads) slows both alike: counters `<a>_ms`, `<b>_ms` (means)
-// and `ratio` = a / b.
+// and `ratio` = a / b of wall time; `<a>_cpu_ms`, `<b>_cpu_ms` and `cpu_ratio` of the process's
+// CPU time (process_cpu_seconds()), which a neighbour's load disturbs less.
 template <typename A, typename B>
 void time_paired(benchmark::State& state, const char* a_name, A&& a, const char* b_name, B&& b) {
     using Clock = std::chrono::steady_clock;
-    double a_s = 0, b_s = 0;
+    double a_s = 0, b_s = 0, a_cpu = 0, b_cpu = 0;
     for (auto _ : state) {
         const auto t0 = Clock::now();
+        const double c0 = process_cpu_seconds();
         a();
         glFinish();
         const auto t1 = Clock::now();
+        const double c1 = process_cpu_seconds();
         b();
         glFinish();
         const auto t2 = Clock::now();
+        const double c2 = process_cpu_seconds();
         a_s += std::chrono::duration<double>(t1 - t0).count();
         b_s += std::chrono::duration<double>(t2 - t1).count();
+        a_cpu += c1 - c0;
+        b_cpu += c2 - c1;
     }
     const double n = static_cast<double>(state.iterations());
     state.counters[std::string(a_name) + "_ms"] = a_s * 1e3 / n;
     state.counters[std::string(b_name) + "_ms"] = b_s * 1e3 / n;
     state.counters["ratio"] = a_s / b_s;
+    state.counters[std::string(a_name) + "_cpu_ms"] = a_cpu * 1e3 / n;
+    state.counters[std::string(b_name) + "_cpu_ms"] = b_cpu * 1e3 / n;
+    state.counters["cpu_ratio"] = b_cpu > 0 ? a_cpu / b_cpu : 0.0;
 }
 
 // Frees the cached scenes, then the context, while GL is still usable (called from main, so

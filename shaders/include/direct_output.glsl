@@ -15,10 +15,10 @@
 vec3 direct_display_color(vec3 hdr) {
 #ifdef ECLAT_SRGB_TARGET
     return display_shows_data() ? clamp(hdr, 0.0, 1.0)
-                                 : clamp(tone_map(display_tone_mapper(), hdr * u_display.x), 0.0, 1.0);
+                                 : clamp(tone_map(display_tone_mapper(), exposed(hdr)), 0.0, 1.0);
 #else
     return display_shows_data() ? clamp(hdr, 0.0, 1.0)
-                                 : linear_to_srgb(tone_map(display_tone_mapper(), hdr * u_display.x));
+                                 : linear_to_srgb(tone_map(display_tone_mapper(), exposed(hdr)));
 #endif
 }
 #endif

@@ -22,6 +22,17 @@ int display_tone_mapper() { return int(u_display.y + 0.5); }
 bool display_shows_data() { return u_frame_params.z != 0; }
 #endif
 
+// The exposure (u_display.x = 2^stops) applied. A variant keyed on a factor of exactly 1 (the
+// default, ECLAT_UNIT_EXPOSURE) leaves the multiply out, which changes no value: on llvmpipe the
+// uniform's load and multiply per fragment were ~4 % of phong.json's direct frame.
+vec3 exposed(vec3 hdr) {
+#if defined(ECLAT_VARIANT_DISPLAY) && defined(ECLAT_UNIT_EXPOSURE)
+    return hdr;
+#else
+    return hdr * u_display.x;
+#endif
+}
+
 // Khronos PBR Neutral.
 vec3 tonemap_neutral(vec3 c) {
     const float start_compression = 0.8 - 0.04;

@@ -3,6 +3,8 @@
 // variant draws what the all-features program draws) is tests/render/shader_variants_test.cpp.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/frame/object_block.hpp"
 #include "render/frame/shader_variant.hpp"
 
@@ -125,7 +127,7 @@ TEST(ShaderVariant, AProgramGetsOnlyThePartsItReads) {
     EXPECT_EQ(variant_defines(reduce_variant(key, {true, true, true})).size(), 9u + 3u + 1u);
 }
 
-TEST(ShaderVariant, TheDisplayPartIsTheToneMapperAndTheDataFlagAsTheShaderReadsThem) {
+TEST(ShaderVariant, TheDisplayPartIsTheToneMapperTheDataFlagAndAUnitExposureAsTheShaderReadsThem) {
     FrameBlock frame{};
     frame.params = glm::ivec4(0, 1, 0, 0);
     frame.display = glm::vec4(2.0f, 2.0f, 0.0f, 0.0f);  // exposure +1 stop, ACES
@@ -135,10 +137,19 @@ TEST(ShaderVariant, TheDisplayPartIsTheToneMapperAndTheDataFlagAsTheShaderReadsT
     EXPECT_EQ(d.at("ECLAT_TONEMAP"), "2");
     EXPECT_EQ(d.at("ECLAT_DATA_VIEW"), "0");
     EXPECT_EQ(d.size(), 3u);
-    // The exposure is a uniform: it changes no program.
+    // Any exposure but a factor of exactly 1 is a uniform: it changes no program.
     const VariantKey key = frame_variant(frame);
     frame.display.x = 0.25f;
     EXPECT_EQ(frame_variant(frame), key);
+    frame.display.x = std::nextafter(1.0f, 2.0f);
+    EXPECT_EQ(frame_variant(frame), key);
+    EXPECT_EQ(d.count("ECLAT_UNIT_EXPOSURE"), 0u);
+    // 0 stops (the default) is a constant: the shader leaves out its multiply by 1.
+    frame.display.x = 1.0f;
+    EXPECT_EQ(frame_variant(frame), key | variant::kUnitExposure);
+    EXPECT_EQ(variant_defines(reduce_variant(frame_variant(frame), display_only)).at("ECLAT_UNIT_EXPOSURE"), "1");
+    EXPECT_NE(describe_variant(frame_variant(frame)).find("exposure=1"), std::string::npos);
+    frame.display.x = 0.25f;
     // tone_map() treats a value that names no curve as "none": so does the key.
     for (float y : {0.0f, 0.4f, 7.0f, -1.0f, -0.6f}) {
         frame.display.y = y;

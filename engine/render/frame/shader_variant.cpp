@@ -66,6 +66,7 @@ VariantKey frame_variant(const FrameBlock& block) {
     if (mapper >= 1.0f && mapper < static_cast<float>(kToneMapperCount))
         key |= static_cast<VariantKey>(static_cast<int>(mapper)) << kToneMapperShift;
     if (block.params.z != 0) key |= kDataView;
+    if (block.display.x == 1.0f) key |= kUnitExposure;
     return key;
 }
 
@@ -104,6 +105,7 @@ std::map<std::string, std::string> variant_defines(VariantKey key) {
         d["ECLAT_VARIANT_DISPLAY"] = "1";
         d["ECLAT_TONEMAP"] = std::to_string((key >> kToneMapperShift) & 7);
         d["ECLAT_DATA_VIEW"] = key & kDataView ? "1" : "0";
+        if (key & kUnitExposure) d["ECLAT_UNIT_EXPOSURE"] = "1";
     }
     return d;
 }
@@ -140,7 +142,8 @@ std::string describe_variant(VariantKey key) {
     }
     if (key & kHasView) add(key & kLitView ? "lit" : "any-view");
     if (key & kHasDisplay)
-        add(std::string("tonemap=") + kToneMapperNames[(key >> kToneMapperShift) & 7] + (key & kDataView ? " data" : ""));
+        add(std::string("tonemap=") + kToneMapperNames[(key >> kToneMapperShift) & 7] + (key & kDataView ? " data" : "") +
+            (key & kUnitExposure ? " exposure=1" : ""));
     if (key & kTessellationStages) add("tessellated-stages");
     return out;
 }

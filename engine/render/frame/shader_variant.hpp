@@ -32,14 +32,16 @@ inline constexpr VariantKey kUv0Identity = 1u << 13;
 inline constexpr VariantKey kObjectBits = (1u << 14) - 1;
 // Frame part: bits 16-19 the light count, then 4 bits per light slot (LIGHT_* in lighting.glsl:
 // 1 positional, 2 spot, 4 layer shadow, 8 cube shadow), bit 52 the lit view, bits 53-55 the
-// tone mapper (TONEMAP_* in tonemap.glsl), bit 56 a data view (FrameBlock params.z).
+// tone mapper (TONEMAP_* in tonemap.glsl), bit 56 a data view (FrameBlock params.z), bit 57 an
+// exposure factor of exactly 1 (0 stops, the default: display.x).
 inline constexpr int kLightCountShift = 16;
 inline constexpr int kLightSlotShift = 20;
 inline constexpr VariantKey kLitView = 1ull << 52;
 inline constexpr VariantKey kLightBits = ((1ull << 36) - 1) << kLightCountShift;
 inline constexpr int kToneMapperShift = 53;
 inline constexpr VariantKey kDataView = 1ull << 56;
-inline constexpr VariantKey kDisplayBits = (7ull << kToneMapperShift) | kDataView;
+inline constexpr VariantKey kUnitExposure = 1ull << 57;
+inline constexpr VariantKey kDisplayBits = (7ull << kToneMapperShift) | kDataView | kUnitExposure;
 // Which parts the key carries (a fullscreen pass has no object; a program may read only some),
 // and whether the program takes its tessellation stages.
 inline constexpr VariantKey kHasObject = 1ull << 62;
@@ -66,7 +68,10 @@ VariantKey depth_variant(VariantKey object);
 // The frame's light set (count, each slot's kind and shadow kind, as the shaders test them:
 // position.w, spot.w, params.z), whether the view is the lit one, and the display: the tone
 // mapper (display.y, as tonemap.glsl rounds it; a value that names none is "none", which is
-// what tone_map() does with it) and whether the view shows data (params.z).
+// what tone_map() does with it), whether the view shows data (params.z), and whether the
+// exposure factor (display.x) is exactly 1: any other exposure stays a uniform, so moving it
+// compiles nothing, but the default's multiply by 1 (exact, so leaving it out changes no value)
+// cost ~4 % of phong.json's direct frame on llvmpipe (bench/README.md, session 11).
 VariantKey frame_variant(const FrameBlock& block);
 
 // Which parts of a key a program's shaders read (ProgramCache finds out from their source).
