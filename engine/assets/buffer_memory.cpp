@@ -1,5 +1,8 @@
 #include "assets/buffer_memory.hpp"
 
+#include <atomic>
+#include <cstring>
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #include <unistd.h>
@@ -8,6 +11,9 @@
 namespace eclat {
 
 namespace {
+// set_unwritten_byte_fill's byte, or -1: none.
+std::atomic<int> unwritten_fill{-1};
+
 // Below this, a system call costs about what the faults it saves do.
 constexpr std::size_t kWorthAdvice = std::size_t{256} << 10;
 
@@ -31,10 +37,11 @@ void advise(void* data, std::size_t bytes, std::uintptr_t align, int advice) {
     (void)data, (void)bytes, (void)align, (void)advice;
 #endif
 }
-}  // namespace
 
-void allocate_bytes(std::vector<std::uint8_t>& bytes, std::size_t size) {
-    std::vector<std::uint8_t>().swap(bytes);
+// The pages of a `size`-byte buffer about to be written: see allocate_bytes.
+template <typename Bytes>
+void allocate_resident(Bytes& bytes, std::size_t size) {
+    Bytes().swap(bytes);
     if (size >= kWorthAdvice) {
         bytes.reserve(size);  // allocated, not yet touched
 #if defined(MADV_HUGEPAGE)
@@ -47,7 +54,20 @@ void allocate_bytes(std::vector<std::uint8_t>& bytes, std::size_t size) {
         advise(bytes.data(), size, page_size(), MADV_POPULATE_WRITE);
 #endif
     }
-    bytes.resize(size);
+    bytes.resize(size);  // ByteBuffer: no write; std::vector: zeroes
+}
+}  // namespace
+
+void allocate_bytes(std::vector<std::uint8_t>& bytes, std::size_t size) { allocate_resident(bytes, size); }
+
+void allocate_bytes(ByteBuffer& bytes, std::size_t size) {
+    allocate_resident(bytes, size);
+    if (const int fill = unwritten_fill.load(std::memory_order_relaxed); fill >= 0 && size > 0)
+        std::memset(bytes.data(), fill, size);
+}
+
+void set_unwritten_byte_fill(std::optional<std::uint8_t> byte) {
+    unwritten_fill.store(byte ? int{*byte} : -1, std::memory_order_relaxed);
 }
 
 void discard_pages(void* data, std::size_t bytes) {

@@ -98,7 +98,7 @@ ImageData load_image_header_from_memory(const std::vector<std::uint8_t>& bytes, 
     return image;
 }
 
-void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
+void save_image_rgba8(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba) {
     const std::string ext = lowercase_extension(path);
     if (ext.empty() || ext == ".png") return write_bytes(path, encode_png_rgba8(path.string(), width, height, rgba.data()));
     if (ext == ".jpg" || ext == ".jpeg") return write_bytes(path, encode_jpeg_rgba8(path.string(), width, height, rgba.data()));

@@ -4,8 +4,11 @@
 // TurboJPEG (the start-up hot path); other formats through OpenImageIO.
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
+
+#include "assets/byte_buffer.hpp"
 
 namespace eclat {
 
@@ -16,7 +19,9 @@ struct ImageData {
     int height = 0;
     int source_channels = 0;  // channels in the file (RGBA expansion below is ours)
     PixelType type = PixelType::u8;
-    std::vector<std::uint8_t> pixels;  // width*height*4 components of `type`, RGBA
+    // width*height*4 components of `type`, RGBA. A ByteBuffer: a decoder writes every byte, so
+    // none is zeroed first.
+    ByteBuffer pixels;
     // Levels 1..n of its mip chain (build_mip_chain) when the load built them next to the
     // decode (SceneLoadOptions::build_mip_chains), averaged as sRGB when `mips_srgb`; empty
     // otherwise. An upload in the same colour space sends them instead of building its own.
@@ -45,7 +50,7 @@ ImageData load_image_header(const std::filesystem::path& path);
 ImageData load_image_header_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
 // Writes RGBA8 (`.png`, `.jpg`) or float RGBA (`.exr`) atomically: a failed write leaves no file.
-void save_image_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba);
+void save_image_rgba8(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba);
 void save_image_rgba_f32(const std::filesystem::path& path, int width, int height, const std::vector<float>& rgba);
 
 }  // namespace eclat

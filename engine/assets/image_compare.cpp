@@ -234,7 +234,7 @@ CompareResult compare_images(const std::filesystem::path& actual, const std::fil
     return compare(actual, nullptr, 0, 0, expected, actual.string(), tolerance, diff_path, backend);
 }
 
-CompareResult compare_rgba8(const std::vector<std::uint8_t>& actual, int width, int height, const std::filesystem::path& expected,
+CompareResult compare_rgba8(std::span<const std::uint8_t> actual, int width, int height, const std::filesystem::path& expected,
                             const CompareTolerance& tolerance, const std::filesystem::path& diff_path, CompareBackend backend) {
     if (actual.size() != static_cast<std::size_t>(width) * height * 4)
         throw Error({expected.string()}, "compare_rgba8: buffer size does not match " + std::to_string(width) + "x" +

@@ -11,6 +11,7 @@
 // the first such comparison, so a run of PNG goldens never loads it.
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,7 @@ CompareResult compare_images(const std::filesystem::path& actual, const std::fil
 
 // The same for a render still in memory (RGBA8, top row first), so a passing snapshot is never
 // encoded to PNG at all.
-CompareResult compare_rgba8(const std::vector<std::uint8_t>& actual, int width, int height, const std::filesystem::path& expected,
+CompareResult compare_rgba8(std::span<const std::uint8_t> actual, int width, int height, const std::filesystem::path& expected,
                             const CompareTolerance& tolerance, const std::filesystem::path& diff_path = {},
                             CompareBackend backend = CompareBackend::automatic);
 

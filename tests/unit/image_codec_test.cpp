@@ -1,7 +1,8 @@
 // The PNG (libspng) and JPEG (TurboJPEG) hot path against OpenImageIO's decode, the reference
 // it replaced: same size, component type, source_channels and every byte of RGBA, for PNGs of
 // every colour type and bit depth (palette, tRNS, grey, 16-bit, interlaced), JPEGs of every
-// subsampling, the repository's images and, when ../shared is present, the sample textures.
+// subsampling, the repository's images and, when ../shared is present, the sample textures;
+// and that every decoder and the mip chain write every byte of the buffer they are given.
 #include <gtest/gtest.h>
 #include <spng.h>
 #include <turbojpeg.h>
@@ -10,10 +11,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
+#include "assets/buffer_memory.hpp"
 #include "assets/image.hpp"
 #include "assets/image_codecs.hpp"
+#include "assets/mipmaps.hpp"
 #include "core/error.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 using eclat::ImageData;
@@ -179,6 +184,55 @@ std::vector<fs::path> images_under(const fs::path& dir) {
     }
     std::sort(found.begin(), found.end());
     return found;
+}
+
+// Decoded pixels and mip levels are not zeroed before a decoder writes them (ByteBuffer), so a
+// byte it skipped would hold whatever the memory held. Under set_unwritten_byte_fill every such
+// buffer starts as one byte value; two values must give the same pixels from every path.
+struct Decoded {
+    ImageData file, memory, oiio;
+    std::vector<ImageData> linear_mips, srgb_mips;
+};
+
+Decoded decode_with_fill(const fs::path& path, std::uint8_t fill, bool with_oiio) {
+    struct Reset {
+        ~Reset() { eclat::set_unwritten_byte_fill(std::nullopt); }
+    } reset;
+    eclat::set_unwritten_byte_fill(fill);
+    Decoded d;
+    d.file = eclat::load_image(path);
+    d.memory = eclat::load_image_from_memory(read_file(path), path.string());
+    if (with_oiio) d.oiio = eclat::oiio_decode_file(path.string());
+    d.linear_mips = eclat::build_mip_chain(d.file, false);
+    d.srgb_mips = eclat::build_mip_chain(d.file, true);
+    return d;
+}
+
+// The index of the first byte where `a` and `b` differ (their common size if none).
+std::size_t first_difference(const eclat::ByteBuffer& a, const eclat::ByteBuffer& b) {
+    const std::size_t n = std::min(a.size(), b.size());
+    return static_cast<std::size_t>(std::mismatch(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(n), b.begin()).first -
+                                    a.begin());
+}
+
+void expect_same_bytes(const ImageData& a, const ImageData& b, const std::string& what) {
+    ASSERT_EQ(a.pixels.size(), b.pixels.size()) << what;
+    EXPECT_EQ(first_difference(a.pixels, b.pixels), a.pixels.size()) << what << ": first byte that depends on the fill";
+}
+
+void expect_every_byte_written(const fs::path& path, bool with_oiio = true) {
+    SCOPED_TRACE(path.string());
+    const Decoded zeros = decode_with_fill(path, 0x00, with_oiio), ones = decode_with_fill(path, 0xff, with_oiio);
+    ASSERT_FALSE(zeros.file.pixels.empty());
+    expect_same_bytes(zeros.file, ones.file, "load_image");
+    expect_same_bytes(zeros.memory, ones.memory, "load_image_from_memory");
+    if (with_oiio) expect_same_bytes(zeros.oiio, ones.oiio, "oiio_decode_file");
+    ASSERT_EQ(zeros.linear_mips.size(), ones.linear_mips.size());
+    ASSERT_EQ(zeros.srgb_mips.size(), ones.srgb_mips.size());
+    for (std::size_t level = 0; level < zeros.linear_mips.size(); ++level) {
+        expect_same_bytes(zeros.linear_mips[level], ones.linear_mips[level], "linear mip " + std::to_string(level + 1));
+        expect_same_bytes(zeros.srgb_mips[level], ones.srgb_mips[level], "sRGB mip " + std::to_string(level + 1));
+    }
 }
 
 }  // namespace
@@ -362,4 +416,65 @@ TEST(ImageCodec, EncodedPngAndJpegAreReadBackByOpenImageIO) {
     for (std::size_t i = 0; i < rgba.size(); ++i)
         worst = std::max(worst, i % 4 == 3 ? 255 - jpeg.pixels[i] : std::abs(jpeg.pixels[i] - rgba[i]));
     EXPECT_LE(worst, 6);
+}
+
+TEST(ImageCodec, EveryDecoderAndMipLevelWritesEveryByte) {
+    const fs::path dir = fresh_dir();
+    // libspng (every colour type, depth, tRNS, interlacing) and the plain libdeflate path (RGB8,
+    // RGBA8); sizes odd, so rows end mid-byte and mip levels have an unpaired last row/column.
+    const PngSpec pngs[] = {
+        {"grey2", SPNG_COLOR_TYPE_GRAYSCALE, 2},
+        {"grey16_trns", SPNG_COLOR_TYPE_GRAYSCALE, 16, true},
+        {"grey_alpha8", SPNG_COLOR_TYPE_GRAYSCALE_ALPHA, 8},
+        {"rgb8", SPNG_COLOR_TYPE_TRUECOLOR, 8},
+        {"rgb8_trns", SPNG_COLOR_TYPE_TRUECOLOR, 8, true},
+        {"rgba8", SPNG_COLOR_TYPE_TRUECOLOR_ALPHA, 8},
+        {"rgba16", SPNG_COLOR_TYPE_TRUECOLOR_ALPHA, 16},
+        {"palette4_trns", SPNG_COLOR_TYPE_INDEXED, 4, true},
+        {"rgba8_interlaced", SPNG_COLOR_TYPE_TRUECOLOR_ALPHA, 8, false, true},
+    };
+    for (const PngSpec& s : pngs) {
+        write_png(dir / (std::string(s.name) + ".png"), s, 37, 11);
+        expect_every_byte_written(dir / (std::string(s.name) + ".png"));
+    }
+    // TurboJPEG into RGBA (alpha included) for colour and grey; CMYK through OpenImageIO.
+    write_jpeg(dir / "s420.jpg", 45, 29, TJPF_RGB, TJSAMP_420, 0);
+    write_jpeg(dir / "grey.jpg", 45, 29, TJPF_GRAY, TJSAMP_GRAY, 0);
+    write_jpeg(dir / "cmyk.jpg", 45, 29, TJPF_CMYK, TJSAMP_444, 0);
+    for (const char* name : {"s420.jpg", "grey.jpg", "cmyk.jpg"}) expect_every_byte_written(dir / name);
+    // A truncated JPEG still decodes (a warning): the rows past the data must be written too.
+    std::vector<std::uint8_t> jpeg = read_file(dir / "s420.jpg");
+    jpeg.resize(jpeg.size() / 2);
+    write_file(dir / "truncated.jpg", jpeg.data(), jpeg.size());
+    expect_every_byte_written(dir / "truncated.jpg", false);
+    // OpenImageIO's other paths: 8-bit RGB spread to RGBA in bands, grey + alpha at 16 bits,
+    // float grey read straight into the RGBA buffer and filled out.
+    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(21) * 13 * 3);
+    for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<std::uint8_t>(i * 41 % 251);
+    eclat_test::write_oiio_image(dir / "rgb.tga", 21, 13, 3, OIIO_NAMESPACE::TypeDesc::UINT8, rgb.data());
+    std::vector<std::uint16_t> grey_alpha(static_cast<std::size_t>(21) * 13 * 2);
+    for (std::size_t i = 0; i < grey_alpha.size(); ++i) grey_alpha[i] = static_cast<std::uint16_t>(i * 2311 % 65521);
+    eclat_test::write_oiio_image(dir / "ga16.tif", 21, 13, 2, OIIO_NAMESPACE::TypeDesc::UINT16, grey_alpha.data());
+    std::vector<float> grey(static_cast<std::size_t>(21) * 13);
+    for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = static_cast<float>(i) / 97.0f;
+    eclat_test::write_oiio_image(dir / "grey.exr", 21, 13, 1, OIIO_NAMESPACE::TypeDesc::FLOAT, grey.data());
+    for (const char* name : {"rgb.tga", "ga16.tif", "grey.exr"}) expect_every_byte_written(dir / name);
+}
+
+TEST(ImageCodec, UnwrittenByteFillShowsInBytesNobodyWrites) {
+    // The seam the test above relies on: a buffer nobody writes holds the fill.
+    struct Reset {
+        ~Reset() { eclat::set_unwritten_byte_fill(std::nullopt); }
+    } reset;
+    eclat::ByteBuffer bytes;
+    for (std::size_t size : {std::size_t{100}, std::size_t{3} << 20}) {
+        eclat::set_unwritten_byte_fill(0xa5);
+        eclat::allocate_bytes(bytes, size);
+        ASSERT_EQ(bytes.size(), size);
+        EXPECT_EQ(std::count(bytes.begin(), bytes.end(), 0xa5), static_cast<std::ptrdiff_t>(size));
+    }
+    // A std::vector (tinygltf's buffers) still comes back zeroed, whatever the fill.
+    std::vector<std::uint8_t> zeroed;
+    eclat::allocate_bytes(zeroed, std::size_t{3} << 20);
+    EXPECT_EQ(std::count(zeroed.begin(), zeroed.end(), 0), static_cast<std::ptrdiff_t>(zeroed.size()));
 }
