@@ -69,9 +69,14 @@ RenderedCase CaseRunner::render(const SnapshotCase& c, bool last_of_subject, con
         auto load = [&]() -> Scene {
             // A load still running: this thread uploads its images as they decode meanwhile
             // (the first case's context and programs are up by now), and the render adopts them.
+            // Only for a scene the cache keeps (its CPU copies stay anyway): one drawn once frees
+            // each image as its upload comes, which keeps its CPU and GPU copies from being held
+            // together; taken early, they were (peak RSS of one DamagedHelmet case 228 → 250-293
+            // MiB, bench/README.md "Session 11").
             auto serve = [&](ImageHandoff& handoff) { renderer_->upload_while_loading(handoff); };
+            const bool drawn_once = last_of_subject && !hit;
             if (settings_.prefetch)
-                if (std::optional<Scene> ahead = prefetch_.take(c.subject, serve)) {
+                if (std::optional<Scene> ahead = drawn_once ? prefetch_.take(c.subject) : prefetch_.take(c.subject, serve)) {
                     out.result.prefetched = true;
                     return std::move(*ahead);
                 }
