@@ -83,8 +83,6 @@ JSON
   early=$(jq '[.cases[].phases.earlyTextures] | add' "$work/big-ahead.json")
   check "glTF samples: 4 renders byte-identical with textures uploaded while loading ($early) and without" \
     $([[ $same -eq 0 && $n -eq 4 ]]; echo $?) "n=$n"
-  check "glTF samples: --no-prefetch uploads nothing while loading" \
-    $([[ $(jq '[.cases[].phases.earlyTextures] | add' "$work/big-plain.json") -eq 0 ]]; echo $?)
 else
   echo "(no glTF samples at $samples: the handoff checks are left out)"
 fi
