@@ -9,9 +9,11 @@
 #include "core/error.hpp"
 #include "global_options.hpp"
 #include "huge_pages.hpp"
+#include "malloc_arenas.hpp"
 
 int main(int argc, char** argv) {
     using namespace eclat::cli;
+    use_one_malloc_arena();  // before any thread starts
     CLI::App app{"Éclat — render, view and snapshot-test glTF and JSON scenes (OpenGL 4.5)"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "eclat 0.1.0");
