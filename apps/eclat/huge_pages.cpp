@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <string>
 
@@ -38,6 +40,11 @@ void reexec_with_huge_pages(char** argv) {
     const std::string saved = tunables ? "=" + user : "-";
     const std::string with = (user.empty() ? "" : user + ":") + kTunable + "=1";
     if (setenv(kSaved, saved.c_str(), 1) != 0 || setenv("GLIBC_TUNABLES", with.c_str(), 1) != 0) return;
+    // Through the file's own path where it can be read, so the new process keeps its name
+    // (ps, top and perf show "eclat", not "exe"); /proc/self/exe where the file has gone.
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (!error) execv(self.c_str(), argv);
     execv("/proc/self/exe", argv);
     // Still here: run without them, in the environment we were given.
     if (tunables) setenv("GLIBC_TUNABLES", user.c_str(), 1);
