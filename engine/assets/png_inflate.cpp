@@ -2,9 +2,9 @@
 
 #include <bit>
 #include <cstring>
-#include <vector>
 
 #include "assets/buffer_memory.hpp"
+#include "assets/byte_buffer.hpp"
 #include "assets/png_unfilter.hpp"
 
 #if defined(ECLAT_HAVE_LIBDEFLATE)
@@ -30,7 +30,7 @@ struct Decompressor {
 // The IDAT bytes, when the chunks are what the header comment allows; `idat` points into `data`
 // when there is one IDAT, else into `joined`.
 bool plain_chunks(const std::uint8_t* data, std::size_t size, int width, int height, int& channels, const std::uint8_t*& idat,
-                  std::size_t& idat_size, std::vector<std::uint8_t>& joined) {
+                  std::size_t& idat_size, ByteBuffer& joined) {
     static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     if (size < 8 || std::memcmp(data, kSignature, 8) != 0) return false;
     std::size_t at = 8;
@@ -73,7 +73,8 @@ bool plain_chunks(const std::uint8_t* data, std::size_t size, int width, int hei
                 return true;
             }
             // Several: joined once, into memory made resident in one call (allocate_bytes), not
-            // grown chunk by chunk (WaterBottle's textures have 264-487 IDATs).
+            // grown chunk by chunk (WaterBottle's textures have 264-487 IDATs); a ByteBuffer, as
+            // the copies below write every byte of it.
             allocate_bytes(joined, total);
             std::size_t chunk = run_start, filled = 0;
             for (std::size_t i = 0; i < count; ++i) {
@@ -101,7 +102,7 @@ bool inflate_plain_png(const std::uint8_t* data, std::size_t size, int width, in
     std::size_t idat_size = 0;
     // The IDATs joined, where there are several: freed on return, as a decode thread's memory
     // kept until it exits grew a long snapshot run's peak (bench/snapshot_rss.sh).
-    std::vector<std::uint8_t> joined;
+    ByteBuffer joined;
     if (!plain_chunks(data, size, width, height, channels, idat, idat_size, joined)) return false;
     const std::size_t w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
     const std::size_t bpp = static_cast<std::size_t>(channels), stride = w * bpp;
