@@ -37,6 +37,21 @@ void BM_MipChain(benchmark::State& state, bool srgb) {
     for (auto _ : state) benchmark::DoNotOptimize(build_mip_chain(image, srgb));
 }
 
+// The same chain through one named 8-bit path (mipmaps.hpp's MipPath), whatever the CPU picks.
+void BM_MipChainSse2(benchmark::State& state, bool srgb) {
+    const ImageData& image = texture_2048();
+    for (auto _ : state) benchmark::DoNotOptimize(build_mip_chain(image, srgb, MipPath::sse2));
+}
+
+void BM_MipChainAvx2(benchmark::State& state, bool srgb) {
+    const ImageData& image = texture_2048();
+    if (!mip_path_available(MipPath::avx2)) {
+        state.SkipWithError("this CPU has no AVX2");
+        return;
+    }
+    for (auto _ : state) benchmark::DoNotOptimize(build_mip_chain(image, srgb, MipPath::avx2));
+}
+
 void BM_MipChainGeneric(benchmark::State& state, bool srgb) {
     const ImageData& image = texture_2048();
     for (auto _ : state) benchmark::DoNotOptimize(build_mip_chain_generic(image, srgb));
@@ -44,6 +59,10 @@ void BM_MipChainGeneric(benchmark::State& state, bool srgb) {
 
 BENCHMARK_CAPTURE(BM_MipChain, srgb_2048, true)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(BM_MipChain, linear_2048, false)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_MipChainSse2, srgb_2048, true)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_MipChainSse2, linear_2048, false)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_MipChainAvx2, srgb_2048, true)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_MipChainAvx2, linear_2048, false)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(BM_MipChainGeneric, srgb_2048, true)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(BM_MipChainGeneric, linear_2048, false)
     ->Unit(benchmark::kMillisecond)

@@ -11,6 +11,7 @@
 #endif
 
 #include "assets/buffer_memory.hpp"
+#include "assets/mipmaps_avx2.hpp"
 
 namespace eclat {
 
@@ -37,7 +38,7 @@ std::uint8_t linear_to_srgb_byte(float v) {
 // bucket b of kBuckets holds the count of thresholds ≤ (b − 1) / kBuckets, a lower bound for
 // every v in bucket b however v · kBuckets rounded, and a short scan over the exact thresholds
 // finishes the job (≤ 3 steps: the thresholds are ≥ 1 / 3300 apart).
-constexpr int kBuckets = 4096;
+constexpr int kBuckets = mip_detail::kSrgbBuckets;
 std::uint8_t linear_to_srgb_byte_fast(float v) {
     static const std::array<std::uint8_t, kBuckets + 1> start = [] {
         const auto& t = srgb_byte_thresholds();
@@ -156,7 +157,8 @@ void half_u8_tables(const ImageData& src, ImageData& dst, bool srgb) {
 // reached the next threshold. The threshold list gets a 256th entry, +∞, for that look.
 struct SrgbEncodeTables {
     std::array<float, 256> thresholds{};
-    std::array<std::uint8_t, kBuckets + 1> below{};  // thresholds < b / kBuckets
+    // thresholds < b / kBuckets; 3 bytes of padding, as the AVX2 path gathers 4 bytes per look
+    std::array<std::uint8_t, kBuckets + 4> below{};
 };
 const SrgbEncodeTables& srgb_encode_tables() {
     static const SrgbEncodeTables tables = [] {
@@ -172,6 +174,22 @@ const SrgbEncodeTables& srgb_encode_tables() {
         return out;
     }();
     return tables;
+}
+
+// The sRGB decode and unit decode tables side by side, the AVX2 path's one gather table.
+const std::array<float, 512>& combined_decode_table() {
+    static const std::array<float, 512> table = [] {
+        std::array<float, 512> t{};
+        std::copy(srgb_decode_table().begin(), srgb_decode_table().end(), t.begin());
+        std::copy(unit_decode_table().begin(), unit_decode_table().end(), t.begin() + 256);
+        return t;
+    }();
+    return table;
+}
+
+bool cpu_has_avx2() {
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has;
 }
 
 // Output texels per chunk: the two source rows' share of a chunk, decoded to floats, stays in
@@ -250,17 +268,24 @@ void half_u8_sse2(const ImageData& src, ImageData& dst, bool srgb) {
 }
 #endif
 
-// `generic` takes the per-component loop for every type: the reference the 8-bit paths match.
-ImageData half(const ImageData& src, bool srgb, bool generic) {
+// `path` generic takes the per-component loop for every type: the reference the 8-bit paths
+// match; the others name the 8-bit path (a path the CPU lacks was turned into one it has).
+ImageData half(const ImageData& src, bool srgb, MipPath path) {
     ImageData dst;
     dst.width = std::max(1, src.width / 2);
     dst.height = std::max(1, src.height / 2);
     dst.source_channels = src.source_channels;
     dst.type = src.type;
     allocate_bytes(dst.pixels, static_cast<std::size_t>(dst.width) * dst.height * 4 * src.component_bytes());
-    if (src.type == PixelType::u8 && !generic) {
+    if (src.type == PixelType::u8 && path != MipPath::generic) {
 #if defined(__SSE2__)
-        if (src.width >= 2 && src.height >= 2) {
+        if (src.width >= 2 && src.height >= 2 && path == MipPath::avx2) {
+            const SrgbEncodeTables& enc = srgb_encode_tables();
+            const mip_detail::U8MipTables tables{combined_decode_table().data(), enc.thresholds.data(), enc.below.data()};
+            mip_detail::half_u8_avx2(src, dst, srgb, tables);
+            return dst;
+        }
+        if (src.width >= 2 && src.height >= 2 && path == MipPath::sse2) {
             half_u8_sse2(src, dst, srgb);
             return dst;
         }
@@ -289,20 +314,47 @@ int mip_level_count(int width, int height) {
 }
 
 namespace {
-std::vector<ImageData> chain(const ImageData& base, bool srgb, bool generic) {
+std::vector<ImageData> chain(const ImageData& base, bool srgb, MipPath path) {
     std::vector<ImageData> levels;
     levels.reserve(static_cast<std::size_t>(mip_level_count(base.width, base.height) - 1));
     const ImageData* previous = &base;
     for (int level = 1; level < mip_level_count(base.width, base.height); ++level) {
-        levels.push_back(half(*previous, srgb, generic));
+        levels.push_back(half(*previous, srgb, path));
         previous = &levels.back();
     }
     return levels;
 }
 }  // namespace
 
-std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb) { return chain(base, srgb, false); }
+bool mip_path_available(MipPath path) {
+    switch (path) {
+        case MipPath::automatic:
+        case MipPath::tables:
+        case MipPath::generic: return true;
+#if defined(__SSE2__)
+        case MipPath::sse2: return true;
+        case MipPath::avx2: return cpu_has_avx2();
+#else
+        case MipPath::sse2:
+        case MipPath::avx2: return false;
+#endif
+    }
+    return false;
+}
 
-std::vector<ImageData> build_mip_chain_generic(const ImageData& base, bool srgb) { return chain(base, srgb, true); }
+std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb, MipPath path) {
+    // The widest path the CPU runs, for `automatic` and for a path it lacks.
+    const MipPath widest = mip_path_available(MipPath::avx2)   ? MipPath::avx2
+                           : mip_path_available(MipPath::sse2) ? MipPath::sse2
+                                                               : MipPath::tables;
+    if (path == MipPath::automatic || !mip_path_available(path)) path = widest;
+    return chain(base, srgb, path);
+}
+
+std::vector<ImageData> build_mip_chain(const ImageData& base, bool srgb) {
+    return build_mip_chain(base, srgb, MipPath::automatic);
+}
+
+std::vector<ImageData> build_mip_chain_generic(const ImageData& base, bool srgb) { return chain(base, srgb, MipPath::generic); }
 
 }  // namespace eclat

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "assets/mipmaps.hpp"
 
@@ -82,28 +85,68 @@ ImageData random_u8(int w, int h, std::mt19937& rng) {
     return img;
 }
 
+// Every 8-bit path this CPU runs, by name, so a machine that picks AVX2 still tests SSE2.
+std::vector<std::pair<MipPath, std::string>> eight_bit_paths() {
+    std::vector<std::pair<MipPath, std::string>> paths{{MipPath::automatic, "automatic"}, {MipPath::tables, "tables"}};
+    if (mip_path_available(MipPath::sse2)) paths.emplace_back(MipPath::sse2, "SSE2");
+    if (mip_path_available(MipPath::avx2)) paths.emplace_back(MipPath::avx2, "AVX2");
+    return paths;
+}
+
 void expect_same_chain(const ImageData& base, bool srgb, const std::string& what) {
-    const std::vector<ImageData> fast = build_mip_chain(base, srgb);
     const std::vector<ImageData> reference = build_mip_chain_generic(base, srgb);
-    ASSERT_EQ(fast.size(), reference.size()) << what;
-    for (std::size_t level = 0; level < fast.size(); ++level) {
-        ASSERT_EQ(fast[level].width, reference[level].width) << what << " level " << level + 1;
-        ASSERT_EQ(fast[level].height, reference[level].height) << what << " level " << level + 1;
-        ASSERT_EQ(fast[level].pixels.size(), reference[level].pixels.size()) << what << " level " << level + 1;
-        for (std::size_t i = 0; i < fast[level].pixels.size(); ++i)
-            ASSERT_EQ(fast[level].pixels[i], reference[level].pixels[i])
-                << what << " level " << level + 1 << " texel " << i / 4 << " component " << i % 4;
+    for (const auto& [path, path_name] : eight_bit_paths()) {
+        const std::vector<ImageData> fast = build_mip_chain(base, srgb, path);
+        ASSERT_EQ(fast.size(), reference.size()) << what;
+        for (std::size_t level = 0; level < fast.size(); ++level) {
+            ASSERT_EQ(fast[level].width, reference[level].width) << what << " " << path_name << " level " << level + 1;
+            ASSERT_EQ(fast[level].height, reference[level].height) << what << " " << path_name << " level " << level + 1;
+            ASSERT_EQ(fast[level].pixels.size(), reference[level].pixels.size())
+                << what << " " << path_name << " level " << level + 1;
+            for (std::size_t i = 0; i < fast[level].pixels.size(); ++i)
+                ASSERT_EQ(fast[level].pixels[i], reference[level].pixels[i])
+                    << what << " " << path_name << " level " << level + 1 << " texel " << i / 4 << " component " << i % 4;
+        }
     }
 }
 
-// The 8-bit path (vectorised where SSE2 is there) against the per-component reference: random
-// bytes at odd, even, thin and chunk-straddling sizes (the SSE2 loop works in chunks of 128
-// output texels, and sends 1-wide or 1-high levels to the table loop), sRGB and linear.
+TEST(Mipmaps, TheAutomaticPathIsTheWidestTheCpuRuns) {
+    EXPECT_TRUE(mip_path_available(MipPath::automatic));
+    EXPECT_TRUE(mip_path_available(MipPath::tables));
+    EXPECT_TRUE(mip_path_available(MipPath::generic));
+#if defined(__x86_64__)
+    EXPECT_TRUE(mip_path_available(MipPath::sse2));
+    EXPECT_EQ(mip_path_available(MipPath::avx2), __builtin_cpu_supports("avx2") != 0);
+#endif
+}
+
+// Each 8-bit path against the per-component reference: random bytes at odd, even, thin and
+// chunk-straddling sizes (the SSE2 loop works in chunks of 128 output texels, the AVX2 one in
+// steps of 8 output texels, then pairs, then one; both send 1-wide or 1-high levels to the
+// table loop), sRGB and linear.
 TEST(Mipmaps, EightBitPathMatchesTheGenericReferenceByteForByte) {
     std::mt19937 rng(20261224);
     const int sizes[][2] = {{1, 1},   {2, 2},   {3, 3},   {1, 9},   {9, 1},     {2, 7},     {7, 2},    {5, 4},
                             {64, 64}, {65, 63}, {257, 3}, {3, 257}, {300, 301}, {512, 128}, {1023, 17}};
     for (const auto& size : sizes) {
+        const ImageData img = random_u8(size[0], size[1], rng);
+        for (bool srgb : {false, true})
+            expect_same_chain(img, srgb, std::to_string(size[0]) + "x" + std::to_string(size[1]) + (srgb ? " sRGB" : " linear"));
+    }
+}
+
+// Every width 1..40 (output widths 0..20: each remainder of the AVX2 path's 8-texel step and
+// pair, and the odd source column it leaves unread) at even and odd heights, and tall, thin
+// images whose levels stay wide-enough for the vector paths the longest.
+TEST(Mipmaps, EightBitPathMatchesTheReferenceAtEveryNarrowWidth) {
+    std::mt19937 rng(20261225);
+    for (int w = 1; w <= 40; ++w)
+        for (int h : {1, 2, 3, 6, 7}) {
+            const ImageData img = random_u8(w, h, rng);
+            for (bool srgb : {false, true})
+                expect_same_chain(img, srgb, std::to_string(w) + "x" + std::to_string(h) + (srgb ? " sRGB" : " linear"));
+        }
+    for (const auto& size : {std::array<int, 2>{3, 1000}, std::array<int, 2>{17, 999}, std::array<int, 2>{1000, 5}}) {
         const ImageData img = random_u8(size[0], size[1], rng);
         for (bool srgb : {false, true})
             expect_same_chain(img, srgb, std::to_string(size[0]) + "x" + std::to_string(size[1]) + (srgb ? " sRGB" : " linear"));

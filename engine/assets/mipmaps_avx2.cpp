@@ -1,0 +1,115 @@
+#include "assets/mipmaps_avx2.hpp"
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+
+#include <cstddef>
+#include <cstring>
+
+namespace eclat::mip_detail {
+
+namespace {
+
+#define ECLAT_AVX2 __attribute__((target("avx2")))
+
+// The bytes of two output texels' four source texels in one row (s0 s1 s2 s3, 16 bytes) as the
+// indices of two vectors of two texels each: first (s0, s2), then (s1, s3), so that lane by lane
+// the sums pair the texels the generic loop pairs.
+ECLAT_AVX2 inline void split_pair(__m128i bytes, __m256i& first, __m256i& second) {
+    const __m128i order = _mm_setr_epi8(0, 1, 2, 3, 8, 9, 10, 11, 4, 5, 6, 7, 12, 13, 14, 15);
+    const __m128i sorted = _mm_shuffle_epi8(bytes, order);
+    first = _mm256_cvtepu8_epi32(sorted);
+    second = _mm256_cvtepu8_epi32(_mm_srli_si128(sorted, 8));
+}
+
+// Two output texels (eight components) from 16 bytes of each source row, as eight int32 bytes:
+// the float values of half_u8_tables (sRGB lanes from the sRGB table, alpha and linear data
+// i / 255.0f, which divps rounds as the scalar division does), summed ((a0 + a1) + b0) + b1,
+// scaled by 0.25, then rounded as the SSE2 path rounds: unit bytes ⌊x + ½⌋ and sRGB bytes by the
+// bucketed one-comparison search.
+ECLAT_AVX2 inline __m256i pair_bytes(__m128i row0, __m128i row1, bool srgb, const U8MipTables& tables) {
+    __m256i a0, a1, b0, b1;
+    split_pair(row0, a0, a1);
+    split_pair(row1, b0, b1);
+    __m256 fa0, fa1, fb0, fb1;
+    if (srgb) {
+        // Alpha lanes index the second half of the table, the unit decode.
+        const __m256i alpha = _mm256_setr_epi32(0, 0, 0, 256, 0, 0, 0, 256);
+        fa0 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a0, alpha), 4);
+        fa1 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a1, alpha), 4);
+        fb0 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b0, alpha), 4);
+        fb1 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b1, alpha), 4);
+    } else {
+        const __m256 divisor = _mm256_set1_ps(255.0f);
+        fa0 = _mm256_div_ps(_mm256_cvtepi32_ps(a0), divisor);
+        fa1 = _mm256_div_ps(_mm256_cvtepi32_ps(a1), divisor);
+        fb0 = _mm256_div_ps(_mm256_cvtepi32_ps(b0), divisor);
+        fb1 = _mm256_div_ps(_mm256_cvtepi32_ps(b1), divisor);
+    }
+    const __m256 mean = _mm256_mul_ps(_mm256_set1_ps(0.25f), _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(fa0, fa1), fb0), fb1));
+    const __m256 x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(mean, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)),
+                                   _mm256_set1_ps(255.0f));
+    const __m256i whole = _mm256_cvttps_epi32(x);
+    const __m256 frac = _mm256_sub_ps(x, _mm256_cvtepi32_ps(whole));
+    // A true comparison is −1: subtracting it adds one.
+    const __m256i unit = _mm256_sub_epi32(whole, _mm256_castps_si256(_mm256_cmp_ps(frac, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
+    if (!srgb) return unit;
+    const __m256i bucket = _mm256_cvttps_epi32(_mm256_mul_ps(mean, _mm256_set1_ps(static_cast<float>(kSrgbBuckets))));
+    const __m256i start = _mm256_and_si256(
+        _mm256_i32gather_epi32(reinterpret_cast<const int*>(tables.below), bucket, 1), _mm256_set1_epi32(0xff));
+    const __m256 threshold = _mm256_i32gather_ps(tables.thresholds, start, 4);
+    const __m256i encoded = _mm256_sub_epi32(start, _mm256_castps_si256(_mm256_cmp_ps(threshold, mean, _CMP_LE_OQ)));
+    return _mm256_blend_epi32(encoded, unit, 0x88);  // alpha lanes (3 and 7) stay unit
+}
+
+// Eight int32 bytes per vector, texels (0, 1), (2, 3), (4, 5), (6, 7), as 32 bytes in order.
+ECLAT_AVX2 inline __m256i pack_eight_texels(__m256i t01, __m256i t23, __m256i t45, __m256i t67) {
+    // Per 128-bit lane the packs keep order: lane 0 ends up texels 0 2 4 6, lane 1 texels 1 3 5 7.
+    const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(t01, t23), _mm256_packs_epi32(t45, t67));
+    return _mm256_permutevar8x32_epi32(bytes, _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7));
+}
+
+// The first `texels` (1 or 2) texels of one pair_bytes result.
+ECLAT_AVX2 inline void store_pair(std::uint8_t* out, __m256i t01, int texels) {
+    const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(t01, t01), _mm256_packs_epi32(t01, t01));
+    const std::uint32_t first = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm256_castsi256_si128(bytes)));
+    std::memcpy(out, &first, 4);
+    if (texels == 2) {
+        const std::uint32_t second = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm256_extracti128_si256(bytes, 1)));
+        std::memcpy(out + 4, &second, 4);
+    }
+}
+
+ECLAT_AVX2 inline __m128i load16(const std::uint8_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
+
+}  // namespace
+
+// No edge clamping, as half_u8_sse2: with src at least 2×2, odd sizes simply leave the last row
+// or column unread. Eight output texels a step, then pairs, then a last texel whose source is
+// read as 8 bytes (the missing pair's half decodes zeros and is not stored).
+ECLAT_AVX2 void half_u8_avx2(const ImageData& src, ImageData& dst, bool srgb, const U8MipTables& tables) {
+    const std::size_t src_row = static_cast<std::size_t>(src.width) * 4;
+    for (int y = 0; y < dst.height; ++y) {
+        const std::uint8_t* r0 = src.pixels.data() + static_cast<std::size_t>(2 * y) * src_row;
+        const std::uint8_t* r1 = r0 + src_row;
+        std::uint8_t* out = dst.pixels.data() + static_cast<std::size_t>(y) * dst.width * 4;
+        int x = 0;
+        for (; x + 8 <= dst.width; x += 8, r0 += 64, r1 += 64, out += 32) {
+            const __m256i t01 = pair_bytes(load16(r0), load16(r1), srgb, tables);
+            const __m256i t23 = pair_bytes(load16(r0 + 16), load16(r1 + 16), srgb, tables);
+            const __m256i t45 = pair_bytes(load16(r0 + 32), load16(r1 + 32), srgb, tables);
+            const __m256i t67 = pair_bytes(load16(r0 + 48), load16(r1 + 48), srgb, tables);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), pack_eight_texels(t01, t23, t45, t67));
+        }
+        for (; x + 2 <= dst.width; x += 2, r0 += 16, r1 += 16, out += 8)
+            store_pair(out, pair_bytes(load16(r0), load16(r1), srgb, tables), 2);
+        if (x < dst.width) {
+            const __m128i a = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(r0));
+            const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(r1));
+            store_pair(out, pair_bytes(a, b, srgb, tables), 1);
+        }
+    }
+}
+
+}  // namespace eclat::mip_detail
+#endif
