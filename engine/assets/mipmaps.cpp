@@ -157,8 +157,7 @@ void half_u8_tables(const ImageData& src, ImageData& dst, bool srgb) {
 // reached the next threshold. The threshold list gets a 256th entry, +∞, for that look.
 struct SrgbEncodeTables {
     std::array<float, 256> thresholds{};
-    // thresholds < b / kBuckets; 3 bytes of padding, as the AVX2 path gathers 4 bytes per look
-    std::array<std::uint8_t, kBuckets + 4> below{};
+    std::array<std::uint8_t, kBuckets + 1> below{};  // thresholds < b / kBuckets
 };
 const SrgbEncodeTables& srgb_encode_tables() {
     static const SrgbEncodeTables tables = [] {

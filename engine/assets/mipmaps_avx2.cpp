@@ -22,31 +22,11 @@ ECLAT_AVX2 inline void split_pair(__m128i bytes, __m256i& first, __m256i& second
     second = _mm256_cvtepu8_epi32(_mm_srli_si128(sorted, 8));
 }
 
-// Two output texels (eight components) from 16 bytes of each source row, as eight int32 bytes:
-// the float values of half_u8_tables (sRGB lanes from the sRGB table, alpha and linear data
-// i / 255.0f, which divps rounds as the scalar division does), summed ((a0 + a1) + b0) + b1,
-// scaled by 0.25, then rounded as the SSE2 path rounds: unit bytes ⌊x + ½⌋ and sRGB bytes by the
-// bucketed one-comparison search.
-ECLAT_AVX2 inline __m256i pair_bytes(__m128i row0, __m128i row1, bool srgb, const U8MipTables& tables) {
-    __m256i a0, a1, b0, b1;
-    split_pair(row0, a0, a1);
-    split_pair(row1, b0, b1);
-    __m256 fa0, fa1, fb0, fb1;
-    if (srgb) {
-        // Alpha lanes index the second half of the table, the unit decode.
-        const __m256i alpha = _mm256_setr_epi32(0, 0, 0, 256, 0, 0, 0, 256);
-        fa0 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a0, alpha), 4);
-        fa1 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a1, alpha), 4);
-        fb0 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b0, alpha), 4);
-        fb1 = _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b1, alpha), 4);
-    } else {
-        const __m256 divisor = _mm256_set1_ps(255.0f);
-        fa0 = _mm256_div_ps(_mm256_cvtepi32_ps(a0), divisor);
-        fa1 = _mm256_div_ps(_mm256_cvtepi32_ps(a1), divisor);
-        fb0 = _mm256_div_ps(_mm256_cvtepi32_ps(b0), divisor);
-        fb1 = _mm256_div_ps(_mm256_cvtepi32_ps(b1), divisor);
-    }
-    const __m256 mean = _mm256_mul_ps(_mm256_set1_ps(0.25f), _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(fa0, fa1), fb0), fb1));
+// The bytes of eight components, each mean ((a0 + a1) + b0) + b1 scaled by 0.25 (the sums of
+// the generic loop, in its order), rounded as the SSE2 path rounds: unit bytes ⌊x + ½⌋ and, for
+// sRGB, the RGB lanes by the bucketed one-comparison search (mipmaps.cpp, srgb_encode_tables).
+ECLAT_AVX2 inline __m256i mean_bytes(__m256 a0, __m256 a1, __m256 b0, __m256 b1, bool srgb, const U8MipTables& tables) {
+    const __m256 mean = _mm256_mul_ps(_mm256_set1_ps(0.25f), _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a0, a1), b0), b1));
     const __m256 x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(mean, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)),
                                    _mm256_set1_ps(255.0f));
     const __m256i whole = _mm256_cvttps_epi32(x);
@@ -54,12 +34,42 @@ ECLAT_AVX2 inline __m256i pair_bytes(__m128i row0, __m128i row1, bool srgb, cons
     // A true comparison is −1: subtracting it adds one.
     const __m256i unit = _mm256_sub_epi32(whole, _mm256_castps_si256(_mm256_cmp_ps(frac, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
     if (!srgb) return unit;
-    const __m256i bucket = _mm256_cvttps_epi32(_mm256_mul_ps(mean, _mm256_set1_ps(static_cast<float>(kSrgbBuckets))));
-    const __m256i start = _mm256_and_si256(
-        _mm256_i32gather_epi32(reinterpret_cast<const int*>(tables.below), bucket, 1), _mm256_set1_epi32(0xff));
-    const __m256 threshold = _mm256_i32gather_ps(tables.thresholds, start, 4);
-    const __m256i encoded = _mm256_sub_epi32(start, _mm256_castps_si256(_mm256_cmp_ps(threshold, mean, _CMP_LE_OQ)));
-    return _mm256_blend_epi32(encoded, unit, 0x88);  // alpha lanes (3 and 7) stay unit
+    // The RGB lanes' look-ups are scalar: two dependent gathers (bucket, then threshold) measured
+    // slower on Zen 4 than six pairs of plain loads (2048² chain 13.0 against 11.4 ms).
+    alignas(32) float value[8];
+    alignas(32) std::int32_t bucket[8];
+    alignas(32) std::int32_t encoded[8] = {};
+    _mm256_store_ps(value, mean);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(bucket),
+                       _mm256_cvttps_epi32(_mm256_mul_ps(mean, _mm256_set1_ps(static_cast<float>(kSrgbBuckets)))));
+    for (int k : {0, 1, 2, 4, 5, 6}) {
+        const unsigned start = tables.below[bucket[k]];
+        encoded[k] = static_cast<std::int32_t>(start + (tables.thresholds[start] <= value[k] ? 1u : 0u));
+    }
+    return _mm256_blend_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(encoded)), unit,
+                              0x88);  // alpha lanes (3, 7): unit
+}
+
+// Two output texels from 16 bytes of each source row: linear data as i / 255.0f (divps rounds
+// as the scalar division does); sRGB through one gather per vector from the 512-entry table
+// (measured faster than scalar loads into a chunk of floats read back as vectors: 11.5 against
+// 14.6 ms for the 2048² chain).
+ECLAT_AVX2 inline __m256i pair_bytes(__m128i row0, __m128i row1, bool srgb, const U8MipTables& tables) {
+    __m256i a0, a1, b0, b1;
+    split_pair(row0, a0, a1);
+    split_pair(row1, b0, b1);
+    if (srgb) {
+        // Alpha lanes index the second half of the table, the unit decode.
+        const __m256i alpha = _mm256_setr_epi32(0, 0, 0, 256, 0, 0, 0, 256);
+        return mean_bytes(_mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a0, alpha), 4),
+                          _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a1, alpha), 4),
+                          _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b0, alpha), 4),
+                          _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b1, alpha), 4), srgb, tables);
+    }
+    const __m256 divisor = _mm256_set1_ps(255.0f);
+    return mean_bytes(_mm256_div_ps(_mm256_cvtepi32_ps(a0), divisor), _mm256_div_ps(_mm256_cvtepi32_ps(a1), divisor),
+                      _mm256_div_ps(_mm256_cvtepi32_ps(b0), divisor), _mm256_div_ps(_mm256_cvtepi32_ps(b1), divisor), srgb,
+                      tables);
 }
 
 // Eight int32 bytes per vector, texels (0, 1), (2, 3), (4, 5), (6, 7), as 32 bytes in order.

@@ -11,7 +11,7 @@ namespace eclat::mip_detail {
 struct U8MipTables {
     const float* decode;        // 512: sRGB decode of bytes 0..255, then i / 255.0f of bytes 0..255
     const float* thresholds;    // 256: linear value where sRGB byte b + 1 begins; [255] is +∞
-    const std::uint8_t* below;  // kBuckets + 1 counts of thresholds below b / kBuckets, readable 3 past
+    const std::uint8_t* below;  // kSrgbBuckets + 1: the count of thresholds below b / kSrgbBuckets
 };
 
 constexpr int kSrgbBuckets = 4096;
