@@ -186,6 +186,7 @@ const std::array<float, 512>& combined_decode_table() {
     return table;
 }
 
+// The build targets baseline x86-64; mipmaps_avx2.cpp's filter runs where the CPU says it can.
 bool cpu_has_avx2() {
     static const bool has = __builtin_cpu_supports("avx2");
     return has;
