@@ -22,54 +22,57 @@ ECLAT_AVX2 inline void split_pair(__m128i bytes, __m256i& first, __m256i& second
     second = _mm256_cvtepu8_epi32(_mm_srli_si128(sorted, 8));
 }
 
-// The bytes of eight components, each mean ((a0 + a1) + b0) + b1 scaled by 0.25 (the sums of
-// the generic loop, in its order), rounded as the SSE2 path rounds: unit bytes ⌊x + ½⌋ and, for
-// sRGB, the RGB lanes by the bucketed one-comparison search (mipmaps.cpp, srgb_encode_tables).
-ECLAT_AVX2 inline __m256i mean_bytes(__m256 a0, __m256 a1, __m256 b0, __m256 b1, bool srgb, const U8MipTables& tables) {
-    const __m256 mean = _mm256_mul_ps(_mm256_set1_ps(0.25f), _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a0, a1), b0), b1));
-    const __m256 x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(mean, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)),
+// The unit bytes of eight components, each mean ((a0 + a1) + b0) + b1 scaled by 0.25 (the sums
+// of the generic loop, in its order), rounded as the SSE2 path rounds: ⌊x + ½⌋. For sRGB the
+// means and their buckets go to `mean` and `bucket` (8 each) for encode_rgb.
+ECLAT_AVX2 inline __m256i mean_bytes(__m256 a0, __m256 a1, __m256 b0, __m256 b1, float* mean, std::int32_t* bucket) {
+    const __m256 m = _mm256_mul_ps(_mm256_set1_ps(0.25f), _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a0, a1), b0), b1));
+    const __m256 x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(m, _mm256_setzero_ps()), _mm256_set1_ps(1.0f)),
                                    _mm256_set1_ps(255.0f));
     const __m256i whole = _mm256_cvttps_epi32(x);
     const __m256 frac = _mm256_sub_ps(x, _mm256_cvtepi32_ps(whole));
-    // A true comparison is −1: subtracting it adds one.
-    const __m256i unit = _mm256_sub_epi32(whole, _mm256_castps_si256(_mm256_cmp_ps(frac, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
-    if (!srgb) return unit;
-    // The RGB lanes' look-ups are scalar: two dependent gathers (bucket, then threshold) measured
-    // slower on Zen 4 than six pairs of plain loads (2048² chain 13.0 against 11.4 ms).
-    alignas(32) float value[8];
-    alignas(32) std::int32_t bucket[8];
-    alignas(32) std::int32_t encoded[8] = {};
-    _mm256_store_ps(value, mean);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(bucket),
-                       _mm256_cvttps_epi32(_mm256_mul_ps(mean, _mm256_set1_ps(static_cast<float>(kSrgbBuckets)))));
-    for (int k : {0, 1, 2, 4, 5, 6}) {
-        const unsigned start = tables.below[bucket[k]];
-        encoded[k] = static_cast<std::int32_t>(start + (tables.thresholds[start] <= value[k] ? 1u : 0u));
+    if (mean) {
+        _mm256_store_ps(mean, m);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(bucket),
+                           _mm256_cvttps_epi32(_mm256_mul_ps(m, _mm256_set1_ps(static_cast<float>(kSrgbBuckets)))));
     }
-    return _mm256_blend_epi32(_mm256_load_si256(reinterpret_cast<const __m256i*>(encoded)), unit,
-                              0x88);  // alpha lanes (3, 7): unit
+    // A true comparison is −1: subtracting it adds one.
+    return _mm256_sub_epi32(whole, _mm256_castps_si256(_mm256_cmp_ps(frac, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
 }
 
 // Two output texels from 16 bytes of each source row: linear data as i / 255.0f (divps rounds
 // as the scalar division does); sRGB through one gather per vector from the 512-entry table
 // (measured faster than scalar loads into a chunk of floats read back as vectors: 11.5 against
-// 14.6 ms for the 2048² chain).
-ECLAT_AVX2 inline __m256i pair_bytes(__m128i row0, __m128i row1, bool srgb, const U8MipTables& tables) {
+// 14.6 ms for the 2048² chain), its means and buckets to `mean` and `bucket`.
+ECLAT_AVX2 inline __m256i pair_bytes(__m128i row0, __m128i row1, const U8MipTables& tables, float* mean, std::int32_t* bucket) {
     __m256i a0, a1, b0, b1;
     split_pair(row0, a0, a1);
     split_pair(row1, b0, b1);
-    if (srgb) {
+    if (mean) {
         // Alpha lanes index the second half of the table, the unit decode.
         const __m256i alpha = _mm256_setr_epi32(0, 0, 0, 256, 0, 0, 0, 256);
         return mean_bytes(_mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a0, alpha), 4),
                           _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(a1, alpha), 4),
                           _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b0, alpha), 4),
-                          _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b1, alpha), 4), srgb, tables);
+                          _mm256_i32gather_ps(tables.decode, _mm256_add_epi32(b1, alpha), 4), mean, bucket);
     }
     const __m256 divisor = _mm256_set1_ps(255.0f);
     return mean_bytes(_mm256_div_ps(_mm256_cvtepi32_ps(a0), divisor), _mm256_div_ps(_mm256_cvtepi32_ps(a1), divisor),
-                      _mm256_div_ps(_mm256_cvtepi32_ps(b0), divisor), _mm256_div_ps(_mm256_cvtepi32_ps(b1), divisor), srgb,
-                      tables);
+                      _mm256_div_ps(_mm256_cvtepi32_ps(b0), divisor), _mm256_div_ps(_mm256_cvtepi32_ps(b1), divisor), nullptr,
+                      nullptr);
+}
+
+// Overwrites the RGB bytes of `texels` texels already stored with their unit bytes by the
+// bucketed one-comparison sRGB encode (mipmaps.cpp, srgb_encode_tables); mean and bucket hold
+// 4 components a texel, as the output does. Scalar look-ups written straight to the output:
+// gathers (bucket, then threshold) measured slower on Zen 4 (2048² chain 13.0 against 11.4 ms),
+// and so did blending the scalar results back into a vector (10.9 against 10.5 ms).
+inline void encode_rgb(std::uint8_t* out, const float* mean, const std::int32_t* bucket, int texels, const U8MipTables& tables) {
+    for (int i = 0; i < 4 * texels; i += 4)
+        for (int k = i; k < i + 3; ++k) {
+            const unsigned start = tables.below[bucket[k]];
+            out[k] = static_cast<std::uint8_t>(start + (tables.thresholds[start] <= mean[k] ? 1u : 0u));
+        }
 }
 
 // Eight int32 bytes per vector, texels (0, 1), (2, 3), (4, 5), (6, 7), as 32 bytes in order.
@@ -103,20 +106,30 @@ ECLAT_AVX2 void half_u8_avx2(const ImageData& src, ImageData& dst, bool srgb, co
         const std::uint8_t* r0 = src.pixels.data() + static_cast<std::size_t>(2 * y) * src_row;
         const std::uint8_t* r1 = r0 + src_row;
         std::uint8_t* out = dst.pixels.data() + static_cast<std::size_t>(y) * dst.width * 4;
+        // sRGB means and buckets of eight texels, 4 components each; null for linear data.
+        alignas(32) float mean_store[32];
+        alignas(32) std::int32_t bucket_store[32];
+        float* mean = srgb ? mean_store : nullptr;
+        std::int32_t* bucket = srgb ? bucket_store : nullptr;
+        const auto at = [](auto* p, int offset) { return p ? p + offset : nullptr; };
         int x = 0;
         for (; x + 8 <= dst.width; x += 8, r0 += 64, r1 += 64, out += 32) {
-            const __m256i t01 = pair_bytes(load16(r0), load16(r1), srgb, tables);
-            const __m256i t23 = pair_bytes(load16(r0 + 16), load16(r1 + 16), srgb, tables);
-            const __m256i t45 = pair_bytes(load16(r0 + 32), load16(r1 + 32), srgb, tables);
-            const __m256i t67 = pair_bytes(load16(r0 + 48), load16(r1 + 48), srgb, tables);
+            const __m256i t01 = pair_bytes(load16(r0), load16(r1), tables, mean, bucket);
+            const __m256i t23 = pair_bytes(load16(r0 + 16), load16(r1 + 16), tables, at(mean, 8), at(bucket, 8));
+            const __m256i t45 = pair_bytes(load16(r0 + 32), load16(r1 + 32), tables, at(mean, 16), at(bucket, 16));
+            const __m256i t67 = pair_bytes(load16(r0 + 48), load16(r1 + 48), tables, at(mean, 24), at(bucket, 24));
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), pack_eight_texels(t01, t23, t45, t67));
+            if (srgb) encode_rgb(out, mean, bucket, 8, tables);
         }
-        for (; x + 2 <= dst.width; x += 2, r0 += 16, r1 += 16, out += 8)
-            store_pair(out, pair_bytes(load16(r0), load16(r1), srgb, tables), 2);
+        for (; x + 2 <= dst.width; x += 2, r0 += 16, r1 += 16, out += 8) {
+            store_pair(out, pair_bytes(load16(r0), load16(r1), tables, mean, bucket), 2);
+            if (srgb) encode_rgb(out, mean, bucket, 2, tables);
+        }
         if (x < dst.width) {
             const __m128i a = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(r0));
             const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(r1));
-            store_pair(out, pair_bytes(a, b, srgb, tables), 1);
+            store_pair(out, pair_bytes(a, b, tables, mean, bucket), 1);
+            if (srgb) encode_rgb(out, mean, bucket, 1, tables);
         }
     }
 }
