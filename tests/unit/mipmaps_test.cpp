@@ -110,7 +110,7 @@ void expect_same_chain(const ImageData& base, bool srgb, const std::string& what
     }
 }
 
-TEST(Mipmaps, TheAutomaticPathIsTheWidestTheCpuRuns) {
+TEST(Mipmaps, ThePathsAvailableAreTheOnesTheCpuRuns) {
     EXPECT_TRUE(mip_path_available(MipPath::automatic));
     EXPECT_TRUE(mip_path_available(MipPath::tables));
     EXPECT_TRUE(mip_path_available(MipPath::generic));
@@ -135,9 +135,9 @@ TEST(Mipmaps, EightBitPathMatchesTheGenericReferenceByteForByte) {
     }
 }
 
-// Every width 1..40 (output widths 0..20: each remainder of the AVX2 path's 8-texel step and
+// Every width 1..40 (output widths 1..20: each remainder of the AVX2 path's 8-texel step and
 // pair, and the odd source column it leaves unread) at even and odd heights, and tall, thin
-// images whose levels stay wide-enough for the vector paths the longest.
+// images whose levels stay wide enough for the vector paths the longest.
 TEST(Mipmaps, EightBitPathMatchesTheReferenceAtEveryNarrowWidth) {
     std::mt19937 rng(20261225);
     for (int w = 1; w <= 40; ++w)
