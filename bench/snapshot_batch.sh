@@ -5,8 +5,8 @@
 # Each batch is a suite file in a scratch folder; one untimed --update run writes its goldens
 # (and fills Mesa's shader cache), then RUNS timed runs compare against them (all PASS).
 # Prints wall ms per snapshot for each run (the whole process: start, context, loads, renders,
-# compares, exit), CPU ms per snapshot (user + system of the process and its workers), and the
-# medians. Usage: bench/snapshot_batch.sh ECLAT [RUNS] [extra snapshot flags]
+# compares, exit), CPU ms per snapshot (user + system of the process and its workers; the system
+# part alone too), and the medians. Usage: bench/snapshot_batch.sh ECLAT [RUNS] [extra snapshot flags]
 set -euo pipefail
 eclat=$(realpath "$1"); runs=${2:-3}; shift $(( $# >= 2 ? 2 : 1 ))
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -45,7 +45,7 @@ suite "$work/distinct.snapshots.json" "${distinct[@]}"
 
 for batch in repeated distinct; do
   "$eclat" snapshot "$work/$batch.snapshots.json" --goldens "$work/goldens" --out "$work/out" --update "$@" > /dev/null
-  times=() cpu=()
+  times=() cpu=() sys=()
   for ((r = 0; r < runs; ++r)); do
     start=$(date +%s%N)
     /usr/bin/time -f '%U %S' -o "$work/time.txt" \
@@ -56,9 +56,13 @@ for batch in repeated distinct; do
     times+=("$(( (end - start) / 1000000 / n ))")
     # CPU (user + system, every thread and worker) per snapshot: less sensitive to the load than wall.
     cpu+=("$(awk -v n="$n" '{ printf "%d", ($1 + $2) * 1000 / n }' "$work/time.txt")")
+    # System time alone: what first touches of fresh pages cost. On a VM that hands freed pages
+    # back to its host it triples after a pause (bench/README.md, "Quiet, after the session-12
+    # merges"), so a run that follows a pause shows here.
+    sys+=("$(awk -v n="$n" '{ printf "%d", $2 * 1000 / n }' "$work/time.txt")")
   done
   median=$(printf '%s\n' "${times[@]}" | sort -n | sed -n "$(( (runs + 1) / 2 ))p")
   cpu_median=$(printf '%s\n' "${cpu[@]}" | sort -n | sed -n "$(( (runs + 1) / 2 ))p")
   echo "$batch: $n snapshots at 1280x720, wall ms/snapshot per run: ${times[*]}; median $median;" \
-       "CPU ms/snapshot: ${cpu[*]}; median $cpu_median (load $(cut -d' ' -f1 /proc/loadavg))"
+       "CPU ms/snapshot: ${cpu[*]}; median $cpu_median (of it system: ${sys[*]}) (load $(cut -d' ' -f1 /proc/loadavg))"
 done
