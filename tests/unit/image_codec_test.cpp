@@ -459,12 +459,6 @@ TEST(ImageCodec, EveryDecoderAndMipLevelWritesEveryByte) {
     for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = static_cast<float>(i) / 97.0f;
     eclat_test::write_oiio_image(dir / "grey.exr", 21, 13, 1, OIIO_NAMESPACE::TypeDesc::FLOAT, grey.data());
     for (const char* name : {"rgb.tga", "ga16.tif", "grey.exr"}) expect_every_byte_written(dir / name);
-    // libpng (through OpenImageIO) splits a big stream into 8 KiB IDATs, which the plain path
-    // joins into a buffer nobody zeroes first: the pixels must not depend on what it held.
-    std::vector<std::uint8_t> noisy(static_cast<std::size_t>(301) * 203 * 4);
-    for (std::size_t i = 0; i < noisy.size(); ++i) noisy[i] = static_cast<std::uint8_t>((i * 2654435761u) >> 13);
-    eclat_test::write_oiio_image(dir / "idats.png", 301, 203, 4, OIIO_NAMESPACE::TypeDesc::UINT8, noisy.data());
-    expect_every_byte_written(dir / "idats.png");
 }
 
 TEST(ImageCodec, UnwrittenByteFillShowsInBytesNobodyWrites) {

@@ -14,10 +14,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "assets/buffer_memory.hpp"
 #include "assets/image.hpp"
 #include "assets/image_codecs.hpp"
 #include "assets/png_inflate.hpp"
@@ -177,12 +179,22 @@ TEST(PngInflate, PlainFilesDecodeToLibspngsBytes) {
         const fs::path ours = dir / ("ours-" + size + ".png");
         eclat::save_image_rgba8(ours, w, h, pixels(w, h, 4, 1));
         EXPECT_TRUE(takes_and_matches(read_file(ours), "ours " + size));
-        // libpng through OpenImageIO: adaptive filters and 8 KiB IDATs, RGB and RGBA.
+        // libpng through OpenImageIO: adaptive filters and 8 KiB IDATs, RGB and RGBA. Several
+        // IDATs are joined into a buffer nobody zeroes first, so each file is decoded with that
+        // buffer pre-filled two ways: a byte the copies missed breaks the stream's checksum, and
+        // the plain path would decline the file.
         for (int channels : {3, 4}) {
             const fs::path theirs = dir / ("libpng-" + std::to_string(channels) + "-" + size + ".png");
             const std::vector<std::uint8_t> p = pixels(w, h, channels, 2);
             write_oiio_image(theirs, w, h, channels, OIIO::TypeDesc::UINT8, p.data());
-            EXPECT_TRUE(takes_and_matches(read_file(theirs), "libpng " + std::to_string(channels) + " channels " + size));
+            struct Reset {
+                ~Reset() { eclat::set_unwritten_byte_fill(std::nullopt); }
+            } reset;
+            for (std::uint8_t fill : {std::uint8_t{0x00}, std::uint8_t{0xff}}) {
+                eclat::set_unwritten_byte_fill(fill);
+                EXPECT_TRUE(takes_and_matches(read_file(theirs), "libpng " + std::to_string(channels) + " channels " + size +
+                                                                     " fill " + std::to_string(fill)));
+            }
         }
     }
 }
