@@ -6,9 +6,9 @@
 // decoded it, which trims its heap back to the kernel; the next image's buffer (and Mesa's copy
 // of it, allocated on the GL thread in the main arena) then faults in fresh pages that the kernel
 // zeroes first. One arena keeps freed buffers for the next allocation of any thread: on
-// bench/snapshot_batch.sh's repeated batch, minor page faults fall from ~30,500 to ~14,500 a run
-// and its CPU time by ~9 % (bench/README.md). The threads allocate little else, so the arena's
-// lock is not contended.
+// bench/snapshot_batch.sh's repeated batch, minor page faults fall from ~31,800 to ~16,000 a run
+// and its CPU time by ~8 % (bench/README.md, "Session 12, arena"). The threads allocate little
+// else, so the arena's lock is not contended.
 namespace eclat::cli {
 
 // Caps glibc's arenas at one (mallopt M_ARENA_MAX), unless the user's GLIBC_TUNABLES already
