@@ -4,9 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <system_error>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 namespace eclat::cli {
 
